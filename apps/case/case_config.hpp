@@ -1,0 +1,128 @@
+#pragma once
+// A case, as read from its TOML file: typed, validated, SI units. Every key and its
+// default is documented in cases/KEYS.md; keep the two in step.
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace valvefsi::cases {
+
+// Bad input: names the file, the key (dotted path, e.g. "fluid.viscosity") and the reason.
+// main() prints what() once, as one line, and exits non-zero.
+class CaseError : public std::runtime_error {
+ public:
+  CaseError(const std::string& file, const std::string& key, const std::string& reason)
+      : std::runtime_error(file + ": " + (key.empty() ? "" : "key '" + key + "': ") + reason),
+        file_(file), key_(key) {}
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_, key_;
+};
+
+enum class MeshSource { ChannelCylinder, File };
+
+// [mesh.channel_cylinder]: the Schäfer–Turek channel with a circular cylinder.
+struct ChannelCylinderParams {
+  double length = 2.2;                        // m
+  double height = 0.41;                       // m
+  std::array<double, 2> center = {0.2, 0.2};  // m
+  double radius = 0.05;                       // m
+  double h_far = 0.02;                        // element size far from the cylinder [m]
+  double h_cylinder = 0.004;                  // element size on the cylinder [m]
+  double h_wake = 0.01;                       // element size in the wake box [m]
+  double wake_length = 0.8;                   // wake box length behind the cylinder [m]
+  double refine_distance = 0.1;               // h grows from h_cylinder to h_far over this [m]
+};
+
+struct MeshConfig {
+  MeshSource source = MeshSource::ChannelCylinder;
+  std::filesystem::path file;  // MeshSource::File, resolved relative to the case file
+  ChannelCylinderParams channel_cylinder;
+  int order = 2;               // geometric order of the elements (2 = curved)
+};
+
+struct FluidConfig {
+  double density = 1.0;      // kg/m^3
+  double viscosity = 1e-3;   // dynamic viscosity [Pa s]
+};
+
+enum class BoundaryType { NoSlip, Velocity, DoNothing };
+enum class Profile { Uniform, Parabolic };           // spatial shape of a velocity inlet
+enum class TimeFunction { Constant, Sine, Ramp };    // temporal modulation of a velocity inlet
+
+// [boundary.NAME]: NAME is a physical group of the mesh.
+struct BoundaryConfig {
+  std::string name;
+  BoundaryType type = BoundaryType::NoSlip;
+  // Velocity inlets only. The velocity is peak_velocity * shape(x) * f(t) along direction.
+  Profile profile = Profile::Parabolic;
+  double peak_velocity = 0.0;                      // m/s
+  std::array<double, 2> direction = {1.0, 0.0};    // unit vector
+  // Parabolic profile: zero at the two ends of the segment [profile_from, profile_to],
+  // peak at its middle (the shape is evaluated by projecting x onto the segment).
+  std::array<double, 2> profile_from = {0.0, 0.0}; // m
+  std::array<double, 2> profile_to = {0.0, 0.41};  // m
+  TimeFunction time_function = TimeFunction::Constant;
+  // Constant: f = 1. Sine: f = sin(pi t / time_scale) (Schäfer–Turek 2D-3: time_scale = 8).
+  // Ramp: f = (1 - cos(pi t / time_scale)) / 2 for t < time_scale, then 1.
+  double time_scale = 1.0;                         // s
+};
+
+enum class TimeScheme { Steady, BackwardEuler, BDF2 };
+
+struct TimeConfig {
+  TimeScheme scheme = TimeScheme::Steady;
+  double dt = 0.01;          // s
+  double end = 1.0;          // s (start is 0)
+  int max_step_cuts = 6;     // halvings of dt before the run gives up
+};
+
+struct NewtonConfig {
+  double rtol = 1e-10;       // ||F|| <= rtol ||F_0||  or
+  double atol = 1e-10;       // ||F|| <= atol
+  int max_iterations = 25;
+};
+
+// [forces]: coefficients c = 2 F / (rho U^2 L) on one boundary, and a pressure difference.
+struct ForcesConfig {
+  std::string boundary;                     // empty = no force output
+  double reference_velocity = 1.0;          // m/s
+  double reference_length = 1.0;            // m
+  std::vector<std::array<double, 2>> pressure_points;  // probes; with two, dp = p0 - p1
+};
+
+struct OutputConfig {
+  int fields_every = 0;      // write VTU every N steps (0: first and last only)
+  int progress_every = 1;    // progress line every N steps
+};
+
+struct CaseConfig {
+  std::filesystem::path file;        // the case file as given
+  std::string name;
+  MeshConfig mesh;
+  FluidConfig fluid;
+  std::vector<BoundaryConfig> boundaries;
+  TimeConfig time;
+  NewtonConfig newton;
+  ForcesConfig forces;
+  OutputConfig output;
+};
+
+// Reads and validates a case file. `overrides` are "dotted.key=value" strings from --set;
+// each replaces (or adds) that key before validation, with the value parsed as TOML.
+// Throws CaseError for every problem: syntax, unknown key, wrong type, out-of-range value,
+// missing required key, missing mesh file.
+CaseConfig read_case(const std::filesystem::path& file,
+                     const std::vector<std::string>& overrides = {});
+
+// The resolved case (defaults filled, overrides applied) as TOML text, for the output folder.
+std::string to_toml(const CaseConfig& config);
+
+}  // namespace valvefsi::cases

@@ -1,0 +1,1 @@
+# Output: VTU/PVD fields, CSV history, JSON summary, progress line.

@@ -1,0 +1,15 @@
+# FindGmshApi: the Gmsh C++ API of libgmsh-dev (header gmsh.h, library libgmsh).
+# Defines the imported target Gmsh::Gmsh.
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(GmshApi
+  REQUIRED_VARS GMSH_LIBRARY GMSH_INCLUDE_DIR
+  REASON_FAILURE_MESSAGE "install the Debian package libgmsh-dev (scripts/install-deps.sh)")
+if(GmshApi_FOUND AND NOT TARGET Gmsh::Gmsh)
+  add_library(Gmsh::Gmsh UNKNOWN IMPORTED)
+  set_target_properties(Gmsh::Gmsh PROPERTIES
+    IMPORTED_LOCATION "${GMSH_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
+endif()
+mark_as_advanced(GMSH_INCLUDE_DIR GMSH_LIBRARY)
