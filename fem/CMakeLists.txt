@@ -1,0 +1,10 @@
+# fem: quadrature, shape functions, sparse matrices, UMFPACK, Newton, time formulas.
+# Knows nothing of physics.
+add_library(valvefsi_fem
+  quadrature.cpp
+  csc_matrix.cpp
+  umfpack_lu.cpp
+  newton.cpp
+)
+target_include_directories(valvefsi_fem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen PRIVATE UMFPACK::UMFPACK valvefsi_warnings)

@@ -1,6 +1,10 @@
 # mesh: geometry and meshing with Gmsh, .msh reading, quality checks.
 add_library(valvefsi_mesh
   mesh.cpp
+  gmsh_session.cpp
+  msh_reader.cpp
+  channel_cylinder.cpp
+  quality.cpp
 )
 target_include_directories(valvefsi_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_mesh PUBLIC Eigen3::Eigen PRIVATE Gmsh::Gmsh valvefsi_warnings)

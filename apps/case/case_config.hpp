@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace valvefsi::cases {
@@ -19,6 +20,11 @@ class CaseError : public std::runtime_error {
   CaseError(const std::string& file, const std::string& key, const std::string& reason)
       : std::runtime_error(file + ": " + (key.empty() ? "" : "key '" + key + "': ") + reason),
         file_(file), key_(key) {}
+  // A TOML syntax error: "FILE:LINE:COLUMN: reason".
+  CaseError(const std::string& file, long line, long column, const std::string& reason)
+      : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                           ": " + reason),
+        file_(file) {}
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
 
@@ -27,6 +33,11 @@ class CaseError : public std::runtime_error {
 };
 
 enum class MeshSource { ChannelCylinder, File };
+
+// Physical groups (boundary names) of the generated channel_cylinder mesh: a case on that mesh
+// must give a [boundary.NAME] for each, and no other.
+inline constexpr std::array<std::string_view, 4> kChannelCylinderBoundaries = {
+    "inlet", "outlet", "walls", "cylinder"};
 
 // [mesh.channel_cylinder]: the Schäfer–Turek channel with a circular cylinder.
 struct ChannelCylinderParams {
@@ -39,18 +50,22 @@ struct ChannelCylinderParams {
   double h_wake = 0.01;                       // element size in the wake box [m]
   double wake_length = 0.8;                   // wake box length behind the cylinder [m]
   double refine_distance = 0.1;               // h grows from h_cylinder to h_far over this [m]
+  bool operator==(const ChannelCylinderParams&) const = default;
 };
 
 struct MeshConfig {
   MeshSource source = MeshSource::ChannelCylinder;
-  std::filesystem::path file;  // MeshSource::File, resolved relative to the case file
+  std::filesystem::path file;  // MeshSource::File: absolute, normalised; the TOML value is
+                               // relative to the case file's folder (or absolute)
   ChannelCylinderParams channel_cylinder;
   int order = 2;               // geometric order of the elements (2 = curved)
+  bool operator==(const MeshConfig&) const = default;
 };
 
 struct FluidConfig {
   double density = 1.0;      // kg/m^3
   double viscosity = 1e-3;   // dynamic viscosity [Pa s]
+  bool operator==(const FluidConfig&) const = default;
 };
 
 enum class BoundaryType { NoSlip, Velocity, DoNothing };
@@ -64,7 +79,7 @@ struct BoundaryConfig {
   // Velocity inlets only. The velocity is peak_velocity * shape(x) * f(t) along direction.
   Profile profile = Profile::Parabolic;
   double peak_velocity = 0.0;                      // m/s
-  std::array<double, 2> direction = {1.0, 0.0};    // unit vector
+  std::array<double, 2> direction = {1.0, 0.0};    // unit vector (normalised on reading)
   // Parabolic profile: zero at the two ends of the segment [profile_from, profile_to],
   // peak at its middle (the shape is evaluated by projecting x onto the segment).
   std::array<double, 2> profile_from = {0.0, 0.0}; // m
@@ -73,6 +88,7 @@ struct BoundaryConfig {
   // Constant: f = 1. Sine: f = sin(pi t / time_scale) (Schäfer–Turek 2D-3: time_scale = 8).
   // Ramp: f = (1 - cos(pi t / time_scale)) / 2 for t < time_scale, then 1.
   double time_scale = 1.0;                         // s
+  bool operator==(const BoundaryConfig&) const = default;
 };
 
 enum class TimeScheme { Steady, BackwardEuler, BDF2 };
@@ -82,37 +98,42 @@ struct TimeConfig {
   double dt = 0.01;          // s
   double end = 1.0;          // s (start is 0)
   int max_step_cuts = 6;     // halvings of dt before the run gives up
+  bool operator==(const TimeConfig&) const = default;
 };
 
 struct NewtonConfig {
   double rtol = 1e-10;       // ||F|| <= rtol ||F_0||  or
   double atol = 1e-10;       // ||F|| <= atol
   int max_iterations = 25;
+  bool operator==(const NewtonConfig&) const = default;
 };
 
 // [forces]: coefficients c = 2 F / (rho U^2 L) on one boundary, and a pressure difference.
 struct ForcesConfig {
-  std::string boundary;                     // empty = no force output
+  std::string boundary;                     // a declared boundary; empty = no force output
   double reference_velocity = 1.0;          // m/s
   double reference_length = 1.0;            // m
   std::vector<std::array<double, 2>> pressure_points;  // probes; with two, dp = p0 - p1
+  bool operator==(const ForcesConfig&) const = default;
 };
 
 struct OutputConfig {
   int fields_every = 0;      // write VTU every N steps (0: first and last only)
   int progress_every = 1;    // progress line every N steps
+  bool operator==(const OutputConfig&) const = default;
 };
 
 struct CaseConfig {
   std::filesystem::path file;        // the case file as given
-  std::string name;
+  std::string name;                  // [case] name; default: the file's stem
   MeshConfig mesh;
   FluidConfig fluid;
-  std::vector<BoundaryConfig> boundaries;
+  std::vector<BoundaryConfig> boundaries;  // sorted by name
   TimeConfig time;
   NewtonConfig newton;
   ForcesConfig forces;
   OutputConfig output;
+  bool operator==(const CaseConfig&) const = default;
 };
 
 // Reads and validates a case file. `overrides` are "dotted.key=value" strings from --set;

@@ -1,0 +1,687 @@
+// Reading, validating and writing case files (see cases/KEYS.md for every key).
+#include "apps/case/case_config.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace valvefsi::cases {
+namespace {
+
+// ---------------------------------------------------------------- formatting helpers
+
+// Messages are printed as one line: control characters become spaces.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r' || c == '\t' || c == '\v' || c == '\f') c = ' ';
+  return s;
+}
+
+// Shortest text that reads back to the same double.
+std::string fmt(double v) {
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  if (ec != std::errc{}) return std::to_string(v);
+  return std::string(buf, end);
+}
+
+// A double as a TOML float literal (always with '.' or an exponent).
+std::string toml_float(double v) {
+  std::string s = fmt(v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // 'n': inf/nan
+  return s;
+}
+
+std::string fmt_point(const std::array<double, 2>& p) {
+  return "[" + fmt(p[0]) + ", " + fmt(p[1]) + "]";
+}
+
+// A TOML basic string: double-quoted, escaped (also used to quote user text in messages).
+std::string quote(std::string_view s) {
+  std::string r = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      r += '\\';
+      r += c;
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(c));
+      r += buf;
+    } else {
+      r += c;
+    }
+  }
+  return r + "\"";
+}
+
+// A key as written in TOML: bare if it can be, else quoted.
+std::string toml_key(std::string_view k) {
+  bool bare = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
+  return bare ? std::string(k) : quote(k);
+}
+
+std::string type_name(toml::node_type t) {
+  switch (t) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a floating-point number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean 'x'?)" for the closest candidate, if it is close enough.
+template <class Range>
+std::string did_you_mean(std::string_view word, const Range& candidates) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& c : candidates) {
+    std::size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = std::string(c);
+  }
+  std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  if (best.empty() || best_d > limit) return "";
+  return " (did you mean '" + best + "'?)";
+}
+
+std::string trim(std::string_view s) {
+  auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string_view::npos) return "";
+  auto e = s.find_last_not_of(" \t\r\n");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+// ---------------------------------------------------------------- validation
+
+// An enum value and its spelling in TOML.
+template <class E, std::size_t N>
+using Names = std::array<std::pair<std::string_view, E>, N>;
+
+constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, MeshSource>>({{"channel_cylinder", MeshSource::ChannelCylinder},
+                                            {"file", MeshSource::File}});
+constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
+                                                {"velocity", BoundaryType::Velocity},
+                                                {"do_nothing", BoundaryType::DoNothing}});
+constexpr auto kProfiles = std::to_array<std::pair<std::string_view, Profile>>({{"uniform", Profile::Uniform},
+                                      {"parabolic", Profile::Parabolic}});
+constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view, TimeFunction>>({{"constant", TimeFunction::Constant},
+                                                {"sine", TimeFunction::Sine},
+                                                {"ramp", TimeFunction::Ramp}});
+constexpr auto kTimeSchemes = std::to_array<std::pair<std::string_view, TimeScheme>>({{"steady", TimeScheme::Steady},
+                                            {"backward_euler", TimeScheme::BackwardEuler},
+                                            {"bdf2", TimeScheme::BDF2}});
+
+template <class E, std::size_t N>
+std::string_view name_of(E e, const Names<E, N>& names) {
+  for (const auto& [n, v] : names)
+    if (v == e) return n;
+  return "?";
+}
+
+// Reads typed values out of one TOML table, naming dotted keys in its errors.
+class Scope {
+ public:
+  Scope(const std::string& file, const std::set<std::string>& overridden, const toml::table& t,
+        std::string path)
+      : file_(file), overridden_(overridden), t_(t), path_(std::move(path)) {}
+
+  const std::string& path() const { return path_; }
+  const toml::table& table() const { return t_; }
+  std::string full(std::string_view key) const {
+    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  }
+
+  [[noreturn]] void fail(std::string_view key, const std::string& reason) const {
+    throw CaseError(file_, one_line(full(key)), one_line(reason));
+  }
+
+  bool has(std::string_view key) const { return t_.contains(key); }
+
+  // Rejects every entry that is neither an allowed key nor an allowed sub-table. `conditional`
+  // lists keys that exist but are not allowed here, with the reason.
+  void only(std::initializer_list<std::string_view> keys,
+            std::initializer_list<std::string_view> tables = {},
+            std::initializer_list<std::pair<std::string_view, std::string_view>> conditional = {})
+      const {
+    for (auto&& [k, node] : t_) {
+      std::string_view key = k.str();
+      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+      if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
+      for (const auto& [ck, why] : conditional)
+        if (ck == key) fail(key, std::string(why));
+      std::vector<std::string_view> all(keys);
+      all.insert(all.end(), tables.begin(), tables.end());
+      for (const auto& c : conditional) all.push_back(c.first);
+      std::string what = node.is_table() ? "unknown table [" + full(key) + "]" : "unknown key";
+      std::string from = overridden_.count(full(key)) ? " (from --set)" : "";
+      fail(key, what + did_you_mean(key, all) + from);
+    }
+  }
+
+  // The sub-table `key`, or nullopt if absent.
+  std::optional<Scope> sub(std::string_view key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_table())
+      fail(key, "expected a table [" + full(key) + "], got " + type_name(n->type()));
+    return Scope(file_, overridden_, *n->as_table(), full(key));
+  }
+
+  // Reads a number (integers accepted) into `out` if present; `unit` is its SI unit, "" if
+  // dimensionless.
+  bool number(std::string_view key, double& out, std::string_view unit) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    out = to_number(*n, key, unit, "");
+    return true;
+  }
+
+  bool integer(std::string_view key, int& out) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    if (auto v = n->as_integer()) {
+      int64_t i = v->get();
+      if (i < -1000000000 || i > 1000000000) fail(key, "integer out of range, got " + std::to_string(i));
+      out = static_cast<int>(i);
+      return true;
+    }
+    if (auto f = n->as_floating_point())
+      fail(key, "expected an integer, got a floating-point number " + fmt(f->get()));
+    fail(key, "expected an integer, got " + type_name(n->type()));
+  }
+
+  bool string(std::string_view key, std::string& out) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    if (auto s = n->as_string()) {
+      out = s->get();
+      return true;
+    }
+    fail(key, "expected a string, got " + type_name(n->type()));
+  }
+
+  template <class E, std::size_t N>
+  bool enumeration(std::string_view key, E& out, const Names<E, N>& names) const {
+    std::string s;
+    if (!string(key, s)) return false;
+    std::string allowed;
+    std::vector<std::string_view> candidates;
+    for (const auto& [n, v] : names) {
+      if (n == s) {
+        out = v;
+        return true;
+      }
+      allowed += (allowed.empty() ? "" : ", ") + quote(n);
+      candidates.push_back(n);
+    }
+    fail(key, "unknown value " + quote(s) + "; allowed: " + allowed + did_you_mean(s, candidates));
+  }
+
+  // [x, y]
+  bool point(std::string_view key, std::array<double, 2>& out, std::string_view unit) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    out = to_point(*n, key, unit, "");
+    return true;
+  }
+
+  // [[x, y], ...]
+  bool points(std::string_view key, std::vector<std::array<double, 2>>& out,
+              std::string_view unit) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of points [[x, y], ...], got " + type_name(n->type()));
+    out.clear();
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(to_point(*a->get(i), key, unit, "point " + std::to_string(i) + ": "));
+    return true;
+  }
+
+ private:
+  double to_number(const toml::node& n, std::string_view key, std::string_view unit,
+                   const std::string& where) const {
+    double v = 0;
+    if (auto i = n.as_integer()) {
+      v = static_cast<double>(i->get());
+    } else if (auto f = n.as_floating_point()) {
+      v = f->get();
+      if (!std::isfinite(v)) fail(key, where + "must be a finite number, got " + fmt(v));
+    } else if (auto s = n.as_string()) {
+      const std::string& text = s->get();
+      std::string t = trim(text);
+      char* endp = nullptr;
+      std::strtod(t.c_str(), &endp);
+      bool numeric_start = !t.empty() && endp != t.c_str();
+      if (numeric_start)
+        fail(key, where + (unit.empty() ? std::string("expected a plain number (dimensionless)")
+                                        : "expected a number in SI units (" + std::string(unit) +
+                                              ")") +
+                      ", got the string " + quote(text) + "; write the bare number, no quotes or units");
+      fail(key, where + "expected a number, got a string " + quote(text));
+    } else {
+      fail(key, where + "expected a number, got " + type_name(n.type()));
+    }
+    return v;
+  }
+
+  std::array<double, 2> to_point(const toml::node& n, std::string_view key, std::string_view unit,
+                                 const std::string& where) const {
+    const toml::array* a = n.as_array();
+    if (!a) fail(key, where + "expected a point [x, y], got " + type_name(n.type()));
+    if (a->size() != 2)
+      fail(key, where + "expected a point [x, y] of 2 numbers, got an array of " +
+                    std::to_string(a->size()));
+    return {to_number(*a->get(0), key, unit, where + "x: "),
+            to_number(*a->get(1), key, unit, where + "y: ")};
+  }
+
+  const std::string& file_;
+  const std::set<std::string>& overridden_;
+  const toml::table& t_;
+  std::string path_;
+};
+
+void require_positive(const Scope& s, std::string_view key, double v) {
+  if (!(v > 0)) s.fail(key, "must be > 0, got " + fmt(v));
+}
+
+// Reads a number that must be > 0, if present.
+void positive(const Scope& s, std::string_view key, double& out, std::string_view unit) {
+  if (s.number(key, out, unit)) require_positive(s, key, out);
+}
+
+// ---------------------------------------------------------------- overrides
+
+void apply_override(toml::table& root, const std::string& text, const std::string& file,
+                    std::set<std::string>& overridden) {
+  auto malformed = [&]() -> CaseError {
+    return CaseError(file, "", one_line("--set '" + text + "': expected key=value"));
+  };
+  auto eq = text.find('=');
+  if (eq == std::string::npos) throw malformed();
+  std::string key = trim(std::string_view(text).substr(0, eq));
+  std::string value = trim(std::string_view(text).substr(eq + 1));
+  std::vector<std::string> parts;
+  for (std::size_t b = 0;;) {
+    auto d = key.find('.', b);
+    parts.push_back(trim(std::string_view(key).substr(b, d == std::string::npos ? d : d - b)));
+    if (parts.back().empty()) throw malformed();
+    if (d == std::string::npos) break;
+    b = d + 1;
+  }
+
+  // The value as TOML; a bare word that is not TOML is taken as a string.
+  toml::table doc;
+  try {
+    doc = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    doc = toml::table{};
+  }
+  if (doc.size() != 1 || !doc.contains("v")) doc = toml::table{{"v", value}};
+
+  toml::table* t = &root;
+  std::string path;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    path += (path.empty() ? "" : ".") + parts[i];
+    toml::node* n = t->get(parts[i]);
+    if (!n) n = t->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+    if (!n->is_table())
+      throw CaseError(file, path,
+                      one_line("--set '" + text + "': '" + path + "' is " + type_name(n->type()) +
+                               ", not a table"));
+    t = n->as_table();
+  }
+  t->insert_or_assign(parts.back(), std::move(*doc.get("v")));
+  std::string dotted;
+  for (const auto& part : parts) dotted += (dotted.empty() ? "" : ".") + part;
+  overridden.insert(dotted);
+}
+
+// ---------------------------------------------------------------- sections
+
+void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshConfig& m) {
+  auto ms = top.sub("mesh");
+  if (!ms) return;  // all defaults: the generated channel_cylinder mesh
+  const Scope& s = *ms;
+  s.only({"source", "file", "order"}, {"channel_cylinder"});
+  s.enumeration("source", m.source, kMeshSources);
+  if (s.integer("order", m.order) && m.order != 1 && m.order != 2)
+    s.fail("order", "must be 1 or 2, got " + std::to_string(m.order));
+
+  if (m.source == MeshSource::File) {
+    if (s.has("channel_cylinder"))
+      s.fail("channel_cylinder", "only allowed when mesh.source = \"channel_cylinder\"");
+    std::string f;
+    if (!s.string("file", f)) s.fail("file", "required when mesh.source = \"file\"");
+    if (f.empty()) s.fail("file", "must not be empty");
+    std::filesystem::path p(f);
+    if (p.is_relative()) p = case_file.parent_path() / p;
+    p = std::filesystem::absolute(p).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec))
+      s.fail("file", "mesh file not found: " + p.string() + " (relative paths are taken from the "
+                     "case file's folder)");
+    m.file = p;
+    return;
+  }
+
+  if (s.has("file")) s.fail("file", "only allowed when mesh.source = \"file\"");
+  auto cs = s.sub("channel_cylinder");
+  if (!cs) return;
+  const Scope& c = *cs;
+  ChannelCylinderParams& g = m.channel_cylinder;
+  c.only({"length", "height", "center", "radius", "h_far", "h_cylinder", "h_wake", "wake_length",
+          "refine_distance"});
+  positive(c, "length", g.length, "m");
+  positive(c, "height", g.height, "m");
+  c.point("center", g.center, "m");
+  positive(c, "radius", g.radius, "m");
+  positive(c, "h_far", g.h_far, "m");
+  positive(c, "h_cylinder", g.h_cylinder, "m");
+  positive(c, "h_wake", g.h_wake, "m");
+  positive(c, "wake_length", g.wake_length, "m");
+  positive(c, "refine_distance", g.refine_distance, "m");
+  // Geometry that cannot be meshed (checked on the resolved values, defaults included).
+  const auto [x, y] = g.center;
+  if (!(x > 0 && x < g.length && y > 0 && y < g.height))
+    c.fail("center", "must lie inside the channel (0 < x < length = " + fmt(g.length) +
+                         ", 0 < y < height = " + fmt(g.height) + "), got " + fmt_point(g.center));
+  if (!(x - g.radius > 0 && x + g.radius < g.length && y - g.radius > 0 &&
+        y + g.radius < g.height))
+    c.fail("radius", "the cylinder (radius " + fmt(g.radius) + " at " + fmt_point(g.center) +
+                         ") leaves the channel (length " + fmt(g.length) + ", height " +
+                         fmt(g.height) + ")");
+  if (g.h_cylinder > g.radius)
+    c.fail("h_cylinder", "must be <= radius (" + fmt(g.radius) + "), got " + fmt(g.h_cylinder));
+}
+
+void read_fluid(const Scope& top, FluidConfig& f) {
+  auto fs = top.sub("fluid");
+  if (!fs) top.fail("fluid", "required table [fluid] is missing (it needs density and viscosity)");
+  const Scope& s = *fs;
+  s.only({"density", "viscosity"});
+  if (!s.number("density", f.density, "kg/m^3")) s.fail("density", "required key is missing");
+  require_positive(s, "density", f.density);
+  if (!s.number("viscosity", f.viscosity, "Pa s")) s.fail("viscosity", "required key is missing");
+  require_positive(s, "viscosity", f.viscosity);
+}
+
+void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<BoundaryConfig>& out) {
+  auto bs = top.sub("boundary");
+  const std::string need = "at least one [boundary.NAME] table is required";
+  if (!bs) top.fail("boundary", need);
+  const Scope& s = *bs;
+  if (s.table().empty()) top.fail("boundary", need);
+  const bool generated = mesh.source == MeshSource::ChannelCylinder;
+  out.clear();
+  for (auto&& [k, node] : s.table()) {
+    std::string name(k.str());
+    if (generated &&
+        std::find(kChannelCylinderBoundaries.begin(), kChannelCylinderBoundaries.end(), name) ==
+            kChannelCylinderBoundaries.end())
+      s.fail(name, "unknown boundary: the channel_cylinder mesh has inlet, outlet, walls, cylinder" +
+                       did_you_mean(name, kChannelCylinderBoundaries));
+    if (!node.is_table())
+      s.fail(name, "expected a table [boundary." + name + "], got " + type_name(node.type()));
+    Scope b = *s.sub(name);
+    BoundaryConfig bc;
+    bc.name = name;
+    // Validate the spelling of keys before requiring `type`.
+    b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
+            "time_function", "time_scale"});
+    if (!b.enumeration("type", bc.type, kBoundaryTypes))
+      b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\")");
+    if (bc.type != BoundaryType::Velocity) {
+      const std::string why = "only allowed on a velocity boundary (type = \"velocity\"), this one "
+                              "is " + quote(name_of(bc.type, kBoundaryTypes));
+      b.only({"type"}, {},
+             {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
+              {"profile_to", why}, {"time_function", why}, {"time_scale", why}});
+      out.push_back(bc);
+      continue;
+    }
+    b.enumeration("profile", bc.profile, kProfiles);
+    if (!b.number("peak_velocity", bc.peak_velocity, "m/s"))
+      b.fail("peak_velocity", "required key is missing on a velocity boundary");
+    if (b.point("direction", bc.direction, "")) {
+      double n = std::hypot(bc.direction[0], bc.direction[1]);
+      if (!(n > 0)) b.fail("direction", "must be a nonzero vector, got " + fmt_point(bc.direction));
+      if (std::abs(n - 1.0) > 1e-14) bc.direction = {bc.direction[0] / n, bc.direction[1] / n};
+    }
+    b.point("profile_from", bc.profile_from, "m");
+    b.point("profile_to", bc.profile_to, "m");
+    if (bc.profile == Profile::Parabolic && bc.profile_from == bc.profile_to)
+      b.fail("profile_to", "must differ from profile_from (the parabola vanishes at both), got " +
+                               fmt_point(bc.profile_to));
+    b.enumeration("time_function", bc.time_function, kTimeFunctions);
+    positive(b, "time_scale", bc.time_scale, "s");
+    out.push_back(bc);
+  }
+  if (generated)
+    for (std::string_view g : kChannelCylinderBoundaries)
+      if (!s.has(g))
+        s.fail(g, "missing: the channel_cylinder mesh has inlet, outlet, walls, cylinder and each "
+                  "needs a [boundary.NAME] table");
+}
+
+void read_time(const Scope& top, TimeConfig& t) {
+  auto ts = top.sub("time");
+  if (!ts) top.fail("time", "required table [time] is missing (it needs scheme)");
+  const Scope& s = *ts;
+  s.only({"scheme", "dt", "end", "max_step_cuts"});
+  if (!s.enumeration("scheme", t.scheme, kTimeSchemes))
+    s.fail("scheme", "required key is missing (one of \"steady\", \"backward_euler\", \"bdf2\")");
+  positive(s, "dt", t.dt, "s");
+  positive(s, "end", t.end, "s");
+  if (t.end < t.dt)
+    s.fail("end", "must be >= time.dt (" + fmt(t.dt) + "), got " + fmt(t.end));
+  if (s.integer("max_step_cuts", t.max_step_cuts) && t.max_step_cuts < 0)
+    s.fail("max_step_cuts", "must be >= 0, got " + std::to_string(t.max_step_cuts));
+}
+
+void read_newton(const Scope& top, NewtonConfig& n) {
+  auto ns = top.sub("newton");
+  if (!ns) return;
+  const Scope& s = *ns;
+  s.only({"rtol", "atol", "max_iterations"});
+  positive(s, "rtol", n.rtol, "");
+  if (n.rtol >= 1) s.fail("rtol", "must be < 1, got " + fmt(n.rtol));
+  positive(s, "atol", n.atol, "");
+  if (s.integer("max_iterations", n.max_iterations) && n.max_iterations < 1)
+    s.fail("max_iterations", "must be >= 1, got " + std::to_string(n.max_iterations));
+}
+
+void read_forces(const Scope& top, const CaseConfig& c, ForcesConfig& f) {
+  auto fs = top.sub("forces");
+  if (!fs) return;
+  const Scope& s = *fs;
+  s.only({"boundary", "reference_velocity", "reference_length", "pressure_points"});
+  if (s.string("boundary", f.boundary) && !f.boundary.empty()) {
+    std::vector<std::string> names;
+    for (const auto& b : c.boundaries) names.push_back(b.name);
+    if (std::find(names.begin(), names.end(), f.boundary) == names.end())
+      s.fail("boundary", "names no declared boundary: there is no [boundary." + f.boundary + "]" +
+                             did_you_mean(f.boundary, names));
+  }
+  positive(s, "reference_velocity", f.reference_velocity, "m/s");
+  positive(s, "reference_length", f.reference_length, "m");
+  s.points("pressure_points", f.pressure_points, "m");
+  if (c.mesh.source == MeshSource::ChannelCylinder) {
+    const ChannelCylinderParams& g = c.mesh.channel_cylinder;
+    for (std::size_t i = 0; i < f.pressure_points.size(); ++i) {
+      const auto& p = f.pressure_points[i];
+      bool in_channel = p[0] >= 0 && p[0] <= g.length && p[1] >= 0 && p[1] <= g.height;
+      double r = std::hypot(p[0] - g.center[0], p[1] - g.center[1]);
+      if (!in_channel || r < g.radius * (1 - 1e-9))
+        s.fail("pressure_points", "point " + std::to_string(i) + " " + fmt_point(p) +
+                                      " is outside the fluid (in the cylinder or out of the "
+                                      "channel)");
+    }
+  }
+}
+
+void read_output(const Scope& top, OutputConfig& o) {
+  auto os = top.sub("output");
+  if (!os) return;
+  const Scope& s = *os;
+  s.only({"fields_every", "progress_every"});
+  if (s.integer("fields_every", o.fields_every) && o.fields_every < 0)
+    s.fail("fields_every", "must be >= 0, got " + std::to_string(o.fields_every));
+  if (s.integer("progress_every", o.progress_every) && o.progress_every < 1)
+    s.fail("progress_every", "must be >= 1, got " + std::to_string(o.progress_every));
+}
+
+}  // namespace
+
+CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw CaseError(name, "", "no such case file");
+  if (!std::filesystem::is_regular_file(file, ec)) throw CaseError(name, "", "not a regular file");
+
+  toml::table root;
+  try {
+    root = toml::parse_file(name);
+  } catch (const toml::parse_error& e) {
+    if (e.source().begin.line == 0)  // not a syntax error: the file could not be read
+      throw CaseError(name, "", one_line("cannot read the case file: " + std::string(e.description())));
+    throw CaseError(name, static_cast<long>(e.source().begin.line),
+                    static_cast<long>(e.source().begin.column),
+                    one_line("TOML syntax error: " + std::string(e.description())));
+  }
+
+  std::set<std::string> overridden;
+  for (const std::string& o : overrides) apply_override(root, o, name, overridden);
+
+  CaseConfig c;
+  c.file = file;
+  c.name = file.stem().string();
+  const Scope top(name, overridden, root, "");
+  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output"});
+  for (auto&& [k, node] : root)  // every top-level entry is a table
+    if (!node.is_table())
+      top.fail(k.str(), "expected a table [" + std::string(k.str()) + "], got " +
+                            type_name(node.type()));
+
+  if (auto cs = top.sub("case")) {
+    cs->only({"name"});
+    if (cs->string("name", c.name)) {
+      if (c.name.empty()) cs->fail("name", "must not be empty");
+      if (c.name.find_first_of("/\\") != std::string::npos)
+        cs->fail("name", "must not contain '/' or '\\' (it names output files), got " +
+                             quote(c.name));
+    }
+  }
+  read_mesh(top, file, c.mesh);
+  read_fluid(top, c.fluid);
+  read_boundaries(top, c.mesh, c.boundaries);
+  read_time(top, c.time);
+  read_newton(top, c.newton);
+  read_forces(top, c, c.forces);
+  read_output(top, c.output);
+  return c;
+}
+
+std::string to_toml(const CaseConfig& c) {
+  std::ostringstream o;
+  auto num = [&](std::string_view key, double v, std::string_view comment = "") {
+    o << key << " = " << toml_float(v);
+    if (!comment.empty()) o << "  # " << comment;
+    o << "\n";
+  };
+  auto pt = [&](std::string_view key, const std::array<double, 2>& p) {
+    o << key << " = [" << toml_float(p[0]) << ", " << toml_float(p[1]) << "]\n";
+  };
+  o << "# Resolved case (defaults filled, --set overrides applied). SI units; see cases/KEYS.md.\n";
+  o << "\n[case]\nname = " << quote(c.name) << "\n";
+
+  o << "\n[mesh]\nsource = " << quote(name_of(c.mesh.source, kMeshSources)) << "\n";
+  if (c.mesh.source == MeshSource::File) o << "file = " << quote(c.mesh.file.string()) << "\n";
+  o << "order = " << c.mesh.order << "\n";
+  if (c.mesh.source == MeshSource::ChannelCylinder) {
+    const ChannelCylinderParams& g = c.mesh.channel_cylinder;
+    o << "\n[mesh.channel_cylinder]\n";
+    num("length", g.length, "m");
+    num("height", g.height, "m");
+    pt("center", g.center);
+    num("radius", g.radius, "m");
+    num("h_far", g.h_far, "m");
+    num("h_cylinder", g.h_cylinder, "m");
+    num("h_wake", g.h_wake, "m");
+    num("wake_length", g.wake_length, "m");
+    num("refine_distance", g.refine_distance, "m");
+  }
+
+  o << "\n[fluid]\n";
+  num("density", c.fluid.density, "kg/m^3");
+  num("viscosity", c.fluid.viscosity, "Pa s");
+
+  for (const BoundaryConfig& b : c.boundaries) {
+    o << "\n[boundary." << toml_key(b.name) << "]\n";
+    o << "type = " << quote(name_of(b.type, kBoundaryTypes)) << "\n";
+    if (b.type != BoundaryType::Velocity) continue;
+    o << "profile = " << quote(name_of(b.profile, kProfiles)) << "\n";
+    num("peak_velocity", b.peak_velocity, "m/s");
+    pt("direction", b.direction);
+    pt("profile_from", b.profile_from);
+    pt("profile_to", b.profile_to);
+    o << "time_function = " << quote(name_of(b.time_function, kTimeFunctions)) << "\n";
+    num("time_scale", b.time_scale, "s");
+  }
+
+  o << "\n[time]\nscheme = " << quote(name_of(c.time.scheme, kTimeSchemes)) << "\n";
+  num("dt", c.time.dt, "s");
+  num("end", c.time.end, "s");
+  o << "max_step_cuts = " << c.time.max_step_cuts << "\n";
+
+  o << "\n[newton]\n";
+  num("rtol", c.newton.rtol);
+  num("atol", c.newton.atol);
+  o << "max_iterations = " << c.newton.max_iterations << "\n";
+
+  o << "\n[forces]\nboundary = " << quote(c.forces.boundary) << "\n";
+  num("reference_velocity", c.forces.reference_velocity, "m/s");
+  num("reference_length", c.forces.reference_length, "m");
+  o << "pressure_points = [";
+  for (std::size_t i = 0; i < c.forces.pressure_points.size(); ++i)
+    o << (i ? ", " : "") << "[" << toml_float(c.forces.pressure_points[i][0]) << ", "
+      << toml_float(c.forces.pressure_points[i][1]) << "]";
+  o << "]\n";
+
+  o << "\n[output]\nfields_every = " << c.output.fields_every << "\n";
+  o << "progress_every = " << c.output.progress_every << "\n";
+  return o.str();
+}
+
+}  // namespace valvefsi::cases

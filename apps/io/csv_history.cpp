@@ -1,0 +1,70 @@
+#include "apps/io/csv_history.hpp"
+
+#include "apps/io/number_format.hpp"
+
+#include <stdexcept>
+
+namespace valvefsi::io {
+namespace {
+// RFC 4180 quoting, only where needed.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+CsvHistory::CsvHistory(const std::filesystem::path& dir, std::vector<std::string> columns,
+                       Mode mode)
+    : path_(dir / "history.csv"), columns_(std::move(columns)) {
+  if (columns_.empty()) throw std::invalid_argument("CsvHistory: no columns for " + path_.string());
+  bool write_header = true;
+  if (mode == Mode::append) {
+    std::ifstream in(path_);
+    std::string first;
+    if (in && std::getline(in, first)) {
+      if (!first.empty() && first.back() == '\r') first.pop_back();
+      if (first != header())
+        throw std::runtime_error("history file '" + path_.string() +
+                                 "': existing header\n  " + first +
+                                 "\ndoes not match the expected\n  " + header());
+      write_header = false;
+    }
+  }
+  out_.open(path_, mode == Mode::append ? std::ios::app : std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot open '" + path_.string() + "' for writing");
+  if (write_header) {
+    out_ << header() << '\n';
+    out_.flush();
+  }
+}
+
+std::string CsvHistory::header() const {
+  std::string h;
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (i) h += ',';
+    h += csv_field(columns_[i]);
+  }
+  return h;
+}
+
+void CsvHistory::row(const std::vector<double>& values) {
+  if (values.size() != columns_.size())
+    throw std::invalid_argument("history row for '" + path_.string() + "': expected " +
+                                std::to_string(columns_.size()) + " values, got " +
+                                std::to_string(values.size()));
+  std::string line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line += ',';
+    line += format_number(values[i], 12);
+  }
+  out_ << line << '\n';
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write '" + path_.string() + "'");
+}
+
+}  // namespace valvefsi::io

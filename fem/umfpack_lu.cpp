@@ -1,0 +1,86 @@
+#include "fem/umfpack_lu.hpp"
+
+#include <umfpack.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace valvefsi::fem {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+std::string status_text(int s) {
+  switch (s) {
+    case UMFPACK_WARNING_singular_matrix: return "matrix is singular";
+    case UMFPACK_ERROR_out_of_memory: return "out of memory";
+    case UMFPACK_ERROR_invalid_matrix: return "invalid matrix";
+    default: return "status " + std::to_string(s);
+  }
+}
+}  // namespace
+
+UmfpackLu::UmfpackLu() {
+  static_assert(UMFPACK_CONTROL <= 20, "control array too small");
+  umfpack_di_defaults(control_);
+  // Taylor–Hood saddle-point patterns are structurally symmetric: the symmetric strategy
+  // gives ~40 % less fill than the automatic choice (measured, ../shared/data/peers.md).
+  control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+  control_[UMFPACK_IRSTEP] = 0;
+}
+
+UmfpackLu::~UmfpackLu() {
+  free_numeric();
+  free_symbolic();
+}
+
+void UmfpackLu::free_numeric() {
+  if (numeric_) umfpack_di_free_numeric(&numeric_);
+  numeric_ = nullptr;
+}
+void UmfpackLu::free_symbolic() {
+  if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+  symbolic_ = nullptr;
+}
+
+void UmfpackLu::factorize(const CscMatrix& A) {
+  const int n = A.size();
+  if (!symbolic_ || pattern_id_ != A.pattern_id()) {
+    free_numeric();
+    free_symbolic();
+    const auto t0 = std::chrono::steady_clock::now();
+    const int s = umfpack_di_symbolic(n, n, A.colptr().data(), A.rowind().data(), A.values().data(),
+                                      &symbolic_, control_, nullptr);
+    if (s != UMFPACK_OK) throw std::runtime_error("UMFPACK symbolic analysis failed: " + status_text(s));
+    pattern_id_ = A.pattern_id();
+    ++stats_.symbolic_analyses;
+    stats_.symbolic_seconds += seconds_since(t0);
+  }
+  free_numeric();
+  const auto t0 = std::chrono::steady_clock::now();
+  const int s = umfpack_di_numeric(A.colptr().data(), A.rowind().data(), A.values().data(), symbolic_,
+                                   &numeric_, control_, nullptr);
+  stats_.factor_seconds += seconds_since(t0);
+  ++stats_.factorizations;
+  if (s != UMFPACK_OK) {
+    free_numeric();
+    throw std::runtime_error("UMFPACK factorization failed: " + status_text(s));
+  }
+  matrix_ = &A;
+}
+
+Eigen::VectorXd UmfpackLu::solve(const Eigen::VectorXd& b) {
+  if (!numeric_) throw std::logic_error("UmfpackLu::solve before factorize");
+  Eigen::VectorXd x(b.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  const int s = umfpack_di_solve(UMFPACK_A, matrix_->colptr().data(), matrix_->rowind().data(),
+                                 matrix_->values().data(), x.data(), b.data(), numeric_, control_,
+                                 nullptr);
+  stats_.solve_seconds += seconds_since(t0);
+  ++stats_.solves;
+  if (s != UMFPACK_OK) throw std::runtime_error("UMFPACK solve failed: " + status_text(s));
+  return x;
+}
+
+}  // namespace valvefsi::fem

@@ -1,0 +1,48 @@
+#pragma once
+// Sparse LU of a CscMatrix with UMFPACK. The symbolic analysis (ordering) is kept and
+// reused for every later factorization of a matrix with the same pattern_id, which is
+// the common case: the pattern only changes when the mesh does.
+
+#include "fem/csc_matrix.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+
+namespace valvefsi::fem {
+
+struct LuStatistics {
+  int symbolic_analyses = 0;
+  int factorizations = 0;
+  int solves = 0;
+  double symbolic_seconds = 0, factor_seconds = 0, solve_seconds = 0;
+};
+
+class UmfpackLu {
+ public:
+  UmfpackLu();
+  ~UmfpackLu();
+  UmfpackLu(const UmfpackLu&) = delete;
+  UmfpackLu& operator=(const UmfpackLu&) = delete;
+
+  // Numeric factorization (symbolic analysis first if the pattern is new).
+  // Throws std::runtime_error if the matrix is singular or UMFPACK fails.
+  void factorize(const CscMatrix& A);
+  // Solves A x = b with the last factorization (with iterative refinement off).
+  Eigen::VectorXd solve(const Eigen::VectorXd& b);
+
+  const LuStatistics& statistics() const { return stats_; }
+
+ private:
+  void free_numeric();
+  void free_symbolic();
+
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
+  std::uint64_t pattern_id_ = 0;
+  const CscMatrix* matrix_ = nullptr;
+  double control_[20];
+  LuStatistics stats_;
+};
+
+}  // namespace valvefsi::fem

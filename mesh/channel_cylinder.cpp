@@ -1,0 +1,155 @@
+#include "mesh/channel_cylinder.hpp"
+
+#include "mesh/gmsh_session.hpp"
+#include "mesh/msh_reader.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace valvefsi::mesh {
+
+namespace {
+const std::string kWhat = "channel_cylinder";
+
+void require(bool ok, const std::string& reason) {
+  if (!ok) throw std::runtime_error(kWhat + ": " + reason);
+}
+
+void validate(const ChannelCylinderGeometry& g) {
+  require(g.length > 0 && g.height > 0, "length and height must be positive");
+  require(g.radius > 0, "radius must be positive");
+  const double cx = g.center[0], cy = g.center[1];
+  // The disc must be strictly inside, else the cut changes the boundary topology.
+  require(cx - g.radius > 0 && cx + g.radius < g.length && cy - g.radius > 0 &&
+              cy + g.radius < g.height,
+          "cylinder must lie strictly inside the channel");
+  require(g.h_far > 0 && g.h_cylinder > 0 && g.h_wake > 0, "element sizes must be positive");
+  require(g.wake_length >= 0 && g.refine_distance > 0,
+          "wake_length must be >= 0 and refine_distance > 0");
+}
+
+// The boundary curve a cut curve belongs to, from its centre of mass.
+int classify_curve(const ChannelCylinderGeometry& g, int curve) {
+  double x, y, z;
+  gmsh::model::occ::getCenterOfMass(1, curve, x, y, z);
+  const double tol = 1e-9 * std::max(g.length, g.height);
+  if (std::abs(x) < tol) return kInlet;
+  if (std::abs(x - g.length) < tol) return kOutlet;
+  if (std::abs(y) < tol || std::abs(y - g.height) < tol) return kWalls;
+  if (std::hypot(x - g.center[0], y - g.center[1]) < tol) return kCylinder;
+  throw std::runtime_error(kWhat + ": curve " + std::to_string(curve) +
+                           " is on no known boundary");
+}
+
+void build_geometry(const ChannelCylinderGeometry& g, std::vector<int>& cylinder_curves) {
+  namespace occ = gmsh::model::occ;
+  const int rect = occ::addRectangle(0, 0, 0, g.length, g.height);
+  const int disk = occ::addDisk(g.center[0], g.center[1], 0, g.radius, g.radius);
+  gmsh::vectorpair fluid;
+  std::vector<gmsh::vectorpair> map;
+  occ::cut({{2, rect}}, {{2, disk}}, fluid, map);
+  occ::synchronize();
+  if (fluid.size() != 1) throw std::runtime_error(kWhat + ": cut did not give one surface");
+
+  std::map<int, std::vector<int>> curves;
+  gmsh::vectorpair all;
+  gmsh::model::getEntities(all, 1);
+  for (const auto& dt : all) curves[classify_curve(g, dt.second)].push_back(dt.second);
+  const std::pair<int, const char*> groups[] = {
+      {kInlet, "inlet"}, {kOutlet, "outlet"}, {kWalls, "walls"}, {kCylinder, "cylinder"}};
+  for (const auto& [tag, name] : groups) {
+    if (curves[tag].empty()) throw std::runtime_error(kWhat + ": no curve for " + name);
+    gmsh::model::addPhysicalGroup(1, curves[tag], tag);
+    gmsh::model::setPhysicalName(1, tag, name);
+  }
+  gmsh::model::addPhysicalGroup(2, {fluid[0].second}, kFluid);
+  gmsh::model::setPhysicalName(2, kFluid, "fluid");
+  cylinder_curves = curves[kCylinder];
+}
+
+// Gmsh options are global; restore them so a caller's enclosing session is unaffected.
+class ScopedOption {
+ public:
+  ScopedOption(const std::string& name, double value) : name_(name) {
+    gmsh::option::getNumber(name_, old_);
+    gmsh::option::setNumber(name_, value);
+  }
+  ~ScopedOption() {
+    try {
+      gmsh::option::setNumber(name_, old_);
+    } catch (...) {  // destructor: nothing to do
+    }
+  }
+  ScopedOption(const ScopedOption&) = delete;
+  ScopedOption& operator=(const ScopedOption&) = delete;
+
+ private:
+  std::string name_;
+  double old_ = 0;
+};
+
+// Background size: min(threshold on the distance to the cylinder, wake box).
+void set_size_fields(const ChannelCylinderGeometry& g, const std::vector<int>& cylinder) {
+  namespace field = gmsh::model::mesh::field;
+  const int dist = field::add("Distance");
+  field::setNumbers(dist, "CurvesList", std::vector<double>(cylinder.begin(), cylinder.end()));
+  // Sample the circle at about half the target size, so the distance is accurate near it.
+  const double perimeter = 2 * std::numbers::pi * g.radius;
+  field::setNumber(dist, "NumPointsPerCurve", std::ceil(2 * perimeter / g.h_cylinder));
+
+  const int thr = field::add("Threshold");
+  field::setNumber(thr, "InField", dist);
+  field::setNumber(thr, "SizeMin", g.h_cylinder);
+  field::setNumber(thr, "SizeMax", g.h_far);
+  field::setNumber(thr, "DistMin", 0);
+  field::setNumber(thr, "DistMax", g.refine_distance);
+
+  // Wake: from the cylinder centre downstream, two radii either side of the axis, where
+  // the vortex street lives; the Thickness blends to h_far instead of a size jump.
+  const int box = field::add("Box");
+  field::setNumber(box, "VIn", g.h_wake);
+  field::setNumber(box, "VOut", g.h_far);
+  field::setNumber(box, "XMin", g.center[0]);
+  field::setNumber(box, "XMax", g.center[0] + g.wake_length);
+  field::setNumber(box, "YMin", g.center[1] - 2 * g.radius);
+  field::setNumber(box, "YMax", g.center[1] + 2 * g.radius);
+  field::setNumber(box, "ZMin", -1);
+  field::setNumber(box, "ZMax", 1);
+  field::setNumber(box, "Thickness", g.radius);
+
+  const int min = field::add("Min");
+  field::setNumbers(min, "FieldsList", {double(thr), double(box)});
+  field::setAsBackgroundMesh(min);
+}
+}  // namespace
+
+Mesh mesh_channel_cylinder(const ChannelCylinderGeometry& g) {
+  validate(g);
+  GmshSession session;
+  GmshModel model("valvefsi_channel_cylinder");
+  try {
+    std::vector<int> cylinder;
+    build_geometry(g, cylinder);
+    set_size_fields(g, cylinder);
+    // Only the fields set sizes: no point sizes, no curvature sizes, no boundary extension.
+    ScopedOption from_points("Mesh.MeshSizeFromPoints", 0);
+    ScopedOption from_curvature("Mesh.MeshSizeFromCurvature", 0);
+    ScopedOption extend("Mesh.MeshSizeExtendFromBoundary", 0);
+    ScopedOption algorithm("Mesh.Algorithm", 6);  // Frontal-Delaunay: well-shaped triangles
+    gmsh::model::mesh::generate(2);
+    // Order 2 on the OCC geometry puts mid nodes on the true curves: curved elements.
+    gmsh::model::mesh::setOrder(2);
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (...) {
+    throw std::runtime_error(kWhat + ": Gmsh failed (" + gmsh_error_message() + ")");
+  }
+  return mesh_from_gmsh_model(kWhat);
+}
+
+}  // namespace valvefsi::mesh

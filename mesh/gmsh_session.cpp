@@ -1,0 +1,81 @@
+#include "mesh/gmsh_session.hpp"
+
+#include <gmsh.h>
+
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+
+namespace valvefsi::mesh {
+
+namespace {
+std::recursive_mutex& gmsh_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+int depth = 0;  // live sessions; guarded by gmsh_mutex()
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+}  // namespace
+
+GmshSession::GmshSession() {
+  gmsh_mutex().lock();
+  if (depth == 0) {
+    try {
+      // No config files: a user's ~/.gmshrc must not change the meshes we produce.
+      gmsh::initialize(0, nullptr, false);
+      gmsh::option::setNumber("General.Terminal", std::getenv("VALVEFSI_GMSH_VERBOSE") ? 1 : 0);
+    } catch (...) {
+      gmsh_mutex().unlock();
+      throw;
+    }
+  }
+  ++depth;
+}
+
+GmshSession::~GmshSession() {
+  if (--depth == 0) {
+    try {
+      gmsh::finalize();
+    } catch (...) {  // a destructor must not throw; finalize failing leaves nothing to undo
+    }
+  }
+  gmsh_mutex().unlock();
+}
+
+GmshModel::GmshModel(const std::string& name) { gmsh::model::add(name); }
+
+GmshModel::~GmshModel() {
+  try {
+    gmsh::model::remove();
+  } catch (...) {  // nothing sensible to do in a destructor
+  }
+}
+
+std::string gmsh_error_message() {
+  std::string thrown;
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    thrown = e.what();
+  } catch (const std::string& s) {
+    thrown = s;
+  } catch (const char* s) {
+    thrown = s ? s : "";
+  } catch (...) {
+  }
+  if (!thrown.empty()) return one_line(thrown);
+  std::string logged;
+  try {
+    gmsh::logger::getLastError(logged);
+  } catch (...) {
+  }
+  return logged.empty() ? "unknown Gmsh error" : one_line(logged);
+}
+
+}  // namespace valvefsi::mesh

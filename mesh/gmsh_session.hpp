@@ -1,0 +1,35 @@
+#pragma once
+// Gmsh is one global library state: initialize/finalize, options and the "current model"
+// are process-wide. These guards make that state safe to use from scoped code.
+
+#include <string>
+
+namespace valvefsi::mesh {
+
+// Holds Gmsh initialized for its lifetime. Sessions may be created one after another or
+// nested (only the outermost one initializes/finalizes); a process-wide recursive mutex is
+// held while any session lives, so two threads never drive Gmsh at the same time.
+// Gmsh's terminal output is off unless the environment variable VALVEFSI_GMSH_VERBOSE is set.
+class GmshSession {
+ public:
+  GmshSession();
+  ~GmshSession();
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+// A fresh, current Gmsh model that is removed again when the scope ends, also on errors,
+// so a failed read never leaks half a model into the next operation. Needs a live session.
+class GmshModel {
+ public:
+  explicit GmshModel(const std::string& name);
+  ~GmshModel();
+  GmshModel(const GmshModel&) = delete;
+  GmshModel& operator=(const GmshModel&) = delete;
+};
+
+// Call only inside a catch block: the reason of the exception in flight, as one line.
+// Gmsh 4.8 throws non-std types, so this also consults Gmsh's last logged error.
+std::string gmsh_error_message();
+
+}  // namespace valvefsi::mesh

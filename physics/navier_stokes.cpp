@@ -1,0 +1,103 @@
+#include "physics/navier_stokes.hpp"
+
+#include "fem/cell_values.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace valvefsi::physics {
+
+using fem::P2Triangle;
+
+NavierStokes::NavierStokes(const TaylorHoodSpace& space, FluidProperties fluid, int quadrature_degree)
+    : space_(space), fluid_(fluid), degree_(quadrature_degree) {}
+
+void NavierStokes::add_couplings(std::vector<std::vector<int>>& groups) const {
+  auto g = space_.couplings();
+  groups.insert(groups.end(), std::make_move_iterator(g.begin()), std::make_move_iterator(g.end()));
+}
+
+void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
+  constexpr int nu = P2Triangle::num_nodes, np = P2Triangle::num_vertices;
+  constexpr int nd = TaylorHoodSpace::cell_dofs;
+  const mesh::Mesh& mesh = space_.mesh();
+  const double rho = fluid_.density, mu = fluid_.viscosity;
+  const bool transient = !levels_.steady;
+  const double a0dt = transient ? levels_.bdf.a[0] / levels_.dt : 0.0;
+
+  fem::CellValues<P2Triangle> cv(degree_);
+  Eigen::Matrix<double, nu, 2> X, U, Uhist;
+  Eigen::Matrix<double, np, 1> P;
+  Eigen::Matrix<double, nd, 1> Fe;
+  Eigen::Matrix<double, nd, nd> Ke;
+
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    const auto& nodes = mesh.cells[c];
+    const auto dofs = space_.cell(c);
+    for (int a = 0; a < nu; ++a) {
+      X.row(a) = mesh.nodes[nodes[a]].transpose();
+      for (int i = 0; i < 2; ++i) {
+        U(a, i) = x[dofs[2 * a + i]];
+        if (transient) {
+          // Σ_k a_k u^{n+1-k} for k ≥ 1: the known part of the time derivative.
+          double h = levels_.bdf.a[1] * (*levels_.previous)[dofs[2 * a + i]];
+          if (levels_.bdf.order == 2) h += levels_.bdf.a[2] * (*levels_.before_previous)[dofs[2 * a + i]];
+          Uhist(a, i) = h;
+        }
+      }
+    }
+    for (int b = 0; b < np; ++b) P[b] = x[dofs[2 * nu + b]];
+    if (!cv.reinit(X))
+      throw std::runtime_error("Navier–Stokes assembly: cell " + std::to_string(c) +
+                               " is inverted or degenerate (det J <= 0)");
+
+    Fe.setZero();
+    if (J) Ke.setZero();
+    for (int q = 0; q < cv.num_points(); ++q) {
+      const auto& N = cv.n(q);
+      const auto& G = cv.grad(q);  // row a = ∇N_a
+      const auto& psi = cv.psi(q);
+      const double w = cv.jxw(q);
+      const Eigen::Vector2d u = U.transpose() * N;
+      const Eigen::Matrix2d gu = U.transpose() * G;  // (∇u)_ij = ∂u_i/∂x_j
+      const double p = psi.dot(P);
+      const double divu = gu.trace();
+      Eigen::Vector2d acc = Eigen::Vector2d::Zero();  // ρ (∂t u + (∇u) u) − f
+      if (transient) acc += rho * (levels_.bdf.a[0] * u + Uhist.transpose() * N) / levels_.dt;
+      if (convection_) acc += rho * gu * u;
+      if (force_) acc -= force_(cv.x(q), levels_.time);
+
+      for (int a = 0; a < nu; ++a) {
+        for (int i = 0; i < 2; ++i)
+          Fe[2 * a + i] += w * (acc[i] * N[a] + mu * gu.row(i).dot(G.row(a)) - p * G(a, i));
+      }
+      for (int b = 0; b < np; ++b) Fe[2 * nu + b] -= w * psi[b] * divu;
+
+      if (!J) continue;
+      const Eigen::Matrix<double, nu, 1> conv = G * u;  // u · ∇N_c
+      for (int a = 0; a < nu; ++a) {
+        for (int cnode = 0; cnode < nu; ++cnode) {
+          const double mass = rho * a0dt * N[cnode] * N[a];
+          const double visc = mu * G.row(cnode).dot(G.row(a));
+          const double adv = convection_ ? rho * conv[cnode] * N[a] : 0.0;
+          for (int i = 0; i < 2; ++i) {
+            Ke(2 * a + i, 2 * cnode + i) += w * (mass + visc + adv);
+            if (convection_)
+              for (int k = 0; k < 2; ++k)
+                Ke(2 * a + i, 2 * cnode + k) += w * rho * gu(i, k) * N[cnode] * N[a];
+          }
+        }
+        for (int b = 0; b < np; ++b)
+          for (int i = 0; i < 2; ++i) {
+            const double v = -w * psi[b] * G(a, i);
+            Ke(2 * a + i, 2 * nu + b) += v;
+            Ke(2 * nu + b, 2 * a + i) += v;
+          }
+      }
+    }
+    for (int k = 0; k < nd; ++k) F[dofs[k]] += Fe[k];
+    if (J) J->add_block(std::span<const int>(dofs.data(), nd), Ke);
+  }
+}
+
+}  // namespace valvefsi::physics

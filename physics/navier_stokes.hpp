@@ -1,0 +1,64 @@
+#pragma once
+// Incompressible Navier–Stokes, Taylor–Hood P2/P1, on a fixed isoparametric mesh.
+//
+// Weak form (u, p) with test functions (v, q), on Ω:
+//   R_u(v) = ∫ ρ (∂t u + (∇u) u) · v + μ ∇u : ∇v − p ∇·v − f · v  dΩ
+//   R_p(q) = − ∫ q ∇·u dΩ
+// ∂t u is a BDF formula (a0 u^{n+1} + a1 u^n + a2 u^{n-1}) / Δt, or absent when steady.
+// The boundary term of integration by parts is dropped: that is the do-nothing outlet
+// μ ∂u/∂n − p n = 0 wherever no Dirichlet condition replaces the momentum equation.
+// The Jacobian is exact (Newton on the convective term).
+// The unreduced momentum residual at a boundary node is the consistent (volume-form)
+// reaction: the force of the fluid on a boundary Γ is F = −Σ_{i∈Γ} R_u,i.
+
+#include "fem/bdf.hpp"
+#include "fem/residual_model.hpp"
+#include "physics/taylor_hood_space.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+
+namespace valvefsi::physics {
+
+struct FluidProperties {
+  double density = 1.0;     // kg/m^3
+  double viscosity = 1e-3;  // dynamic [Pa s]
+};
+
+// The time levels the BDF formula needs; ignored when steady.
+struct TimeLevels {
+  bool steady = true;
+  double dt = 0;
+  double time = 0;                 // t^{n+1}, passed to the body force
+  fem::BdfCoefficients bdf;
+  const Eigen::VectorXd* previous = nullptr;        // x^n
+  const Eigen::VectorXd* before_previous = nullptr; // x^{n-1} (BDF2)
+};
+
+// Body force per unit volume [N/m^3] as a function of position and time (used for
+// manufactured solutions; zero in the physical cases).
+using BodyForce = std::function<Eigen::Vector2d(const Eigen::Vector2d& x, double t)>;
+
+class NavierStokes final : public fem::ResidualModel {
+ public:
+  NavierStokes(const TaylorHoodSpace& space, FluidProperties fluid, int quadrature_degree = 5);
+
+  void set_time_levels(const TimeLevels& levels) { levels_ = levels; }
+  void set_body_force(BodyForce f) { force_ = std::move(f); }
+  // Stokes flow: drops the convective term (for verification).
+  void set_convection(bool on) { convection_ = on; }
+
+  void add_couplings(std::vector<std::vector<int>>& groups) const override;
+  void add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const override;
+
+ private:
+  const TaylorHoodSpace& space_;
+  FluidProperties fluid_;
+  int degree_;
+  TimeLevels levels_;
+  BodyForce force_;
+  bool convection_ = true;
+};
+
+}  // namespace valvefsi::physics

@@ -1,0 +1,1 @@
+valvefsi_test(test_navier_stokes SOURCES test_navier_stokes.cpp LIBS valvefsi_physics LABELS verification)

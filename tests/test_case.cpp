@@ -1,0 +1,344 @@
+// Case files: the shipped benchmark cases, the to_toml round trip, --set overrides, and one
+// broken file per error class (tests/bad_cases/).
+#include "apps/case/case_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace valvefsi::cases;
+
+namespace {
+
+const fs::path kSource = VALVEFSI_SOURCE_DIR;
+const fs::path kCases = kSource / "cases";
+const fs::path kBad = kSource / "tests" / "bad_cases";
+
+fs::path scratch_dir() {
+  fs::path d = fs::path(VALVEFSI_BINARY_DIR) / "test_case_scratch";
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write_file(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  return p;
+}
+
+const BoundaryConfig& boundary(const CaseConfig& c, const std::string& name) {
+  for (const auto& b : c.boundaries)
+    if (b.name == name) return b;
+  throw std::runtime_error("no boundary " + name);
+}
+
+// The message of the CaseError that read_case throws (fails the test if none is thrown).
+std::string error_of(const fs::path& file, const std::vector<std::string>& overrides = {}) {
+  try {
+    read_case(file, overrides);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << file << " was accepted";
+  return "";
+}
+
+// Writes to_toml(c) to a scratch file and reads it back.
+CaseConfig round_trip(const CaseConfig& c, const std::string& stem) {
+  CaseConfig back = read_case(write_file(scratch_dir() / (stem + ".toml"), to_toml(c)));
+  back.file = c.file;  // the only field that names where it was read from
+  return back;
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ shipped cases
+
+TEST(ShippedCases, Cylinder2D1IsTheSteadyBenchmark) {
+  CaseConfig c = read_case(kCases / "cylinder_2d1.toml");
+  EXPECT_EQ(c.name, "cylinder_2d1");
+  EXPECT_EQ(c.mesh.source, MeshSource::ChannelCylinder);
+  EXPECT_EQ(c.mesh.order, 2);
+  const ChannelCylinderParams& g = c.mesh.channel_cylinder;
+  EXPECT_DOUBLE_EQ(g.length, 2.2);
+  EXPECT_DOUBLE_EQ(g.height, 0.41);
+  EXPECT_DOUBLE_EQ(g.center[0], 0.2);
+  EXPECT_DOUBLE_EQ(g.center[1], 0.2);
+  EXPECT_DOUBLE_EQ(g.radius, 0.05);
+  EXPECT_DOUBLE_EQ(g.h_far, 0.02);
+  EXPECT_DOUBLE_EQ(g.h_cylinder, 0.0025);
+  EXPECT_DOUBLE_EQ(g.h_wake, 0.01);
+  EXPECT_DOUBLE_EQ(c.fluid.density, 1.0);
+  EXPECT_DOUBLE_EQ(c.fluid.viscosity, 1e-3);
+  ASSERT_EQ(c.boundaries.size(), 4u);
+  const BoundaryConfig& in = boundary(c, "inlet");
+  EXPECT_EQ(in.type, BoundaryType::Velocity);
+  EXPECT_EQ(in.profile, Profile::Parabolic);
+  EXPECT_DOUBLE_EQ(in.peak_velocity, 0.3);
+  EXPECT_EQ(in.direction, (std::array<double, 2>{1.0, 0.0}));
+  EXPECT_EQ(in.profile_from, (std::array<double, 2>{0.0, 0.0}));
+  EXPECT_EQ(in.profile_to, (std::array<double, 2>{0.0, 0.41}));
+  EXPECT_EQ(in.time_function, TimeFunction::Constant);
+  EXPECT_EQ(boundary(c, "walls").type, BoundaryType::NoSlip);
+  EXPECT_EQ(boundary(c, "cylinder").type, BoundaryType::NoSlip);
+  EXPECT_EQ(boundary(c, "outlet").type, BoundaryType::DoNothing);
+  EXPECT_EQ(c.time.scheme, TimeScheme::Steady);
+  EXPECT_EQ(c.forces.boundary, "cylinder");
+  EXPECT_DOUBLE_EQ(c.forces.reference_velocity, 0.2);
+  EXPECT_DOUBLE_EQ(c.forces.reference_length, 0.1);
+  ASSERT_EQ(c.forces.pressure_points.size(), 2u);
+  EXPECT_EQ(c.forces.pressure_points[0], (std::array<double, 2>{0.15, 0.2}));
+  EXPECT_EQ(c.forces.pressure_points[1], (std::array<double, 2>{0.25, 0.2}));
+  // Re = U_mean D / nu = 20.
+  EXPECT_NEAR(c.forces.reference_velocity * 2 * g.radius * c.fluid.density / c.fluid.viscosity,
+              20.0, 1e-12);
+}
+
+TEST(ShippedCases, Cylinder2D2IsPeriodicShedding) {
+  CaseConfig c = read_case(kCases / "cylinder_2d2.toml");
+  EXPECT_EQ(c.name, "cylinder_2d2");
+  EXPECT_DOUBLE_EQ(c.fluid.viscosity, 1e-3);
+  const BoundaryConfig& in = boundary(c, "inlet");
+  EXPECT_DOUBLE_EQ(in.peak_velocity, 1.5);
+  EXPECT_EQ(in.time_function, TimeFunction::Constant);
+  EXPECT_EQ(c.time.scheme, TimeScheme::BDF2);
+  EXPECT_DOUBLE_EQ(c.time.dt, 0.005);
+  EXPECT_DOUBLE_EQ(c.time.end, 12.0);
+  EXPECT_DOUBLE_EQ(c.forces.reference_velocity, 1.0);
+  EXPECT_DOUBLE_EQ(c.forces.reference_length, 0.1);
+}
+
+TEST(ShippedCases, Cylinder2D3IsTheSineInflow) {
+  CaseConfig c = read_case(kCases / "cylinder_2d3.toml");
+  EXPECT_EQ(c.name, "cylinder_2d3");
+  const BoundaryConfig& in = boundary(c, "inlet");
+  EXPECT_DOUBLE_EQ(in.peak_velocity, 1.5);
+  EXPECT_EQ(in.time_function, TimeFunction::Sine);
+  EXPECT_DOUBLE_EQ(in.time_scale, 8.0);
+  EXPECT_EQ(c.time.scheme, TimeScheme::BDF2);
+  EXPECT_DOUBLE_EQ(c.time.dt, 0.005);
+  EXPECT_DOUBLE_EQ(c.time.end, 8.0);
+  EXPECT_EQ(c.output.fields_every, 100);
+  EXPECT_DOUBLE_EQ(c.forces.reference_velocity, 1.0);
+}
+
+TEST(ShippedCases, MissingCaseFile) {
+  std::string m = error_of(kCases / "no_such_case.toml");
+  EXPECT_NE(m.find("no_such_case.toml: no such case file"), std::string::npos) << m;
+}
+
+// ------------------------------------------------------------------ round trip
+
+TEST(RoundTrip, ShippedCasesReadBackEqual) {
+  for (const char* name : {"cylinder_2d1", "cylinder_2d2", "cylinder_2d3"}) {
+    SCOPED_TRACE(name);
+    CaseConfig c = read_case(kCases / (std::string(name) + ".toml"));
+    CaseConfig back = round_trip(c, std::string("rt_") + name);
+    EXPECT_TRUE(back == c) << to_toml(c) << "\n---- read back as ----\n" << to_toml(back);
+    EXPECT_EQ(to_toml(back), to_toml(c));  // and the text is a fixed point
+  }
+}
+
+TEST(RoundTrip, DefaultsAndAwkwardValuesReadBackEqual) {
+  // Mostly defaults; a mesh from a file (relative path), a non-unit direction, integers for
+  // floats, a third of something, and a boundary name that needs quoting.
+  fs::path dir = scratch_dir() / "rt_file_mesh";
+  fs::create_directories(dir);
+  write_file(dir / "some mesh.msh", "not really a mesh\n");
+  fs::path file = write_file(dir / "minimal.toml", R"(
+[mesh]
+source = "file"
+file = "some mesh.msh"
+[fluid]
+density = 1000
+viscosity = 0.0035
+[boundary."inflow ring"]
+type = "velocity"
+peak_velocity = -0.3333333333333333
+direction = [3, 4]
+profile = "uniform"
+time_function = "ramp"
+time_scale = 0.1
+[boundary.wall]
+type = "no_slip"
+[time]
+scheme = "backward_euler"
+dt = 1e-4
+end = 0.8
+)");
+  CaseConfig c = read_case(file);
+  EXPECT_EQ(c.name, "minimal");
+  EXPECT_EQ(c.mesh.file, (dir / "some mesh.msh").lexically_normal());
+  EXPECT_TRUE(c.mesh.file.is_absolute());
+  EXPECT_DOUBLE_EQ(c.fluid.density, 1000.0);
+  const BoundaryConfig& in = boundary(c, "inflow ring");
+  EXPECT_DOUBLE_EQ(in.direction[0], 0.6);
+  EXPECT_DOUBLE_EQ(in.direction[1], 0.8);
+  EXPECT_EQ(in.profile, Profile::Uniform);
+  EXPECT_EQ(in.time_function, TimeFunction::Ramp);
+  EXPECT_EQ(c.newton, NewtonConfig{});  // untouched tables keep the documented defaults
+  EXPECT_EQ(c.output, OutputConfig{});
+  EXPECT_TRUE(c.forces.boundary.empty());
+  // Read back from a different folder: the absolute mesh path still resolves.
+  CaseConfig back = round_trip(c, "rt_minimal");
+  EXPECT_TRUE(back == c) << to_toml(c) << "\n---- read back as ----\n" << to_toml(back);
+  EXPECT_EQ(back.name, "minimal");
+}
+
+// ------------------------------------------------------------------ overrides
+
+TEST(Overrides, ReplaceAndAddKeys) {
+  CaseConfig c = read_case(kCases / "cylinder_2d1.toml",
+                           {"time.dt=0.005", "time.scheme=\"bdf2\"", "time.end = 2",
+                            "fluid.viscosity=2e-3", "fluid.density=2",
+                            "boundary.inlet.peak_velocity=1.5", "output.fields_every=10",
+                            "mesh.channel_cylinder.h_cylinder=0.001"});
+  EXPECT_EQ(c.time.scheme, TimeScheme::BDF2);
+  EXPECT_DOUBLE_EQ(c.time.dt, 0.005);
+  EXPECT_DOUBLE_EQ(c.time.end, 2.0);  // an integer where a float is expected
+  EXPECT_DOUBLE_EQ(c.fluid.viscosity, 2e-3);
+  EXPECT_DOUBLE_EQ(c.fluid.density, 2.0);
+  EXPECT_DOUBLE_EQ(boundary(c, "inlet").peak_velocity, 1.5);
+  EXPECT_EQ(c.output.fields_every, 10);
+  EXPECT_DOUBLE_EQ(c.mesh.channel_cylinder.h_cylinder, 0.001);
+  EXPECT_DOUBLE_EQ(c.forces.reference_length, 0.1);  // the rest is the file's
+}
+
+TEST(Overrides, BareWordIsAString) {
+  CaseConfig c = read_case(kCases / "cylinder_2d1.toml", {"time.scheme=backward_euler"});
+  EXPECT_EQ(c.time.scheme, TimeScheme::BackwardEuler);
+  CaseConfig d = read_case(kCases / "cylinder_2d1.toml", {"case.name=renamed"});
+  EXPECT_EQ(d.name, "renamed");
+}
+
+TEST(Overrides, LaterOverrideWins) {
+  CaseConfig c =
+      read_case(kCases / "cylinder_2d1.toml", {"newton.max_iterations=5", "newton.max_iterations=7"});
+  EXPECT_EQ(c.newton.max_iterations, 7);
+}
+
+TEST(Overrides, ValuesAreValidatedLikeFileValues) {
+  const fs::path f = kCases / "cylinder_2d1.toml";
+  std::string m = error_of(f, {"fluid.viscosity=-1"});
+  EXPECT_NE(m.find("key 'fluid.viscosity': must be > 0, got -1"), std::string::npos) << m;
+  m = error_of(f, {"fluid.viscosity=1e-3 Pa s"});
+  EXPECT_NE(m.find("expected a number in SI units (Pa s)"), std::string::npos) << m;
+  m = error_of(f, {"time.scheme=bdf3"});
+  EXPECT_NE(m.find("unknown value \"bdf3\""), std::string::npos) << m;
+}
+
+TEST(Overrides, UnknownKeyIsRejected) {
+  std::string m = error_of(kCases / "cylinder_2d1.toml", {"time.dtt=0.01"});
+  EXPECT_NE(m.find("cylinder_2d1.toml"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'time.dtt': unknown key (did you mean 'dt'?) (from --set)"),
+            std::string::npos)
+      << m;
+  m = error_of(kCases / "cylinder_2d1.toml", {"solver.linear=umfpack"});
+  EXPECT_NE(m.find("key 'solver': unknown table [solver]"), std::string::npos) << m;
+}
+
+TEST(Overrides, MalformedOverride) {
+  for (const char* bad : {"xyz", "=1", " = 1", "time..dt=1", "time.=1", ".dt=1"}) {
+    SCOPED_TRACE(bad);
+    std::string m = error_of(kCases / "cylinder_2d1.toml", {bad});
+    EXPECT_NE(m.find("--set '" + std::string(bad) + "': expected key=value"), std::string::npos)
+        << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+  }
+}
+
+TEST(Overrides, CannotDescendIntoAValue) {
+  std::string m = error_of(kCases / "cylinder_2d1.toml", {"fluid.density.unit=1"});
+  EXPECT_NE(m.find("key 'fluid.density'"), std::string::npos) << m;
+  EXPECT_NE(m.find("not a table"), std::string::npos) << m;
+}
+
+// ------------------------------------------------------------------ broken case files
+
+struct BadCase {
+  const char* file;    // in tests/bad_cases/
+  const char* key;     // the key the message must name
+  const char* reason;  // a fragment of the reason
+};
+
+// Each file is the valid cylinder_2d1 case with one defect.
+const BadCase kBadCases[] = {
+    {"syntax_error.toml", "syntax_error.toml:25:19:", "TOML syntax error: Error while parsing"},
+    {"unknown_key.toml", "key 'time.tolerance'", "unknown key"},
+    {"unknown_table.toml", "key 'solver'", "unknown table [solver]"},
+    {"misspelt_key.toml", "key 'fluid.viscosty'", "unknown key (did you mean 'viscosity'?)"},
+    {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be > 0, got -0.001"},
+    {"zero_density.toml", "key 'fluid.density'", "must be > 0, got 0"},
+    {"string_for_number.toml", "key 'boundary.inlet.peak_velocity'",
+     "expected a number, got a string \"fast\""},
+    {"units_in_string.toml", "key 'fluid.viscosity'",
+     "expected a number in SI units (Pa s), got the string \"1e-3 Pa s\""},
+    {"unknown_scheme.toml", "key 'time.scheme'",
+     "unknown value \"crank_nicolson\"; allowed: \"steady\", \"backward_euler\", \"bdf2\""},
+    {"missing_fluid.toml", "key 'fluid'", "required table [fluid] is missing"},
+    {"fluid_not_table.toml", "key 'fluid'", "expected a table [fluid], got a string"},
+    {"velocity_without_peak.toml", "key 'boundary.inlet.peak_velocity'", "required key is missing"},
+    {"missing_mesh_file.toml", "key 'mesh.file'",
+     "mesh file not found: " VALVEFSI_SOURCE_DIR "/tests/bad_cases/no_such_mesh.msh"},
+    {"zero_dt.toml", "key 'time.dt'", "must be > 0, got 0"},
+    {"end_before_dt.toml", "key 'time.end'", "must be >= time.dt (0.01), got 0.001"},
+    {"h_cylinder_too_large.toml", "key 'mesh.channel_cylinder.h_cylinder'",
+     "must be <= radius (0.05), got 0.06"},
+    {"center_outside.toml", "key 'mesh.channel_cylinder.center'",
+     "must lie inside the channel"},
+    {"cylinder_leaves_channel.toml", "key 'mesh.channel_cylinder.radius'", "leaves the channel"},
+    {"misspelt_boundary.toml", "key 'boundary.inlte'", "unknown boundary"},
+    {"unknown_boundary_type.toml", "key 'boundary.walls.type'", "unknown value \"wall\""},
+    {"missing_scheme.toml", "key 'time.scheme'", "required key is missing"},
+    {"velocity_key_on_no_slip.toml", "key 'boundary.walls.peak_velocity'",
+     "only allowed on a velocity boundary"},
+    {"float_for_integer.toml", "key 'newton.max_iterations'",
+     "expected an integer, got a floating-point number 2.5"},
+    {"forces_unknown_boundary.toml", "key 'forces.boundary'", "(did you mean 'cylinder'?)"},
+    {"mesh_order_3.toml", "key 'mesh.order'", "must be 1 or 2, got 3"},
+    {"zero_direction.toml", "key 'boundary.inlet.direction'", "must be a nonzero vector"},
+};
+
+void PrintTo(const BadCase& bc, std::ostream* os) { *os << bc.file; }
+
+class BadCaseFile : public testing::TestWithParam<BadCase> {};
+
+TEST_P(BadCaseFile, IsRejectedWithOneLineNamingFileKeyAndReason) {
+  const BadCase& bc = GetParam();
+  const fs::path file = kBad / bc.file;
+  ASSERT_TRUE(fs::exists(file)) << file;
+  std::string m;
+  try {
+    read_case(file);
+    FAIL() << file << " was accepted";
+  } catch (const CaseError& e) {
+    m = e.what();
+    EXPECT_EQ(e.file(), file.string());
+  }
+  EXPECT_EQ(m.rfind(file.string(), 0), 0u) << m;  // starts with the file name
+  EXPECT_NE(m.find(bc.key), std::string::npos) << m;
+  EXPECT_NE(m.find(bc.reason), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BadCaseFile, testing::ValuesIn(kBadCases),
+                         [](const testing::TestParamInfo<BadCase>& info) {
+                           return fs::path(info.param.file).stem().string();
+                         });
+
+TEST(BadCaseFiles, EveryFileInTheFolderIsInTheTable) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(kBad)) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    bool listed = false;
+    for (const BadCase& bc : kBadCases) listed |= e.path().filename() == bc.file;
+    EXPECT_TRUE(listed) << e.path() << " is not in kBadCases";
+  }
+  EXPECT_EQ(n, std::size(kBadCases));
+  EXPECT_GE(n, 12u);
+}
