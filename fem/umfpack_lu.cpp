@@ -50,8 +50,10 @@ void UmfpackLu::factorize(const CscMatrix& A) {
     free_numeric();
     free_symbolic();
     const auto t0 = std::chrono::steady_clock::now();
+    double info[UMFPACK_INFO];
     const int s = umfpack_di_symbolic(n, n, A.colptr().data(), A.rowind().data(), A.values().data(),
-                                      &symbolic_, control_, nullptr);
+                                      &symbolic_, control_, info);
+    stats_.strategy_used = static_cast<int>(info[UMFPACK_STRATEGY_USED]);
     if (s != UMFPACK_OK) throw std::runtime_error("UMFPACK symbolic analysis failed: " + status_text(s));
     pattern_id_ = A.pattern_id();
     ++stats_.symbolic_analyses;
@@ -59,8 +61,11 @@ void UmfpackLu::factorize(const CscMatrix& A) {
   }
   free_numeric();
   const auto t0 = std::chrono::steady_clock::now();
+  double info[UMFPACK_INFO];
   const int s = umfpack_di_numeric(A.colptr().data(), A.rowind().data(), A.values().data(), symbolic_,
-                                   &numeric_, control_, nullptr);
+                                   &numeric_, control_, info);
+  stats_.lu_nonzeros = info[UMFPACK_LNZ] + info[UMFPACK_UNZ];
+  stats_.flops = info[UMFPACK_FLOPS];
   stats_.factor_seconds += seconds_since(t0);
   ++stats_.factorizations;
   if (s != UMFPACK_OK) {

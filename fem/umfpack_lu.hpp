@@ -16,6 +16,8 @@ struct LuStatistics {
   int factorizations = 0;
   int solves = 0;
   double symbolic_seconds = 0, factor_seconds = 0, solve_seconds = 0;
+  double lu_nonzeros = 0, flops = 0;  // of the last numeric factorization
+  int strategy_used = 0;              // UMFPACK_STRATEGY_USED of the last analysis
 };
 
 class UmfpackLu {

@@ -5,6 +5,7 @@ add_library(valvefsi_mesh
   msh_reader.cpp
   channel_cylinder.cpp
   quality.cpp
+  point_locator.cpp
 )
 target_include_directories(valvefsi_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_mesh PUBLIC Eigen3::Eigen PRIVATE Gmsh::Gmsh valvefsi_warnings)

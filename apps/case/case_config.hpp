@@ -120,6 +120,7 @@ struct ForcesConfig {
 struct OutputConfig {
   int fields_every = 0;      // write VTU every N steps (0: first and last only)
   int progress_every = 1;    // progress line every N steps
+  int checkpoint_every = 50; // restart checkpoint every N steps
   bool operator==(const OutputConfig&) const = default;
 };
 

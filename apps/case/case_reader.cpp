@@ -555,11 +555,13 @@ void read_output(const Scope& top, OutputConfig& o) {
   auto os = top.sub("output");
   if (!os) return;
   const Scope& s = *os;
-  s.only({"fields_every", "progress_every"});
+  s.only({"fields_every", "progress_every", "checkpoint_every"});
   if (s.integer("fields_every", o.fields_every) && o.fields_every < 0)
     s.fail("fields_every", "must be >= 0, got " + std::to_string(o.fields_every));
   if (s.integer("progress_every", o.progress_every) && o.progress_every < 1)
     s.fail("progress_every", "must be >= 1, got " + std::to_string(o.progress_every));
+  if (s.integer("checkpoint_every", o.checkpoint_every) && o.checkpoint_every < 1)
+    s.fail("checkpoint_every", "must be >= 1, got " + std::to_string(o.checkpoint_every));
 }
 
 }  // namespace
@@ -681,6 +683,7 @@ std::string to_toml(const CaseConfig& c) {
 
   o << "\n[output]\nfields_every = " << c.output.fields_every << "\n";
   o << "progress_every = " << c.output.progress_every << "\n";
+  o << "checkpoint_every = " << c.output.checkpoint_every << "\n";
   return o.str();
 }
 

@@ -1,0 +1,42 @@
+#include "apps/boundary_data.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace valvefsi::app {
+
+Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t) {
+  double shape = 1.0;
+  if (b.profile == cases::Profile::Parabolic) {
+    const Eigen::Vector2d a(b.profile_from[0], b.profile_from[1]), c(b.profile_to[0], b.profile_to[1]);
+    const double s = std::clamp((x - a).dot(c - a) / (c - a).squaredNorm(), 0.0, 1.0);
+    shape = 4 * s * (1 - s);
+  }
+  double f = 1.0;
+  switch (b.time_function) {
+    case cases::TimeFunction::Constant: break;
+    case cases::TimeFunction::Sine: f = std::sin(M_PI * t / b.time_scale); break;
+    case cases::TimeFunction::Ramp: f = t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0; break;
+  }
+  return b.peak_velocity * shape * f * Eigen::Vector2d(b.direction[0], b.direction[1]);
+}
+
+void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace& space, double t,
+                    fem::DirichletConditions& bc) {
+  const auto& mesh = space.mesh();
+  std::map<int, Eigen::Vector2d> value;  // node -> velocity
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& b : config.boundaries) {
+      const bool velocity = b.type == cases::BoundaryType::Velocity;
+      if ((pass == 0) != velocity || b.type == cases::BoundaryType::DoNothing) continue;
+      for (int node : mesh.nodes_on(mesh.tag(b.name)))
+        value[node] = velocity ? inflow_velocity(b, mesh.nodes[node], t) : Eigen::Vector2d::Zero();
+    }
+  bc.clear();
+  for (const auto& [node, v] : value) {
+    bc.add(space.velocity(node, 0), v[0]);
+    bc.add(space.velocity(node, 1), v[1]);
+  }
+}
+
+}  // namespace valvefsi::app

@@ -1,0 +1,21 @@
+#pragma once
+// Dirichlet data of a flow case: the velocity each boundary prescribes at a point and time.
+
+#include "apps/case/case_config.hpp"
+#include "fem/dirichlet.hpp"
+#include "physics/taylor_hood_space.hpp"
+
+#include <Eigen/Core>
+
+namespace valvefsi::app {
+
+// Velocity [m/s] of a "velocity" boundary at x [m], time t [s]:
+// peak_velocity · shape(x) · f(t) · direction.
+Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t);
+
+// Collects the velocity conditions of all boundaries at time t. A node on two boundaries
+// (a channel corner) takes the no-slip value: no-slip conditions are written last.
+void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace& space, double t,
+                    fem::DirichletConditions& bc);
+
+}  // namespace valvefsi::app

@@ -1,0 +1,31 @@
+#pragma once
+// Restart checkpoint of a time-dependent run: everything needed to continue exactly as if
+// the run had not stopped (both BDF2 time levels, the step sizes, the counters), plus a
+// fingerprint of the mesh so a checkpoint is never applied to a different discretisation.
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace valvefsi::app {
+
+struct Checkpoint {
+  int step = 0;
+  double time = 0, dt = 0, dt_previous = 0;
+  int successes_since_cut = 0;
+  double mesh_fingerprint = 0;
+  long newton_iterations = 0, factorizations = 0, step_cuts = 0;
+  double wall_seconds = 0;
+  Eigen::VectorXd x, x_previous;
+  std::vector<std::pair<double, std::string>> field_files;  // (time, VTU file) written so far
+};
+
+// Written atomically (tmp + rename): a run killed while writing keeps the previous one.
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
+// Throws std::runtime_error naming the file if it is missing, truncated or not a checkpoint.
+Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+}  // namespace valvefsi::app

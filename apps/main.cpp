@@ -1,0 +1,77 @@
+// valvefsi: the one program. `run` solves a case, `check` validates it without solving.
+// Exit codes: 0 success, 2 bad input (case file, mesh, command line), 3 the run failed.
+
+#include "apps/case/case_config.hpp"
+#include "apps/case_mesh.hpp"
+#include "apps/flow_run.hpp"
+#include "fem/block_layout.hpp"
+#include "physics/taylor_hood_space.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+using namespace valvefsi;
+
+namespace {
+
+// One line, whatever the message holds.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+int check(const std::string& file, const std::vector<std::string>& sets) {
+  const auto config = cases::read_case(file, sets);
+  const auto mesh = app::build_case_mesh(config);
+  fem::BlockLayout layout;
+  physics::TaylorHoodSpace space(mesh, layout);
+  std::printf("%s: ok (%d cells, %d nodes, %d unknowns)\n", file.c_str(), mesh.num_cells(), mesh.num_nodes(),
+              layout.total());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"ValveFSI: monolithic finite-element fluid-structure interaction for heart valves"};
+  cli.require_subcommand(1);
+  std::string case_file, out_dir;
+  std::vector<std::string> sets;
+  bool restart = false, quiet = false;
+
+  auto* run = cli.add_subcommand("run", "run a case and write its output folder");
+  run->add_option("case", case_file, "case file (TOML)")->required();
+  run->add_option("--out,-o", out_dir, "output folder")->required();
+  run->add_option("--set", sets, "override a case key: --set time.dt=0.005 (repeatable)");
+  run->add_flag("--restart", restart, "continue from OUT/checkpoint.bin");
+  run->add_flag("--quiet,-q", quiet, "no progress lines");
+
+  auto* chk = cli.add_subcommand("check", "validate a case (and its mesh) without running it");
+  chk->add_option("case", case_file, "case file (TOML)")->required();
+  chk->add_option("--set", sets, "override a case key (repeatable)");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (chk->parsed()) return check(case_file, sets);
+    const auto config = cases::read_case(case_file, sets);
+    app::run_flow_case(config, {out_dir, restart, quiet});
+    return 0;
+  } catch (const cases::CaseError& e) {
+    std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const app::RunError& e) {
+    std::fprintf(stderr, "valvefsi: run failed: %s\n", one_line(e.what()).c_str());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());
+    return 3;
+  }
+}

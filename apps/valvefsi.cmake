@@ -1,0 +1,11 @@
+add_library(valvefsi_app
+  ${CMAKE_CURRENT_SOURCE_DIR}/case_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/boundary_data.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/flow_run.cpp
+)
+target_include_directories(valvefsi_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_physics PRIVATE valvefsi_warnings)
+
+add_executable(valvefsi ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(valvefsi PRIVATE valvefsi_app CLI11::CLI11 valvefsi_warnings)
