@@ -98,7 +98,8 @@ class FlowRun {
   FlowRun(const CaseConfig& config, const RunOptions& opt)
       : cfg_(config), opt_(opt), mesh_(build_case_mesh(config)), space_(mesh_, layout_),
         ns_(space_, {config.fluid.density, config.fluid.viscosity}),
-        newton_({config.newton.rtol, config.newton.atol, config.newton.max_iterations}) {
+        newton_({config.newton.rtol, config.newton.atol, config.newton.max_iterations, 1e8,
+                config.newton.reuse_factorization, config.newton.reuse_contraction}) {
     std::vector<std::vector<int>> groups;
     ns_.add_couplings(groups);
     J_ = fem::CscMatrix::from_couplings(layout_.total(), groups);
@@ -294,6 +295,10 @@ class FlowRun {
         tl.before_previous = &st.x_previous;
         ns_.set_time_levels(tl);
         flow_dirichlet(cfg_, space_, st.time + dt, bc_);
+        // The mass term a0/Δt changes with Δt and with the BDF order: a held factorization
+        // is then of another operator.
+        const double a0dt = tl.bdf.a[0] / dt;
+        if (a0dt != last_a0dt_) newton_.invalidate_factorization(), last_a0dt_ = a0dt;
         x = st.x;
         rep = solve(x);
         newton_iterations_ += rep.iterations;
@@ -403,6 +408,7 @@ class FlowRun {
   io::SummaryJson summary_;
   long newton_iterations_ = 0, factorizations_prior_ = 0;
   double wall_prior_ = 0, assembly_seconds_ = 0;
+  double last_a0dt_ = 0;
   std::vector<double> t_, cd_, cl_, dp_;
 };
 

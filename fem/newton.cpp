@@ -8,14 +8,29 @@ namespace valvefsi::fem {
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble) {
   NewtonReport rep;
   Eigen::VectorXd F(x.size());
-  assemble(x, F, &J);
+  const bool reuse = settings_.reuse_factorization && factorized_pattern_ == J.pattern_id();
+  // With a held factorization only the residual is needed; otherwise the Jacobian too.
+  bool jacobian_current = !reuse;
+  assemble(x, F, jacobian_current ? &J : nullptr);
   const double f0 = F.norm();
   rep.residual_norms.push_back(f0);
   const double target = std::max(settings_.atol, settings_.rtol * f0);
   double f = f0;
+  auto refactorize = [&]() -> bool {
+    try {
+      lu_.factorize(J);
+    } catch (const std::runtime_error& e) {
+      rep.reason = e.what();
+      factorized_pattern_ = 0;
+      return false;
+    }
+    factorized_pattern_ = J.pattern_id();
+    return true;
+  };
   while (true) {
     if (!std::isfinite(f)) {
       rep.reason = "residual is not finite";
+      factorized_pattern_ = 0;
       return rep;
     }
     if (f <= target) {
@@ -24,6 +39,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     }
     if (f > settings_.divergence_factor * std::max(f0, settings_.atol)) {
       rep.reason = "residual grew from " + std::to_string(f0) + " to " + std::to_string(f);
+      factorized_pattern_ = 0;
       return rep;
     }
     if (rep.iterations >= settings_.max_iterations) {
@@ -31,20 +47,24 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       std::snprintf(buf, sizeof buf, "no convergence in %d iterations (|F| = %.3e, target %.3e)",
                     rep.iterations, f, target);
       rep.reason = buf;
+      factorized_pattern_ = 0;
       return rep;
     }
-    try {
-      lu_.factorize(J);
-    } catch (const std::runtime_error& e) {
-      rep.reason = e.what();
-      return rep;
+    if (jacobian_current) {
+      if (!refactorize()) return rep;
     }
     x -= lu_.solve(F);
     ++rep.iterations;
-    // Assemble the Jacobian together with the residual; the last one is wasted only once
-    // per solve, and the assembly costs far less than a factorization.
-    assemble(x, F, &J);
+    const double f_prev = f;
+    // Full Newton: the Jacobian comes with the residual. Modified Newton: the residual
+    // alone, and a fresh Jacobian only when the held factorization stops contracting.
+    jacobian_current = !settings_.reuse_factorization;
+    assemble(x, F, jacobian_current ? &J : nullptr);
     f = F.norm();
+    if (settings_.reuse_factorization && f > settings_.reuse_contraction * f_prev && f > target) {
+      assemble(x, F, &J);
+      jacobian_current = true;
+    }
     rep.residual_norms.push_back(f);
   }
 }

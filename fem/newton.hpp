@@ -21,6 +21,9 @@ struct NewtonSettings {
   double atol = 1e-10;
   int max_iterations = 25;
   double divergence_factor = 1e8;  // ||F|| > factor * ||F_0|| (or NaN) means divergence
+  // Modified Newton: keep the factorization while ||F_k+1|| <= reuse_contraction ||F_k||.
+  bool reuse_factorization = false;
+  double reuse_contraction = 0.2;
 };
 
 struct NewtonReport {
@@ -41,11 +44,14 @@ class NewtonSolver {
   NewtonReport solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble);
 
   const LuStatistics& lu_statistics() const { return lu_.statistics(); }
+  // Forces a fresh Jacobian at the next solve (the operator changed, e.g. a new Δt).
+  void invalidate_factorization() { factorized_pattern_ = 0; }
   const NewtonSettings& settings() const { return settings_; }
 
  private:
   NewtonSettings settings_;
   UmfpackLu lu_;
+  std::uint64_t factorized_pattern_ = 0;  // pattern of the factorization held, 0 = none
 };
 
 }  // namespace valvefsi::fem

@@ -105,6 +105,11 @@ struct NewtonConfig {
   double rtol = 1e-10;       // ||F|| <= rtol ||F_0||  or
   double atol = 1e-10;       // ||F|| <= atol
   int max_iterations = 25;
+  // Keep the LU factorization across iterations and time steps while each iteration still
+  // shrinks the residual by `reuse_contraction`; refactorize with a fresh Jacobian when
+  // it does not. The converged solution is the same (the test is on the residual).
+  bool reuse_factorization = false;
+  double reuse_contraction = 0.2;
   bool operator==(const NewtonConfig&) const = default;
 };
 

@@ -220,6 +220,16 @@ class Scope {
     fail(key, "expected an integer, got " + type_name(n->type()));
   }
 
+  bool boolean(std::string_view key, bool& out) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    if (auto b = n->as_boolean()) {
+      out = b->get();
+      return true;
+    }
+    fail(key, "expected true or false, got " + type_name(n->type()));
+  }
+
   bool string(std::string_view key, std::string& out) const {
     const toml::node* n = t_.get(key);
     if (!n) return false;
@@ -514,12 +524,16 @@ void read_newton(const Scope& top, NewtonConfig& n) {
   auto ns = top.sub("newton");
   if (!ns) return;
   const Scope& s = *ns;
-  s.only({"rtol", "atol", "max_iterations"});
+  s.only({"rtol", "atol", "max_iterations", "reuse_factorization", "reuse_contraction"});
   positive(s, "rtol", n.rtol, "");
   if (n.rtol >= 1) s.fail("rtol", "must be < 1, got " + fmt(n.rtol));
   positive(s, "atol", n.atol, "");
   if (s.integer("max_iterations", n.max_iterations) && n.max_iterations < 1)
     s.fail("max_iterations", "must be >= 1, got " + std::to_string(n.max_iterations));
+  s.boolean("reuse_factorization", n.reuse_factorization);
+  if (s.number("reuse_contraction", n.reuse_contraction, "") &&
+      !(n.reuse_contraction > 0 && n.reuse_contraction < 1))
+    s.fail("reuse_contraction", "must be in (0, 1), got " + fmt(n.reuse_contraction));
 }
 
 void read_forces(const Scope& top, const CaseConfig& c, ForcesConfig& f) {
@@ -671,6 +685,8 @@ std::string to_toml(const CaseConfig& c) {
   num("rtol", c.newton.rtol);
   num("atol", c.newton.atol);
   o << "max_iterations = " << c.newton.max_iterations << "\n";
+  o << "reuse_factorization = " << (c.newton.reuse_factorization ? "true" : "false") << "\n";
+  o << "reuse_contraction = " << fmt(c.newton.reuse_contraction) << "\n";
 
   o << "\n[forces]\nboundary = " << quote(c.forces.boundary) << "\n";
   num("reference_velocity", c.forces.reference_velocity, "m/s");

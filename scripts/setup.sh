@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine:
+#   bash scripts/setup.sh main   install what is missing, build, run the main job
+#   bash scripts/setup.sh test   install what is missing, build, run the whole test suite
+# The build goes to build/ (Release); the main job writes out/cylinder_2d1/.
+set -euo pipefail
+mode="${1:-main}"
+top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$top"
+
+bash scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
+cmake --build build -j"$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
+echo "setup: built build/apps/valvefsi (log: build.log)"
+
+case "$mode" in
+  main)
+    # The main job: Schäfer–Turek 2D-1, compared with the FEATFLOW reference values.
+    ./build/apps/valvefsi run cases/cylinder_2d1.toml --out out/cylinder_2d1
+    /usr/bin/python3 validation/schaefer_turek/compare.py out/cylinder_2d1
+    ;;
+  test)
+    cd build
+    ctest --output-on-failure -j"$(nproc)" --timeout 900
+    ;;
+  *)
+    echo "usage: bash scripts/setup.sh main|test" >&2
+    exit 2
+    ;;
+esac
