@@ -1,0 +1,190 @@
+// The fem layer on its own: quadrature exactness, shape functions, the sparse matrix and
+// UMFPACK (including reuse of the symbolic analysis), BDF formulas, Newton's convergence.
+
+#include "fem/bdf.hpp"
+#include "fem/lagrange_triangle.hpp"
+#include "fem/newton.hpp"
+#include "fem/quadrature.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace valvefsi::fem;
+
+namespace {
+// ∫ over the reference triangle of ξ^a η^b = a! b! / (a + b + 2)!
+double monomial_integral(int a, int b) {
+  return std::tgamma(a + 1) * std::tgamma(b + 1) / std::tgamma(a + b + 3);
+}
+}  // namespace
+
+TEST(Quadrature, TriangleRulesAreExactToTheirDegree) {
+  for (int degree = 1; degree <= 6; ++degree) {
+    const auto& rule = triangle_rule(degree);
+    for (int a = 0; a <= degree; ++a)
+      for (int b = 0; a + b <= degree; ++b) {
+        double s = 0;
+        for (const auto& q : rule) s += q.weight * std::pow(q.xi[0], a) * std::pow(q.xi[1], b);
+        EXPECT_NEAR(s, monomial_integral(a, b), 1e-14) << "degree " << degree << " monomial " << a << "," << b;
+      }
+    // and not exact one degree higher for every monomial (the table is what it claims)
+    double worst = 0;
+    for (int a = 0; a <= degree + 1; ++a) {
+      const int b = degree + 1 - a;
+      double s = 0;
+      for (const auto& q : rule) s += q.weight * std::pow(q.xi[0], a) * std::pow(q.xi[1], b);
+      worst = std::max(worst, std::abs(s - monomial_integral(a, b)));
+    }
+    if (degree != 3) EXPECT_GT(worst, 1e-8) << "degree " << degree;  // rule 3 is the degree-4 rule
+  }
+  EXPECT_THROW(triangle_rule(7), std::invalid_argument);
+}
+
+TEST(Quadrature, LineRulesAreExactToDegree2nMinus1) {
+  for (int n = 1; n <= 5; ++n)
+    for (int k = 0; k <= 2 * n - 1; ++k) {
+      double s = 0;
+      for (const auto& q : line_rule(n)) s += q.weight * std::pow(q.s, k);
+      EXPECT_NEAR(s, 1.0 / (k + 1), 1e-14) << n << " points, degree " << k;
+    }
+}
+
+TEST(LagrangeTriangle, KroneckerPartitionOfUnityAndGradients) {
+  for (int a = 0; a < 6; ++a) {
+    const auto n = P2Triangle::values(P2Triangle::node(a));
+    for (int b = 0; b < 6; ++b) EXPECT_NEAR(n[b], a == b ? 1.0 : 0.0, 1e-15);
+  }
+  const Eigen::Vector2d xi(0.21, 0.37);
+  EXPECT_NEAR(P2Triangle::values(xi).sum(), 1.0, 1e-15);
+  EXPECT_NEAR(P2Triangle::gradients(xi).colwise().sum().norm(), 0.0, 1e-14);
+  const double h = 1e-6;
+  for (int d = 0; d < 2; ++d) {
+    Eigen::Vector2d e = Eigen::Vector2d::Zero();
+    e[d] = h;
+    const Eigen::Matrix<double, 6, 1> fd = (P2Triangle::values(xi + e) - P2Triangle::values(xi - e)) / (2 * h);
+    EXPECT_LT((fd - P2Triangle::gradients(xi).col(d)).norm(), 1e-9);
+  }
+}
+
+TEST(UmfpackLu, SolvesAndReusesTheSymbolicAnalysis) {
+  // A random unsymmetric sparse system with a strong diagonal, from overlapping groups.
+  const int n = 300;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  std::vector<std::vector<int>> groups;
+  for (int i = 0; i + 4 < n; i += 3) groups.push_back({i, i + 1, i + 2, i + 4});
+  CscMatrix A = CscMatrix::from_couplings(n, groups);
+  UmfpackLu lu;
+  for (int round = 0; round < 3; ++round) {
+    A.set_zero();
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+    for (const auto& g : groups)
+      for (int r : g)
+        for (int c : g) {
+          const double v = uni(gen);
+          A.add(r, c, v);
+          D(r, c) += v;
+        }
+    for (int i = 0; i < n; ++i) A.add(i, i, 8.0), D(i, i) += 8.0;
+    Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    lu.factorize(A);
+    const Eigen::VectorXd x = lu.solve(b);
+    EXPECT_LT((D * x - b).norm() / b.norm(), 1e-12);
+    EXPECT_LT((A.multiply(x) - b).norm() / b.norm(), 1e-12);
+  }
+  EXPECT_EQ(lu.statistics().factorizations, 3);
+  EXPECT_EQ(lu.statistics().symbolic_analyses, 1);  // same pattern: analysed once
+  CscMatrix B = CscMatrix::from_couplings(n, groups);  // same structure, new pattern object
+  for (int i = 0; i < n; ++i) B.add(i, i, 1.0);
+  lu.factorize(B);
+  EXPECT_EQ(lu.statistics().symbolic_analyses, 2);
+  EXPECT_THROW(A.add(0, n - 1, 1.0), std::logic_error);  // outside the pattern
+}
+
+TEST(UmfpackLu, SingularMatrixIsReported) {
+  CscMatrix A = CscMatrix::from_couplings(3, {{0, 1}});
+  A.add(0, 0, 1), A.add(0, 1, 1), A.add(1, 0, 1), A.add(1, 1, 1), A.add(2, 2, 1);
+  UmfpackLu lu;
+  EXPECT_THROW(lu.factorize(A), std::runtime_error);
+}
+
+TEST(Bdf, VariableStepBdf2IsExactOnQuadratics) {
+  // u(t) = 3 t² − t + 2 at t_{n-1} = 0.3, t_n = 0.5, t_{n+1} = 0.8.
+  auto u = [](double t) { return 3 * t * t - t + 2; };
+  const double dt = 0.3, dtp = 0.2, t1 = 0.8;
+  const auto c = bdf_coefficients(BdfOrder::Two, dt, dtp);
+  const double du = (c.a[0] * u(t1) + c.a[1] * u(t1 - dt) + c.a[2] * u(t1 - dt - dtp)) / dt;
+  EXPECT_NEAR(du, 6 * t1 - 1, 1e-12);
+  EXPECT_EQ(c.order, 2);
+  EXPECT_EQ(bdf_coefficients(BdfOrder::Two, dt, 0.0).order, 1);  // first step: backward Euler
+  const auto be = bdf_coefficients(BdfOrder::One, dt, dtp);
+  EXPECT_NEAR(be.a[0] + be.a[1] + be.a[2], 0.0, 1e-15);  // consistency: constants have zero derivative
+  EXPECT_NEAR(c.a[0] + c.a[1] + c.a[2], 0.0, 1e-14);
+}
+
+namespace {
+// F(x) = (x0² + x1 − 3, x0 + x1³ − 5 + 0.1 x2, x2 − x0 x1): root near (1.5, 0.75, ...).
+void nonlinear(const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+  F.resize(3);
+  F << x[0] * x[0] + x[1] - 3, x[0] + std::pow(x[1], 3) - 5 + 0.1 * x[2], x[2] - x[0] * x[1];
+  if (!J) return;
+  J->set_zero();
+  J->add(0, 0, 2 * x[0]), J->add(0, 1, 1);
+  J->add(1, 0, 1), J->add(1, 1, 3 * x[1] * x[1]), J->add(1, 2, 0.1);
+  J->add(2, 0, -x[1]), J->add(2, 1, -x[0]), J->add(2, 2, 1);
+}
+}  // namespace
+
+TEST(Newton, ConvergesQuadraticallyWithTheExactJacobian) {
+  CscMatrix J = CscMatrix::from_couplings(3, {{0, 1, 2}});
+  NewtonSolver newton({1e-14, 1e-14, 20});
+  Eigen::VectorXd x(3);
+  x << 1, 1, 1;
+  const auto rep = newton.solve(x, J, nonlinear);
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  const auto& r = rep.residual_norms;
+  // quadratic: once in the basin, each residual is at most C times the square of the last
+  bool quadratic = false;
+  for (std::size_t k = 2; k < r.size(); ++k)
+    if (r[k - 1] < 1e-2 && r[k] > 0) quadratic |= r[k] < 10 * r[k - 1] * r[k - 1];
+  EXPECT_TRUE(quadratic);
+  EXPECT_LE(rep.iterations, 8);
+  Eigen::VectorXd F;
+  nonlinear(x, F, nullptr);
+  EXPECT_LT(F.norm(), 1e-14);
+}
+
+TEST(Newton, ReusedFactorizationReachesTheSameRootWithFewerFactorizations) {
+  CscMatrix J = CscMatrix::from_couplings(3, {{0, 1, 2}});
+  NewtonSolver full({1e-13, 1e-13, 40}), reuse({1e-13, 1e-13, 40, 1e8, true, 0.5});
+  Eigen::VectorXd x1(3), x2(3);
+  x1 << 1.4, 0.8, 1;
+  x2 = x1;
+  ASSERT_TRUE(full.solve(x1, J, nonlinear).converged);
+  const auto rep = reuse.solve(x2, J, nonlinear);
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  EXPECT_LT((x1 - x2).norm(), 1e-12);
+  EXPECT_LT(reuse.lu_statistics().factorizations, full.lu_statistics().factorizations);
+}
+
+TEST(Newton, ReportsDivergenceInsteadOfThrowing) {
+  // F(x) = atan(x) from x0 = 3: the Newton iteration diverges.
+  auto atanf = [](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+    F.resize(1);
+    F[0] = std::atan(x[0]);
+    if (J) {
+      J->set_zero();
+      J->add(0, 0, 1 / (1 + x[0] * x[0]));
+    }
+  };
+  CscMatrix J = CscMatrix::from_couplings(1, {});
+  NewtonSolver newton({1e-12, 1e-12, 10});
+  Eigen::VectorXd x(1);
+  x[0] = 3;
+  const auto rep = newton.solve(x, J, atanf);
+  EXPECT_FALSE(rep.converged);
+  EXPECT_FALSE(rep.reason.empty());
+}
