@@ -9,20 +9,6 @@
 namespace valvefsi::app {
 namespace {
 
-mesh::ChannelCylinderGeometry geometry(const cases::ChannelCylinderParams& p) {
-  mesh::ChannelCylinderGeometry g;
-  g.length = p.length;
-  g.height = p.height;
-  g.center = p.center;
-  g.radius = p.radius;
-  g.h_far = p.h_far;
-  g.h_cylinder = p.h_cylinder;
-  g.h_wake = p.h_wake;
-  g.wake_length = p.wake_length;
-  g.refine_distance = p.refine_distance;
-  return g;
-}
-
 // Order 1: keep the quadratic elements (P2 velocity needs the mid nodes) but put the mid
 // nodes on the straight edges, i.e. straight-sided cells.
 void straighten(mesh::Mesh& m) {
@@ -40,7 +26,7 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
     if (config.mesh.source == cases::MeshSource::File)
       m = mesh::read_msh(config.mesh.file);
     else
-      m = mesh::mesh_channel_cylinder(geometry(config.mesh.channel_cylinder));
+      m = mesh::mesh_channel_cylinder(config.mesh.channel_cylinder);
   } catch (const std::exception& e) {
     throw cases::CaseError(file, config.mesh.source == cases::MeshSource::File ? "mesh.file" : "mesh",
                            e.what());

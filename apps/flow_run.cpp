@@ -358,7 +358,13 @@ class FlowRun {
       summary_.set("lift_coefficient_max", cl_[kl]);
       summary_.set("t_lift_coefficient_max", t_[kl]);
       summary_.set("pressure_difference_final", dp_.back());
-      const auto ps = periodic_stats(t_, cd_, cl_, dp_);
+      // A shedding period means something only under a steady inflow (constant, or ramped
+      // to a constant); under a time-varying inflow (2D-3) it is not reported.
+      bool steady_inflow = true;
+      for (const auto& b : cfg_.boundaries)
+        if (b.type == cases::BoundaryType::Velocity && b.time_function == cases::TimeFunction::Sine)
+          steady_inflow = false;
+      const auto ps = steady_inflow ? periodic_stats(t_, cd_, cl_, dp_) : PeriodicStats{};
       if (std::isfinite(ps.period)) {
         summary_.set("lift_period", ps.period);
         summary_.set("strouhal_number", cfg_.forces.reference_length / (ps.period * cfg_.forces.reference_velocity));

@@ -1,7 +1,6 @@
 #pragma once
 // The Schäfer–Turek benchmark channel: rectangle [0, length] x [0, height] minus a disc.
-// Mirrors cases::ChannelCylinderParams (same names, meanings and defaults) so that mesh/
-// does not depend on apps/.
+// Case files set these fields directly ([mesh.channel_cylinder] in cases/KEYS.md).
 
 #include "mesh/mesh.hpp"
 
@@ -19,6 +18,7 @@ struct ChannelCylinderGeometry {
   double h_wake = 0.01;                       // element size in the wake box [m]
   double wake_length = 0.8;                   // wake box length behind the cylinder [m]
   double refine_distance = 0.1;               // h grows from h_cylinder to h_far over this [m]
+  bool operator==(const ChannelCylinderGeometry&) const = default;
 };
 
 // Physical tags, as in the peer meshes (fluid 1, inlet 2, outlet 3, walls 4, cylinder 5).

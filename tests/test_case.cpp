@@ -69,9 +69,9 @@ TEST(ShippedCases, Cylinder2D1IsTheSteadyBenchmark) {
   EXPECT_DOUBLE_EQ(g.center[0], 0.2);
   EXPECT_DOUBLE_EQ(g.center[1], 0.2);
   EXPECT_DOUBLE_EQ(g.radius, 0.05);
-  EXPECT_DOUBLE_EQ(g.h_far, 0.02);
-  EXPECT_DOUBLE_EQ(g.h_cylinder, 0.0025);
-  EXPECT_DOUBLE_EQ(g.h_wake, 0.01);
+  EXPECT_DOUBLE_EQ(g.h_far, 0.025);
+  EXPECT_DOUBLE_EQ(g.h_cylinder, 0.0015);
+  EXPECT_DOUBLE_EQ(g.h_wake, 0.012);
   EXPECT_DOUBLE_EQ(c.fluid.density, 1.0);
   EXPECT_DOUBLE_EQ(c.fluid.viscosity, 1e-3);
   ASSERT_EQ(c.boundaries.size(), 4u);
@@ -213,6 +213,12 @@ TEST(Overrides, BareWordIsAString) {
   EXPECT_EQ(c.time.scheme, TimeScheme::BackwardEuler);
   CaseConfig d = read_case(kCases / "cylinder_2d1.toml", {"case.name=renamed"});
   EXPECT_EQ(d.name, "renamed");
+}
+
+TEST(Overrides, QuotedKeyPartsNameTheSameTable) {
+  CaseConfig c = read_case(kCases / "cylinder_2d1.toml", {"boundary.\"inlet\".peak_velocity=0.45"});
+  EXPECT_DOUBLE_EQ(boundary(c, "inlet").peak_velocity, 0.45);
+  EXPECT_EQ(c.boundaries.size(), 4u);
 }
 
 TEST(Overrides, LaterOverrideWins) {

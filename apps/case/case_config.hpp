@@ -2,6 +2,8 @@
 // A case, as read from its TOML file: typed, validated, SI units. Every key and its
 // default is documented in cases/KEYS.md; keep the two in step.
 
+#include "mesh/channel_cylinder.hpp"
+
 #include <array>
 #include <filesystem>
 #include <map>
@@ -39,19 +41,9 @@ enum class MeshSource { ChannelCylinder, File };
 inline constexpr std::array<std::string_view, 4> kChannelCylinderBoundaries = {
     "inlet", "outlet", "walls", "cylinder"};
 
-// [mesh.channel_cylinder]: the Schäfer–Turek channel with a circular cylinder.
-struct ChannelCylinderParams {
-  double length = 2.2;                        // m
-  double height = 0.41;                       // m
-  std::array<double, 2> center = {0.2, 0.2};  // m
-  double radius = 0.05;                       // m
-  double h_far = 0.02;                        // element size far from the cylinder [m]
-  double h_cylinder = 0.004;                  // element size on the cylinder [m]
-  double h_wake = 0.01;                       // element size in the wake box [m]
-  double wake_length = 0.8;                   // wake box length behind the cylinder [m]
-  double refine_distance = 0.1;               // h grows from h_cylinder to h_far over this [m]
-  bool operator==(const ChannelCylinderParams&) const = default;
-};
+// [mesh.channel_cylinder]: the Schäfer–Turek channel with a circular cylinder; the keys
+// are the fields of the mesh generator's own parameter struct.
+using ChannelCylinderParams = mesh::ChannelCylinderGeometry;
 
 struct MeshConfig {
   MeshSource source = MeshSource::ChannelCylinder;

@@ -346,6 +346,10 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
   for (std::size_t b = 0;;) {
     auto d = key.find('.', b);
     parts.push_back(trim(std::string_view(key).substr(b, d == std::string::npos ? d : d - b)));
+    // A quoted TOML key part (boundary."2".type) names the same table as the bare one.
+    auto& part = parts.back();
+    if (part.size() >= 2 && (part.front() == '"' || part.front() == '\'') && part.back() == part.front())
+      part = part.substr(1, part.size() - 2);
     if (parts.back().empty()) throw malformed();
     if (d == std::string::npos) break;
     b = d + 1;
