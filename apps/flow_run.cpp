@@ -299,7 +299,11 @@ class FlowRun {
         // is then of another operator.
         const double a0dt = tl.bdf.a[0] / dt;
         if (a0dt != last_a0dt_) newton_.invalidate_factorization(), last_a0dt_ = a0dt;
+        // Linear extrapolation of the last two levels as the initial guess: it starts
+        // Newton O(Δt²) from the solution instead of O(Δt), saving about one iteration.
         x = st.x;
+        if (st.dt_previous > 0) x += (dt / st.dt_previous) * (st.x - st.x_previous);
+        bc_.set_values(x);
         rep = solve(x);
         newton_iterations_ += rep.iterations;
         if (rep.converged) break;
