@@ -1,0 +1,52 @@
+// The message each broken case file in this folder must give: read by tests/test_case.cpp
+// (through the C++ API) and tests/test_valvefsi_cli.cpp (through the valvefsi program), so
+// both check the same expectations. Each file is the valid cylinder_2d1 case with one defect.
+// Needs VALVEFSI_SOURCE_DIR (set by valvefsi_test).
+#pragma once
+
+namespace valvefsi::test {
+
+struct BadCase {
+  const char* file;    // in tests/bad_cases/
+  const char* key;     // the key the message must name
+  const char* reason;  // a fragment of the reason
+};
+
+inline constexpr BadCase kBadCases[] = {
+    {"syntax_error.toml", "syntax_error.toml:25:19:", "TOML syntax error: Error while parsing"},
+    {"unknown_key.toml", "key 'time.tolerance'", "unknown key"},
+    {"unknown_table.toml", "key 'solver'", "unknown table [solver]"},
+    {"misspelt_key.toml", "key 'fluid.viscosty'", "unknown key (did you mean 'viscosity'?)"},
+    {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be > 0, got -0.001"},
+    {"zero_density.toml", "key 'fluid.density'", "must be > 0, got 0"},
+    {"string_for_number.toml", "key 'boundary.inlet.peak_velocity'",
+     "expected a number, got a string \"fast\""},
+    {"units_in_string.toml", "key 'fluid.viscosity'",
+     "expected a number in SI units (Pa s), got the string \"1e-3 Pa s\""},
+    {"unknown_scheme.toml", "key 'time.scheme'",
+     "unknown value \"crank_nicolson\"; allowed: \"steady\", \"backward_euler\", \"bdf2\""},
+    {"missing_fluid.toml", "key 'fluid'", "required table [fluid] is missing"},
+    {"fluid_not_table.toml", "key 'fluid'", "expected a table [fluid], got a string"},
+    {"velocity_without_peak.toml", "key 'boundary.inlet.peak_velocity'", "required key is missing"},
+    {"missing_mesh_file.toml", "key 'mesh.file'",
+     "mesh file not found: " VALVEFSI_SOURCE_DIR "/tests/bad_cases/no_such_mesh.msh"},
+    {"zero_dt.toml", "key 'time.dt'", "must be > 0, got 0"},
+    {"end_before_dt.toml", "key 'time.end'", "must be >= time.dt (0.01), got 0.001"},
+    {"h_cylinder_too_large.toml", "key 'mesh.channel_cylinder.h_cylinder'",
+     "must be <= radius (0.05), got 0.06"},
+    {"center_outside.toml", "key 'mesh.channel_cylinder.center'",
+     "must lie inside the channel"},
+    {"cylinder_leaves_channel.toml", "key 'mesh.channel_cylinder.radius'", "leaves the channel"},
+    {"misspelt_boundary.toml", "key 'boundary.inlte'", "unknown boundary"},
+    {"unknown_boundary_type.toml", "key 'boundary.walls.type'", "unknown value \"wall\""},
+    {"missing_scheme.toml", "key 'time.scheme'", "required key is missing"},
+    {"velocity_key_on_no_slip.toml", "key 'boundary.walls.peak_velocity'",
+     "only allowed on a velocity boundary"},
+    {"float_for_integer.toml", "key 'newton.max_iterations'",
+     "expected an integer, got a floating-point number 2.5"},
+    {"forces_unknown_boundary.toml", "key 'forces.boundary'", "(did you mean 'cylinder'?)"},
+    {"mesh_order_3.toml", "key 'mesh.order'", "must be 1 or 2, got 3"},
+    {"zero_direction.toml", "key 'boundary.inlet.direction'", "must be a nonzero vector"},
+};
+
+}  // namespace valvefsi::test

@@ -1,0 +1,18 @@
+# The valvefsi program end to end (runs ${PROJECT_BINARY_DIR}/apps/valvefsi).
+# test_valvefsi_cli.cpp is built twice: the bad-input and Newton-failure tests ("input"),
+# and with VALVEFSI_CLI_RESTART_TESTS the restart tests ("restart").
+valvefsi_test(test_valvefsi_cli SOURCES test_valvefsi_cli.cpp LABELS input)
+target_include_directories(test_valvefsi_cli PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_valvefsi_cli valvefsi)
+
+valvefsi_test(test_valvefsi_restart SOURCES test_valvefsi_cli.cpp LABELS restart)
+target_compile_definitions(test_valvefsi_restart PRIVATE VALVEFSI_CLI_RESTART_TESTS)
+target_include_directories(test_valvefsi_restart PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_valvefsi_restart valvefsi)
+
+# Reduced Schäfer-Turek validation: the shipped cases on coarse meshes, < ~60 s each.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_validation_small.cpp)
+  valvefsi_test(test_validation_small SOURCES test_validation_small.cpp LABELS validation)
+  target_include_directories(test_validation_small PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(test_validation_small valvefsi)
+endif()

@@ -1,0 +1,415 @@
+// The valvefsi program end to end: bad input (every file in tests/bad_cases/, command-line
+// and mesh errors), a failing Newton solve, and restart from checkpoint.bin.
+// Built twice (tests/cases.cmake): without VALVEFSI_CLI_RESTART_TESTS it holds the "input"
+// tests, with it the "restart" tests.
+#include "tests/bad_cases/expected.hpp"
+#include "tests/support/run_valvefsi.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <regex>
+#include <set>
+
+namespace fs = std::filesystem;
+using namespace valvefsi::testsupport;
+
+namespace {
+
+const fs::path kBad = kSourceDir / "tests" / "bad_cases";
+const std::string kErr = "valvefsi: error: ";
+const std::string kFailed = "valvefsi: run failed: ";
+
+bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+bool contains(const std::string& s, const std::string& p) { return s.find(p) != std::string::npos; }
+
+// stderr is exactly one line, starting with `prefix`; returns it.
+std::string one_error_line(const Result& r, const std::string& prefix) {
+  const auto lines = r.err_lines();
+  EXPECT_EQ(lines.size(), 1u) << "stderr:\n" << r.err;
+  EXPECT_TRUE(r.err.empty() || r.err.back() == '\n') << r.err;
+  const std::string line = lines.empty() ? "" : lines.front();
+  EXPECT_TRUE(starts_with(line, prefix)) << line;
+  return line;
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// `valvefsi check` must give exit code 2 and one error line holding every fragment; `run`
+// the same, and leave no summary.json.
+[[maybe_unused]] void expect_bad_input(const fs::path& case_file, const std::vector<std::string>& sets,
+                      const std::vector<std::string>& fragments, const fs::path& dir) {
+  std::vector<std::string> check = {"check", case_file.string()};
+  for (const auto& s : sets) check.push_back("--set"), check.push_back(s);
+  const fs::path out = dir / "out";
+  std::vector<std::string> run = {"run", case_file.string(), "--out", out.string(), "-q"};
+  for (const auto& s : sets) run.push_back("--set"), run.push_back(s);
+  for (const auto& [what, args] : {std::pair{"check", check}, std::pair{"run", run}}) {
+    SCOPED_TRACE(what);
+    const Result r = run_valvefsi(args, dir / what);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    const std::string line = one_error_line(r, kErr);
+    for (const auto& f : fragments) EXPECT_TRUE(contains(line, f)) << "missing '" << f << "' in: " << line;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+}  // namespace
+
+#ifndef VALVEFSI_CLI_RESTART_TESTS
+
+// ------------------------------------------------------------------ broken case files
+
+namespace valvefsi::test {
+void PrintTo(const BadCase& bc, std::ostream* os) { *os << bc.file; }
+}  // namespace valvefsi::test
+
+class BadCaseFileCli : public testing::TestWithParam<valvefsi::test::BadCase> {};
+
+TEST_P(BadCaseFileCli, CheckAndRunGiveOneErrorLineAndExitCode2) {
+  const auto& bc = GetParam();
+  const fs::path file = kBad / bc.file;
+  ASSERT_TRUE(fs::exists(file)) << file;
+  // The message starts with the file name, right after the prefix.
+  expect_bad_input(file, {}, {kErr + file.string(), bc.key, bc.reason}, scratch());
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BadCaseFileCli, testing::ValuesIn(valvefsi::test::kBadCases),
+                         [](const testing::TestParamInfo<valvefsi::test::BadCase>& info) {
+                           return fs::path(info.param.file).stem().string();
+                         });
+
+TEST(BadCaseFilesCli, EveryFileInTheFolderHasAnExpectation) {
+  std::set<std::string> table;
+  for (const auto& bc : valvefsi::test::kBadCases) table.insert(bc.file);
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(kBad)) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    EXPECT_TRUE(table.count(e.path().filename().string())) << e.path() << " has no expectation";
+  }
+  EXPECT_EQ(n, table.size());
+  EXPECT_GE(n, 26u);
+}
+
+// ------------------------------------------------------------------ other bad input
+
+TEST(BadInputCli, MissingCaseFile) {
+  const fs::path f = kCasesDir / "no_such_case.toml";
+  expect_bad_input(f, {}, {kErr + f.string() + ": no such case file"}, scratch());
+}
+
+TEST(BadInputCli, UnknownSetKey) {
+  const fs::path f = kCasesDir / "cylinder_2d1.toml";
+  expect_bad_input(f, {"time.dtt=0.01"},
+                   {kErr + f.string(), "key 'time.dtt': unknown key (did you mean 'dt'?) (from --set)"},
+                   scratch());
+}
+
+TEST(BadInputCli, MalformedSet) {
+  const fs::path f = kCasesDir / "cylinder_2d1.toml";
+  int k = 0;
+  for (const char* bad : {"xyz", "=1", "time..dt=1"}) {
+    SCOPED_TRACE(bad);
+    expect_bad_input(f, {bad}, {kErr + f.string(), "--set '" + std::string(bad) + "': expected key=value"},
+                     scratch(std::to_string(k++)));
+  }
+}
+
+TEST(BadInputCli, BadSetValueIsValidated) {
+  const fs::path f = kCasesDir / "cylinder_2d1.toml";
+  expect_bad_input(f, {"fluid.viscosity=-1"}, {kErr + f.string(), "key 'fluid.viscosity': must be > 0, got -1"},
+                   scratch());
+}
+
+TEST(BadInputCli, BoundaryTheGeneratedMeshLacks) {
+  const fs::path f = kCasesDir / "cylinder_2d1.toml";
+  expect_bad_input(f, {"boundary.valve.type=no_slip"},
+                   {kErr + f.string(), "key 'boundary.valve'", "unknown boundary", "inlet, outlet, walls, cylinder"},
+                   scratch());
+}
+
+TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {
+  const fs::path dir = scratch();
+  // cylinder_2d1 with [mesh] source = "file" and its [mesh.channel_cylinder] table removed.
+  std::string text = read_text(kCasesDir / "cylinder_2d1.toml");
+  text = std::regex_replace(text, std::regex("source = \"channel_cylinder\""),
+                            "source = \"file\"\nfile = \"garbage.msh\"");
+  {  // drop the lines from [mesh.channel_cylinder] to the next table header
+    std::stringstream in(text);
+    std::string line, kept;
+    bool skip = false;
+    while (std::getline(in, line)) {
+      if (!line.empty() && line[0] == '[') skip = line.rfind("[mesh.channel_cylinder]", 0) == 0;
+      if (!skip) kept += line + "\n";
+    }
+    text = kept;
+  }
+  ASSERT_TRUE(contains(text, "file = \"garbage.msh\""));
+  ASSERT_FALSE(contains(text, "h_cylinder"));
+  const fs::path case_file = dir / "garbage_mesh.toml";
+  std::ofstream(case_file) << text;
+  std::ofstream(dir / "garbage.msh", std::ios::binary) << "this is not a mesh\n\x01\x02\xff\n$Nodes\n";
+  expect_bad_input(case_file, {},
+                   {kErr + case_file.string() + ": key 'mesh.file': ", (dir / "garbage.msh").string(),
+                    "cannot read mesh"},
+                   dir);
+}
+
+TEST(CheckCli, ShippedCasesAreOkWithTheirUnknownCount) {
+  const std::regex ok(R"(^(.*): ok \((\d+) cells, (\d+) nodes, (\d+) unknowns\)\n$)");
+  std::vector<long> unknowns;
+  for (const char* name : {"cylinder_2d1", "cylinder_2d2", "cylinder_2d3"}) {
+    SCOPED_TRACE(name);
+    const fs::path f = kCasesDir / (std::string(name) + ".toml");
+    const Result r = run_valvefsi({"check", f.string()}, scratch(name));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.out, m, ok)) << r.out;
+    EXPECT_EQ(m[1].str(), f.string());
+    const long cells = std::stol(m[2]), nodes = std::stol(m[3]), n = std::stol(m[4]);
+    std::printf("[ measured ] check %s: %ld cells, %ld nodes, %ld unknowns\n", name, cells, nodes, n);
+    // P2-P1 Taylor-Hood: 2 velocity unknowns per node plus one pressure per vertex (< nodes/2).
+    EXPECT_GT(n, 2 * nodes);
+    EXPECT_LT(n, 3 * nodes);
+    EXPECT_GT(cells, 1000);
+    unknowns.push_back(n);
+  }
+  // The three cases share the benchmark mesh.
+  EXPECT_EQ(unknowns.at(0), unknowns.at(1));
+  EXPECT_EQ(unknowns.at(0), unknowns.at(2));
+}
+
+// ------------------------------------------------------------------ failing Newton solve
+
+namespace {
+// One Newton iteration to a tolerance no step can meet: every try of a step fails.
+const std::vector<std::string> kFailingNewton = {"newton.max_iterations=1", "time.max_step_cuts=2",
+                                                 "newton.rtol=1e-14", "newton.atol=1e-16"};
+const fs::path kCase3 = kCasesDir / "cylinder_2d3.toml";
+std::vector<std::string> coarse_2d3(double end) {
+  return concat(coarse_mesh(), {"time.dt=0.02", "time.end=" + std::to_string(end)});
+}
+}  // namespace
+
+TEST(NewtonFailureCli, FirstStepFailsAfterTheStepCuts) {
+  const fs::path dir = scratch(), out = dir / "out";
+  const Result r = run_case(kCase3, out, concat(coarse_2d3(0.4), kFailingNewton));
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const std::string line = one_error_line(r, kFailed);
+  // dt 0.02 halved twice.
+  EXPECT_TRUE(contains(line, "step 1 at t = 0.000000 s: Newton failed after 2 step cuts (dt = 0.005000 s)")) << line;
+  EXPECT_TRUE(contains(line, "no convergence in 1 iterations")) << line;
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  const Summary s(out);
+  EXPECT_EQ(s.string("status"), "failed");
+  const std::string error = s.string("error");
+  EXPECT_TRUE(contains(line, error)) << "summary error '" << error << "' vs stderr " << line;
+  EXPECT_TRUE(contains(error, "2 step cuts")) << error;
+  EXPECT_EQ(s.string("case"), "cylinder_2d3");
+  // The summary counts the unknowns `check` reports, and the three failed tries.
+  const Result c = run_valvefsi(concat({"check", kCase3.string()}, [] {
+                                  std::vector<std::string> a;
+                                  for (const auto& x : coarse_mesh()) a.push_back("--set"), a.push_back(x);
+                                  return a;
+                                }()),
+                                dir / "check");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(c.out, m, std::regex(R"((\d+) unknowns)"))) << c.out;
+  EXPECT_EQ(s.number("dofs"), std::stod(m[1]));
+  EXPECT_EQ(s.number("newton_iterations"), 3);
+  const History h = read_history(out);
+  EXPECT_EQ(h.columns.size(), 12u);
+  EXPECT_TRUE(h.rows.empty()) << h.rows.size() << " rows";
+}
+
+TEST(NewtonFailureCli, LaterStepFailsAndHistoryKeepsTheStepsBefore) {
+  // Five good steps, then a restart whose Newton settings cannot converge: step 6 fails.
+  const fs::path dir = scratch(), out = dir / "out";
+  const Result a = run_case(kCase3, out, concat(coarse_2d3(0.1), {"output.checkpoint_every=5"}));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(Summary(out).string("status"), "completed");
+  const History before = read_history(out);
+  ASSERT_EQ(before.rows.size(), 5u);
+  const Result r = run_case(kCase3, out, concat(coarse_2d3(0.4), kFailingNewton), /*restart=*/true);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const std::string line = one_error_line(r, kFailed);
+  EXPECT_TRUE(contains(line, "step 6 at t = 0.100000 s: Newton failed after 2 step cuts")) << line;
+  const Summary s(out);  // the completed summary of the first run is gone
+  EXPECT_EQ(s.string("status"), "failed");
+  EXPECT_TRUE(contains(s.string("error"), "step 6")) << s.text;
+  const History h = read_history(out);
+  ASSERT_EQ(h.rows.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(h.rows[k][0], double(k + 1));
+    EXPECT_EQ(h.raw_rows[k], before.raw_rows[k]);
+  }
+}
+
+#else  // VALVEFSI_CLI_RESTART_TESTS
+
+// ------------------------------------------------------------------ restart
+
+namespace {
+
+const fs::path kCase3 = kCasesDir / "cylinder_2d3.toml";
+// Exact Newton (a fresh Jacobian every iteration): the iterates depend only on the state a
+// checkpoint holds, so a restarted run repeats the straight one to round-off. With the case's
+// reuse_factorization = true the held LU factorization (not checkpointed) changes the Newton
+// path after a restart, and results agree only to the Newton tolerance (test below).
+std::vector<std::string> coarse_2d3(double end, int checkpoint_every = 50, bool reuse = false) {
+  return concat(coarse_mesh(), {"time.dt=0.02", "time.end=" + std::to_string(end),
+                                "output.checkpoint_every=" + std::to_string(checkpoint_every),
+                                std::string("newton.reuse_factorization=") + (reuse ? "true" : "false"),
+                                // inflow sin(pi t / 0.4): the drag peaks before t = 0.2, so the
+                                // restarted summary needs the series reloaded from history.csv
+                                "boundary.inlet.time_scale=0.4"});
+}
+
+const char* const kSummaryKeys[] = {"drag_coefficient_max", "t_drag_coefficient_max", "lift_coefficient_max",
+                                    "t_lift_coefficient_max", "pressure_difference_final", "steps", "end_time", "newton_iterations"};
+
+// Steps 1..n, each exactly once, in order.
+void expect_steps_once(const History& h, int n) {
+  ASSERT_EQ(h.rows.size(), std::size_t(n));
+  for (int k = 0; k < n; ++k) EXPECT_EQ(h.rows[k][0], double(k + 1)) << "row " << k;
+}
+
+// Every column but the Newton statistics (iterations, residual norm) agree to `tol`.
+void expect_rows_equal(const std::vector<double>& a, const std::vector<double>& b, const History& h, double tol) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t c = 0; c < a.size(); ++c) {
+    if (h.columns[c] == "newton_iterations" || h.columns[c] == "residual_norm") continue;
+    EXPECT_LE(rel_diff(a[c], b[c]), tol) << h.columns[c] << ": " << a[c] << " vs " << b[c];
+  }
+}
+
+struct Straight {
+  fs::path out;
+  History history;
+  std::string summary;
+};
+
+// Run A: straight to t = 0.4 (20 steps).
+const Straight& straight_run() {
+  static const Straight s = [] {
+    Straight r;
+    r.out = fs::path(VALVEFSI_BINARY_DIR) / "test_scratch" / "Restart.straight";
+    fs::remove_all(r.out);
+    const Result a = run_case(kCase3, r.out, coarse_2d3(0.4));
+    EXPECT_EQ(a.exit_code, 0) << a.err;
+    r.history = read_history(r.out);
+    r.summary = read_text(r.out / "summary.json");
+    return r;
+  }();
+  return s;
+}
+
+void expect_same_as_straight(const fs::path& out) {
+  const Straight& a = straight_run();
+  const Summary b(out);
+  EXPECT_EQ(b.string("status"), "completed");
+  for (const char* key : kSummaryKeys) {
+    const double va = json_number(a.summary, key).value_or(NAN), vb = b.number(key);
+    std::printf("[ measured ] %s: straight %.12g, restarted %.12g\n", key, va, vb);
+    EXPECT_LE(rel_diff(va, vb), 1e-10) << key << ": " << va << " vs " << vb;
+  }
+  EXPECT_EQ(b.number("steps"), 20);
+  const History h = read_history(out);
+  expect_steps_once(h, 20);
+  ASSERT_EQ(a.history.rows.size(), 20u);
+  for (std::size_t k = 0; k < 20; ++k) {
+    SCOPED_TRACE("step " + std::to_string(k + 1));
+    expect_rows_equal(h.rows[k], a.history.rows[k], h, 1e-10);
+  }
+}
+
+}  // namespace
+
+TEST(Restart, ContinuesToTheSameResultAsAStraightRun) {
+  const Straight& a = straight_run();
+  expect_steps_once(a.history, 20);
+  const fs::path dir = scratch(), out = dir / "out";
+  const Result b1 = run_case(kCase3, out, coarse_2d3(0.2, 5));
+  ASSERT_EQ(b1.exit_code, 0) << b1.err;
+  EXPECT_EQ(Summary(out).number("steps"), 10);
+  expect_steps_once(read_history(out), 10);
+  const Result b2 = run_case(kCase3, out, coarse_2d3(0.4, 5), /*restart=*/true);
+  ASSERT_EQ(b2.exit_code, 0) << b2.err;
+  EXPECT_TRUE(b2.err.empty()) << b2.err;
+  expect_same_as_straight(out);
+}
+
+TEST(Restart, RowsWrittenAfterTheCheckpointAreReplacedNotDuplicated) {
+  // A crash after step 14 whose last checkpoint is step 12: history.csv holds steps 1..14,
+  // checkpoint.bin is the step-12 state. Built from two runs: one to t = 0.24 (its final
+  // checkpoint is step 12), one to t = 0.28 (history to step 14, checkpoints at 4, 8, 12, 14);
+  // the step-12 checkpoint then replaces the step-14 one.
+  const fs::path dir = scratch(), at12 = dir / "to_step_12", out = dir / "out";
+  ASSERT_EQ(run_case(kCase3, at12, coarse_2d3(0.24, 4)).exit_code, 0);
+  EXPECT_EQ(Summary(at12).number("steps"), 12);
+  const Result c = run_case(kCase3, out, coarse_2d3(0.28, 4));
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const History crashed = read_history(out);
+  expect_steps_once(crashed, 14);
+  fs::copy_file(at12 / "checkpoint.bin", out / "checkpoint.bin", fs::copy_options::overwrite_existing);
+  fs::remove(out / "summary.json");  // a crashed run writes none
+
+  const Result r = run_case(kCase3, out, coarse_2d3(0.4, 4), /*restart=*/true);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const History h = read_history(out);
+  expect_steps_once(h, 20);  // 13 and 14 once each: truncated, then replayed
+  for (std::size_t k = 0; k < 14; ++k) {
+    SCOPED_TRACE("step " + std::to_string(k + 1));
+    expect_rows_equal(h.rows[k], crashed.rows[k], h, 1e-10);  // the replay recomputes the same
+  }
+  expect_same_as_straight(out);
+}
+
+TEST(Restart, WithTheHeldFactorizationAgreesToTheNewtonTolerance) {
+  // The case's own setting (reuse_factorization = true): a restart starts a fresh
+  // factorization, so the Newton iterates differ; the converged values agree to ~rtol.
+  const fs::path dir = scratch(), a = dir / "straight", b = dir / "restarted";
+  ASSERT_EQ(run_case(kCase3, a, coarse_2d3(0.4, 50, true)).exit_code, 0);
+  ASSERT_EQ(run_case(kCase3, b, coarse_2d3(0.2, 5, true)).exit_code, 0);
+  ASSERT_EQ(run_case(kCase3, b, coarse_2d3(0.4, 5, true), /*restart=*/true).exit_code, 0);
+  const Summary sa(a), sb(b);
+  for (const char* key : kSummaryKeys) {
+    if (std::string(key) == "newton_iterations") continue;
+    const double va = sa.number(key), vb = sb.number(key);
+    std::printf("[ measured ] reuse: %s: straight %.12g, restarted %.12g, rel diff %.2e\n", key, va, vb,
+                rel_diff(va, vb));
+    EXPECT_LE(rel_diff(va, vb), 1e-7) << key;  // measured <= 7e-10
+  }
+  const History ha = read_history(a), hb = read_history(b);
+  expect_steps_once(hb, 20);
+  ASSERT_EQ(ha.rows.size(), 20u);
+  expect_rows_equal(hb.rows.back(), ha.rows.back(), hb, 1e-6);
+}
+
+TEST(Restart, WithoutCheckpointIsARunFailure) {
+  const fs::path dir = scratch(), out = dir / "out";
+  const Result r = run_case(kCase3, out, coarse_2d3(0.4), /*restart=*/true);
+  EXPECT_EQ(r.exit_code, 3);
+  const std::string line = one_error_line(r, kFailed);
+  EXPECT_TRUE(contains(line, "checkpoint.bin")) << line;
+  EXPECT_EQ(Summary(out).string("status"), "failed");
+}
+
+TEST(Restart, CheckpointOfAnotherMeshIsRejected) {
+  const fs::path dir = scratch(), out = dir / "out";
+  ASSERT_EQ(run_case(kCase3, out, coarse_2d3(0.1, 5)).exit_code, 0);
+  const Result r =
+      run_case(kCase3, out, concat(coarse_2d3(0.4, 5), {"mesh.channel_cylinder.h_far=0.07"}), /*restart=*/true);
+  EXPECT_EQ(r.exit_code, 3);
+  const std::string line = one_error_line(r, kFailed);
+  EXPECT_TRUE(contains(line, "checkpoint was written for another mesh or case")) << line;
+  expect_steps_once(read_history(out), 5);
+}
+
+#endif  // VALVEFSI_CLI_RESTART_TESTS
