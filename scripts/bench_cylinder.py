@@ -18,7 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 CASE_2D3 = REPO / "validation/schaefer_turek/cylinder_2d3_peer_mesh.toml"
 CASE_2D1 = REPO / "validation/schaefer_turek/cylinder_2d1_peer_mesh.toml"
-MESHES = Path("/work/shared/data/peer-meshes")
+MESHES = REPO.parent / "shared/data/peer-meshes"  # shared/ sits beside the checkout
 DT = 0.01
 
 # Peer figures, /work/shared/data/peers.md (FEniCSx 0.5.2, MUMPS + OpenBLAS, one core).

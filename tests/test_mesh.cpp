@@ -93,7 +93,8 @@ const Generated& base() {
 
 fs::path peer_mesh() {
   const char* dir = std::getenv("VALVEFSI_PEER_MESHES");
-  return fs::path(dir ? dir : "/work/shared/data/peer-meshes") / "cyl_h0.029.msh";
+  // shared/ sits beside the checkout (as in CI).
+  return fs::path(dir ? dir : VALVEFSI_SOURCE_DIR "/../shared/data/peer-meshes") / "cyl_h0.029.msh";
 }
 
 fs::path write_file(const std::string& name, const std::string& text) {
