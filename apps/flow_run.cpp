@@ -8,6 +8,7 @@
 #include "apps/io/pvd_collection.hpp"
 #include "apps/io/summary_json.hpp"
 #include "apps/io/vtu_writer.hpp"
+#include "apps/shedding_statistics.hpp"
 #include "fem/dirichlet.hpp"
 #include "fem/newton.hpp"
 #include "physics/flow_functionals.hpp"
@@ -43,40 +44,6 @@ struct Observables {
   std::vector<double> pressures;
   double dp = NAN;
 };
-
-// Upward zero crossings of (c_L − mean) over the second half of the run give the shedding
-// period; NaN when there are fewer than three (no periodic regime yet).
-struct PeriodicStats {
-  double period = NAN, cd_max = NAN, cl_max = NAN, dp_max = NAN;
-};
-
-PeriodicStats periodic_stats(const std::vector<double>& t, const std::vector<double>& cd,
-                             const std::vector<double>& cl, const std::vector<double>& dp) {
-  PeriodicStats s;
-  if (t.size() < 8) return s;
-  const std::size_t k0 = t.size() / 2;
-  double mean = 0;
-  for (std::size_t k = k0; k < t.size(); ++k) mean += cl[k];
-  mean /= double(t.size() - k0);
-  std::vector<double> up;
-  std::vector<std::size_t> up_index;
-  for (std::size_t k = k0 + 1; k < t.size(); ++k)
-    if (cl[k - 1] - mean < 0 && cl[k] - mean >= 0) {
-      const double a = (mean - cl[k - 1]) / (cl[k] - cl[k - 1]);
-      up.push_back(t[k - 1] + a * (t[k] - t[k - 1]));
-      up_index.push_back(k);
-    }
-  if (up.size() < 3) return s;
-  s.period = (up.back() - up.front()) / double(up.size() - 1);
-  // Extremes over the last full period.
-  s.cd_max = -INFINITY, s.cl_max = -INFINITY, s.dp_max = -INFINITY;
-  for (std::size_t k = up_index[up_index.size() - 2]; k <= up_index.back(); ++k) {
-    s.cd_max = std::max(s.cd_max, cd[k]);
-    s.cl_max = std::max(s.cl_max, cl[k]);
-    s.dp_max = std::max(s.dp_max, dp[k]);
-  }
-  return s;
-}
 
 // Keeps the rows of history.csv up to `step` (a restart replays the steps after it).
 void truncate_history(const fs::path& file, int step) {
@@ -369,7 +336,7 @@ class FlowRun {
         if (b.type == cases::BoundaryType::Velocity && b.time_function == cases::TimeFunction::Sine)
           steady_inflow = false;
       const auto ps = steady_inflow ? periodic_stats(t_, cd_, cl_, dp_) : PeriodicStats{};
-      if (std::isfinite(ps.period)) {
+      if (ps.found) {
         summary_.set("lift_period", ps.period);
         summary_.set("strouhal_number", cfg_.forces.reference_length / (ps.period * cfg_.forces.reference_velocity));
         summary_.set("drag_coefficient_max_last_period", ps.cd_max);

@@ -1,0 +1,1 @@
+valvefsi_test(test_shedding_statistics SOURCES test_shedding_statistics.cpp LIBS valvefsi_app LABELS unit)
