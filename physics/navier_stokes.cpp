@@ -26,7 +26,7 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
   const double a0dt = transient ? levels_.bdf.a[0] / levels_.dt : 0.0;
 
   fem::CellValues<P2Triangle> cv(degree_);
-  Eigen::Matrix<double, nu, 2> X, U, Uhist;
+  Eigen::Matrix<double, nu, 2> X, U, Uhist, W = Eigen::Matrix<double, nu, 2>::Zero();
   Eigen::Matrix<double, np, 1> P;
   Eigen::Matrix<double, nd, 1> Fe;
   Eigen::Matrix<double, nd, nd> Ke;
@@ -36,6 +36,7 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
     const auto dofs = space_.cell(c);
     for (int a = 0; a < nu; ++a) {
       X.row(a) = mesh.nodes[nodes[a]].transpose();
+      if (mesh_velocity_) W.row(a) = mesh_velocity_->segment<2>(2 * nodes[a]).transpose();
       for (int i = 0; i < 2; ++i) {
         U(a, i) = x[dofs[2 * a + i]];
         if (transient) {
@@ -59,12 +60,13 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
       const auto& psi = cv.psi(q);
       const double w = cv.jxw(q);
       const Eigen::Vector2d u = U.transpose() * N;
+      const Eigen::Vector2d uw = u - W.transpose() * N;  // convective velocity u − w
       const Eigen::Matrix2d gu = U.transpose() * G;  // (∇u)_ij = ∂u_i/∂x_j
       const double p = psi.dot(P);
       const double divu = gu.trace();
-      Eigen::Vector2d acc = Eigen::Vector2d::Zero();  // ρ (∂t u + (∇u) u) − f
+      Eigen::Vector2d acc = Eigen::Vector2d::Zero();  // ρ (∂t u + (∇u)(u − w)) − f
       if (transient) acc += rho * (levels_.bdf.a[0] * u + Uhist.transpose() * N) / levels_.dt;
-      if (convection_) acc += rho * gu * u;
+      if (convection_) acc += rho * gu * uw;
       if (force_) acc -= force_(cv.x(q), levels_.time);
 
       for (int a = 0; a < nu; ++a) {
@@ -74,7 +76,7 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
       for (int b = 0; b < np; ++b) Fe[2 * nu + b] -= w * psi[b] * divu;
 
       if (!J) continue;
-      const Eigen::Matrix<double, nu, 1> conv = G * u;  // u · ∇N_c
+      const Eigen::Matrix<double, nu, 1> conv = G * uw;  // (u − w) · ∇N_c
       for (int a = 0; a < nu; ++a) {
         for (int cnode = 0; cnode < nu; ++cnode) {
           const double mass = rho * a0dt * N[cnode] * N[a];
@@ -96,7 +98,11 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
       }
     }
     for (int k = 0; k < nd; ++k) F[dofs[k]] += Fe[k];
-    if (J) J->add_block(std::span<const int>(dofs.data(), nd), Ke);
+    if (J) {
+      // Every entry but the pressure-pressure block, which is zero and not in the pattern.
+      for (int j = 0; j < nd; ++j)
+        for (int i = 0; i < (j < 2 * nu ? nd : 2 * nu); ++i) J->add(dofs[i], dofs[j], Ke(i, j));
+    }
   }
 }
 

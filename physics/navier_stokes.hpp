@@ -1,10 +1,15 @@
 #pragma once
-// Incompressible Navier–Stokes, Taylor–Hood P2/P1, on a fixed isoparametric mesh.
+// Incompressible Navier–Stokes, Taylor–Hood P2/P1, in ALE form on an isoparametric mesh
+// that may move (a fixed mesh is the case w = 0).
 //
-// Weak form (u, p) with test functions (v, q), on Ω:
-//   R_u(v) = ∫ ρ (∂t u + (∇u) u) · v + μ ∇u : ∇v − p ∇·v − f · v  dΩ
+// Weak form (u, p) with test functions (v, q), on the current domain Ω(t):
+//   R_u(v) = ∫ ρ (∂t u|_χ + (∇u)(u − w)) · v + μ ∇u : ∇v − p ∇·v − f · v  dΩ
 //   R_p(q) = − ∫ q ∇·u dΩ
-// ∂t u is a BDF formula (a0 u^{n+1} + a1 u^n + a2 u^{n-1}) / Δt, or absent when steady.
+// w is the mesh velocity and ∂t u|_χ the time derivative following the mesh nodes: the
+// BDF formula (a0 u^{n+1} + a1 u^n + a2 u^{n-1}) / Δt applied to nodal values, or absent
+// when steady. This non-conservative form on the current configuration satisfies the
+// discrete geometric conservation law: a uniform flow has ∇u = 0 and constant nodal
+// values, so its residual vanishes on any mesh motion.
 // The boundary term of integration by parts is dropped: that is the do-nothing outlet
 // μ ∂u/∂n − p n = 0 wherever no Dirichlet condition replaces the momentum equation.
 // The Jacobian is exact (Newton on the convective term).
@@ -45,6 +50,10 @@ class NavierStokes final : public fem::ResidualModel {
   NavierStokes(const TaylorHoodSpace& space, FluidProperties fluid, int quadrature_degree = 5);
 
   void set_time_levels(const TimeLevels& levels) { levels_ = levels; }
+  // Mesh velocity at the nodes [m/s], laid out like the velocity block (2 per node,
+  // node-major, from offset 0); nullptr for a fixed mesh. The node positions are those of
+  // the mesh the space was built on, read at every assembly.
+  void set_mesh_velocity(const Eigen::VectorXd* w) { mesh_velocity_ = w; }
   void set_body_force(BodyForce f) { force_ = std::move(f); }
   // Stokes flow: drops the convective term (for verification).
   void set_convection(bool on) { convection_ = on; }
@@ -59,6 +68,7 @@ class NavierStokes final : public fem::ResidualModel {
   TimeLevels levels_;
   BodyForce force_;
   bool convection_ = true;
+  const Eigen::VectorXd* mesh_velocity_ = nullptr;
 };
 
 }  // namespace valvefsi::physics

@@ -21,10 +21,19 @@ std::array<int, TaylorHoodSpace::cell_dofs> TaylorHoodSpace::cell(int c) const {
 }
 
 std::vector<std::vector<int>> TaylorHoodSpace::couplings() const {
-  std::vector<std::vector<int>> g(mesh_.num_cells());
+  // Velocity couples to velocity and to each pressure of the cell, but pressures do not
+  // couple to each other (no pressure-pressure term): one group per cell vertex, made of
+  // the cell's velocity unknowns and that vertex's pressure, keeps the zero p-p block out
+  // of the pattern, which UMFPACK would otherwise factor as fill.
+  std::vector<std::vector<int>> g;
+  g.reserve(3 * mesh_.num_cells());
   for (int c = 0; c < mesh_.num_cells(); ++c) {
     const auto d = cell(c);
-    g[c].assign(d.begin(), d.end());
+    for (int b = 0; b < 3; ++b) {
+      std::vector<int> group(d.begin(), d.begin() + 2 * mesh::Mesh::nodes_per_cell);
+      group.push_back(d[2 * mesh::Mesh::nodes_per_cell + b]);
+      g.push_back(std::move(group));
+    }
   }
   return g;
 }

@@ -107,8 +107,8 @@ TEST(ShippedCases, Cylinder2D2IsPeriodicShedding) {
   EXPECT_DOUBLE_EQ(in.peak_velocity, 1.5);
   EXPECT_EQ(in.time_function, TimeFunction::Constant);
   EXPECT_EQ(c.time.scheme, TimeScheme::BDF2);
-  EXPECT_DOUBLE_EQ(c.time.dt, 0.005);
-  EXPECT_DOUBLE_EQ(c.time.end, 12.0);
+  EXPECT_DOUBLE_EQ(c.time.dt, 0.0025);
+  EXPECT_DOUBLE_EQ(c.time.end, 10.0);
   EXPECT_DOUBLE_EQ(c.forces.reference_velocity, 1.0);
   EXPECT_DOUBLE_EQ(c.forces.reference_length, 0.1);
 }

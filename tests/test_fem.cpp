@@ -38,7 +38,9 @@ TEST(Quadrature, TriangleRulesAreExactToTheirDegree) {
       for (const auto& q : rule) s += q.weight * std::pow(q.xi[0], a) * std::pow(q.xi[1], b);
       worst = std::max(worst, std::abs(s - monomial_integral(a, b)));
     }
-    if (degree != 3) EXPECT_GT(worst, 1e-8) << "degree " << degree;  // rule 3 is the degree-4 rule
+    if (degree != 3) {  // rule 3 is the degree-4 rule
+      EXPECT_GT(worst, 1e-8) << "degree " << degree;
+    }
   }
   EXPECT_THROW(triangle_rule(7), std::invalid_argument);
 }

@@ -94,6 +94,9 @@ TEST(NavierStokes, JacobianMatchesCentralDifferences) {
   tl.before_previous = &xnn;
   fp.ns.set_time_levels(tl);
   fp.ns.set_body_force([](const Vector2d& p, double) { return Vector2d(p[1], -p[0]); });
+  Eigen::VectorXd w(2 * fp.mesh.num_nodes());  // a moving mesh: the ALE convection u − w
+  for (int i = 0; i < w.size(); ++i) w[i] = uni(gen);
+  fp.ns.set_mesh_velocity(&w);
 
   Eigen::VectorXd F(n), Fp(n), Fm(n);
   fp.J.set_zero();
