@@ -1,2 +1,3 @@
 valvefsi_test(test_navier_stokes SOURCES test_navier_stokes.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_ale SOURCES test_ale.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_solution_transfer SOURCES test_solution_transfer.cpp LIBS valvefsi_physics LABELS unit)

@@ -1,0 +1,29 @@
+#include "physics/solution_transfer.hpp"
+
+#include "mesh/point_locator.hpp"
+#include "physics/flow_functionals.hpp"
+
+#include <algorithm>
+
+namespace valvefsi::physics {
+
+Eigen::VectorXd transfer_velocity(const TaylorHoodSpace& from, const Eigen::VectorXd& x_from, const TaylorHoodSpace& to,
+                                  int to_size, TransferReport* report) {
+  const mesh::PointLocator locator(from.mesh());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(to_size);
+  TransferReport r;
+  const auto& nodes = to.mesh().nodes;
+  r.nodes = static_cast<int>(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    double d = 0;
+    const auto at = locator.nearest(nodes[i], &d);
+    if (d > 0) ++r.outside, r.max_outside_distance = std::max(r.max_outside_distance, d);
+    const Eigen::Vector2d u = velocity_at(from, x_from, at);
+    x[to.velocity(static_cast<int>(i), 0)] = u[0];
+    x[to.velocity(static_cast<int>(i), 1)] = u[1];
+  }
+  if (report) *report = r;
+  return x;
+}
+
+}  // namespace valvefsi::physics
