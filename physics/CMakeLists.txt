@@ -5,6 +5,7 @@ add_library(valvefsi_physics
   field_errors.cpp
   flow_functionals.cpp
   solution_transfer.cpp
+  body_time_integrator.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)
