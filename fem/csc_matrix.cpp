@@ -7,7 +7,8 @@
 
 namespace valvefsi::fem {
 
-CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& groups) {
+CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& groups,
+                                    const std::vector<std::pair<int, int>>& entries) {
   // Column lists first, then sort and deduplicate each column.
   std::vector<std::vector<int>> cols(n);
   for (int i = 0; i < n; ++i) cols[i].push_back(i);
@@ -17,6 +18,7 @@ CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& 
       for (int r : g)
         if (r >= 0) cols[c].push_back(r);
     }
+  for (const auto& [r, c] : entries) cols[c].push_back(r);
   CscMatrix m;
   m.n_ = n;
   m.col_.assign(n + 1, 0);
@@ -37,9 +39,13 @@ CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& 
   for (int r : m.row_) ++m.rowptr_[r + 1];
   for (int r = 0; r < n; ++r) m.rowptr_[r + 1] += m.rowptr_[r];
   m.rowpos_.resize(m.row_.size());
+  m.rowcol_.resize(m.row_.size());
   std::vector<int> fill(m.rowptr_.begin(), m.rowptr_.end() - 1);
   for (int c = 0; c < n; ++c)
-    for (int k = m.col_[c]; k < m.col_[c + 1]; ++k) m.rowpos_[fill[m.row_[k]]++] = k;
+    for (int k = m.col_[c]; k < m.col_[c + 1]; ++k) {
+      m.rowcol_[fill[m.row_[k]]] = c;
+      m.rowpos_[fill[m.row_[k]]++] = k;
+    }
 
   static std::atomic<std::uint64_t> next_id{1};
   m.pattern_id_ = next_id++;

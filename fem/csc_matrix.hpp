@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace valvefsi::fem {
@@ -15,8 +16,10 @@ class CscMatrix {
  public:
   CscMatrix() = default;
   // Pattern from groups of mutually coupled unknowns (one group per cell: every pair of
-  // its dofs gets an entry) plus the diagonal.
-  static CscMatrix from_couplings(int n, const std::vector<std::vector<int>>& groups);
+  // its dofs gets an entry), single (row, col) entries (a body unknown's dense column),
+  // and the diagonal.
+  static CscMatrix from_couplings(int n, const std::vector<std::vector<int>>& groups,
+                                  const std::vector<std::pair<int, int>>& entries = {});
 
   int size() const { return n_; }
   std::int64_t nonzeros() const { return static_cast<std::int64_t>(row_.size()); }
@@ -38,6 +41,14 @@ class CscMatrix {
   }
   // Replaces row r by the identity row (Dirichlet condition on unknown r).
   void set_identity_row(int r);
+  // Column c's entries: values (writable) and their row indices.
+  std::span<double> column_values(int c) { return {val_.data() + col_[c], val_.data() + col_[c + 1]}; }
+  std::span<const int> column_rows(int c) const { return {row_.data() + col_[c], row_.data() + col_[c + 1]}; }
+  // Calls f(col, value) for every entry of row r.
+  template <class F>
+  void for_each_in_row(int r, F&& f) const {
+    for (int k = rowptr_[r]; k < rowptr_[r + 1]; ++k) f(rowcol_[k], val_[rowpos_[k]]);
+  }
 
   Eigen::VectorXd multiply(const Eigen::VectorXd& x) const;
 
@@ -52,7 +63,7 @@ class CscMatrix {
   std::vector<double> val_;
   // Row-wise index of the entries, for set_identity_row: entries of row r are at
   // rowpos_[rowptr_[r] .. rowptr_[r+1]).
-  std::vector<int> rowptr_, rowpos_;
+  std::vector<int> rowptr_, rowpos_, rowcol_;
   std::uint64_t pattern_id_ = 0;
 };
 

@@ -4,8 +4,10 @@ add_library(valvefsi_mesh
   gmsh_session.cpp
   msh_reader.cpp
   channel_cylinder.cpp
+  valve_channel.cpp
   quality.cpp
   point_locator.cpp
+  mesh_motion.cpp
 )
 target_include_directories(valvefsi_mesh PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valvefsi_mesh PUBLIC Eigen3::Eigen PRIVATE Gmsh::Gmsh valvefsi_warnings)
+target_link_libraries(valvefsi_mesh PUBLIC Eigen3::Eigen valvefsi_fem PRIVATE Gmsh::Gmsh valvefsi_warnings)

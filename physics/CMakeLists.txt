@@ -1,4 +1,5 @@
-# physics: the residual models (Navier–Stokes now; ALE, bodies, beams, contact later).
+# physics: the residual models (ALE Navier–Stokes, hinged rigid bodies; beams and contact
+# later), joints from URDF, flow functionals.
 add_library(valvefsi_physics
   taylor_hood_space.cpp
   navier_stokes.cpp
@@ -6,6 +7,10 @@ add_library(valvefsi_physics
   flow_functionals.cpp
   solution_transfer.cpp
   body_time_integrator.cpp
+  hinged_flow.cpp
+  rigid_joint.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)
+# tinyxml (a dependency of liburdfdom-dev) gives XML syntax errors with line and column.
+target_link_libraries(valvefsi_physics PRIVATE urdfdom_iface tinyxml)

@@ -1,0 +1,237 @@
+#include "physics/rigid_joint.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace valvefsi::physics {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(12);
+  o << v;
+  return o.str();
+}
+
+// Collects urdfdom's console_bridge messages instead of printing them.
+class Capture final : public console_bridge::OutputHandler {
+ public:
+  std::string last_error;  // all error messages, joined by "; "
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) last_error += (last_error.empty() ? "" : "; ") + text;
+  }
+};
+
+struct Parsed {
+  urdf::ModelInterfaceSharedPtr model;
+  std::map<std::string, std::string> initial_attr;  // joint name → valvefsi_initial text
+};
+
+Parsed parse(const std::filesystem::path& file) {
+  const std::string f = file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in || std::filesystem::is_directory(file))
+    throw std::runtime_error(f + ": cannot open the URDF file (missing or unreadable)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+
+  Parsed p;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error())
+    throw std::runtime_error(f + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()) +
+                             ": XML syntax error: " + one_line(doc.ErrorDesc()));
+  if (const TiXmlElement* robot = doc.FirstChildElement("robot"))
+    for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+      if (const char* name = j->Attribute("name"))
+        if (const char* v = j->Attribute("valvefsi_initial")) p.initial_attr[name] = v;
+
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
+  Capture capture;
+  console_bridge::useOutputHandler(&capture);
+  try {
+    p.model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    capture.last_error = e.what();
+    p.model.reset();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!p.model)
+    throw std::runtime_error(f + ": invalid URDF: " +
+                             one_line(capture.last_error.empty() ? "urdfdom gave no reason" : capture.last_error));
+  return p;
+}
+
+// The in-plane angle ψ of a pose's rotation; throws if it turns out of the x-y plane.
+double in_plane_angle(const urdf::Rotation& r, const std::string& where) {
+  double roll, pitch, yaw;
+  r.getRPY(roll, pitch, yaw);
+  if (std::abs(roll) > kTol || std::abs(pitch) > kTol)
+    throw std::runtime_error(where + " is rotated out of the x-y plane (roll " + num(roll) + ", pitch " +
+                             num(pitch) + "; only rpy = 0 0 ψ is allowed in 2D)");
+  return yaw;
+}
+
+const char* type_name(int t) {
+  switch (t) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "unknown";
+  }
+}
+
+RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) {
+  const std::string jn = f + ": joint '" + j.name + "'";
+  RigidJoint r;
+  r.name = j.name, r.parent = j.parent_link_name, r.child = j.child_link_name;
+  if (j.type == urdf::Joint::REVOLUTE) r.type = RigidJoint::Type::Revolute;
+  else if (j.type == urdf::Joint::PRISMATIC) r.type = RigidJoint::Type::Prismatic;
+  else
+    throw std::runtime_error(jn + " is of type " + type_name(j.type) +
+                             "; only revolute and prismatic joints are supported");
+  const bool revolute = r.type == RigidJoint::Type::Revolute;
+
+  const auto root = p.model->getRoot();
+  if (!root || r.parent != root->name)
+    throw std::runtime_error(jn + ": parent link '" + r.parent + "' is not the root link '" +
+                             (root ? root->name : std::string("?")) + "' (joint origins are read in the root frame)");
+  const auto child = p.model->getLink(r.child);
+  if (!child) throw std::runtime_error(jn + ": child link '" + r.child + "' not found");
+  const std::string ln = f + ": link '" + r.child + "' (child of joint '" + j.name + "')";
+
+  // Origin and axis.
+  const auto& o = j.parent_to_joint_origin_transform;
+  const double psi = in_plane_angle(o.rotation, jn + ": origin");
+  if (std::abs(o.position.z) > kTol)
+    throw std::runtime_error(jn + ": origin z = " + num(o.position.z) + " is not in the x-y plane");
+  r.origin = {o.position.x, o.position.y};
+  const Eigen::Vector3d a(j.axis.x, j.axis.y, j.axis.z);
+  std::ostringstream axis_os;
+  axis_os.precision(12);
+  axis_os << '(' << a.x() << ' ' << a.y() << ' ' << a.z() << ')';
+  const std::string axis_text = axis_os.str();
+  if (a.norm() == 0) throw std::runtime_error(jn + ": axis " + axis_text + " is zero");
+  const Eigen::Vector3d u = a.normalized();
+  double sign = 1;
+  if (revolute) {
+    if (std::abs(u.x()) > kTol || std::abs(u.y()) > kTol)
+      throw std::runtime_error(jn + ": revolute axis " + axis_text + " is not along ±z (2D: rotation in the x-y plane)");
+    sign = u.z() > 0 ? 1 : -1;
+  } else {
+    if (std::abs(u.z()) > kTol)
+      throw std::runtime_error(jn + ": prismatic axis " + axis_text + " has a z component (2D: it must lie in the x-y plane)");
+    const Eigen::Vector2d v(u.x(), u.y());
+    r.axis = Eigen::Vector2d(std::cos(psi) * v.x() - std::sin(psi) * v.y(),
+                             std::sin(psi) * v.x() + std::cos(psi) * v.y()).normalized();
+  }
+
+  // Limits (urdfdom itself rejects a revolute/prismatic joint without <limit>).
+  if (!j.limits) throw std::runtime_error(jn + ": no <limit> (lower/upper give the stops)");
+  const double lo = j.limits->lower, hi = j.limits->upper;
+  if (!(lo <= hi))
+    throw std::runtime_error(jn + ": limit lower = " + num(lo) + " is greater than upper = " + num(hi));
+  double q0 = 0;
+  if (const auto it = p.initial_attr.find(j.name); it != p.initial_attr.end()) {
+    std::istringstream in(it->second);
+    in >> q0;
+    if (!in || !(in >> std::ws).eof() || !std::isfinite(q0))
+      throw std::runtime_error(jn + ": valvefsi_initial = '" + it->second + "' is not a number");
+  }
+  if (q0 < lo || q0 > hi)
+    throw std::runtime_error(jn + ": initial position valvefsi_initial = " + num(q0) + " is outside the limits [" +
+                             num(lo) + ", " + num(hi) + "]");
+  if (revolute) {
+    // θ = ψ + sign q.
+    r.lower = sign > 0 ? psi + lo : psi - hi;
+    r.upper = sign > 0 ? psi + hi : psi - lo;
+    r.initial = psi + sign * q0;
+  } else {
+    r.lower = lo, r.upper = hi, r.initial = q0;
+  }
+
+  // Inertial, per metre of depth, moved to the hinge.
+  if (!child->inertial) throw std::runtime_error(ln + " has no <inertial> (mass and inertia per metre of depth)");
+  const auto& in = *child->inertial;
+  in_plane_angle(in.origin.rotation, ln + ": inertial origin");
+  if (!(in.mass > 0)) throw std::runtime_error(ln + ": mass = " + num(in.mass) + " kg/m must be positive");
+  if (revolute ? !(in.izz > 0) : !(in.izz >= 0))
+    throw std::runtime_error(ln + ": inertia izz = " + num(in.izz) + " kg m^2/m must be positive");
+  const double cx = in.origin.position.x, cy = in.origin.position.y;
+  r.mass = in.mass;
+  r.inertia = in.izz + in.mass * (cx * cx + cy * cy);
+
+  // Collision box along the link's −y.
+  const urdf::Box* box = nullptr;
+  if (child->collision && child->collision->geometry)
+    box = dynamic_cast<const urdf::Box*>(child->collision->geometry.get());
+  if (!box) {
+    const bool other = child->collision && child->collision->geometry;
+    throw std::runtime_error(ln + (other ? ": collision geometry is not a <box>" : " has no <collision> box") +
+                             " (the box gives length and thickness)");
+  }
+  if (child->collision_array.size() > 1)
+    throw std::runtime_error(ln + " has " + std::to_string(child->collision_array.size()) +
+                             " <collision> elements; exactly one box is expected");
+  const auto& co = child->collision->origin;
+  const double box_psi = in_plane_angle(co.rotation, ln + ": collision origin");
+  if (std::abs(box_psi) > kTol || std::abs(co.position.x) > kTol || std::abs(co.position.z) > kTol)
+    throw std::runtime_error(ln + ": collision box must be centred on the link's y axis with no rotation (origin xyz 0 −offset 0, rpy 0 0 0)");
+  if (!(box->dim.x > 0) || !(box->dim.y > 0))
+    throw std::runtime_error(ln + ": collision box size " + num(box->dim.x) + " " + num(box->dim.y) +
+                             " must be positive (thickness along x, length along y)");
+  r.box = {box->dim.y, box->dim.x};
+  r.box_offset = -co.position.y;
+  return r;
+}
+
+void check_dim(int dim) {
+  if (dim != 2) throw std::invalid_argument("read_joints: only dim = 2 is supported, got " + std::to_string(dim));
+}
+
+}  // namespace
+
+std::vector<RigidJoint> read_joints(const std::filesystem::path& urdf, int dim) {
+  check_dim(dim);
+  const Parsed p = parse(urdf);
+  std::vector<RigidJoint> out;
+  for (const auto& [name, joint] : p.model->joints_) out.push_back(convert(urdf.string(), p, *joint));
+  return out;
+}
+
+RigidJoint read_joint(const std::filesystem::path& urdf, const std::string& joint_name, int dim) {
+  check_dim(dim);
+  const Parsed p = parse(urdf);
+  const auto joint = p.model->getJoint(joint_name);
+  if (!joint) {
+    std::string names;
+    for (const auto& [name, j] : p.model->joints_) names += (names.empty() ? "" : ", ") + name;
+    throw std::runtime_error(urdf.string() + ": no joint named '" + joint_name + "' (joints: " +
+                             (names.empty() ? "none" : names) + ")");
+  }
+  return convert(urdf.string(), p, *joint);
+}
+
+}  // namespace valvefsi::physics
