@@ -295,12 +295,12 @@ struct Straight {
   std::string summary;
 };
 
-// Run A: straight to t = 0.4 (20 steps).
+// Run A: straight to t = 0.4 (20 steps), in the running test's own folder: ctest runs
+// each test in its own process, in parallel, so a shared folder would be raced.
 const Straight& straight_run() {
   static const Straight s = [] {
     Straight r;
-    r.out = fs::path(VALVEFSI_BINARY_DIR) / "test_scratch" / "Restart.straight";
-    fs::remove_all(r.out);
+    r.out = scratch("straight");
     const Result a = run_case(kCase3, r.out, coarse_2d3(0.4));
     EXPECT_EQ(a.exit_code, 0) << a.err;
     r.history = read_history(r.out);
