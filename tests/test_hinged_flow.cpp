@@ -3,6 +3,7 @@
 // against central differences, and Newton's convergence on released-body time steps.
 
 #include "mesh/channel_cylinder.hpp"
+#include "mesh/valve_channel.hpp"
 #include "fem/newton.hpp"
 #include "physics/hinged_flow.hpp"
 
@@ -162,4 +163,111 @@ TEST(HingedFlow, NewtonConvergesQuadraticallyOnReleasedBodySteps) {
   }
   EXPECT_LE(worst, 5);
   EXPECT_GT(std::abs(now.q), 1e-6);  // the flow really turns the body
+}
+
+// The TU/e leaflet geometry (20 mm leaflet, see mesh/valve_channel.hpp) driven through a
+// small
+// prescribed swing θ(t) = θ0 + A (1 − cos ωt) in fluid at rest: the leaflet's nodes follow the
+// exact rotation, the fluid on the leaflet moves with it (slaving), and the discrete
+// angular velocity converges to the analytic one at BDF2's order.
+namespace {
+struct SwingResult {
+  double position_error = 0, slaving_error = 0, velocity_error = 0, min_quality = 1;
+};
+
+SwingResult prescribed_swing(int steps) {
+  mesh::ValveChannelGeometry g;
+  g.leaflet_length = 0.02;
+  g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
+  mesh::Mesh mesh = mesh::mesh_valve_channel(g);
+  const Vector2d hinge = mesh::valve_channel_points(g).hinge;
+  fem::BlockLayout layout;
+  physics::TaylorHoodSpace space(mesh, layout);
+  // A viscous fluid (Re ~ 30): the leaflet pumps fluid in and out of both open ends, and
+  // a do-nothing boundary with strong backflow is unstable at the TU/e viscosity; this
+  // test is about kinematics.
+  physics::NavierStokes ns(space, {1090.0, 0.1});
+  mesh::MeshMotionOptions mo;
+  mo.model = mesh::MotionModel::kElasticity;
+  mesh::MeshMotion motion(mesh, {"leaflet"}, mo);
+  physics::HingeParameters p;
+  p.hinge = hinge, p.inertia = 3.9e-6, p.reference_angle = g.theta, p.body_group = "leaflet";
+  physics::HingedFlow hinged(mesh, space, ns, motion, layout, p);
+  const int th = hinged.angle_dof(), n = layout.total();
+  std::set<int> on_body(hinged.body_nodes().begin(), hinged.body_nodes().end());
+  const double A = 0.05, omega = 2 * M_PI / 0.5, T = 0.125, dt = T / steps;
+  // Opens from the closed position and back: θ0 ≤ θ ≤ θ0 + 2A (the tip must not reach the
+  // bottom wall, so the swing stays on the opening side).
+  auto theta = [&](double t) { return g.theta + A * (1 - std::cos(omega * t)); };
+  auto theta_dot = [&](double t) { return A * omega * std::sin(omega * t); };
+
+  const std::vector<Vector2d> reference = mesh.nodes;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), xn = x, xnn = x;
+  xn[th] = xnn[th] = g.theta;
+  std::vector<Vector2d> Xn = mesh.nodes, Xnn = Xn;
+  physics::BodyState now{g.theta, theta_dot(0), 0}, before = now;
+  // θ at t = −Δt for the first BDF2 step: start exact, as the fluid does from rest.
+  auto body = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two);
+  fem::CscMatrix J = hinged.make_matrix();
+  fem::NewtonSolver newton({1e-10, 1e-14, 12});
+  SwingResult r;
+  before = {theta(-dt), theta_dot(-dt), 0};
+  hinged.move_mesh(theta(-dt));
+  Xnn = mesh.nodes;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k * dt;
+    body.start_step(dt, dt, now, before);
+    physics::TimeLevels tl;
+    tl.steady = false, tl.dt = dt, tl.time = t;
+    tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt);
+    tl.previous = &xn, tl.before_previous = &xnn;
+    fem::DirichletConditions bc;  // no slip on the walls; the angle prescribed
+    for (int node : mesh.nodes_on(mesh.tag("wall")))
+      if (!on_body.count(node)) bc.add(space.velocity(node, 0), 0.0), bc.add(space.velocity(node, 1), 0.0);
+    bc.add(th, theta(t));
+    hinged.set_dirichlet(&bc);
+    hinged.start_step(tl, &body, &Xn, &Xnn);
+    x = xn;
+    const auto rep = newton.solve(x, J, [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* Jm) {
+      hinged.assemble(v, F, Jm);
+    });
+    EXPECT_TRUE(rep.converged) << "step " << k << ": " << rep.reason;
+    hinged.move_mesh(x[th]);
+    const double c = std::cos(x[th] - g.theta), s = std::sin(x[th] - g.theta);
+    const double qdot = body.velocity(x[th]);
+    for (int node : hinged.body_nodes()) {
+      const Vector2d Xr = reference[node] - hinge;
+      const Vector2d exact = hinge + Vector2d(c * Xr[0] - s * Xr[1], s * Xr[0] + c * Xr[1]);
+      r.position_error = std::max(r.position_error, (mesh.nodes[node] - exact).norm());
+      const Vector2d lever = mesh.nodes[node] - hinge;
+      const Vector2d u(x[space.velocity(node, 0)], x[space.velocity(node, 1)]);
+      r.slaving_error = std::max(r.slaving_error, (u - qdot * Vector2d(-lever[1], lever[0])).norm());
+    }
+    r.velocity_error = std::max(r.velocity_error, std::abs(qdot - theta_dot(t)));
+    r.min_quality = std::min(r.min_quality, motion.min_quality_after([&] {
+      Eigen::VectorXd d(2 * mesh.num_nodes());
+      for (int i = 0; i < mesh.num_nodes(); ++i) d.segment<2>(2 * i) = mesh.nodes[i] - reference[i];
+      return d;
+    }()));
+    before = now, now = body.state(x[th]);
+    xnn = xn, xn = x;
+    Xnn = Xn, Xn = mesh.nodes;
+  }
+  return r;
+}
+}  // namespace
+
+TEST(HingedFlow, PrescribedSwingFollowsTheAnalyticKinematics) {
+  const SwingResult a = prescribed_swing(12), b = prescribed_swing(24);
+  const double order = std::log2(a.velocity_error / b.velocity_error);
+  std::printf("prescribed swing (0.05 rad): node position error %.1e m, slaving error %.1e m/s, "
+              "angular velocity error %.3e -> %.3e rad/s (order %.2f), min quality %.3f\n",
+              b.position_error, b.slaving_error, a.velocity_error, b.velocity_error, order, b.min_quality);
+  EXPECT_LT(b.position_error, 1e-13);
+  EXPECT_LT(b.slaving_error, 1e-12);
+  EXPECT_GE(order, 1.7);
+  // No inverted cell through the swing. Measured with this mesh and pseudo-elastic motion:
+  // 0.49 over 0 .. +0.05 rad, 0.16 over −0.05 .. +0.05 rad, an inverted cell at the hinge
+  // corner at about +0.17 rad: the ~70° swing of the valve needs remeshing.
+  EXPECT_GT(b.min_quality, 0.3);
 }
