@@ -151,10 +151,11 @@ TEST(HingedFlow, NewtonConvergesQuadraticallyOnReleasedBodySteps) {
     for (double r : rep.residual_norms) std::printf(" %.2e", r / rep.residual_norms.front());
     std::printf("\n");
     worst = std::max(worst, rep.iterations);
-    // Quadratic: the last reduction is far beyond linear (ratio of successive relative
-    // residuals squared).
+    // Superlinear: the last relative residual is below 10 × (the one before)^1.5.
     const auto& r = rep.residual_norms;
-    if (r.size() >= 3) EXPECT_LT(r[r.size() - 1] / r[0], 10 * std::pow(r[r.size() - 2] / r[0], 1.5));
+    if (r.size() >= 3) {
+      EXPECT_LT(r[r.size() - 1] / r[0], 10 * std::pow(r[r.size() - 2] / r[0], 1.5));
+    }
     before = now;
     now = body.state(x[th]);
     xnn = xn, xn = x;
