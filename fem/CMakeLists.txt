@@ -5,6 +5,7 @@ add_library(valvefsi_fem
   csc_matrix.cpp
   umfpack_lu.cpp
   newton.cpp
+  lcp_ipopt.cpp
 )
 target_include_directories(valvefsi_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen PRIVATE UMFPACK::UMFPACK valvefsi_warnings)
+target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen PRIVATE UMFPACK::UMFPACK PkgConfig::IPOPT valvefsi_warnings)

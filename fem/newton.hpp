@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +34,23 @@ struct NewtonReport {
   std::string reason;                 // why it stopped, when not converged
 };
 
+// Linear inequality constraints g(x) = G x − b ≥ 0 (opening stops, contact) with reactions
+// λ ≥ 0: the system solved is F(x) − Gᵀλ = 0, g ≥ 0, λ ≥ 0, λᵀg = 0. In every iteration
+// the complementarity problem of the linearised step is solved exactly (fem/lcp_ipopt),
+// so the step satisfies the linearised constraints; as they are linear, at convergence
+// the constraints, the complementarity and the force balance F = Gᵀλ hold exactly.
+struct InequalityConstraints {
+  std::vector<std::vector<std::pair<int, double>>> rows;  // G, one sparse row per constraint
+  Eigen::VectorXd b;
+  Eigen::VectorXd lambda;  // out: the reactions at the solution
+  int size() const { return static_cast<int>(rows.size()); }
+  double value(int i, const Eigen::VectorXd& x) const {
+    double g = -b[i];
+    for (const auto& [c, v] : rows[i]) g += v * x[c];
+    return g;
+  }
+};
+
 // Fills F (always) and J (when J != nullptr) at x.
 using AssembleFn = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J)>;
 
@@ -41,7 +59,8 @@ class NewtonSolver {
   explicit NewtonSolver(NewtonSettings settings) : settings_(settings) {}
   // Iterates from x (updated in place). Never throws for non-convergence: the report says
   // so and the caller (a time stepper) decides whether to cut the step or give up.
-  NewtonReport solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble);
+  NewtonReport solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble,
+                     InequalityConstraints* constraints = nullptr);
 
   const LuStatistics& lu_statistics() const { return lu_.statistics(); }
   // Forces a fresh Jacobian at the next solve (the operator changed, e.g. a new Δt).

@@ -3,6 +3,7 @@
 
 #include "fem/bdf.hpp"
 #include "fem/lagrange_triangle.hpp"
+#include "fem/lcp_ipopt.hpp"
 #include "fem/newton.hpp"
 #include "fem/quadrature.hpp"
 
@@ -189,4 +190,68 @@ TEST(Newton, ReportsDivergenceInsteadOfThrowing) {
   const auto rep = newton.solve(x, J, atanf);
   EXPECT_FALSE(rep.converged);
   EXPECT_FALSE(rep.reason.empty());
+}
+
+TEST(Lcp, SingleContactClosesExactly) {
+  const auto r = solve_lcp(Eigen::MatrixXd::Constant(1, 1, 2.0), Eigen::VectorXd::Constant(1, -1.0));
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_NEAR(r.lambda[0], 0.5, 1e-14);
+  EXPECT_LT(std::abs(r.gap[0]), 1e-15);
+}
+
+TEST(Lcp, UnsymmetricPairWithOneContactActive) {
+  // Both active would need λ2 = −0.2 < 0, so only the first closes: λ = (0.5, 0), gap (0, 0.25).
+  Eigen::MatrixXd W(2, 2);
+  W << 2, 1, -0.5, 1;
+  const auto r = solve_lcp(W, Eigen::Vector2d(-1, 0.5));
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_NEAR(r.lambda[0], 0.5, 1e-12);
+  EXPECT_EQ(r.lambda[1], 0.0);
+  EXPECT_LT(std::abs(r.gap[0]), 1e-14);
+  EXPECT_NEAR(r.gap[1], 0.25, 1e-12);
+  EXPECT_GT(r.ipopt_iterations, 0);  // Ipopt did the work
+  const auto open = solve_lcp(W, Eigen::Vector2d(0.1, 0.2));  // nothing in contact
+  EXPECT_EQ(open.lambda.norm(), 0.0);
+}
+
+namespace {
+// F(x) = x³ + x − c with the stop x ≤ 1: g = 1 − x ≥ 0, G = −1, b = −1.
+InequalityConstraints upper_stop() {
+  InequalityConstraints s;
+  s.rows = {{{0, -1.0}}};
+  s.b = Eigen::VectorXd::Constant(1, -1.0);
+  return s;
+}
+AssembleFn cubic(double c) {
+  return [c](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+    F.resize(1);
+    F[0] = x[0] * x[0] * x[0] + x[0] - c;
+    if (J) {
+      J->set_zero();
+      J->add(0, 0, 3 * x[0] * x[0] + 1);
+    }
+  };
+}
+}  // namespace
+
+TEST(ConstrainedNewton, RestsOnTheStopWithTheBalancingReaction) {
+  CscMatrix J = CscMatrix::from_couplings(1, {});
+  NewtonSolver newton({1e-14, 1e-14, 20});
+  auto stop = upper_stop();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+  const auto rep = newton.solve(x, J, cubic(5.0), &stop);  // free root 1.516 is beyond the stop
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  EXPECT_LT(std::abs(x[0] - 1.0), 1e-15);
+  EXPECT_NEAR(stop.lambda[0], 3.0, 1e-12);  // F(1) + λ = 0 → λ = −(1 + 1 − 5)
+}
+
+TEST(ConstrainedNewton, LeavesTheStopWhenTheLoadReverses) {
+  CscMatrix J = CscMatrix::from_couplings(1, {});
+  NewtonSolver newton({1e-14, 1e-14, 20});
+  auto stop = upper_stop();
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 1.0);  // starting on the stop
+  const auto rep = newton.solve(x, J, cubic(1.0), &stop);  // free root 0.682 < 1
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  EXPECT_EQ(stop.lambda[0], 0.0);
+  EXPECT_NEAR(x[0] * x[0] * x[0] + x[0], 1.0, 1e-14);
 }

@@ -272,3 +272,41 @@ TEST(HingedFlow, PrescribedSwingFollowsTheAnalyticKinematics) {
   // corner at about +0.17 rad: the ~70° swing of the valve needs remeshing.
   EXPECT_GT(b.min_quality, 0.3);
 }
+
+// Opening stops as inequality constraints solved inside the Newton step: steady channel
+// flow pushes the hinged disc downstream, against its upper stop (stops at ±0.02 rad, as a
+// valve's URDF limits), where it must rest exactly, with a contact moment equal to the
+// fluid's moment about the hinge. The flow is first solved with the disc held at θ = 0.
+TEST(HingedFlow, SteadyFlowHoldsTheBodyOnItsUpperStop) {
+  Pendulum P;
+  const int n = P.layout.total(), th = P.hinged->angle_dof();
+  const double lower = -0.02, upper = 0.02;
+  P.hinged->start_step(physics::TimeLevels{}, nullptr, nullptr, nullptr);  // steady: I θ̈ absent
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  P.bc.set_values(x);
+  fem::CscMatrix J = P.hinged->make_matrix();
+  fem::NewtonSolver newton({1e-12, 1e-14, 20});
+  auto assemble = [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* Jm) { P.hinged->assemble(v, F, Jm); };
+  fem::DirichletConditions held = P.bc;
+  held.add(th, 0.0);
+  P.hinged->set_dirichlet(&held);
+  ASSERT_TRUE(newton.solve(x, J, assemble).converged);
+  const double moment_held = P.hinged->fluid_moment(x);
+  P.hinged->set_dirichlet(&P.bc);
+
+  fem::InequalityConstraints stops;  // g = θ − lower ≥ 0, g = upper − θ ≥ 0
+  stops.rows = {{{th, 1.0}}, {{th, -1.0}}};
+  stops.b = Eigen::Vector2d(lower, -upper);
+  const auto rep = newton.solve(x, J, assemble, &stops);
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  const double moment = P.hinged->fluid_moment(x);
+  std::printf("held at 0: fluid moment %.6e; on the stop: theta - upper = %.2e rad, contact moment %.10e, "
+              "fluid moment %.10e N m/m, %d Newton iterations\n",
+              moment_held, x[th] - upper, stops.lambda[1], moment, rep.iterations);
+  EXPECT_GT(moment_held, 0.0);  // the flow turns the disc towards +θ
+  EXPECT_LT(std::abs(x[th] - upper), 1e-9);
+  EXPECT_EQ(stops.lambda[0], 0.0);  // the lower stop carries nothing
+  EXPECT_GT(stops.lambda[1], 0.0);
+  EXPECT_NEAR(stops.lambda[1], moment, 1e-6 * std::abs(moment));
+  EXPECT_LE(rep.iterations, 8);
+}

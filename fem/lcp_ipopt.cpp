@@ -1,0 +1,141 @@
+#include "fem/lcp_ipopt.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+namespace valvefsi::fem {
+namespace {
+
+using namespace Ipopt;
+
+// min λᵀ(ĝ + Wλ)  s.t.  λ ≥ 0,  ĝ + Wλ ≥ 0   (dense: m is the number of contacts).
+class ComplementarityNlp : public TNLP {
+ public:
+  ComplementarityNlp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g) : W_(W), g_(g), m_(int(g.size())) {}
+  Eigen::VectorXd lambda;
+  bool ok = false;
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = m_, m = m_, nnz_jac = m_ * m_, nnz_h = m_ * (m_ + 1) / 2, style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    for (Index i = 0; i < n; ++i) xl[i] = 0, xu[i] = 2e19;
+    for (Index i = 0; i < m; ++i) gl[i] = 0, gu[i] = 2e19;
+    return true;
+  }
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    // Start from the diagonal estimate λ_i = max(0, −ĝ_i / W_ii); Ipopt pushes it inside.
+    for (Index i = 0; i < n; ++i) x[i] = std::max(0.0, -g_[i] / std::max(W_(i, i), 1e-300));
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    const Eigen::Map<const Eigen::VectorXd> l(x, m_);
+    f = l.dot(g_ + W_ * l);
+    return true;
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* gf) override {
+    const Eigen::Map<const Eigen::VectorXd> l(x, m_);
+    Eigen::Map<Eigen::VectorXd>(gf, m_) = g_ + (W_ + W_.transpose()) * l;
+    return true;
+  }
+  bool eval_g(Index, const Number* x, bool, Index, Number* c) override {
+    const Eigen::Map<const Eigen::VectorXd> l(x, m_);
+    Eigen::Map<Eigen::VectorXd>(c, m_) = g_ + W_ * l;
+    return true;
+  }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index* r, Index* c, Number* v) override {
+    int k = 0;
+    for (int i = 0; i < m_; ++i)
+      for (int j = 0; j < m_; ++j, ++k) {
+        if (v) v[k] = W_(i, j);
+        else r[k] = i, c[k] = j;
+      }
+    return true;
+  }
+  bool eval_h(Index, const Number*, bool, Number s, Index, const Number*, bool, Index, Index* r, Index* c,
+              Number* v) override {
+    int k = 0;
+    for (int i = 0; i < m_; ++i)
+      for (int j = 0; j <= i; ++j, ++k) {
+        if (v) v[k] = s * (W_(i, j) + W_(j, i));
+        else r[k] = i, c[k] = j;
+      }
+    return true;
+  }
+  void finalize_solution(SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number, const IpoptData*, IpoptCalculatedQuantities*) override {
+    lambda = Eigen::Map<const Eigen::VectorXd>(x, m_);
+    ok = status == SUCCESS || status == STOP_AT_ACCEPTABLE_POINT;
+  }
+
+ private:
+  Eigen::MatrixXd W_;
+  Eigen::VectorXd g_;
+  int m_;
+};
+
+}  // namespace
+
+LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
+  LcpResult r;
+  const int m = static_cast<int>(g_hat.size());
+  r.lambda = Eigen::VectorXd::Zero(m);
+  r.gap = g_hat;
+  if (m == 0 || (g_hat.array() >= 0).all()) {  // nothing in contact: λ = 0 is the solution
+    r.solved = true;
+    return r;
+  }
+  SmartPtr<ComplementarityNlp> nlp = new ComplementarityNlp(W, g_hat);
+  SmartPtr<IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetNumericValue("tol", 1e-12);
+  app->Options()->SetIntegerValue("max_iter", 200);
+  if (app->Initialize() != Solve_Succeeded) {
+    r.message = "Ipopt failed to initialise";
+    return r;
+  }
+  const ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+  if (IsValid(app->Statistics())) r.ipopt_iterations = app->Statistics()->IterationCount();
+  if (!nlp->ok) {
+    r.message = "Ipopt did not solve the contact problem (status " + std::to_string(int(st)) + ")";
+    return r;
+  }
+  // Polish on the active set: contacts with a force well above Ipopt's tolerance, or
+  // with a closed gap.
+  const double scale = std::max(1.0, nlp->lambda.cwiseAbs().maxCoeff());
+  std::vector<int> active;
+  for (int i = 0; i < m; ++i)
+    if (nlp->lambda[i] > 1e-9 * scale) active.push_back(i);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+  if (!active.empty()) {
+    const int a = static_cast<int>(active.size());
+    Eigen::MatrixXd Waa(a, a);
+    Eigen::VectorXd ga(a);
+    for (int i = 0; i < a; ++i) {
+      ga[i] = g_hat[active[i]];
+      for (int j = 0; j < a; ++j) Waa(i, j) = W(active[i], active[j]);
+    }
+    const Eigen::VectorXd la = Waa.fullPivLu().solve(-ga);
+    for (int i = 0; i < a; ++i) lambda[active[i]] = la[i];
+  }
+  const Eigen::VectorXd gap = g_hat + W * lambda;
+  const double gtol = 1e-12 * std::max(1.0, g_hat.cwiseAbs().maxCoeff());
+  if ((lambda.array() >= 0).all() && (gap.array() >= -gtol).all()) {
+    r.lambda = lambda;
+    r.gap = gap;
+  } else {  // the polish changed the active set: keep Ipopt's answer
+    r.lambda = nlp->lambda.cwiseMax(0.0);
+    r.gap = g_hat + W * r.lambda;
+  }
+  r.solved = true;
+  return r;
+}
+
+}  // namespace valvefsi::fem

@@ -1,0 +1,28 @@
+#pragma once
+// The small linear complementarity problem of contact and stops inside a Newton step:
+//   find λ ≥ 0 with  ĝ + W λ ≥ 0  and  λᵀ (ĝ + W λ) = 0,
+// where ĝ are the gaps the unconstrained step would leave and W = G J⁻¹ Gᵀ maps contact
+// forces to gap changes. W is not symmetric in general (the fluid Jacobian is not), so
+// this is posed as a complementarity problem, not a symmetric QP: Ipopt (C++ TNLP, exact
+// derivatives) minimises the complementarity product λᵀ(ĝ + Wλ) ≥ 0 over the feasible
+// set, whose minimum 0 is attained exactly at the LCP's solutions. The result is then
+// polished on its active set A (solve W_AA λ_A = −ĝ_A exactly), so active gaps close to
+// round-off rather than to Ipopt's tolerance.
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace valvefsi::fem {
+
+struct LcpResult {
+  bool solved = false;
+  Eigen::VectorXd lambda;     // contact forces/moments, ≥ 0
+  Eigen::VectorXd gap;        // ĝ + W λ, ≥ 0
+  int ipopt_iterations = 0;
+  std::string message;        // why not solved
+};
+
+LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat);
+
+}  // namespace valvefsi::fem
