@@ -8,6 +8,7 @@ add_library(valvefsi_physics
   solution_transfer.cpp
   body_time_integrator.cpp
   hinged_flow.cpp
+  hinged_discretisation.cpp
   rigid_joint.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})

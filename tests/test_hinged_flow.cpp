@@ -5,6 +5,7 @@
 #include "mesh/channel_cylinder.hpp"
 #include "mesh/valve_channel.hpp"
 #include "fem/newton.hpp"
+#include "physics/hinged_discretisation.hpp"
 #include "physics/hinged_flow.hpp"
 
 #include <gtest/gtest.h>
@@ -309,4 +310,96 @@ TEST(HingedFlow, SteadyFlowHoldsTheBodyOnItsUpperStop) {
   EXPECT_GT(stops.lambda[1], 0.0);
   EXPECT_NEAR(stops.lambda[1], moment, 1e-6 * std::abs(moment));
   EXPECT_LE(rep.iterations, 8);
+}
+
+// The full opening swing of the valve, 0.384 → 1.584 rad (69°) and back, prescribed, with
+// the mesh regenerated whenever its quality at the next angle would fall below 0.3: no
+// inverted cell, the leaflet kinematics exact through every remesh.
+TEST(HingedFlow, FullSwingWithRemeshingKeepsTheKinematicsExact) {
+  mesh::ValveChannelGeometry g;
+  g.leaflet_length = 0.02;
+  g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
+  physics::HingedSetup setup;
+  setup.mesh_at = [g](double theta) {
+    mesh::ValveChannelGeometry gg = g;
+    gg.theta = theta;
+    return mesh::mesh_valve_channel(gg);
+  };
+  setup.fluid = {1090.0, 0.1};  // viscous, as in the small swing above
+  setup.motion.model = mesh::MotionModel::kElasticity;
+  setup.hinge.hinge = mesh::valve_channel_points(g).hinge;
+  setup.hinge.inertia = 3.9e-6;
+  setup.hinge.body_group = "leaflet";
+  setup.no_slip_groups = {"wall"};
+  const double A = 0.6, omega = 2 * M_PI / 0.5, T = 0.5;
+  const int steps = 100;
+  const double dt = T / steps;
+  auto theta = [&](double t) { return g.theta + A * (1 - std::cos(omega * t)); };
+  auto theta_dot = [&](double t) { return A * omega * std::sin(omega * t); };
+
+  auto disc = std::make_unique<physics::HingedDiscretisation>(setup, theta(0));
+  Eigen::VectorXd xn = Eigen::VectorXd::Zero(disc->size()), xnn = xn, x;
+  xn[disc->hinged().angle_dof()] = theta(0), xnn[disc->hinged().angle_dof()] = theta(-dt);
+  physics::BodyState now{theta(0), 0, 0}, before{theta(-dt), theta_dot(-dt), 0};
+  auto body = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two);
+  fem::NewtonSolver newton({1e-10, 1e-14, 12});
+  int remeshes = 0, worst_its = 0;
+  double position_error = 0, slaving_error = 0, velocity_error = 0, min_quality = 1;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k * dt;
+    const double q = disc->quality_at(theta(t));
+    if (q < 0.3) {
+      auto fresh = std::make_unique<physics::HingedDiscretisation>(setup, now.q);
+      physics::TransferReport tr;
+      Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn, now.q, &tr);
+      Eigen::VectorXd xnn2 = fresh->transfer_from(*disc, xnn, before.q);
+      std::printf("remesh at t = %.3f s, theta = %.3f rad: quality %.3f -> %.3f, %d -> %d nodes, %d nodes outside\n",
+                  t - dt, now.q, q, fresh->quality_at(theta(t)), disc->mesh().num_nodes(), fresh->mesh().num_nodes(),
+                  tr.outside);
+      disc = std::move(fresh), xn = xn2, xnn = xnn2;
+      ++remeshes;
+    }
+    min_quality = std::min(min_quality, disc->quality_at(theta(t)));
+    const int th = disc->hinged().angle_dof();
+    const auto Xn = disc->positions_at(now.q, now.q), Xnn = disc->positions_at(before.q, now.q);
+    body.start_step(dt, dt, now, before);
+    physics::TimeLevels tl;
+    tl.steady = false, tl.dt = dt, tl.time = t;
+    tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt);
+    tl.previous = &xn, tl.before_previous = &xnn;
+    fem::DirichletConditions bc = disc->walls();
+    bc.add(th, theta(t));
+    disc->hinged().set_dirichlet(&bc);
+    disc->hinged().start_step(tl, &body, &Xn, &Xnn);
+    x = xn;
+    const auto rep = newton.solve(x, disc->matrix(), [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* Jm) {
+      disc->hinged().assemble(v, F, Jm);
+    });
+    ASSERT_TRUE(rep.converged) << "step " << k << ": " << rep.reason;
+    worst_its = std::max(worst_its, rep.iterations);
+    disc->hinged().move_mesh(x[th]);
+    const double rot = x[th] - disc->reference_angle(), c = std::cos(rot), s = std::sin(rot);
+    const double qdot = body.velocity(x[th]);
+    const auto& ref = disc->motion().reference().nodes;
+    for (int node : disc->hinged().body_nodes()) {
+      const Vector2d r0 = ref[node] - setup.hinge.hinge;
+      const Vector2d exact = setup.hinge.hinge + Vector2d(c * r0[0] - s * r0[1], s * r0[0] + c * r0[1]);
+      position_error = std::max(position_error, (disc->mesh().nodes[node] - exact).norm());
+      const Vector2d lever = disc->mesh().nodes[node] - setup.hinge.hinge;
+      const Vector2d u(x[disc->space().velocity(node, 0)], x[disc->space().velocity(node, 1)]);
+      slaving_error = std::max(slaving_error, (u - qdot * Vector2d(-lever[1], lever[0])).norm());
+    }
+    if (k > 2) velocity_error = std::max(velocity_error, std::abs(qdot - theta_dot(t)));
+    before = now, now = body.state(x[th]);
+    xnn = xn, xn = x;
+  }
+  std::printf("full swing: %d remeshes, min quality %.3f, worst %d Newton iterations, position error %.1e m, "
+              "slaving error %.1e m/s, max |theta_dot - exact| %.3e rad/s (peak %.3f)\n",
+              remeshes, min_quality, worst_its, position_error, slaving_error, velocity_error, A * omega);
+  EXPECT_GE(remeshes, 2);
+  EXPECT_GT(min_quality, 0.3);
+  EXPECT_LT(position_error, 1e-13);
+  EXPECT_LT(slaving_error, 1e-12);
+  EXPECT_LT(velocity_error, 0.02 * A * omega);  // BDF2 with 100 steps per period
+  EXPECT_LE(worst_its, 8);
 }
