@@ -1,1 +1,2 @@
 valvefsi_test(test_shedding_statistics SOURCES test_shedding_statistics.cpp LIBS valvefsi_app LABELS unit)
+valvefsi_test(test_hinged_run SOURCES test_hinged_run.cpp LIBS valvefsi_app LABELS verification)

@@ -1,0 +1,65 @@
+// The hinged-leaflet time loop end to end: a free leaflet in the valve channel, opened by
+// a ramped inflow until it rests on its upper stop — monolithic Newton with the stops
+// inside it, remeshing on the way, history written as it goes.
+
+#include "apps/hinged_run.hpp"
+#include "mesh/valve_channel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace valvefsi;
+
+TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
+  mesh::ValveChannelGeometry g;
+  g.leaflet_length = 0.02;
+  g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
+  app::HingedRunParameters p;
+  p.setup.mesh_at = [g](double theta) {
+    mesh::ValveChannelGeometry gg = g;
+    gg.theta = theta;
+    return mesh::mesh_valve_channel(gg);
+  };
+  // A viscous fluid and a light leaflet keep this short; the TU/e parameters are in the
+  // validation run.
+  p.setup.fluid = {1090.0, 0.02};
+  p.setup.motion.model = mesh::MotionModel::kElasticity;
+  p.setup.hinge.hinge = mesh::valve_channel_points(g).hinge;
+  p.setup.hinge.inertia = 3.9e-6;
+  p.setup.hinge.body_group = "leaflet";
+  p.setup.no_slip_groups = {"wall"};
+  p.inflow = [](double t) { return 0.2 * std::min(1.0, t / 0.05); };
+  p.dt = 2.5e-3, p.end = 0.2;
+  p.initial_angle = g.theta, p.lower = g.theta, p.upper = 1.0;
+  p.out = std::filesystem::path(VALVEFSI_BINARY_DIR) / "test_scratch" / "HingedRun.opens";
+  const auto r = app::run_hinged(p);
+  std::printf("free leaflet: %d steps, theta max %.6f rad at t = %.4f s (stop %.3f), %d remeshes, %d steps on a stop, "
+              "worst %d Newton iterations, %ld factorizations, %.1f s\n",
+              r.steps, r.theta_max, r.t_theta_max, p.upper, r.remeshes, r.stop_active_steps, r.worst_iterations,
+              r.factorizations, r.wall_seconds);
+  EXPECT_EQ(r.steps, 80);
+  EXPECT_GT(r.remeshes, 0);
+  EXPECT_LE(r.worst_iterations, 8);
+  EXPECT_GE(r.theta_min, p.lower - 1e-9);
+  EXPECT_LE(r.theta_max, p.upper + 1e-9);
+  EXPECT_NEAR(r.theta.back(), p.upper, 1e-9);  // resting on the stop at the end
+  EXPECT_GT(r.stop_active_steps, 0);
+  // history.csv: a header and one row per step
+  std::ifstream h(p.out / "history.csv");
+  int lines = 0;
+  std::string last;
+  for (std::string line; std::getline(h, line);) ++lines, last = line;
+  EXPECT_EQ(lines, r.steps + 1);
+  // At rest on the upper stop, its moment balances the fluid's: columns fluid_moment (9)
+  // and stop_moment (10; lower minus upper reaction).
+  std::vector<double> v;
+  std::stringstream ss(last);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 13u);
+  std::printf("at rest on the stop: fluid moment %.10e, stop moment %.10e N m/m\n", v[9], v[10]);
+  EXPECT_GT(v[9], 0.0);
+  EXPECT_NEAR(-v[10], v[9], 1e-6 * std::abs(v[9]));
+}
