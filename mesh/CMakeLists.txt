@@ -7,6 +7,7 @@ add_library(valvefsi_mesh
   valve_channel.cpp
   quality.cpp
   point_locator.cpp
+  measure.cpp
   mesh_motion.cpp
 )
 target_include_directories(valvefsi_mesh PUBLIC ${PROJECT_SOURCE_DIR})

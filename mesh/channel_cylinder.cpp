@@ -72,27 +72,6 @@ void build_geometry(const ChannelCylinderGeometry& g, std::vector<int>& cylinder
   cylinder_curves = curves[kCylinder];
 }
 
-// Gmsh options are global; restore them so a caller's enclosing session is unaffected.
-class ScopedOption {
- public:
-  ScopedOption(const std::string& name, double value) : name_(name) {
-    gmsh::option::getNumber(name_, old_);
-    gmsh::option::setNumber(name_, value);
-  }
-  ~ScopedOption() {
-    try {
-      gmsh::option::setNumber(name_, old_);
-    } catch (...) {  // destructor: nothing to do
-    }
-  }
-  ScopedOption(const ScopedOption&) = delete;
-  ScopedOption& operator=(const ScopedOption&) = delete;
-
- private:
-  std::string name_;
-  double old_ = 0;
-};
-
 // Background size: min(threshold on the distance to the cylinder, wake box).
 void set_size_fields(const ChannelCylinderGeometry& g, const std::vector<int>& cylinder) {
   namespace field = gmsh::model::mesh::field;

@@ -78,4 +78,16 @@ std::string gmsh_error_message() {
   return logged.empty() ? "unknown Gmsh error" : one_line(logged);
 }
 
+ScopedOption::ScopedOption(const std::string& name, double value) : name_(name) {
+  gmsh::option::getNumber(name_, old_);
+  gmsh::option::setNumber(name_, value);
+}
+
+ScopedOption::~ScopedOption() {
+  try {
+    gmsh::option::setNumber(name_, old_);
+  } catch (...) {  // a destructor must not throw; the option stays as it was set
+  }
+}
+
 }  // namespace valvefsi::mesh

@@ -18,6 +18,20 @@ class GmshSession {
   GmshSession& operator=(const GmshSession&) = delete;
 };
 
+// Sets a Gmsh option for a scope and restores its old value afterwards: options are
+// global, so a mesher must not leave them changed for the caller's later meshes.
+class ScopedOption {
+ public:
+  ScopedOption(const std::string& name, double value);
+  ~ScopedOption();
+  ScopedOption(const ScopedOption&) = delete;
+  ScopedOption& operator=(const ScopedOption&) = delete;
+
+ private:
+  std::string name_;
+  double old_ = 0;
+};
+
 // A fresh, current Gmsh model that is removed again when the scope ends, also on errors,
 // so a failed read never leaks half a model into the next operation. Needs a live session.
 class GmshModel {

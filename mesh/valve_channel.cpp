@@ -186,27 +186,6 @@ void validate(const ValveChannelGeometry& g, const Gap& gap) {
   }
 }
 
-// Gmsh options are global; restore them so a caller's enclosing session is unaffected.
-class ScopedOption {
- public:
-  ScopedOption(const std::string& name, double value) : name_(name) {
-    gmsh::option::getNumber(name_, old_);
-    gmsh::option::setNumber(name_, value);
-  }
-  ~ScopedOption() {
-    try {
-      gmsh::option::setNumber(name_, old_);
-    } catch (...) {  // destructor: nothing to do
-    }
-  }
-  ScopedOption(const ScopedOption&) = delete;
-  ScopedOption& operator=(const ScopedOption&) = delete;
-
- private:
-  std::string name_;
-  double old_ = 0;
-};
-
 // Signed distance to the leaflet solid (rectangle fused with the root disc).
 double leaflet_sdf(const ValveChannelGeometry& g, const Vector2d& H, const Vector2d& x) {
   const Vector2d d = leaflet_dir(g.theta), n = leaflet_normal(g.theta);

@@ -4,6 +4,7 @@
 #include "mesh/channel_cylinder.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
+#include "mesh/measure.hpp"
 #include "mesh/quality.hpp"
 
 #include <gtest/gtest.h>
@@ -32,43 +33,11 @@ const double kExactArea = 2.2 * 0.41 - kPi * 0.05 * 0.05;
 
 double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Area with the exact isoparametric Jacobian: det J of a P2 map is quadratic, so the
-// 3-point degree-2 rule integrates it exactly.
-double p2_area(const Mesh& m) {
-  const double q[3][2] = {{1. / 6, 1. / 6}, {2. / 3, 1. / 6}, {1. / 6, 2. / 3}};
-  double a = 0;
-  for (int c = 0; c < m.num_cells(); ++c) {
-    const auto x = cell_nodes(m, c);
-    for (const auto& p : q) a += p2_jacobian_det(x, p[0], p[1]) / 6;
-  }
-  return a;
-}
-
 double vertex_area(const Mesh& m) {
   double a = 0;
   for (const auto& c : m.cells)
     a += 0.5 * cross(m.nodes[c[1]] - m.nodes[c[0]], m.nodes[c[2]] - m.nodes[c[0]]);
   return a;
-}
-
-// Length of a group along the quadratic edge x(s) = v0 (1-s)(1-2s) + v1 s(2s-1) + m 4s(1-s).
-double p2_length(const Mesh& m, int tag) {
-  // 5-point Gauss-Legendre on [0,1]: |x'(s)| is smooth and nearly constant on each edge.
-  const double gs[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415,
-                        0.9530899229693320};
-  const double gw[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444,
-                        0.2393143352496832, 0.1184634425280945};
-  double len = 0;
-  for (std::size_t f = 0; f < m.facets.size(); ++f) {
-    if (m.facet_group[f] != tag) continue;
-    const Vector2d &v0 = m.nodes[m.facets[f][0]], &v1 = m.nodes[m.facets[f][1]],
-                   &mid = m.nodes[m.facets[f][2]];
-    for (int k = 0; k < 5; ++k) {
-      const double s = gs[k];
-      len += gw[k] * ((4 * s - 3) * v0 + (4 * s - 1) * v1 + (4 - 8 * s) * mid).norm();
-    }
-  }
-  return len;
 }
 
 double dist_to_center(const Mesh& m, int node) {
