@@ -115,14 +115,7 @@ Mesh mesh_channel_cylinder(const ChannelCylinderGeometry& g) {
     std::vector<int> cylinder;
     build_geometry(g, cylinder);
     set_size_fields(g, cylinder);
-    // Only the fields set sizes: no point sizes, no curvature sizes, no boundary extension.
-    ScopedOption from_points("Mesh.MeshSizeFromPoints", 0);
-    ScopedOption from_curvature("Mesh.MeshSizeFromCurvature", 0);
-    ScopedOption extend("Mesh.MeshSizeExtendFromBoundary", 0);
-    ScopedOption algorithm("Mesh.Algorithm", 6);  // Frontal-Delaunay: well-shaped triangles
-    gmsh::model::mesh::generate(2);
-    // Order 2 on the OCC geometry puts mid nodes on the true curves: curved elements.
-    gmsh::model::mesh::setOrder(2);
+    generate_curved_triangles_from_fields();
   } catch (const std::runtime_error&) {
     throw;
   } catch (...) {

@@ -90,4 +90,13 @@ ScopedOption::~ScopedOption() {
   }
 }
 
+void generate_curved_triangles_from_fields() {
+  ScopedOption from_points("Mesh.MeshSizeFromPoints", 0);
+  ScopedOption from_curvature("Mesh.MeshSizeFromCurvature", 0);
+  ScopedOption extend("Mesh.MeshSizeExtendFromBoundary", 0);
+  ScopedOption algorithm("Mesh.Algorithm", 6);  // Frontal-Delaunay: well-shaped triangles
+  gmsh::model::mesh::generate(2);
+  gmsh::model::mesh::setOrder(2);
+}
+
 }  // namespace valvefsi::mesh

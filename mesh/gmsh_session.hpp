@@ -32,6 +32,11 @@ class ScopedOption {
   double old_ = 0;
 };
 
+// Meshes the current model's surfaces with the background size field alone (no point,
+// curvature or boundary-extension sizes; Frontal-Delaunay), then raises the mesh to order
+// 2, which on OCC geometry puts the mid nodes on the true curves: curved elements.
+void generate_curved_triangles_from_fields();
+
 // A fresh, current Gmsh model that is removed again when the scope ends, also on errors,
 // so a failed read never leaks half a model into the next operation. Needs a live session.
 class GmshModel {

@@ -352,13 +352,7 @@ Mesh mesh_valve_channel(const ValveChannelGeometry& g) {
   try {
     const Curves curves = build_geometry(g, L);
     set_size_fields(g, L, curves, gap.value);
-    ScopedOption from_points("Mesh.MeshSizeFromPoints", 0);
-    ScopedOption from_curvature("Mesh.MeshSizeFromCurvature", 0);
-    ScopedOption extend("Mesh.MeshSizeExtendFromBoundary", 0);
-    ScopedOption algorithm("Mesh.Algorithm", 6);  // Frontal-Delaunay: well-shaped triangles
-    gmsh::model::mesh::generate(2);
-    // Order 2 on the OCC geometry puts mid nodes on the true curves: curved elements.
-    gmsh::model::mesh::setOrder(2);
+    generate_curved_triangles_from_fields();
   } catch (const std::runtime_error&) {
     throw;
   } catch (...) {

@@ -4,6 +4,7 @@
 // fluid.
 
 #include "support/flow_problem.hpp"
+#include "support/polynomial_flow.hpp"
 #include "support/square_mesh.hpp"
 #include "physics/field_errors.hpp"
 
@@ -106,25 +107,17 @@ TEST(Ale, UniformFlowStaysUniformOnAMovingMesh) {
 // P2/P1 space at every instant, so only the time discretisation (of the fluid and of the
 // mesh velocity, by the same formula) produces error.
 namespace {
-double g(double t) { return 1 + std::sin(2 * t); }
-double dg(double t) { return 2 * std::cos(2 * t); }
+using Poly = testsupport::PolynomialFlow;
 
 double moving_mesh_error(fem::BdfOrder scheme, int steps) {
   const physics::FluidProperties fluid{1.0, 0.1};
   const double T = 1.0, dt = T / steps;
   testsupport::FlowProblem fp(testsupport::rectangle_mesh(3, 3), fluid);
   MeshMotion motion(fp.mesh);
-  auto U = [](const Vector2d& x) { return Vector2d(x[1] * x[1], x[0] * x[0]); };
-  auto P = [](const Vector2d& x) { return x[0] + x[1]; };
-  auto gradU = [](const Vector2d& x) {
-    Matrix2d G;
-    G << 0, 2 * x[1], 2 * x[0], 0;
-    return G;
-  };
-  fp.ns.set_body_force([&](const Vector2d& x, double t) -> Vector2d {
-    return fluid.density * dg(t) * U(x) + fluid.density * g(t) * g(t) * gradU(x) * U(x) -
-           fluid.viscosity * g(t) * Vector2d(2, 2) + g(t) * Vector2d(1, 1);
-  });
+  auto U = Poly::U;
+  auto P = Poly::P;
+  auto g = Poly::g;
+  fp.ns.set_body_force([&](const Vector2d& x, double t) -> Vector2d { return Poly::force(fluid, x, t); });
   const int n = fp.layout.total();
   Eigen::VectorXd x(n), xn(n), xnn(n), w;
   auto exact_state = [&](double t, Eigen::VectorXd& v) {
@@ -159,10 +152,7 @@ double moving_mesh_error(fem::BdfOrder scheme, int steps) {
     EXPECT_TRUE(rep.converged) << rep.reason;
     xnn = xn, xn = x;
   }
-  const auto e = physics::flow_errors(
-      fp.space, x,
-      {[&](const Vector2d& p) { return Vector2d(g(T) * U(p)); },
-       [&](const Vector2d& p) { return Matrix2d(g(T) * gradU(p)); }, [&](const Vector2d& p) { return g(T) * P(p); }});
+  const auto e = physics::flow_errors(fp.space, x, Poly::at(T));
   return e.u_l2;
 }
 

@@ -3,6 +3,7 @@
 // backward Euler and BDF2.
 
 #include "support/flow_problem.hpp"
+#include "support/polynomial_flow.hpp"
 #include "support/square_mesh.hpp"
 #include "physics/field_errors.hpp"
 
@@ -135,25 +136,16 @@ TEST(NavierStokes, SteadyNavierStokesConvergenceOrders) {
 // Temporal order: u = g(t) (y², x²), p = g(t) (x + y) lies in the P2/P1 space, so the
 // spatial error vanishes and only the time discretisation error remains.
 namespace {
-double g(double t) { return 1 + std::sin(2 * t); }
-double dg(double t) { return 2 * std::cos(2 * t); }
+using Poly = testsupport::PolynomialFlow;
 
 double unsteady_error(fem::BdfOrder scheme, int steps) {
   const physics::FluidProperties fluid{1.0, 0.1};
   const double T = 1.0, dt = T / steps;
   testsupport::FlowProblem fp(testsupport::rectangle_mesh(3, 3), fluid);
-  auto U = [](const Vector2d& x) { return Vector2d(x[1] * x[1], x[0] * x[0]); };
-  auto P = [](const Vector2d& x) { return x[0] + x[1]; };
-  auto gradU = [](const Vector2d& x) {
-    Matrix2d G;
-    G << 0, 2 * x[1], 2 * x[0], 0;
-    return G;
-  };
-  // f = ρ g' U + ρ g² (∇U) U − μ g ΔU + g ∇P, with ΔU = (2, 2).
-  fp.ns.set_body_force([&](const Vector2d& x, double t) -> Vector2d {
-    return fluid.density * dg(t) * U(x) + fluid.density * g(t) * g(t) * gradU(x) * U(x) -
-           fluid.viscosity * g(t) * Vector2d(2, 2) + g(t) * Vector2d(1, 1);
-  });
+  auto U = Poly::U;
+  auto P = Poly::P;
+  auto g = Poly::g;
+  fp.ns.set_body_force([&](const Vector2d& x, double t) -> Vector2d { return Poly::force(fluid, x, t); });
   const int n = fp.layout.total();
   Eigen::VectorXd x(n), xn(n), xnn(n);
   auto exact_state = [&](double t, Eigen::VectorXd& v) {
@@ -187,10 +179,7 @@ double unsteady_error(fem::BdfOrder scheme, int steps) {
     xn = x;
   }
   const double t = T;
-  const auto e = physics::flow_errors(
-      fp.space, x,
-      {[&](const Vector2d& p) { return Vector2d(g(t) * U(p)); },
-       [&](const Vector2d& p) { return Matrix2d(g(t) * gradU(p)); }, [&](const Vector2d& p) { return g(t) * P(p); }});
+  const auto e = physics::flow_errors(fp.space, x, Poly::at(t));
   return e.u_l2;
 }
 
