@@ -19,6 +19,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
   xn[disc->hinged().angle_dof()] = xnn[disc->hinged().angle_dof()] = p.initial_angle;
   physics::BodyState now{p.initial_angle, 0, 0}, before = now;
   double dt_prev = 0, t = 0, dt = p.dt;
+  bool was_on_stop = false;
   auto body = physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
   std::unique_ptr<io::CsvHistory> history;
@@ -94,10 +95,21 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     disc->hinged().move_mesh(x[th]);
     const double moment = disc->hinged().fluid_moment(x);
     const double stop_moment = stops.lambda.size() ? stops.lambda[0] - stops.lambda[1] : 0.0;
-    if (stops.lambda.size() && stops.lambda.maxCoeff() > 0) ++res.stop_active_steps;
+    const bool on_stop = stops.lambda.size() && stops.lambda.maxCoeff() > 0;
+    if (on_stop) ++res.stop_active_steps;
     before = now, now = body.state(x[th]);
     xnn = xn, xn = x;
     dt_prev = dt, t += dt, ++res.steps;
+    if (on_stop && !was_on_stop) {
+      // Impact: inelastic (restitution 0). The body's velocity history is dropped and the
+      // next step restarts with backward Euler; BDF2's memory of the approach velocity
+      // would otherwise throw the leaflet back off the stop, step after step (chatter).
+      now.qdot = now.qddot = 0;
+      before = now;
+      dt_prev = 0;
+      ++res.impacts;
+    }
+    was_on_stop = on_stop;
     dt = std::min(p.dt, 2 * dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
     res.time.push_back(t), res.theta.push_back(now.q);

@@ -1,8 +1,9 @@
 #pragma once
 // Time loop of a flow with one rigid body on a revolute hinge (a valve leaflet), solved
 // monolithically per step: ALE Navier–Stokes + hinge angle + mesh motion in one Newton
-// iteration, the opening stops as inequality constraints inside it, remeshing when the
-// mesh quality at the next angle would fall below a threshold, step halving on failure.
+// iteration, the opening stops as inequality constraints inside it (impacts inelastic: the
+// body's velocity history is dropped on arrival), remeshing when the mesh quality at the
+// next angle would fall below a threshold, step halving on failure.
 // Writes history.csv as it goes. (The case-file front end for it is still to come; this
 // is the loop it will call.)
 
@@ -32,6 +33,7 @@ struct HingedRunParameters {
 
 struct HingedRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, stop_active_steps = 0, step_cuts = 0;
+  int impacts = 0;  // arrivals on a stop
   long factorizations = 0;
   double theta_max = -1e300, t_theta_max = 0, theta_min = 1e300, wall_seconds = 0;
   std::vector<double> time, theta;            // per accepted step

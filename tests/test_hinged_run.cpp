@@ -47,6 +47,13 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
   EXPECT_LE(r.theta_max, p.upper + 1e-9);
   EXPECT_NEAR(r.theta.back(), p.upper, 1e-9);  // resting on the stop at the end
   EXPECT_GT(r.stop_active_steps, 0);
+  // No chatter: one impact, and from the first arrival on the leaflet stays on the stop
+  // (before the inelastic impact rule, BDF2 threw it back off three times).
+  EXPECT_EQ(r.impacts, 1);
+  std::size_t first = 0;
+  while (first < r.theta.size() && std::abs(r.theta[first] - p.upper) > 1e-9) ++first;
+  ASSERT_LT(first, r.theta.size());
+  for (std::size_t k = first; k < r.theta.size(); ++k) EXPECT_NEAR(r.theta[k], p.upper, 1e-9) << "step " << k + 1;
   // history.csv: a header and one row per step
   std::ifstream h(p.out / "history.csv");
   int lines = 0;
