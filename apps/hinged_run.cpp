@@ -30,6 +30,17 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
                                         "inflow_velocity [m/s]", "theta [rad]", "theta [deg]", "theta_dot [rad/s]",
                                         "fluid_moment [N m/m]", "stop_moment [N m/m]", "remeshed", "nodes"});
   }
+  // Inlet nodes that carry the inflow (not on a wall or the body); per mesh, not per step.
+  auto free_inlet_nodes = [&p](physics::HingedDiscretisation& d) {
+    std::set<int> taken(d.hinged().body_nodes().begin(), d.hinged().body_nodes().end());
+    for (const auto& g : p.setup.no_slip_groups)
+      for (int node : d.mesh().nodes_on(d.mesh().tag(g))) taken.insert(node);
+    std::vector<int> free;
+    for (int node : d.mesh().nodes_on(d.mesh().tag(p.inlet_group)))
+      if (!taken.count(node)) free.push_back(node);
+    return free;
+  };
+  std::vector<int> inlet_nodes = free_inlet_nodes(*disc);
   while (t < p.end - 1e-12 * p.end) {
     dt = std::min(dt, p.end - t);
     // Remesh at the current angle if the mesh moved to the predicted next angle would be
@@ -40,15 +51,11 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       auto fresh = std::make_unique<physics::HingedDiscretisation>(p.setup, now.q);
       Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn, now.q), xnn2 = fresh->transfer_from(*disc, xnn, before.q);
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
+      inlet_nodes = free_inlet_nodes(*disc);
       ++res.remeshes;
       remeshed = true;
     }
     const int th = disc->hinged().angle_dof();
-    const std::set<int> body_nodes(disc->hinged().body_nodes().begin(), disc->hinged().body_nodes().end());
-    std::set<int> wall_nodes;
-    for (const auto& g : p.setup.no_slip_groups)
-      for (int node : disc->mesh().nodes_on(disc->mesh().tag(g))) wall_nodes.insert(node);
-    const auto inlet_nodes = disc->mesh().nodes_on(disc->mesh().tag(p.inlet_group));
 
     fem::NewtonReport rep;
     fem::InequalityConstraints stops;  // θ − lower ≥ 0, upper − θ ≥ 0
@@ -65,9 +72,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       tl.previous = &xn, tl.before_previous = &xnn;
       bc = disc->walls();
       const double U = p.inflow(t + dt);
-      for (int node : inlet_nodes)
-        if (!wall_nodes.count(node) && !body_nodes.count(node))
-          bc.add(disc->space().velocity(node, 0), U), bc.add(disc->space().velocity(node, 1), 0.0);
+      for (int node : inlet_nodes) bc.add(disc->space().velocity(node, 0), U), bc.add(disc->space().velocity(node, 1), 0.0);
       disc->hinged().set_dirichlet(&bc);
       disc->hinged().start_step(tl, &body, &Xn, &Xnn);
       x = xn;

@@ -107,53 +107,10 @@ TEST(Ale, UniformFlowStaysUniformOnAMovingMesh) {
 // P2/P1 space at every instant, so only the time discretisation (of the fluid and of the
 // mesh velocity, by the same formula) produces error.
 namespace {
-using Poly = testsupport::PolynomialFlow;
 
 double moving_mesh_error(fem::BdfOrder scheme, int steps) {
-  const physics::FluidProperties fluid{1.0, 0.1};
-  const double T = 1.0, dt = T / steps;
-  testsupport::FlowProblem fp(testsupport::rectangle_mesh(3, 3), fluid);
-  MeshMotion motion(fp.mesh);
-  auto U = Poly::U;
-  auto P = Poly::P;
-  auto g = Poly::g;
-  fp.ns.set_body_force([&](const Vector2d& x, double t) -> Vector2d { return Poly::force(fluid, x, t); });
-  const int n = fp.layout.total();
-  Eigen::VectorXd x(n), xn(n), xnn(n), w;
-  auto exact_state = [&](double t, Eigen::VectorXd& v) {
-    v.setZero();
-    for (int node = 0; node < fp.mesh.num_nodes(); ++node) {
-      const Vector2d pos = motion.at(node, t);
-      const Vector2d u = g(t) * U(pos);
-      v[fp.space.velocity(node, 0)] = u[0];
-      v[fp.space.velocity(node, 1)] = u[1];
-      if (fp.space.is_vertex(node)) v[fp.space.pressure(node)] = g(t) * P(pos);
-    }
-  };
-  exact_state(0, xn);
-  xnn = xn;
-  fem::NewtonSolver newton({1e-13, 1e-13, 20});
-  for (int k = 1; k <= steps; ++k) {
-    const double t = k * dt;
-    physics::TimeLevels tl;
-    tl.steady = false;
-    tl.dt = dt;
-    tl.time = t;
-    tl.bdf = fem::bdf_coefficients(k == 1 ? fem::BdfOrder::One : scheme, dt, dt);
-    tl.previous = &xn;
-    tl.before_previous = &xnn;
-    move_mesh(fp, motion, t, dt, tl.bdf, w);
-    fp.ns.set_time_levels(tl);
-    fp.ns.set_mesh_velocity(&w);
-    fp.set_dirichlet([&](const Vector2d& p) { return Vector2d(g(t) * U(p)); },
-                     [&](const Vector2d& p) { return g(t) * P(p); });
-    x = xn;
-    const auto rep = newton.solve(x, fp.J, fp.assembler());
-    EXPECT_TRUE(rep.converged) << rep.reason;
-    xnn = xn, xn = x;
-  }
-  const auto e = physics::flow_errors(fp.space, x, Poly::at(T));
-  return e.u_l2;
+  const MeshMotion motion(testsupport::rectangle_mesh(3, 3));  // the mesh the shared run uses
+  return testsupport::polynomial_flow_error(scheme, steps, [&](int i, double t) { return motion.at(i, t); });
 }
 
 void expect_order(fem::BdfOrder scheme, double min_order, const char* name) {

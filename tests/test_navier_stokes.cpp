@@ -136,56 +136,9 @@ TEST(NavierStokes, SteadyNavierStokesConvergenceOrders) {
 // Temporal order: u = g(t) (y², x²), p = g(t) (x + y) lies in the P2/P1 space, so the
 // spatial error vanishes and only the time discretisation error remains.
 namespace {
-using Poly = testsupport::PolynomialFlow;
-
-double unsteady_error(fem::BdfOrder scheme, int steps) {
-  const physics::FluidProperties fluid{1.0, 0.1};
-  const double T = 1.0, dt = T / steps;
-  testsupport::FlowProblem fp(testsupport::rectangle_mesh(3, 3), fluid);
-  auto U = Poly::U;
-  auto P = Poly::P;
-  auto g = Poly::g;
-  fp.ns.set_body_force([&](const Vector2d& x, double t) -> Vector2d { return Poly::force(fluid, x, t); });
-  const int n = fp.layout.total();
-  Eigen::VectorXd x(n), xn(n), xnn(n);
-  auto exact_state = [&](double t, Eigen::VectorXd& v) {
-    v.setZero();
-    for (int node = 0; node < fp.mesh.num_nodes(); ++node) {
-      const Vector2d u = g(t) * U(fp.mesh.nodes[node]);
-      v[fp.space.velocity(node, 0)] = u[0];
-      v[fp.space.velocity(node, 1)] = u[1];
-      if (fp.space.is_vertex(node)) v[fp.space.pressure(node)] = g(t) * P(fp.mesh.nodes[node]);
-    }
-  };
-  exact_state(0, xn);
-  xnn = xn;
-  fem::NewtonSolver newton({1e-13, 1e-13, 20});
-  for (int k = 1; k <= steps; ++k) {
-    const double t = k * dt;
-    physics::TimeLevels tl;
-    tl.steady = false;
-    tl.dt = dt;
-    tl.time = t;
-    tl.bdf = fem::bdf_coefficients(k == 1 ? fem::BdfOrder::One : scheme, dt, dt);
-    tl.previous = &xn;
-    tl.before_previous = &xnn;
-    fp.ns.set_time_levels(tl);
-    fp.set_dirichlet([&](const Vector2d& p) { return Vector2d(g(t) * U(p)); },
-                     [&](const Vector2d& p) { return g(t) * P(p); });
-    x = xn;
-    const auto rep = newton.solve(x, fp.J, fp.assembler());
-    EXPECT_TRUE(rep.converged) << rep.reason;
-    xnn = xn;
-    xn = x;
-  }
-  const double t = T;
-  const auto e = physics::flow_errors(fp.space, x, Poly::at(t));
-  return e.u_l2;
-}
-
 void expect_time_order(fem::BdfOrder scheme, double min_order, const char* name) {
   std::vector<double> err;
-  for (int steps : {40, 80, 160, 320}) err.push_back(unsteady_error(scheme, steps));
+  for (int steps : {40, 80, 160, 320}) err.push_back(testsupport::polynomial_flow_error(scheme, steps));
   for (std::size_t k = 1; k < err.size(); ++k) {
     const double o = order(err[k - 1], err[k]);
     std::printf("%s: steps %d  |u|L2 %.3e  order %.2f\n", name, 40 << k, err[k], o);
