@@ -5,6 +5,15 @@
 
 namespace valvefsi::app {
 
+double aortic_pulse(const cases::BoundaryConfig& b, double t) {
+  // Eq. VIII.12: systole (37 % of the period) a sine arc, then a slower, half-amplitude arc
+  // through the backflow minimum; the two pieces are continuous at τ = 0.37 and τ = 1.
+  double tau = std::fmod(b.start_time + t, b.period) / b.period;
+  if (tau < 0) tau += 1;
+  return tau < 0.37 ? b.pulse_mean + b.pulse_amplitude * std::sin(2 * M_PI * tau / 0.74)
+                    : b.pulse_mean + 0.5 * b.pulse_amplitude * std::sin(2 * M_PI * (tau + 0.26) / 1.26);
+}
+
 Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t) {
   double shape = 1.0;
   if (b.profile == cases::Profile::Parabolic) {
@@ -17,6 +26,7 @@ Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vec
     case cases::TimeFunction::Constant: break;
     case cases::TimeFunction::Sine: f = std::sin(M_PI * t / b.time_scale); break;
     case cases::TimeFunction::Ramp: f = t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0; break;
+    case cases::TimeFunction::AorticPulse: f = aortic_pulse(b, t); break;
   }
   return b.peak_velocity * shape * f * Eigen::Vector2d(b.direction[0], b.direction[1]);
 }

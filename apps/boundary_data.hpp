@@ -9,6 +9,9 @@
 
 namespace valvefsi::app {
 
+// u(t) [m/s] of time_function = "aortic_pulse" (eq. VIII.12 of the thesis).
+double aortic_pulse(const cases::BoundaryConfig& b, double t);
+
 // Velocity [m/s] of a "velocity" boundary at x [m], time t [s]:
 // peak_velocity · shape(x) · f(t) · direction.
 Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t);

@@ -19,14 +19,28 @@ void straighten(mesh::Mesh& m) {
 
 }  // namespace
 
+mesh::ChannelCylinderGeometry scaled_channel_cylinder(const cases::MeshConfig& m) {
+  auto g = m.channel_cylinder;
+  g.h_far *= m.size_scale, g.h_cylinder *= m.size_scale, g.h_wake *= m.size_scale;
+  return g;
+}
+
+mesh::ValveChannelGeometry scaled_valve_channel(const cases::MeshConfig& m) {
+  auto g = m.valve_channel;
+  g.h_far *= m.size_scale, g.h_leaflet *= m.size_scale, g.h_gap *= m.size_scale, g.h_sinus *= m.size_scale;
+  return g;
+}
+
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   const std::string file = config.file.string();
   mesh::Mesh m;
   try {
     if (config.mesh.source == cases::MeshSource::File)
       m = mesh::read_msh(config.mesh.file);
+    else if (config.mesh.source == cases::MeshSource::ValveChannel)
+      m = mesh::mesh_valve_channel(scaled_valve_channel(config.mesh));
     else
-      m = mesh::mesh_channel_cylinder(config.mesh.channel_cylinder);
+      m = mesh::mesh_channel_cylinder(scaled_channel_cylinder(config.mesh));
   } catch (const std::exception& e) {
     throw cases::CaseError(file, config.mesh.source == cases::MeshSource::File ? "mesh.file" : "mesh",
                            e.what());
@@ -46,6 +60,7 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
       throw cases::CaseError(file, "boundary." + b.name, "the mesh has no boundary of that name (it has: " + known + ")");
     }
   }
+  if (config.body.present) named.insert(config.body.surface);
   for (const auto& [name, tag] : m.group_tags)
     if (!named.count(name) && !m.nodes_on(tag).empty())
       throw cases::CaseError(file, "boundary", "mesh boundary '" + name + "' has no [boundary." + name + "] condition");

@@ -6,7 +6,7 @@
 
 namespace valvefsi::app {
 namespace {
-constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '1'};
+constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '2'};
 
 template <class T>
 void put(std::ofstream& o, const T& v) {
@@ -49,6 +49,9 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
       put(o, len);
       o.write(name.data(), len);
     }
+    const std::int64_t ne = c.extra.size();
+    put(o, ne);
+    o.write(reinterpret_cast<const char*>(c.extra.data()), ne * sizeof(double));
     if (!o) throw std::runtime_error(tmp.string() + ": writing the checkpoint failed");
   }
   std::filesystem::rename(tmp, file);
@@ -77,6 +80,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       i.read(name.data(), len);
       c.field_files.emplace_back(t, name);
     }
+    std::int64_t ne = 0;
+    get(i, ne);
+    if (ne < 0 || ne > (1LL << 32)) throw std::runtime_error("bad size");
+    c.extra.resize(ne);
+    i.read(reinterpret_cast<char*>(c.extra.data()), ne * sizeof(double));
   } catch (const std::exception&) {
     throw std::runtime_error(file.string() + ": checkpoint is corrupt");
   }

@@ -21,6 +21,7 @@ struct Checkpoint {
   double wall_seconds = 0;
   Eigen::VectorXd x, x_previous;
   std::vector<std::pair<double, std::string>> field_files;  // (time, VTU file) written so far
+  std::vector<double> extra;  // run-specific state (a hinged run's body, mesh angle, series)
 };
 
 // Written atomically (tmp + rename): a run killed while writing keeps the previous one.

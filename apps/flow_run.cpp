@@ -45,21 +45,6 @@ struct Observables {
   double dp = NAN;
 };
 
-// Keeps the rows of history.csv up to `step` (a restart replays the steps after it).
-void truncate_history(const fs::path& file, int step) {
-  std::ifstream in(file);
-  if (!in) return;
-  std::string line, kept;
-  std::getline(in, line);
-  kept = line + "\n";
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (std::stoi(line.substr(0, line.find(','))) <= step) kept += line + "\n";
-  }
-  in.close();
-  std::ofstream(file, std::ios::trunc) << kept;
-}
-
 class FlowRun {
  public:
   FlowRun(const CaseConfig& config, const RunOptions& opt)
@@ -229,7 +214,7 @@ class FlowRun {
       }
       if (st.x.size() != layout_.total() || std::abs(st.mesh_fingerprint - fingerprint_) > 1e-9 * std::abs(fingerprint_))
         throw RunError(ckfile.string() + ": checkpoint was written for another mesh or case");
-      truncate_history(opt_.out / "history.csv", st.step);
+      io::truncate_history(opt_.out / "history.csv", st.step);
       newton_iterations_ = st.newton_iterations;
       factorizations_prior_ = st.factorizations;
       wall_prior_ = st.wall_seconds;

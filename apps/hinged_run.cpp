@@ -1,34 +1,136 @@
 #include "apps/hinged_run.hpp"
 
+#include "apps/checkpoint.hpp"
 #include "apps/io/csv_history.hpp"
+#include "mesh/mesh_snapshot.hpp"
+#include "mesh/point_locator.hpp"
+#include "physics/flow_functionals.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 namespace valvefsi::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+double fingerprint(const mesh::Mesh& m) {
+  double f = 0;
+  for (const auto& n : m.nodes) f += n[0] + 0.5 * n[1];
+  return f;
+}
+
+// Everything of the loop that a restart must restore, besides the two solution levels.
+struct LoopState {
+  double mesh_angle = 0;  // the angle the mesh in use was generated at
+  physics::BodyState now, before;
+  bool was_on_stop = false;
+};
+
+// Checkpoint.extra layout: loop state, counters, then the per-step series.
+std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
+  std::vector<double> e = {s.mesh_angle, s.now.q, s.now.qdot, s.now.qddot, s.before.q, s.before.qdot,
+                           s.before.qddot, double(s.was_on_stop), double(r.remeshes), double(r.stop_active_steps),
+                           double(r.impacts), double(r.worst_iterations), r.theta_max, r.t_theta_max, r.theta_min,
+                           r.min_quality, double(r.time.size())};
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+    e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k])});
+  return e;
+}
+
+void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, const fs::path& file) {
+  constexpr std::size_t head = 17;
+  if (e.size() < head) throw std::runtime_error(file.string() + ": not a checkpoint of a hinged-body run");
+  s.mesh_angle = e[0], s.now = {e[1], e[2], e[3]}, s.before = {e[4], e[5], e[6]}, s.was_on_stop = e[7] != 0;
+  r.remeshes = int(e[8]), r.stop_active_steps = int(e[9]), r.impacts = int(e[10]), r.worst_iterations = int(e[11]);
+  r.theta_max = e[12], r.t_theta_max = e[13], r.theta_min = e[14], r.min_quality = e[15];
+  const std::size_t n = std::size_t(e[16]);
+  if (e.size() != head + 4 * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* v = &e[head + 4 * k];
+    r.time.push_back(v[0]), r.theta.push_back(v[1]), r.pressure_difference.push_back(v[2]);
+    r.iterations.push_back(int(v[3]));
+  }
+}
+
+// Pressure at the probes of the (moved) mesh; the probes are far from the body, but the
+// mesh under them moves a little, so they are located on the current positions.
+std::vector<double> probe_pressures(physics::HingedDiscretisation& d, const Eigen::VectorXd& x,
+                                    const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> p;
+  if (points.empty()) return p;
+  const mesh::PointLocator locator(d.mesh());
+  for (const auto& pt : points) p.push_back(physics::pressure_at(d.space(), x, locator.nearest(pt)));
+  return p;
+}
+
+}  // namespace
 
 HingedRunResult run_hinged(const HingedRunParameters& p) {
   const auto start = std::chrono::steady_clock::now();
   HingedRunResult res;
-  auto disc = std::make_unique<physics::HingedDiscretisation>(p.setup, p.initial_angle);
-  // Fluid at rest, body at rest at its initial angle.
-  Eigen::VectorXd xn = Eigen::VectorXd::Zero(disc->size()), xnn = xn, x;
-  xn[disc->hinged().angle_dof()] = xnn[disc->hinged().angle_dof()] = p.initial_angle;
-  physics::BodyState now{p.initial_angle, 0, 0}, before = now;
-  double dt_prev = 0, t = 0, dt = p.dt;
-  bool was_on_stop = false;
+  const fs::path ckfile = p.out.empty() ? fs::path() : p.out / "checkpoint.bin";
+  LoopState st;
+  st.mesh_angle = p.initial_angle;
+  st.now = st.before = physics::BodyState{p.initial_angle, 0, 0};
+  Checkpoint ck;
+  if (p.restart) {
+    if (ckfile.empty()) throw std::runtime_error("restart needs an output folder");
+    ck = read_checkpoint(ckfile);
+    unpack(ck.extra, st, res, ckfile);
+    if (p.field_files) *p.field_files = ck.field_files;
+  }
+  // The mesh in use is saved once per remesh (checkpoint_mesh_R.bin, R = remeshes so far), so
+  // the checkpoint, written later, always finds its mesh complete.
+  auto mesh_file = [&p](int remeshes) { return p.out / ("checkpoint_mesh_" + std::to_string(remeshes) + ".bin"); };
+  std::unique_ptr<physics::HingedDiscretisation> disc;
+  if (p.restart)
+    disc = std::make_unique<physics::HingedDiscretisation>(p.setup, st.mesh_angle,
+                                                           mesh::read_mesh_snapshot(mesh_file(res.remeshes)));
+  else
+    disc = std::make_unique<physics::HingedDiscretisation>(p.setup, st.mesh_angle);
+  bool mesh_saved = p.restart;
+  double mesh_fingerprint = fingerprint(disc->mesh());  // of the mesh as generated
+  Eigen::VectorXd xn, xnn, x;
+  double dt_prev = 0, t = 0, dt = p.dt, wall_prior = 0;
+  long factorizations_prior = 0;
+  int step0 = 0;
+  if (p.restart) {
+    if (ck.x.size() != disc->size() || std::abs(ck.mesh_fingerprint - mesh_fingerprint) >
+                                           1e-9 * std::abs(ck.mesh_fingerprint))
+      throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
+    xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
+    res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
+    factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
+    disc->hinged().move_mesh(st.now.q);
+  } else {
+    // Fluid at rest, body at rest at its initial angle.
+    xn = Eigen::VectorXd::Zero(disc->size());
+    xn[disc->hinged().angle_dof()] = p.initial_angle;
+    xnn = xn;
+  }
   auto body = physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
-  std::unique_ptr<io::CsvHistory> history;
+  std::unique_ptr<io::CsvHistory> history, remesh_log;
   if (!p.out.empty()) {
-    std::filesystem::create_directories(p.out);
-    history = std::make_unique<io::CsvHistory>(
-        p.out, std::vector<std::string>{"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
+    fs::create_directories(p.out);
+    const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
+    if (p.restart) io::truncate_history(p.out / "history.csv", step0), io::truncate_history(p.out / "remeshes.csv", step0);
+    std::vector<std::string> columns = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
                                         "inflow_velocity [m/s]", "theta [rad]", "theta [deg]", "theta_dot [rad/s]",
-                                        "fluid_moment [N m/m]", "stop_moment [N m/m]", "remeshed", "nodes"});
+                                        "fluid_moment [N m/m]", "stop_moment [N m/m]", "remeshed", "nodes"};
+    for (std::size_t k = 0; k < p.pressure_points.size(); ++k) columns.push_back("pressure_" + std::to_string(k) + " [Pa]");
+    if (p.pressure_points.size() >= 2) columns.push_back("pressure_difference [Pa]");
+    history = std::make_unique<io::CsvHistory>(p.out, columns, mode);
+    remesh_log = std::make_unique<io::CsvHistory>(
+        p.out,
+        std::vector<std::string>{"step", "time [s]", "theta [rad]", "quality_before", "quality_after", "nodes_before",
+                                 "nodes_after"},
+        mode, "remeshes.csv");
   }
   // Inlet nodes that carry the inflow (not on a wall or the body); per mesh, not per step.
   auto free_inlet_nodes = [&p](physics::HingedDiscretisation& d) {
@@ -41,31 +143,43 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     return free;
   };
   std::vector<int> inlet_nodes = free_inlet_nodes(*disc);
-  while (t < p.end - 1e-12 * p.end) {
+  fem::NewtonReport rep;
+  rep.converged = true, rep.residual_norms = {0.0};
+  if (!p.restart && p.on_step) p.on_step(HingedStep{0, 0.0, 0.0, xn, *disc, rep, st.now, 0, 0, 0, false, false, false});
+  const double eps = 1e-12 * p.end;
+  while (t < p.end - eps) {
     dt = std::min(dt, p.end - t);
     // Remesh at the current angle if the mesh moved to the predicted next angle would be
     // poor (the prediction is clamped to the stops).
     bool remeshed = false;
-    const double predicted = std::clamp(now.q + dt * now.qdot, p.lower, p.upper);
-    if (disc->quality_at(predicted) < p.remesh_quality) {
-      auto fresh = std::make_unique<physics::HingedDiscretisation>(p.setup, now.q);
-      Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn, now.q), xnn2 = fresh->transfer_from(*disc, xnn, before.q);
+    const double predicted = std::clamp(st.now.q + dt * st.now.qdot, p.lower, p.upper);
+    const double quality = disc->quality_at(predicted);
+    if (quality < p.remesh_quality) {
+      const int nodes_before = disc->mesh().num_nodes();
+      auto fresh = std::make_unique<physics::HingedDiscretisation>(p.setup, st.now.q);
+      mesh_fingerprint = fingerprint(fresh->mesh());  // as generated (the transfer moves it)
+      Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn, st.now.q), xnn2 = fresh->transfer_from(*disc, xnn, st.before.q);
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
+      mesh_saved = false;
+      st.mesh_angle = st.now.q;
       inlet_nodes = free_inlet_nodes(*disc);
       ++res.remeshes;
       remeshed = true;
+      const double after = disc->quality_at(st.now.q);
+      if (remesh_log)
+        remesh_log->row({double(res.steps + 1), t, st.now.q, quality, after, double(nodes_before),
+                         double(disc->mesh().num_nodes())});
     }
     const int th = disc->hinged().angle_dof();
 
-    fem::NewtonReport rep;
     fem::InequalityConstraints stops;  // θ − lower ≥ 0, upper − θ ≥ 0
     stops.rows = {{{th, 1.0}}, {{th, -1.0}}};
     stops.b = Eigen::Vector2d(p.lower, -p.upper);
     // Held by pointer in the coupling until the step's outputs are written: they live here.
-    const auto Xn = disc->positions_at(now.q, now.q), Xnn = disc->positions_at(before.q, now.q);
+    const auto Xn = disc->positions_at(st.now.q, st.now.q), Xnn = disc->positions_at(st.before.q, st.now.q);
     fem::DirichletConditions bc;
     for (int cuts = 0;; ++cuts) {
-      body.start_step(dt, dt_prev, now, before);
+      body.start_step(dt, dt_prev, st.now, st.before);
       physics::TimeLevels tl;
       tl.steady = false, tl.dt = dt, tl.time = t + dt;
       tl.bdf = fem::bdf_coefficients(p.scheme, dt, dt_prev);
@@ -94,42 +208,79 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
                       res.steps + 1, t, cuts, dt, rep.reason.c_str());
         throw std::runtime_error(msg);
       }
+      if (p.progress_every > 0)
+        std::printf("step %d at t = %.6g s: %s; retrying with dt = %.4g s\n", res.steps + 1, t, rep.reason.c_str(),
+                    dt / 2);
       dt /= 2;
       ++res.step_cuts;
+      newton.invalidate_factorization();  // the mass term changed with dt
     }
     disc->hinged().move_mesh(x[th]);
     const double moment = disc->hinged().fluid_moment(x);
     const double stop_moment = stops.lambda.size() ? stops.lambda[0] - stops.lambda[1] : 0.0;
     const bool on_stop = stops.lambda.size() && stops.lambda.maxCoeff() > 0;
     if (on_stop) ++res.stop_active_steps;
-    before = now, now = body.state(x[th]);
+    st.before = st.now, st.now = body.state(x[th]);
     xnn = xn, xn = x;
     dt_prev = dt, t += dt, ++res.steps;
-    if (on_stop && !was_on_stop) {
+    if (on_stop && !st.was_on_stop) {
       // Impact: inelastic (restitution 0). The body's velocity history is dropped and the
       // next step restarts with backward Euler; BDF2's memory of the approach velocity
       // would otherwise throw the leaflet back off the stop, step after step (chatter).
-      now.qdot = now.qddot = 0;
-      before = now;
+      st.now.qdot = st.now.qddot = 0;
+      st.before = st.now;
       dt_prev = 0;
       ++res.impacts;
     }
-    was_on_stop = on_stop;
+    st.was_on_stop = on_stop;
     dt = std::min(p.dt, 2 * dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
-    res.time.push_back(t), res.theta.push_back(now.q);
-    if (now.q > res.theta_max) res.theta_max = now.q, res.t_theta_max = t;
-    res.theta_min = std::min(res.theta_min, now.q);
-    if (history)
-      history->row({double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(), p.inflow(t),
-                    now.q, now.q * 180 / M_PI, now.qdot, moment, stop_moment, remeshed ? 1.0 : 0.0,
-                    double(disc->mesh().num_nodes())});
-    if (p.progress_every > 0 && res.steps % p.progress_every == 0)
-      std::printf("step %d  t = %.4f s  theta = %.2f deg  newton %d  remeshes %d\n", res.steps, t, now.q * 180 / M_PI,
-                  rep.iterations, res.remeshes);
+    res.min_quality = std::min(res.min_quality, disc->quality_at(st.now.q));
+    const auto pressures = probe_pressures(*disc, x, p.pressure_points);
+    const double dp = pressures.size() >= 2 ? pressures[0] - pressures[1] : NAN;
+    res.time.push_back(t), res.theta.push_back(st.now.q), res.pressure_difference.push_back(dp);
+    res.iterations.push_back(rep.iterations);
+    if (st.now.q > res.theta_max) res.theta_max = st.now.q, res.t_theta_max = t;
+    res.theta_min = std::min(res.theta_min, st.now.q);
+    const bool last = t >= p.end - eps;
+    if (history) {
+      std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
+                                 p.inflow(t), st.now.q, st.now.q * 180 / M_PI, st.now.qdot, moment, stop_moment,
+                                 remeshed ? 1.0 : 0.0, double(disc->mesh().num_nodes())};
+      row.insert(row.end(), pressures.begin(), pressures.end());
+      if (pressures.size() >= 2) row.push_back(dp);
+      history->row(row);
+    }
+    if (p.on_step)
+      p.on_step(HingedStep{res.steps, t, dt_prev, x, *disc, rep, st.now, moment, stop_moment, dp, on_stop, remeshed, last});
+    if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
+      Checkpoint c;
+      c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
+      c.mesh_fingerprint = mesh_fingerprint;
+      c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
+      c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
+      c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      c.x = xn, c.x_previous = xnn;
+      if (p.field_files) c.field_files = *p.field_files;
+      c.extra = pack(st, res);
+      if (!mesh_saved) {
+        disc->hinged().move_mesh(st.mesh_angle);  // its reference positions
+        mesh::write_mesh_snapshot(mesh_file(res.remeshes), disc->mesh());
+        disc->hinged().move_mesh(st.now.q);
+        mesh_saved = true;
+      }
+      write_checkpoint(ckfile, c);
+      // Only now is the previous mesh no longer referenced by any checkpoint.
+      for (int r = res.remeshes - 1; r >= 0 && fs::exists(mesh_file(r)); --r) fs::remove(mesh_file(r));
+    }
+    if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
+      std::printf("step %d  t = %.4f s  theta = %.2f deg  newton %d  remeshes %d\n", res.steps, t,
+                  st.now.q * 180 / M_PI, rep.iterations, res.remeshes);
   }
-  res.factorizations = newton.lu_statistics().factorizations;  // a new mesh's pattern is analysed anew
-  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  res.dofs = disc->size();
+  res.factorizations = factorizations_prior + newton.lu_statistics().factorizations;  // a new mesh's pattern is analysed anew
+  res.wall_seconds =
+      wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
 

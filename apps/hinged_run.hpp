@@ -4,8 +4,11 @@
 // iteration, the opening stops as inequality constraints inside it (impacts inelastic: the
 // body's velocity history is dropped on arrival), remeshing when the mesh quality at the
 // next angle would fall below a threshold, step halving on failure.
-// Writes history.csv as it goes. (The case-file front end for it is still to come; this
-// is the loop it will call.)
+//
+// With an output folder it writes as it goes: history.csv (one row per step), remeshes.csv
+// (one row per remesh: time, angle, quality before/after, nodes before/after) and, every
+// `checkpoint_every` steps, checkpoint.bin, from which `restart` continues exactly (the
+// mesh in use is regenerated from the angle it was made at; its node fingerprint is checked).
 
 #include "fem/newton.hpp"
 #include "physics/hinged_discretisation.hpp"
@@ -13,8 +16,22 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace valvefsi::app {
+
+// What an observer sees after an accepted step (or, with step = 0, of the initial state).
+struct HingedStep {
+  int step = 0;
+  double time = 0, dt = 0;
+  const Eigen::VectorXd& x;
+  physics::HingedDiscretisation& disc;  // its mesh is at the step's angle
+  const fem::NewtonReport& newton;
+  physics::BodyState body;
+  double fluid_moment = 0, stop_moment = 0, pressure_difference = 0;
+  bool on_stop = false, remeshed = false, last = false;
+};
 
 struct HingedRunParameters {
   physics::HingedSetup setup;                 // geometry, fluid, motion, hinge, walls
@@ -27,19 +44,30 @@ struct HingedRunParameters {
   double remesh_quality = 0.3;                // min radius ratio before a remesh
   int max_step_cuts = 4;
   fem::NewtonSettings newton{1e-10, 1e-12, 15};
-  std::filesystem::path out;                  // history.csv goes here (empty: none)
+  // Two points [m]: history.csv gets p at each and their difference (first − second).
+  std::vector<Eigen::Vector2d> pressure_points;
+  std::filesystem::path out;                  // history.csv etc. go here (empty: none)
   int progress_every = 0;                     // progress line every N steps (0: none)
+  int checkpoint_every = 0;                   // steps (0: no checkpoint); needs `out`
+  bool restart = false;                       // continue from out/checkpoint.bin
+  std::function<void(const HingedStep&)> on_step;  // after the initial state and every step
+  // Kept across restarts (saved in the checkpoint): the observer's (time, VTU file) list.
+  std::vector<std::pair<double, std::string>>* field_files = nullptr;
 };
 
 struct HingedRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, stop_active_steps = 0, step_cuts = 0;
   int impacts = 0;  // arrivals on a stop
+  int dofs = 0;     // unknowns of the last mesh
   long factorizations = 0;
   double theta_max = -1e300, t_theta_max = 0, theta_min = 1e300, wall_seconds = 0;
-  std::vector<double> time, theta;            // per accepted step
+  double min_quality = 1;                     // lowest mesh quality accepted in the run
+  std::vector<double> time, theta, pressure_difference;  // per accepted step
+  std::vector<int> iterations;                           // Newton iterations per step
 };
 
-// Throws std::runtime_error naming the step and time if a step fails after all cuts.
+// Throws std::runtime_error naming the step and time if a step fails after all cuts, and
+// naming the file if a restart checkpoint is missing or belongs to another case.
 HingedRunResult run_hinged(const HingedRunParameters& p);
 
 }  // namespace valvefsi::app

@@ -4,6 +4,7 @@
 #include "apps/case/case_config.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/flow_run.hpp"
+#include "apps/valve_run.hpp"
 #include "fem/block_layout.hpp"
 #include "physics/taylor_hood_space.hpp"
 
@@ -62,7 +63,10 @@ int main(int argc, char** argv) {
   try {
     if (chk->parsed()) return check(case_file, sets);
     const auto config = cases::read_case(case_file, sets);
-    app::run_flow_case(config, {out_dir, restart, quiet});
+    if (config.body.present)
+      app::run_valve_case(config, {out_dir, restart, quiet});
+    else
+      app::run_flow_case(config, {out_dir, restart, quiet});
     return 0;
   } catch (const cases::CaseError& e) {
     std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());

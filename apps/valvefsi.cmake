@@ -5,6 +5,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shedding_statistics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hinged_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/valve_run.cpp
 )
 target_include_directories(valvefsi_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_physics PRIVATE valvefsi_warnings)

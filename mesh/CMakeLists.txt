@@ -9,6 +9,7 @@ add_library(valvefsi_mesh
   point_locator.cpp
   measure.cpp
   mesh_motion.cpp
+  mesh_snapshot.cpp
 )
 target_include_directories(valvefsi_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_mesh PUBLIC Eigen3::Eigen valvefsi_fem PRIVATE Gmsh::Gmsh valvefsi_warnings)

@@ -5,7 +5,10 @@
 namespace valvefsi::physics {
 
 HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, double theta)
-    : setup_(setup), theta_ref_(theta), mesh_(std::make_unique<mesh::Mesh>(setup.mesh_at(theta))) {
+    : HingedDiscretisation(setup, theta, setup.mesh_at(theta)) {}
+
+HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, double theta, mesh::Mesh mesh)
+    : setup_(setup), theta_ref_(theta), mesh_(std::make_unique<mesh::Mesh>(std::move(mesh))) {
   space_ = std::make_unique<TaylorHoodSpace>(*mesh_, layout_);
   ns_ = std::make_unique<NavierStokes>(*space_, setup.fluid);
   motion_ = std::make_unique<mesh::MeshMotion>(*mesh_, std::vector<std::string>{setup.hinge.body_group}, setup.motion);

@@ -26,6 +26,8 @@ struct HingedSetup {
 class HingedDiscretisation {
  public:
   HingedDiscretisation(const HingedSetup& setup, double theta);
+  // On a given mesh whose body is at θ (a restart's saved mesh).
+  HingedDiscretisation(const HingedSetup& setup, double theta, mesh::Mesh mesh);
 
   mesh::Mesh& mesh() { return *mesh_; }
   const TaylorHoodSpace& space() const { return *space_; }

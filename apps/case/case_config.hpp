@@ -3,6 +3,8 @@
 // default is documented in cases/KEYS.md; keep the two in step.
 
 #include "mesh/channel_cylinder.hpp"
+#include "mesh/mesh_motion.hpp"
+#include "mesh/valve_channel.hpp"
 
 #include <array>
 #include <filesystem>
@@ -34,7 +36,7 @@ class CaseError : public std::runtime_error {
   std::string file_, key_;
 };
 
-enum class MeshSource { ChannelCylinder, File };
+enum class MeshSource { ChannelCylinder, File, ValveChannel };
 
 // Physical groups (boundary names) of the generated channel_cylinder mesh: a case on that mesh
 // must give a [boundary.NAME] for each, and no other.
@@ -45,12 +47,23 @@ inline constexpr std::array<std::string_view, 4> kChannelCylinderBoundaries = {
 // are the fields of the mesh generator's own parameter struct.
 using ChannelCylinderParams = mesh::ChannelCylinderGeometry;
 
+// [mesh.valve_channel]: the 2D aortic-valve channel with a hinged leaflet (REFERENCE.md §3).
+// The channel keys are read from the table; the leaflet's length, thickness, hinge point and
+// initial angle are not keys: they come from the [body] URDF (filled in by the reader).
+using ValveChannelParams = mesh::ValveChannelGeometry;
+
+// Physical groups of the generated valve_channel mesh that take a [boundary.NAME] table
+// (the fourth, "leaflet", is the body's surface: its velocity is the body's).
+inline constexpr std::array<std::string_view, 3> kValveChannelBoundaries = {"inlet", "outlet", "wall"};
+
 struct MeshConfig {
   MeshSource source = MeshSource::ChannelCylinder;
   std::filesystem::path file;  // MeshSource::File: absolute, normalised; the TOML value is
                                // relative to the case file's folder (or absolute)
   ChannelCylinderParams channel_cylinder;
+  ValveChannelParams valve_channel;
   int order = 2;               // geometric order of the elements (2 = curved)
+  double size_scale = 1.0;     // multiplies every element size of a generated mesh
   bool operator==(const MeshConfig&) const = default;
 };
 
@@ -62,7 +75,7 @@ struct FluidConfig {
 
 enum class BoundaryType { NoSlip, Velocity, DoNothing };
 enum class Profile { Uniform, Parabolic };           // spatial shape of a velocity inlet
-enum class TimeFunction { Constant, Sine, Ramp };    // temporal modulation of a velocity inlet
+enum class TimeFunction { Constant, Sine, Ramp, AorticPulse };  // temporal modulation of a velocity inlet
 
 // [boundary.NAME]: NAME is a physical group of the mesh.
 struct BoundaryConfig {
@@ -80,6 +93,14 @@ struct BoundaryConfig {
   // Constant: f = 1. Sine: f = sin(pi t / time_scale) (Schäfer–Turek 2D-3: time_scale = 8).
   // Ramp: f = (1 - cos(pi t / time_scale)) / 2 for t < time_scale, then 1.
   double time_scale = 1.0;                         // s
+  // AorticPulse (eq. VIII.12 of the thesis, REFERENCE.md §3): the velocity itself [m/s],
+  // u(t) = mean + amplitude sin(2π τ/0.74) for τ < 0.37, else mean + amplitude/2
+  // sin(2π (τ + 0.26)/1.26), with τ = ((start_time + t) mod period) / period; peak_velocity
+  // is then not used (velocity = shape(x) u(t) direction).
+  double pulse_mean = 0.0;                         // m/s
+  double pulse_amplitude = 0.0;                    // m/s
+  double period = 1.0;                             // s
+  double start_time = 0.0;                         // s: the pulse's phase at the run's t = 0
   bool operator==(const BoundaryConfig&) const = default;
 };
 
@@ -121,6 +142,28 @@ struct OutputConfig {
   bool operator==(const OutputConfig&) const = default;
 };
 
+// [body]: one rigid body on a joint read from a URDF file (a hinged leaflet).
+struct BodyConfig {
+  bool present = false;
+  std::filesystem::path urdf;   // absolute, normalised (the TOML value is relative to the case file)
+  std::string joint;            // URDF joint name
+  std::string surface = "leaflet";  // mesh boundary group of the body
+  // Length of the leaflet as meshed [m], when a case reads the geometry differently from the
+  // URDF's collision box (the 22 mm / 22° / 20 mm inconsistency); 0: the box length.
+  double geometric_length = 0;
+  bool operator==(const BodyConfig&) const = default;
+};
+
+// [mesh_motion]: the elliptic extension of the body's motion into the fluid mesh, and when
+// to remesh.
+struct MeshMotionConfig {
+  mesh::MotionModel model = mesh::MotionModel::kElasticity;
+  double stiffening = 1.0;      // chi: stiffness ~ (|K|min/|K|)^chi
+  double poisson_ratio = 0.3;   // elasticity only
+  double remesh_quality = 0.3;  // remesh when the min radius ratio at the next angle falls below
+  bool operator==(const MeshMotionConfig&) const = default;
+};
+
 struct CaseConfig {
   std::filesystem::path file;        // the case file as given
   std::string name;                  // [case] name; default: the file's stem
@@ -131,6 +174,8 @@ struct CaseConfig {
   NewtonConfig newton;
   ForcesConfig forces;
   OutputConfig output;
+  BodyConfig body;
+  MeshMotionConfig mesh_motion;
   bool operator==(const CaseConfig&) const = default;
 };
 

@@ -1,5 +1,7 @@
 // Reading, validating and writing case files (see cases/KEYS.md for every key).
 #include "apps/case/case_config.hpp"
+#include "apps/case/toml_scope.hpp"
+#include "apps/case/valve_sections.hpp"
 
 #include <toml++/toml.h>
 
@@ -14,322 +16,7 @@
 
 namespace valvefsi::cases {
 namespace {
-
-// ---------------------------------------------------------------- formatting helpers
-
-// Messages are printed as one line: control characters become spaces.
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t' || c == '\v' || c == '\f') c = ' ';
-  return s;
-}
-
-// Shortest text that reads back to the same double.
-std::string fmt(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  if (ec != std::errc{}) return std::to_string(v);
-  return std::string(buf, end);
-}
-
-// A double as a TOML float literal (always with '.' or an exponent).
-std::string toml_float(double v) {
-  std::string s = fmt(v);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // 'n': inf/nan
-  return s;
-}
-
-std::string fmt_point(const std::array<double, 2>& p) {
-  return "[" + fmt(p[0]) + ", " + fmt(p[1]) + "]";
-}
-
-// A TOML basic string: double-quoted, escaped (also used to quote user text in messages).
-std::string quote(std::string_view s) {
-  std::string r = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      r += '\\';
-      r += c;
-    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(c));
-      r += buf;
-    } else {
-      r += c;
-    }
-  }
-  return r + "\"";
-}
-
-// A key as written in TOML: bare if it can be, else quoted.
-std::string toml_key(std::string_view k) {
-  bool bare = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
-  });
-  return bare ? std::string(k) : quote(k);
-}
-
-std::string type_name(toml::node_type t) {
-  switch (t) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a floating-point number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
-  }
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// " (did you mean 'x'?)" for the closest candidate, if it is close enough.
-template <class Range>
-std::string did_you_mean(std::string_view word, const Range& candidates) {
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& c : candidates) {
-    std::size_t d = edit_distance(word, c);
-    if (d < best_d) best_d = d, best = std::string(c);
-  }
-  std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
-  if (best.empty() || best_d > limit) return "";
-  return " (did you mean '" + best + "'?)";
-}
-
-std::string trim(std::string_view s) {
-  auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) return "";
-  auto e = s.find_last_not_of(" \t\r\n");
-  return std::string(s.substr(b, e - b + 1));
-}
-
-// ---------------------------------------------------------------- validation
-
-// An enum value and its spelling in TOML.
-template <class E, std::size_t N>
-using Names = std::array<std::pair<std::string_view, E>, N>;
-
-constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, MeshSource>>({{"channel_cylinder", MeshSource::ChannelCylinder},
-                                            {"file", MeshSource::File}});
-constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
-                                                {"velocity", BoundaryType::Velocity},
-                                                {"do_nothing", BoundaryType::DoNothing}});
-constexpr auto kProfiles = std::to_array<std::pair<std::string_view, Profile>>({{"uniform", Profile::Uniform},
-                                      {"parabolic", Profile::Parabolic}});
-constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view, TimeFunction>>({{"constant", TimeFunction::Constant},
-                                                {"sine", TimeFunction::Sine},
-                                                {"ramp", TimeFunction::Ramp}});
-constexpr auto kTimeSchemes = std::to_array<std::pair<std::string_view, TimeScheme>>({{"steady", TimeScheme::Steady},
-                                            {"backward_euler", TimeScheme::BackwardEuler},
-                                            {"bdf2", TimeScheme::BDF2}});
-
-template <class E, std::size_t N>
-std::string_view name_of(E e, const Names<E, N>& names) {
-  for (const auto& [n, v] : names)
-    if (v == e) return n;
-  return "?";
-}
-
-// Reads typed values out of one TOML table, naming dotted keys in its errors.
-class Scope {
- public:
-  Scope(const std::string& file, const std::set<std::string>& overridden, const toml::table& t,
-        std::string path)
-      : file_(file), overridden_(overridden), t_(t), path_(std::move(path)) {}
-
-  const std::string& path() const { return path_; }
-  const toml::table& table() const { return t_; }
-  std::string full(std::string_view key) const {
-    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-  }
-
-  [[noreturn]] void fail(std::string_view key, const std::string& reason) const {
-    throw CaseError(file_, one_line(full(key)), one_line(reason));
-  }
-
-  bool has(std::string_view key) const { return t_.contains(key); }
-
-  // Rejects every entry that is neither an allowed key nor an allowed sub-table. `conditional`
-  // lists keys that exist but are not allowed here, with the reason.
-  void only(std::initializer_list<std::string_view> keys,
-            std::initializer_list<std::string_view> tables = {},
-            std::initializer_list<std::pair<std::string_view, std::string_view>> conditional = {})
-      const {
-    for (auto&& [k, node] : t_) {
-      std::string_view key = k.str();
-      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-      if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
-      for (const auto& [ck, why] : conditional)
-        if (ck == key) fail(key, std::string(why));
-      std::vector<std::string_view> all(keys);
-      all.insert(all.end(), tables.begin(), tables.end());
-      for (const auto& c : conditional) all.push_back(c.first);
-      std::string what = node.is_table() ? "unknown table [" + full(key) + "]" : "unknown key";
-      std::string from = overridden_.count(full(key)) ? " (from --set)" : "";
-      fail(key, what + did_you_mean(key, all) + from);
-    }
-  }
-
-  // The sub-table `key`, or nullopt if absent.
-  std::optional<Scope> sub(std::string_view key) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return std::nullopt;
-    if (!n->is_table())
-      fail(key, "expected a table [" + full(key) + "], got " + type_name(n->type()));
-    return Scope(file_, overridden_, *n->as_table(), full(key));
-  }
-
-  // Reads a number (integers accepted) into `out` if present; `unit` is its SI unit, "" if
-  // dimensionless.
-  bool number(std::string_view key, double& out, std::string_view unit) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return false;
-    out = to_number(*n, key, unit, "");
-    return true;
-  }
-
-  bool integer(std::string_view key, int& out) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return false;
-    if (auto v = n->as_integer()) {
-      int64_t i = v->get();
-      if (i < -1000000000 || i > 1000000000) fail(key, "integer out of range, got " + std::to_string(i));
-      out = static_cast<int>(i);
-      return true;
-    }
-    if (auto f = n->as_floating_point())
-      fail(key, "expected an integer, got a floating-point number " + fmt(f->get()));
-    fail(key, "expected an integer, got " + type_name(n->type()));
-  }
-
-  bool boolean(std::string_view key, bool& out) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return false;
-    if (auto b = n->as_boolean()) {
-      out = b->get();
-      return true;
-    }
-    fail(key, "expected true or false, got " + type_name(n->type()));
-  }
-
-  bool string(std::string_view key, std::string& out) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return false;
-    if (auto s = n->as_string()) {
-      out = s->get();
-      return true;
-    }
-    fail(key, "expected a string, got " + type_name(n->type()));
-  }
-
-  template <class E, std::size_t N>
-  bool enumeration(std::string_view key, E& out, const Names<E, N>& names) const {
-    std::string s;
-    if (!string(key, s)) return false;
-    std::string allowed;
-    std::vector<std::string_view> candidates;
-    for (const auto& [n, v] : names) {
-      if (n == s) {
-        out = v;
-        return true;
-      }
-      allowed += (allowed.empty() ? "" : ", ") + quote(n);
-      candidates.push_back(n);
-    }
-    fail(key, "unknown value " + quote(s) + "; allowed: " + allowed + did_you_mean(s, candidates));
-  }
-
-  // [x, y]
-  bool point(std::string_view key, std::array<double, 2>& out, std::string_view unit) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return false;
-    out = to_point(*n, key, unit, "");
-    return true;
-  }
-
-  // [[x, y], ...]
-  bool points(std::string_view key, std::vector<std::array<double, 2>>& out,
-              std::string_view unit) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return false;
-    const toml::array* a = n->as_array();
-    if (!a) fail(key, "expected an array of points [[x, y], ...], got " + type_name(n->type()));
-    out.clear();
-    for (std::size_t i = 0; i < a->size(); ++i)
-      out.push_back(to_point(*a->get(i), key, unit, "point " + std::to_string(i) + ": "));
-    return true;
-  }
-
- private:
-  double to_number(const toml::node& n, std::string_view key, std::string_view unit,
-                   const std::string& where) const {
-    double v = 0;
-    if (auto i = n.as_integer()) {
-      v = static_cast<double>(i->get());
-    } else if (auto f = n.as_floating_point()) {
-      v = f->get();
-      if (!std::isfinite(v)) fail(key, where + "must be a finite number, got " + fmt(v));
-    } else if (auto s = n.as_string()) {
-      const std::string& text = s->get();
-      std::string t = trim(text);
-      char* endp = nullptr;
-      std::strtod(t.c_str(), &endp);
-      bool numeric_start = !t.empty() && endp != t.c_str();
-      if (numeric_start)
-        fail(key, where + (unit.empty() ? std::string("expected a plain number (dimensionless)")
-                                        : "expected a number in SI units (" + std::string(unit) +
-                                              ")") +
-                      ", got the string " + quote(text) + "; write the bare number, no quotes or units");
-      fail(key, where + "expected a number, got a string " + quote(text));
-    } else {
-      fail(key, where + "expected a number, got " + type_name(n.type()));
-    }
-    return v;
-  }
-
-  std::array<double, 2> to_point(const toml::node& n, std::string_view key, std::string_view unit,
-                                 const std::string& where) const {
-    const toml::array* a = n.as_array();
-    if (!a) fail(key, where + "expected a point [x, y], got " + type_name(n.type()));
-    if (a->size() != 2)
-      fail(key, where + "expected a point [x, y] of 2 numbers, got an array of " +
-                    std::to_string(a->size()));
-    return {to_number(*a->get(0), key, unit, where + "x: "),
-            to_number(*a->get(1), key, unit, where + "y: ")};
-  }
-
-  const std::string& file_;
-  const std::set<std::string>& overridden_;
-  const toml::table& t_;
-  std::string path_;
-};
-
-void require_positive(const Scope& s, std::string_view key, double v) {
-  if (!(v > 0)) s.fail(key, "must be > 0, got " + fmt(v));
-}
-
-// Reads a number that must be > 0, if present.
-void positive(const Scope& s, std::string_view key, double& out, std::string_view unit) {
-  if (s.number(key, out, unit)) require_positive(s, key, out);
-}
+using namespace detail;
 
 // ---------------------------------------------------------------- overrides
 
@@ -388,14 +75,18 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
   auto ms = top.sub("mesh");
   if (!ms) return;  // all defaults: the generated channel_cylinder mesh
   const Scope& s = *ms;
-  s.only({"source", "file", "order"}, {"channel_cylinder"});
+  s.only({"source", "file", "order", "size_scale"}, {"channel_cylinder", "valve_channel"});
   s.enumeration("source", m.source, kMeshSources);
   if (s.integer("order", m.order) && m.order != 1 && m.order != 2)
     s.fail("order", "must be 1 or 2, got " + std::to_string(m.order));
+  positive(s, "size_scale", m.size_scale, "");
+  if (m.source != MeshSource::ValveChannel && s.has("valve_channel"))
+    s.fail("valve_channel", "only allowed when mesh.source = \"valve_channel\"");
+  if (m.source != MeshSource::ChannelCylinder && s.has("channel_cylinder"))
+    s.fail("channel_cylinder", "only allowed when mesh.source = \"channel_cylinder\"");
 
   if (m.source == MeshSource::File) {
-    if (s.has("channel_cylinder"))
-      s.fail("channel_cylinder", "only allowed when mesh.source = \"channel_cylinder\"");
+    if (s.has("size_scale")) s.fail("size_scale", "only allowed for a generated mesh, not mesh.source = \"file\"");
     std::string f;
     if (!s.string("file", f)) s.fail("file", "required when mesh.source = \"file\"");
     if (f.empty()) s.fail("file", "must not be empty");
@@ -411,6 +102,10 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
   }
 
   if (s.has("file")) s.fail("file", "only allowed when mesh.source = \"file\"");
+  if (m.source == MeshSource::ValveChannel) {
+    if (auto vs = s.sub("valve_channel")) read_valve_channel(*vs, m.valve_channel);
+    return;
+  }
   auto cs = s.sub("channel_cylinder");
   if (!cs) return;
   const Scope& c = *cs;
@@ -457,15 +152,20 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
   if (!bs) top.fail("boundary", need);
   const Scope& s = *bs;
   if (s.table().empty()) top.fail("boundary", need);
-  const bool generated = mesh.source == MeshSource::ChannelCylinder;
+  const bool generated = mesh.source != MeshSource::File;
+  const bool valve = mesh.source == MeshSource::ValveChannel;
+  std::vector<std::string_view> names(kChannelCylinderBoundaries.begin(), kChannelCylinderBoundaries.end());
+  if (valve) names.assign(kValveChannelBoundaries.begin(), kValveChannelBoundaries.end());
+  const std::string mesh_name = valve ? "valve_channel" : "channel_cylinder";
+  std::string listed;
+  for (auto n : names) listed += (listed.empty() ? "" : ", ") + std::string(n);
   out.clear();
   for (auto&& [k, node] : s.table()) {
     std::string name(k.str());
-    if (generated &&
-        std::find(kChannelCylinderBoundaries.begin(), kChannelCylinderBoundaries.end(), name) ==
-            kChannelCylinderBoundaries.end())
-      s.fail(name, "unknown boundary: the channel_cylinder mesh has inlet, outlet, walls, cylinder" +
-                       did_you_mean(name, kChannelCylinderBoundaries));
+    if (valve && name == "leaflet")
+      s.fail(name, "is the body's surface ([body]): its velocity is the body's, it takes no [boundary] table");
+    if (generated && std::find(names.begin(), names.end(), name) == names.end())
+      s.fail(name, "unknown boundary: the " + mesh_name + " mesh has " + listed + did_you_mean(name, names));
     if (!node.is_table())
       s.fail(name, "expected a table [boundary." + name + "], got " + type_name(node.type()));
     Scope b = *s.sub(name);
@@ -473,7 +173,7 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     bc.name = name;
     // Validate the spelling of keys before requiring `type`.
     b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
-            "time_function", "time_scale"});
+            "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time"});
     if (!b.enumeration("type", bc.type, kBoundaryTypes))
       b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\")");
     if (bc.type != BoundaryType::Velocity) {
@@ -481,13 +181,32 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
                               "is " + quote(name_of(bc.type, kBoundaryTypes));
       b.only({"type"}, {},
              {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
-              {"profile_to", why}, {"time_function", why}, {"time_scale", why}});
+              {"profile_to", why}, {"time_function", why}, {"time_scale", why}, {"pulse_mean", why},
+              {"pulse_amplitude", why}, {"period", why}, {"start_time", why}});
       out.push_back(bc);
       continue;
     }
     b.enumeration("profile", bc.profile, kProfiles);
-    if (!b.number("peak_velocity", bc.peak_velocity, "m/s"))
-      b.fail("peak_velocity", "required key is missing on a velocity boundary");
+    b.enumeration("time_function", bc.time_function, kTimeFunctions);
+    const bool pulse = bc.time_function == TimeFunction::AorticPulse;
+    if (pulse) {
+      const std::string why = "not used with time_function = \"aortic_pulse\" (the pulse gives the velocity "
+                              "itself: pulse_mean, pulse_amplitude, period, start_time)";
+      if (b.has("peak_velocity")) b.fail("peak_velocity", why);
+      if (b.has("time_scale")) b.fail("time_scale", why);
+      if (!b.number("pulse_mean", bc.pulse_mean, "m/s")) b.fail("pulse_mean", "required key is missing with time_function = \"aortic_pulse\"");
+      if (!b.number("pulse_amplitude", bc.pulse_amplitude, "m/s"))
+        b.fail("pulse_amplitude", "required key is missing with time_function = \"aortic_pulse\"");
+      if (!b.number("period", bc.period, "s")) b.fail("period", "required key is missing with time_function = \"aortic_pulse\"");
+      require_positive(b, "period", bc.period);
+      b.number("start_time", bc.start_time, "s");
+      bc.peak_velocity = 1.0;
+    } else {
+      for (std::string_view k : {"pulse_mean", "pulse_amplitude", "period", "start_time"})
+        if (b.has(k)) b.fail(k, "only allowed with time_function = \"aortic_pulse\"");
+      if (!b.number("peak_velocity", bc.peak_velocity, "m/s"))
+        b.fail("peak_velocity", "required key is missing on a velocity boundary");
+    }
     if (b.point("direction", bc.direction, "")) {
       double n = std::hypot(bc.direction[0], bc.direction[1]);
       if (!(n > 0)) b.fail("direction", "must be a nonzero vector, got " + fmt_point(bc.direction));
@@ -498,15 +217,13 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     if (bc.profile == Profile::Parabolic && bc.profile_from == bc.profile_to)
       b.fail("profile_to", "must differ from profile_from (the parabola vanishes at both), got " +
                                fmt_point(bc.profile_to));
-    b.enumeration("time_function", bc.time_function, kTimeFunctions);
     positive(b, "time_scale", bc.time_scale, "s");
     out.push_back(bc);
   }
   if (generated)
-    for (std::string_view g : kChannelCylinderBoundaries)
+    for (std::string_view g : names)
       if (!s.has(g))
-        s.fail(g, "missing: the channel_cylinder mesh has inlet, outlet, walls, cylinder and each "
-                  "needs a [boundary.NAME] table");
+        s.fail(g, "missing: the " + mesh_name + " mesh has " + listed + " and each needs a [boundary.NAME] table");
 }
 
 void read_time(const Scope& top, TimeConfig& t) {
@@ -608,7 +325,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   c.file = file;
   c.name = file.stem().string();
   const Scope top(name, overridden, root, "");
-  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output"});
+  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion"});
   for (auto&& [k, node] : root)  // every top-level entry is a table
     if (!node.is_table())
       top.fail(k.str(), "expected a table [" + std::string(k.str()) + "], got " +
@@ -624,9 +341,13 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     }
   }
   read_mesh(top, file, c.mesh);
+  read_body(top, file, c);
+  read_mesh_motion(top, c);
   read_fluid(top, c.fluid);
   read_boundaries(top, c.mesh, c.boundaries);
   read_time(top, c.time);
+  if (c.body.present && c.time.scheme == TimeScheme::Steady)
+    throw CaseError(name, "time.scheme", "a case with a moving [body] needs \"backward_euler\" or \"bdf2\", not \"steady\"");
   read_newton(top, c.newton);
   read_forces(top, c, c.forces);
   read_output(top, c.output);
@@ -649,6 +370,8 @@ std::string to_toml(const CaseConfig& c) {
   o << "\n[mesh]\nsource = " << quote(name_of(c.mesh.source, kMeshSources)) << "\n";
   if (c.mesh.source == MeshSource::File) o << "file = " << quote(c.mesh.file.string()) << "\n";
   o << "order = " << c.mesh.order << "\n";
+  if (c.mesh.source != MeshSource::File) num("size_scale", c.mesh.size_scale);
+  if (c.mesh.source == MeshSource::ValveChannel) write_valve_channel(o, c.mesh.valve_channel);
   if (c.mesh.source == MeshSource::ChannelCylinder) {
     const ChannelCylinderParams& g = c.mesh.channel_cylinder;
     o << "\n[mesh.channel_cylinder]\n";
@@ -672,12 +395,20 @@ std::string to_toml(const CaseConfig& c) {
     o << "type = " << quote(name_of(b.type, kBoundaryTypes)) << "\n";
     if (b.type != BoundaryType::Velocity) continue;
     o << "profile = " << quote(name_of(b.profile, kProfiles)) << "\n";
-    num("peak_velocity", b.peak_velocity, "m/s");
+    if (b.time_function != TimeFunction::AorticPulse) num("peak_velocity", b.peak_velocity, "m/s");
     pt("direction", b.direction);
     pt("profile_from", b.profile_from);
     pt("profile_to", b.profile_to);
     o << "time_function = " << quote(name_of(b.time_function, kTimeFunctions)) << "\n";
-    num("time_scale", b.time_scale, "s");
+    if (b.time_function == TimeFunction::AorticPulse) {
+      o << "# peak_velocity and time_scale are not used by the pulse\n";
+      num("pulse_mean", b.pulse_mean, "m/s");
+      num("pulse_amplitude", b.pulse_amplitude, "m/s");
+      num("period", b.period, "s");
+      num("start_time", b.start_time, "s");
+    } else {
+      num("time_scale", b.time_scale, "s");
+    }
   }
 
   o << "\n[time]\nscheme = " << quote(name_of(c.time.scheme, kTimeSchemes)) << "\n";
@@ -704,6 +435,7 @@ std::string to_toml(const CaseConfig& c) {
   o << "\n[output]\nfields_every = " << c.output.fields_every << "\n";
   o << "progress_every = " << c.output.progress_every << "\n";
   o << "checkpoint_every = " << c.output.checkpoint_every << "\n";
+  write_body_sections(o, c);
   return o.str();
 }
 

@@ -19,8 +19,8 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 CsvHistory::CsvHistory(const std::filesystem::path& dir, std::vector<std::string> columns,
-                       Mode mode)
-    : path_(dir / "history.csv"), columns_(std::move(columns)) {
+                       Mode mode, const std::string& file_name)
+    : path_(dir / file_name), columns_(std::move(columns)) {
   if (columns_.empty()) throw std::invalid_argument("CsvHistory: no columns for " + path_.string());
   bool write_header = true;
   if (mode == Mode::append) {
@@ -65,6 +65,20 @@ void CsvHistory::row(const std::vector<double>& values) {
   out_ << line << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error("cannot write '" + path_.string() + "'");
+}
+
+void truncate_history(const std::filesystem::path& file, int step) {
+  std::ifstream in(file);
+  if (!in) return;
+  std::string line, kept;
+  std::getline(in, line);
+  kept = line + "\n";
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (std::stoi(line.substr(0, line.find(','))) <= step) kept += line + "\n";
+  }
+  in.close();
+  std::ofstream(file, std::ios::trunc) << kept;
 }
 
 }  // namespace valvefsi::io

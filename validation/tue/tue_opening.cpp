@@ -8,7 +8,8 @@
 // Stops: closed 0.384 rad (the initial angle), open 1.62 rad (the sinus wall), our choice
 // (cases/urdf/tue_leaflet.urdf).
 //
-//   build/validation/tue_opening [END_SECONDS] [OUT_DIR] [MESH_SCALE]
+//   build/validation/tue_opening [END_SECONDS] [OUT_DIR] [MESH_SCALE] [reuse]
+// "reuse": modified Newton (the factorization is kept while the residual contracts).
 
 #include "apps/hinged_run.hpp"
 #include "mesh/valve_channel.hpp"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 using namespace valvefsi;
 
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   p.initial_angle = 0.384, p.lower = 0.384, p.upper = 1.62;
   p.out = out;
   p.progress_every = 50;
+  p.newton.reuse_factorization = argc > 4 && std::string(argv[4]) == "reuse";
   try {
     const auto r = app::run_hinged(p);
     std::printf("TU/e opening: %d steps to t' = %.3f s, theta_max = %.2f deg at t' = %.3f s "

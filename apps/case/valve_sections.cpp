@@ -1,0 +1,149 @@
+#include "apps/case/valve_sections.hpp"
+
+#include "physics/rigid_joint.hpp"
+
+#include <cmath>
+
+namespace valvefsi::cases::detail {
+
+void read_valve_channel(const Scope& s, ValveChannelParams& g) {
+  const std::string from_body = "comes from the [body] URDF (its collision box, joint origin and "
+                                "valvefsi_initial), not from [mesh.valve_channel]";
+  s.only({"channel_height", "inflow_length", "outflow_length", "sinus_radius", "transition_radius", "min_gap",
+          "h_far", "h_leaflet", "h_gap", "h_sinus", "refine_distance"},
+         {},
+         {{"leaflet_length", from_body + " (set body.geometric_length to mesh another length)"},
+          {"leaflet_thickness", from_body},
+          {"hinge_x", from_body},
+          {"hinge_offset", from_body},
+          {"theta", from_body}});
+  positive(s, "channel_height", g.channel_height, "m");
+  positive(s, "inflow_length", g.inflow_length, "m");
+  positive(s, "outflow_length", g.outflow_length, "m");
+  positive(s, "sinus_radius", g.sinus_radius, "m");
+  positive(s, "transition_radius", g.transition_radius, "m");
+  positive(s, "min_gap", g.min_gap, "m");
+  positive(s, "h_far", g.h_far, "m");
+  positive(s, "h_leaflet", g.h_leaflet, "m");
+  positive(s, "h_gap", g.h_gap, "m");
+  positive(s, "h_sinus", g.h_sinus, "m");
+  positive(s, "refine_distance", g.refine_distance, "m");
+}
+
+void read_body(const Scope& top, const std::filesystem::path& case_file, CaseConfig& c) {
+  auto bs = top.sub("body");
+  const bool valve = c.mesh.source == MeshSource::ValveChannel;
+  if (!bs) {
+    if (valve) top.fail("body", "required table [body] is missing: a valve_channel mesh needs the leaflet's URDF");
+    return;
+  }
+  const Scope& s = *bs;
+  if (!valve) s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\" (the only mesh with a moving body)");
+  s.only({"urdf", "joint", "surface", "geometric_length"});
+  BodyConfig& b = c.body;
+  b.present = true;
+  std::string f;
+  if (!s.string("urdf", f)) s.fail("urdf", "required key is missing (the URDF file of the body's joint)");
+  if (f.empty()) s.fail("urdf", "must not be empty");
+  std::filesystem::path p(f);
+  if (p.is_relative()) p = case_file.parent_path() / p;
+  b.urdf = std::filesystem::absolute(p).lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(b.urdf, ec))
+    s.fail("urdf", "URDF file not found: " + b.urdf.string() + " (relative paths are taken from the case file's folder)");
+  if (!s.string("joint", b.joint)) s.fail("joint", "required key is missing (the name of the URDF joint)");
+  s.string("surface", b.surface);
+  if (b.surface != "leaflet")
+    s.fail("surface", "the valve_channel mesh's body surface is \"leaflet\", got " + quote(b.surface));
+  if (s.number("geometric_length", b.geometric_length, "m")) require_positive(s, "geometric_length", b.geometric_length);
+
+  physics::RigidJoint j;
+  try {
+    j = physics::read_joint(b.urdf, b.joint);
+  } catch (const std::exception& e) {
+    s.fail("urdf", e.what());
+  }
+  if (j.type != physics::RigidJoint::Type::Revolute)
+    s.fail("joint", "joint " + quote(b.joint) + " of " + b.urdf.string() + " is prismatic; a leaflet needs a revolute hinge");
+  if (std::abs(j.box_offset - 0.5 * j.box[0]) > 1e-9 * j.box[0])
+    s.fail("urdf", b.urdf.string() + ": link " + quote(j.child) + ": the collision box must span from the hinge to the "
+                   "tip (centre at length/2 along -y) for a valve_channel leaflet");
+  ValveChannelParams& g = c.mesh.valve_channel;
+  g.leaflet_length = b.geometric_length > 0 ? b.geometric_length : j.box[0];
+  g.leaflet_thickness = j.box[1];
+  g.hinge_x = j.origin[0];
+  g.hinge_offset = g.channel_height - j.origin[1];
+  g.theta = j.initial;
+  if (g.hinge_offset < -1e-12 || j.origin[0] <= 0 || j.origin[0] >= g.inflow_length + 2 * g.sinus_radius)
+    s.fail("urdf", b.urdf.string() + ": joint " + quote(b.joint) + ": the hinge (" + fmt(j.origin[0]) + ", " +
+                   fmt(j.origin[1]) + ") must lie on or below the top wall y = channel_height = " +
+                   fmt(g.channel_height) + ", over the channel");
+  g.hinge_offset = std::max(0.0, g.hinge_offset);
+  // A leaflet that does not fit cannot be meshed: say so here, naming the cause.
+  for (double theta : {j.lower, j.initial}) {
+    ValveChannelParams at = g;
+    at.theta = theta;
+    const double gap = mesh::leaflet_wall_gap(at);
+    if (gap < g.min_gap)
+      s.fail(b.geometric_length > 0 ? "geometric_length" : "urdf",
+             "a leaflet of length " + fmt(g.leaflet_length) + " m at " + fmt(theta) + " rad (" +
+                 fmt(std::round(theta * 180 / M_PI * 100) / 100) + " deg) leaves a gap of " + fmt(gap) +
+                 " m to the walls, below mesh.valve_channel.min_gap = " + fmt(g.min_gap) +
+                 " m (a 22 mm leaflet at 22 deg pokes through a 20 mm channel: see REFERENCE.md §3)");
+  }
+}
+
+void read_mesh_motion(const Scope& top, CaseConfig& c) {
+  auto ms = top.sub("mesh_motion");
+  if (!ms) return;
+  const Scope& s = *ms;
+  if (!c.body.present) s.fail("model", "[mesh_motion] is only allowed with a moving [body]");
+  s.only({"model", "stiffening", "poisson_ratio", "remesh_quality"});
+  MeshMotionConfig& m = c.mesh_motion;
+  s.enumeration("model", m.model, kMotionModels);
+  if (s.number("stiffening", m.stiffening, "") && m.stiffening < 0)
+    s.fail("stiffening", "must be >= 0, got " + fmt(m.stiffening));
+  if (s.number("poisson_ratio", m.poisson_ratio, "") && !(m.poisson_ratio >= 0 && m.poisson_ratio < 0.5))
+    s.fail("poisson_ratio", "must be in [0, 0.5), got " + fmt(m.poisson_ratio));
+  if (s.number("remesh_quality", m.remesh_quality, "") && !(m.remesh_quality >= 0 && m.remesh_quality < 1))
+    s.fail("remesh_quality", "must be in [0, 1) (0: never remesh), got " + fmt(m.remesh_quality));
+}
+
+namespace {
+void num(std::ostream& o, std::string_view key, double v, std::string_view comment = "") {
+  o << key << " = " << toml_float(v);
+  if (!comment.empty()) o << "  # " << comment;
+  o << "\n";
+}
+}  // namespace
+
+void write_valve_channel(std::ostream& o, const ValveChannelParams& g) {
+  o << "\n[mesh.valve_channel]\n";
+  num(o, "channel_height", g.channel_height, "m");
+  num(o, "inflow_length", g.inflow_length, "m");
+  num(o, "outflow_length", g.outflow_length, "m");
+  num(o, "sinus_radius", g.sinus_radius, "m");
+  num(o, "transition_radius", g.transition_radius, "m");
+  num(o, "min_gap", g.min_gap, "m");
+  num(o, "h_far", g.h_far, "m");
+  num(o, "h_leaflet", g.h_leaflet, "m");
+  num(o, "h_gap", g.h_gap, "m");
+  num(o, "h_sinus", g.h_sinus, "m");
+  num(o, "refine_distance", g.refine_distance, "m");
+  o << "# from [body]: leaflet_length = " << fmt(g.leaflet_length) << ", leaflet_thickness = "
+    << fmt(g.leaflet_thickness) << ", hinge_x = " << fmt(g.hinge_x.value_or(g.inflow_length))
+    << ", hinge_offset = " << fmt(g.hinge_offset) << ", initial theta = " << fmt(g.theta) << "\n";
+}
+
+void write_body_sections(std::ostream& o, const CaseConfig& c) {
+  if (!c.body.present) return;
+  o << "\n[body]\nurdf = " << quote(c.body.urdf.string()) << "\njoint = " << quote(c.body.joint)
+    << "\nsurface = " << quote(c.body.surface) << "\n";
+  if (c.body.geometric_length > 0) num(o, "geometric_length", c.body.geometric_length, "m");
+  o << "\n[mesh_motion]\nmodel = " << quote(name_of(c.mesh_motion.model, kMotionModels)) << "\n";
+  num(o, "stiffening", c.mesh_motion.stiffening);
+  num(o, "poisson_ratio", c.mesh_motion.poisson_ratio);
+  num(o, "remesh_quality", c.mesh_motion.remesh_quality);
+}
+
+}  // namespace valvefsi::cases::detail

@@ -1,0 +1,26 @@
+#pragma once
+// Internal to the case reader: the sections of a valve case — [mesh.valve_channel], [body]
+// (a URDF joint) and [mesh_motion] — read and written (see cases/KEYS.md).
+
+#include "apps/case/toml_scope.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+namespace valvefsi::cases::detail {
+
+// The channel keys of [mesh.valve_channel] (the leaflet comes from [body]).
+void read_valve_channel(const Scope& s, ValveChannelParams& g);
+
+// [body]: reads and checks the URDF joint, then fills the leaflet of c.mesh.valve_channel
+// (length, thickness, hinge point, initial angle) and checks that it fits in the channel.
+// Required with mesh.source = "valve_channel", rejected otherwise.
+void read_body(const Scope& top, const std::filesystem::path& case_file, CaseConfig& c);
+
+// [mesh_motion]: only with a [body].
+void read_mesh_motion(const Scope& top, CaseConfig& c);
+
+void write_valve_channel(std::ostream& o, const ValveChannelParams& g);
+void write_body_sections(std::ostream& o, const CaseConfig& c);
+
+}  // namespace valvefsi::cases::detail

@@ -1,0 +1,231 @@
+#include "apps/valve_run.hpp"
+
+#include "apps/boundary_data.hpp"
+#include "apps/case_mesh.hpp"
+#include "apps/hinged_run.hpp"
+#include "apps/io/progress_line.hpp"
+#include "apps/io/pvd_collection.hpp"
+#include "apps/io/summary_json.hpp"
+#include "apps/io/vtu_writer.hpp"
+#include "physics/rigid_joint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace valvefsi::app {
+namespace fs = std::filesystem;
+using cases::CaseConfig;
+
+namespace {
+
+const cases::BoundaryConfig& boundary(const CaseConfig& c, const std::string& name) {
+  for (const auto& b : c.boundaries)
+    if (b.name == name) return b;
+  throw cases::CaseError(c.file.string(), "boundary." + name, "missing");
+}
+
+// What the hinged loop supports, checked before any work: a plug inflow along +x at the
+// inlet, a natural outlet, no-slip walls.
+void check_supported(const CaseConfig& c) {
+  const std::string f = c.file.string();
+  const auto& in = boundary(c, "inlet");
+  if (in.type != cases::BoundaryType::Velocity)
+    throw cases::CaseError(f, "boundary.inlet.type", "a valve case needs a velocity inlet, \"velocity\"");
+  if (in.profile != cases::Profile::Uniform)
+    throw cases::CaseError(f, "boundary.inlet.profile", "a valve case takes a plug inflow, \"uniform\"");
+  if (in.direction != std::array<double, 2>{1.0, 0.0})
+    throw cases::CaseError(f, "boundary.inlet.direction", "a valve case's inflow is along +x, [1, 0]");
+  if (boundary(c, "outlet").type != cases::BoundaryType::DoNothing)
+    throw cases::CaseError(f, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
+  if (boundary(c, "wall").type != cases::BoundaryType::NoSlip)
+    throw cases::CaseError(f, "boundary.wall.type", "the channel walls are \"no_slip\"");
+}
+
+// Angle statistics of the last full inflow period (or of the whole run without a period).
+struct CycleStatistics {
+  int cycles = 0;
+  double period = 0, start = 0;  // of the last full period
+  double theta_max = NAN, t_theta_max = NAN, theta_min = NAN, cycle_difference = NAN;
+  double dp_max = NAN, dp_min = NAN;
+  std::vector<double> cycle_theta_max;  // every full period's θ_max
+};
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at) {
+  auto it = std::lower_bound(t.begin(), t.end(), at);
+  if (it == t.begin()) return v.front();
+  if (it == t.end()) return v.back();
+  const std::size_t k = it - t.begin();
+  const double s = (at - t[k - 1]) / (t[k] - t[k - 1]);
+  return (1 - s) * v[k - 1] + s * v[k];
+}
+
+CycleStatistics cycle_statistics(const HingedRunResult& r, double period, double t0_state, double theta0) {
+  CycleStatistics s;
+  if (r.time.empty()) return s;
+  const double end = r.time.back();
+  s.period = period > 0 ? period : end;
+  s.cycles = std::max(1, int(std::floor(end / s.period + 1e-9)));
+  // The series with the initial state prepended, so cycle 1 starts at t = 0.
+  std::vector<double> t = {t0_state}, th = {theta0};
+  t.insert(t.end(), r.time.begin(), r.time.end());
+  th.insert(th.end(), r.theta.begin(), r.theta.end());
+  const double eps = 1e-9 * s.period;
+  for (int c = 0; c < s.cycles; ++c) {
+    double m = -1e300;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= c * s.period - eps && t[k] <= (c + 1) * s.period + eps) m = std::max(m, th[k]);
+    s.cycle_theta_max.push_back(m);
+  }
+  s.start = (s.cycles - 1) * s.period;
+  s.theta_max = -1e300, s.theta_min = 1e300, s.dp_max = -1e300, s.dp_min = 1e300;
+  double diff = 0;
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    const double tk = r.time[k];
+    if (tk < s.start - eps || tk > s.start + s.period + eps) continue;
+    if (r.theta[k] > s.theta_max) s.theta_max = r.theta[k], s.t_theta_max = tk - s.start;
+    s.theta_min = std::min(s.theta_min, r.theta[k]);
+    if (std::isfinite(r.pressure_difference[k]))
+      s.dp_max = std::max(s.dp_max, r.pressure_difference[k]), s.dp_min = std::min(s.dp_min, r.pressure_difference[k]);
+    if (s.cycles >= 2) diff = std::max(diff, std::abs(r.theta[k] - interpolate(t, th, tk - s.period)));
+  }
+  if (s.cycles >= 2) s.cycle_difference = diff;
+  if (s.dp_max < -1e299) s.dp_max = s.dp_min = NAN;
+  return s;
+}
+
+std::string write_fields(const fs::path& out, const app::HingedStep& s) {
+  const auto& mesh = s.disc.mesh();
+  const auto& space = s.disc.space();
+  std::vector<double> u(2 * mesh.num_nodes()), p(mesh.num_nodes(), 0.0);
+  for (int i = 0; i < mesh.num_nodes(); ++i) {
+    u[2 * i] = s.x[space.velocity(i, 0)];
+    u[2 * i + 1] = s.x[space.velocity(i, 1)];
+    if (space.is_vertex(i)) p[i] = s.x[space.pressure(i)];
+  }
+  p = io::interpolate_vertex_field_to_mid_nodes(mesh, std::move(p));
+  char name[64];
+  std::snprintf(name, sizeof name, "fields_%06d.vtu", s.step);
+  io::write_vtu(out / name, mesh, {io::NodalField{"velocity", 2, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
+  return name;
+}
+
+}  // namespace
+
+void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
+  check_supported(cfg);
+  physics::RigidJoint joint;
+  try {
+    joint = physics::read_joint(cfg.body.urdf, cfg.body.joint);
+  } catch (const std::exception& e) {
+    throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
+  }
+  const auto& inlet = boundary(cfg, "inlet");
+  const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
+
+  HingedRunParameters p;
+  // Every mesh (first and remeshed) goes through the case-mesh checks (groups, orientation).
+  p.setup.mesh_at = [geometry, &cfg](double theta) {
+    mesh::ValveChannelGeometry g = geometry;
+    g.theta = theta;
+    cases::CaseConfig at = cfg;
+    at.mesh.valve_channel = g;
+    at.mesh.size_scale = 1.0;  // already scaled
+    return build_case_mesh(at);
+  };
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
+  p.setup.motion.model = cfg.mesh_motion.model;
+  p.setup.motion.stiffening = cfg.mesh_motion.stiffening;
+  p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
+  p.setup.hinge.hinge = joint.origin;
+  p.setup.hinge.inertia = joint.inertia;
+  p.setup.hinge.body_group = cfg.body.surface;
+  p.setup.no_slip_groups = {"wall"};
+  p.inflow = [&inlet](double t) { return inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0]; };
+  p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
+  p.dt = cfg.time.dt, p.end = cfg.time.end;
+  p.initial_angle = joint.initial, p.lower = joint.lower, p.upper = joint.upper;
+  p.remesh_quality = cfg.mesh_motion.remesh_quality;
+  p.max_step_cuts = cfg.time.max_step_cuts;
+  p.newton = {cfg.newton.rtol, cfg.newton.atol, cfg.newton.max_iterations, 1e8, cfg.newton.reuse_factorization,
+              cfg.newton.reuse_contraction};
+  for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  p.out = opt.out;
+  p.checkpoint_every = cfg.output.checkpoint_every;
+  p.restart = opt.restart;
+
+  fs::create_directories(opt.out);
+  fs::remove(opt.out / "summary.json");
+  std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
+  std::vector<std::pair<double, std::string>> field_files;
+  p.field_files = &field_files;
+  std::unique_ptr<io::PvdCollection> pvd;
+  io::ProgressLine progress(cfg.time.end);
+  p.on_step = [&](const HingedStep& s) {
+    if (!pvd) {  // first call: the collection so far (a restart's files come from the checkpoint)
+      pvd = std::make_unique<io::PvdCollection>(opt.out / "fields.pvd");
+      for (const auto& [t, f] : field_files) pvd->add(t, f);
+    }
+    const bool write = s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0);
+    if (write) {
+      field_files.emplace_back(s.time, write_fields(opt.out, s));
+      pvd->add(s.time, field_files.back().second);
+    }
+    if (!opt.quiet && s.step > 0 && (s.step % cfg.output.progress_every == 0 || s.last || s.remeshed)) {
+      std::string line = progress.format(s.step, s.time, s.newton.iterations, s.newton.residual_norms.back(),
+                                         progress.elapsed_seconds());
+      std::printf("%s  theta %.2f deg%s%s\n", line.c_str(), s.body.q * 180 / M_PI, s.on_stop ? " (on stop)" : "",
+                  s.remeshed ? "  remeshed" : "");
+      std::fflush(stdout);
+    }
+  };
+
+  io::SummaryJson summary;
+  summary.set("case", cfg.name);
+  HingedRunResult r;
+  try {
+    r = run_hinged(p);
+  } catch (const std::exception& e) {
+    summary.set("status", "failed");
+    summary.set("error", std::string(e.what()));
+    summary.write(opt.out / "summary.json");
+    throw RunError(e.what());
+  }
+  const double period = inlet.time_function == cases::TimeFunction::AorticPulse ? inlet.period : 0.0;
+  const auto cs = cycle_statistics(r, period, 0.0, joint.initial);
+  const double deg = 180 / M_PI;
+  summary.set("status", "completed");
+  summary.set("cycles", cs.cycles);
+  summary.set("period", cs.period);
+  summary.set("theta_max_deg", cs.theta_max * deg);
+  summary.set("t_theta_max", cs.t_theta_max);
+  summary.set("theta_min_deg", cs.theta_min * deg);
+  summary.set("cycle_difference_deg", cs.cycle_difference * deg);
+  for (std::size_t c = 0; c < cs.cycle_theta_max.size(); ++c)
+    summary.set("cycle_" + std::to_string(c + 1) + "_theta_max_deg", cs.cycle_theta_max[c] * deg);
+  summary.set("pressure_difference_max", cs.dp_max);
+  summary.set("pressure_difference_min", cs.dp_min);
+  summary.set("run_theta_max_deg", r.theta_max * deg);
+  summary.set("run_t_theta_max", r.t_theta_max);
+  summary.set("remeshes", r.remeshes);
+  summary.set("min_mesh_quality", r.min_quality);
+  summary.set("dofs", r.dofs);
+  summary.set("steps", r.steps);
+  summary.set("step_cuts", r.step_cuts);
+  summary.set("newton_iterations", r.newton_iterations);
+  summary.set("worst_newton_iterations", r.worst_iterations);
+  summary.set("factorizations", r.factorizations);
+  summary.set("stop_active_steps", r.stop_active_steps);
+  summary.set("impacts", r.impacts);
+  summary.set("wall_seconds", r.wall_seconds);
+  summary.write(opt.out / "summary.json");
+  if (!opt.quiet)
+    std::printf("%s: theta_max %.2f deg at t' = %.3f s (last period), cycle difference %.3f deg, %d remeshes, "
+                "%d steps, %ld factorizations, %.0f s\n",
+                cfg.name.c_str(), cs.theta_max * deg, cs.t_theta_max, cs.cycle_difference * deg, r.remeshes, r.steps,
+                r.factorizations, r.wall_seconds);
+}
+
+}  // namespace valvefsi::app

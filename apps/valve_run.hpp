@@ -1,0 +1,18 @@
+#pragma once
+// Runs a valve case — the valve_channel mesh with a [body] leaflet on a URDF hinge — and
+// writes its output folder: summary.json, history.csv, remeshes.csv, fields.pvd + VTU files
+// of the moving mesh, case.toml (the resolved case) and checkpoint.bin for restarts.
+//
+// summary.json carries, besides the run's counters, the angle statistics of the LAST full
+// inflow period ("third cycle" for a three-period run): theta_max_deg, t_theta_max (shifted
+// time: measured from the start of that period), theta_min_deg, and cycle_difference_deg =
+// max |θ(t) − θ(t − T)| over that period (how periodic the solution has become).
+
+#include "apps/case/case_config.hpp"
+#include "apps/flow_run.hpp"
+
+namespace valvefsi::app {
+
+void run_valve_case(const cases::CaseConfig& config, const RunOptions& options);
+
+}  // namespace valvefsi::app

@@ -1,0 +1,18 @@
+#pragma once
+// A mesh saved bit-exactly to a small binary file and read back: a restarted run continues
+// on the very mesh it stopped on. Regenerating it with Gmsh is not enough: Gmsh's output
+// depends on the session's history (a remesh in a long run and the same remesh as the first
+// mesh of a restarted process give different node counts).
+
+#include "mesh/mesh.hpp"
+
+#include <filesystem>
+
+namespace valvefsi::mesh {
+
+// Written atomically (tmp + rename). Throws std::runtime_error naming the file on failure.
+void write_mesh_snapshot(const std::filesystem::path& file, const Mesh& mesh);
+// Throws std::runtime_error naming the file if it is missing, truncated or not a snapshot.
+Mesh read_mesh_snapshot(const std::filesystem::path& file);
+
+}  // namespace valvefsi::mesh
