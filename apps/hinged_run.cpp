@@ -121,7 +121,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
     if (p.restart) io::truncate_history(p.out / "history.csv", step0), io::truncate_history(p.out / "remeshes.csv", step0);
     std::vector<std::string> columns = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
-                                        "inflow_velocity [m/s]", "theta [rad]", "theta [deg]", "theta_dot [rad/s]",
+                                        "inflow_velocity [m/s]", "theta [rad]", "theta [deg]", "theta_dot [rad/s]", "theta_ddot [rad/s2]",
                                         "fluid_moment [N m/m]", "stop_moment [N m/m]", "remeshed", "nodes"};
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) columns.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) columns.push_back("pressure_difference [Pa]");
@@ -245,7 +245,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     const bool last = t >= p.end - eps;
     if (history) {
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
-                                 p.inflow(t), st.now.q, st.now.q * 180 / M_PI, st.now.qdot, moment, stop_moment,
+                                 p.inflow(t), st.now.q, st.now.q * 180 / M_PI, st.now.qdot, st.now.qddot, moment, stop_moment,
                                  remeshed ? 1.0 : 0.0, double(disc->mesh().num_nodes())};
       row.insert(row.end(), pressures.begin(), pressures.end());
       if (pressures.size() >= 2) row.push_back(dp);

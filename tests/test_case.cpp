@@ -2,6 +2,7 @@
 // broken file per error class (tests/bad_cases/).
 #include "apps/case/case_config.hpp"
 #include "tests/bad_cases/expected.hpp"
+#include "apps/boundary_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -127,6 +128,45 @@ TEST(ShippedCases, Cylinder2D3IsTheSineInflow) {
   EXPECT_DOUBLE_EQ(c.forces.reference_velocity, 1.0);
 }
 
+TEST(ShippedCases, TueValidationHasTheThesisParameters) {
+  // REFERENCE.md §3: fluid, channel, inflow pulse, time step, three cycles; the leaflet from
+  // the URDF (hinge at the upstream sinus edge on the top wall, closed at 0.384 rad), meshed
+  // 20 mm long (the documented reading).
+  CaseConfig c = read_case(kCases / "tue_validation.toml");
+  EXPECT_EQ(c.mesh.source, MeshSource::ValveChannel);
+  EXPECT_DOUBLE_EQ(c.fluid.density, 1090.0);
+  EXPECT_DOUBLE_EQ(c.fluid.viscosity, 4e-3);
+  const auto& g = c.mesh.valve_channel;
+  EXPECT_DOUBLE_EQ(g.channel_height, 0.02);
+  EXPECT_DOUBLE_EQ(g.inflow_length, 0.04);
+  EXPECT_DOUBLE_EQ(g.outflow_length, 0.04);
+  EXPECT_DOUBLE_EQ(g.sinus_radius, 0.02);
+  EXPECT_DOUBLE_EQ(g.transition_radius, 0.0075);
+  EXPECT_DOUBLE_EQ(g.leaflet_length, 0.02);
+  EXPECT_DOUBLE_EQ(g.leaflet_thickness, 0.001);
+  EXPECT_DOUBLE_EQ(g.hinge_x.value(), 0.04);
+  EXPECT_NEAR(g.hinge_offset, 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(g.theta, 0.384);
+  const BoundaryConfig& in = boundary(c, "inlet");
+  EXPECT_EQ(in.time_function, TimeFunction::AorticPulse);
+  EXPECT_DOUBLE_EQ(in.pulse_mean, 0.04);
+  EXPECT_DOUBLE_EQ(in.pulse_amplitude, 0.11);
+  EXPECT_DOUBLE_EQ(in.period, 2.45);
+  EXPECT_DOUBLE_EQ(in.start_time, 2.05);
+  // The pulse: u = 0 at the start (t0 = 2.05 s), continuous at 0.37 T_p, peak 0.15 m/s,
+  // minimum -0.015 m/s at t/T_p = 0.685 (all from REFERENCE.md §3).
+  EXPECT_NEAR(valvefsi::app::aortic_pulse(in, 0.0), 0.0, 1e-4);
+  const double t37 = 0.37 * 2.45 - 2.05 + 2.45;  // run time of τ = 0.37
+  EXPECT_NEAR(valvefsi::app::aortic_pulse(in, t37 - 1e-9), valvefsi::app::aortic_pulse(in, t37 + 1e-9), 1e-8);
+  EXPECT_NEAR(valvefsi::app::aortic_pulse(in, 0.185 * 2.45 - 2.05 + 2.45), 0.15, 1e-12);
+  EXPECT_NEAR(valvefsi::app::aortic_pulse(in, 0.685 * 2.45 - 2.05 + 2.45), -0.015, 1e-12);
+  EXPECT_EQ(c.time.scheme, TimeScheme::BDF2);
+  EXPECT_DOUBLE_EQ(c.time.dt, 0.00245);
+  EXPECT_DOUBLE_EQ(c.time.end, 7.35);
+  EXPECT_TRUE(c.body.present);
+  EXPECT_EQ(c.body.joint, "hinge");
+}
+
 TEST(ShippedCases, MissingCaseFile) {
   std::string m = error_of(kCases / "no_such_case.toml");
   EXPECT_NE(m.find("no_such_case.toml: no such case file"), std::string::npos) << m;
@@ -135,7 +175,8 @@ TEST(ShippedCases, MissingCaseFile) {
 // ------------------------------------------------------------------ round trip
 
 TEST(RoundTrip, ShippedCasesReadBackEqual) {
-  for (const char* name : {"cylinder_2d1", "cylinder_2d2", "cylinder_2d3"}) {
+  for (const char* name : {"cylinder_2d1", "cylinder_2d2", "cylinder_2d3", "tue_validation",
+                           "tue_validation_long_leaflet"}) {
     SCOPED_TRACE(name);
     CaseConfig c = read_case(kCases / (std::string(name) + ".toml"));
     CaseConfig back = round_trip(c, std::string("rt_") + name);

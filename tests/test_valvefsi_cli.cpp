@@ -412,4 +412,45 @@ TEST(Restart, CheckpointOfAnotherMeshIsRejected) {
   expect_steps_once(read_history(out), 5);
 }
 
+
+// ------------------------------------------------------------------ restart of a valve case
+
+namespace {
+const fs::path kValve = kCasesDir / "tue_validation.toml";
+// Coarse mesh, full Newton: the restarted run must repeat the straight one to round-off,
+// across a remesh (step 29) that happens before the checkpoint (step 30) it restarts from.
+std::vector<std::string> coarse_valve(double end) {
+  return {"mesh.size_scale=3", "time.dt=0.005", "time.end=" + std::to_string(end), "output.checkpoint_every=5",
+          "output.fields_every=10", "newton.reuse_factorization=false"};
+}
+}  // namespace
+
+TEST(Restart, ValveCaseContinuesAcrossARemeshToTheSameResult) {
+  const fs::path dir = scratch(), a = dir / "straight", b = dir / "restarted";
+  ASSERT_EQ(run_case(kValve, a, coarse_valve(0.2)).exit_code, 0);
+  const Result b1 = run_case(kValve, b, coarse_valve(0.15));
+  ASSERT_EQ(b1.exit_code, 0) << b1.err;
+  const History hb1 = read_history(b);
+  ASSERT_EQ(hb1.rows.size(), 30u);
+  ASSERT_GE(Summary(b).number("remeshes"), 1);  // the checkpoint is on a remeshed mesh
+  const Result b2 = run_case(kValve, b, coarse_valve(0.2), /*restart=*/true);
+  ASSERT_EQ(b2.exit_code, 0) << b2.err;
+  const History ha = read_history(a), hb = read_history(b);
+  expect_steps_once(hb, 40);
+  ASSERT_EQ(ha.rows.size(), 40u);
+  for (std::size_t k = 0; k < 40; ++k) {
+    SCOPED_TRACE("step " + std::to_string(k + 1));
+    expect_rows_equal(hb.rows[k], ha.rows[k], hb, 1e-10);
+  }
+  const Summary sa(a), sb(b);
+  for (const char* key : {"theta_max_deg", "t_theta_max", "theta_min_deg", "remeshes", "steps", "dofs",
+                          "newton_iterations", "pressure_difference_max"}) {
+    std::printf("[ measured ] valve restart: %s: straight %.12g, restarted %.12g\n", key, sa.number(key), sb.number(key));
+    EXPECT_LE(rel_diff(sa.number(key), sb.number(key)), 1e-10) << key;
+  }
+  // Output of the whole run: the VTU series (0, 10, 20, 30, 40) and one remesh logged once.
+  EXPECT_EQ(read_text(b / "fields.pvd"), read_text(a / "fields.pvd"));
+  EXPECT_EQ(read_text(b / "remeshes.csv"), read_text(a / "remeshes.csv"));
+}
+
 #endif  // VALVEFSI_CLI_RESTART_TESTS

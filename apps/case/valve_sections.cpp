@@ -3,6 +3,7 @@
 #include "physics/rigid_joint.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace valvefsi::cases::detail {
 
@@ -61,7 +62,8 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   try {
     j = physics::read_joint(b.urdf, b.joint);
   } catch (const std::exception& e) {
-    s.fail("urdf", e.what());
+    const std::string what = e.what();
+    s.fail(what.find("no joint named") != std::string::npos ? "joint" : "urdf", what);
   }
   if (j.type != physics::RigidJoint::Type::Revolute)
     s.fail("joint", "joint " + quote(b.joint) + " of " + b.urdf.string() + " is prismatic; a leaflet needs a revolute hinge");
@@ -84,10 +86,12 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
     ValveChannelParams at = g;
     at.theta = theta;
     const double gap = mesh::leaflet_wall_gap(at);
+    char gap_text[32];
+    std::snprintf(gap_text, sizeof gap_text, "%.3g", gap);
     if (gap < g.min_gap)
       s.fail(b.geometric_length > 0 ? "geometric_length" : "urdf",
              "a leaflet of length " + fmt(g.leaflet_length) + " m at " + fmt(theta) + " rad (" +
-                 fmt(std::round(theta * 180 / M_PI * 100) / 100) + " deg) leaves a gap of " + fmt(gap) +
+                 fmt(std::round(theta * 180 / M_PI * 100) / 100) + " deg) leaves a gap of " + gap_text +
                  " m to the walls, below mesh.valve_channel.min_gap = " + fmt(g.min_gap) +
                  " m (a 22 mm leaflet at 22 deg pokes through a 20 mm channel: see REFERENCE.md §3)");
   }

@@ -1,6 +1,6 @@
 // The message each broken case file in this folder must give: read by tests/test_case.cpp
 // (through the C++ API) and tests/test_valvefsi_cli.cpp (through the valvefsi program), so
-// both check the same expectations. Each file is the valid cylinder_2d1 case with one defect.
+// both check the same expectations. Each file is a valid shipped case (cylinder_2d1 or tue_validation) with one defect.
 // Needs VALVEFSI_SOURCE_DIR (set by valvefsi_test).
 #pragma once
 
@@ -47,6 +47,15 @@ inline constexpr BadCase kBadCases[] = {
     {"forces_unknown_boundary.toml", "key 'forces.boundary'", "(did you mean 'cylinder'?)"},
     {"mesh_order_3.toml", "key 'mesh.order'", "must be 1 or 2, got 3"},
     {"zero_direction.toml", "key 'boundary.inlet.direction'", "must be a nonzero vector"},
+    // Valve cases (the valid tue_validation case with one defect).
+    {"valve_leaflet_through_floor.toml", "key 'body.geometric_length'",
+     "a leaflet of length 0.022 m at 0.384 rad (22 deg) leaves a gap of -0.000585 m to the walls"},
+    {"valve_missing_urdf.toml", "key 'body.urdf'", "URDF file not found"},
+    {"valve_unknown_joint.toml", "key 'body.joint'", "no joint named 'hinje' (joints: hinge)"},
+    {"valve_leaflet_boundary.toml", "key 'boundary.leaflet'", "is the body's surface"},
+    {"valve_steady.toml", "key 'time.scheme'", "a case with a moving [body] needs"},
+    {"valve_pulse_with_peak.toml", "key 'boundary.inlet.peak_velocity'", "not used with time_function = \"aortic_pulse\""},
+    {"valve_leaflet_length_key.toml", "key 'mesh.valve_channel.leaflet_length'", "comes from the [body] URDF"},
 };
 
 }  // namespace valvefsi::test
