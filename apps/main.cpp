@@ -5,6 +5,7 @@
 #include "apps/case_mesh.hpp"
 #include "apps/flow_run.hpp"
 #include "apps/valve_run.hpp"
+#include "apps/study/study.hpp"
 #include "fem/block_layout.hpp"
 #include "physics/taylor_hood_space.hpp"
 
@@ -50,6 +51,15 @@ int main(int argc, char** argv) {
   run->add_flag("--restart", restart, "continue from OUT/checkpoint.bin");
   run->add_flag("--quiet,-q", quiet, "no progress lines");
 
+  auto* study = cli.add_subcommand("study", "run a convergence study (mesh / time-step families) and report orders, "
+                                           "Richardson extrapolation and GCI");
+  std::string study_file;
+  int jobs = 0;
+  study->add_option("study", study_file, "study file (TOML)")->required();
+  study->add_option("--out,-o", out_dir, "study folder (rerun to resume)")->required();
+  study->add_option("--jobs,-j", jobs, "runs at a time (default: study.jobs, else the number of cores)");
+  study->add_flag("--quiet,-q", quiet, "no progress lines");
+
   auto* chk = cli.add_subcommand("check", "validate a case (and its mesh) without running it");
   chk->add_option("case", case_file, "case file (TOML)")->required();
   chk->add_option("--set", sets, "override a case key (repeatable)");
@@ -62,6 +72,7 @@ int main(int argc, char** argv) {
 
   try {
     if (chk->parsed()) return check(case_file, sets);
+    if (study->parsed()) return app::run_study(app::read_study(study_file), out_dir, jobs, quiet) == 0 ? 0 : 3;
     const auto config = cases::read_case(case_file, sets);
     if (config.body.present)
       app::run_valve_case(config, {out_dir, restart, quiet});

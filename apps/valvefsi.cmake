@@ -6,7 +6,13 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/shedding_statistics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hinged_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/grid_convergence.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp
 )
+# The study command calls scripts/plot_study.py from the source tree.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp PROPERTIES
+  COMPILE_DEFINITIONS VALVEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(valvefsi_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_physics PRIVATE valvefsi_warnings)
 

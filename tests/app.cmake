@@ -1,2 +1,5 @@
 valvefsi_test(test_shedding_statistics SOURCES test_shedding_statistics.cpp LIBS valvefsi_app LABELS unit)
 valvefsi_test(test_hinged_run SOURCES test_hinged_run.cpp LIBS valvefsi_app LABELS verification)
+valvefsi_test(test_study SOURCES test_study.cpp LIBS valvefsi_app LABELS verification)
+target_include_directories(test_study PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_study valvefsi)

@@ -1,0 +1,51 @@
+#pragma once
+// `valvefsi study STUDY.toml --out DIR`: a convergence study. One case is run over families
+// of levels — each family varies one case key (mesh.size_scale, time.dt, ...) over at least
+// three values — in parallel on the available cores, then, per family and chosen summary
+// output, the observed order, the Richardson-extrapolated value and the GCI are reported
+// (study.csv, study.md) and plotted (scripts/plot_study.py: study_*.png). For time-step
+// families a history column (e.g. "theta [deg]") can be compared as a whole curve, giving
+// the observed temporal order of the solution itself (curve_orders.csv).
+//
+// Resumable: every run has its own folder under DIR/runs, named by a hash of its resolved
+// case; a folder whose summary.json says "completed" is not run again, one with a
+// checkpoint is continued with --restart. Levels of different families that resolve to
+// the same case (the shared base level) are one run.
+//
+// Study file keys (errors name the file and key, one line):
+//   [study] case (req, relative to the study file), outputs (req, summary.json keys),
+//           set (overrides for every run), jobs (default: the number of cores),
+//           curve (history.csv column), curve_window ([t0, t1] s)
+//   [[family]] name (req), parameter (req, a case key), values (req, >= 3 numbers),
+//           spacing (the level size h per value; default: the values themselves),
+//           set (overrides for this family's runs)
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace valvefsi::app {
+
+struct StudyFamily {
+  std::string name, parameter;
+  std::vector<double> values, spacing;
+  std::vector<std::string> sets;
+};
+
+struct StudyConfig {
+  std::filesystem::path file, case_file;
+  std::vector<std::string> outputs, sets;
+  std::string curve;
+  std::array<double, 2> curve_window = {-1e300, 1e300};
+  int jobs = 0;
+  std::vector<StudyFamily> families;
+};
+
+// Throws cases::CaseError naming the study file and key.
+StudyConfig read_study(const std::filesystem::path& file);
+
+// Runs what is not yet done, then analyses and reports. Returns the number of failed runs.
+int run_study(const StudyConfig& study, const std::filesystem::path& out, int jobs, bool quiet);
+
+}  // namespace valvefsi::app

@@ -1,0 +1,320 @@
+// Running a study's levels in parallel (resumably) and reporting their convergence.
+#include "apps/case/case_config.hpp"
+#include "apps/io/atomic_file.hpp"
+#include "apps/study/grid_convergence.hpp"
+#include "apps/study/study.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <optional>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace valvefsi::app {
+namespace fs = std::filesystem;
+namespace {
+
+struct Run {
+  std::string id, label;
+  std::vector<std::string> sets;
+  fs::path dir;
+  bool done = false;
+  int exit_code = 0;
+};
+
+struct Level {
+  std::size_t run;  // index into the run list
+  double value, h;
+};
+
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.15g", v);
+  return b;
+}
+
+std::string hex_hash(const std::string& s) {
+  // FNV-1a, 64 bit: stable across builds (std::hash is not).
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return std::string(b).substr(0, 10);
+}
+
+std::string read_text(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A number (or null -> NaN) of a flat summary.json; nullopt if the key is absent.
+std::optional<double> json_number(const std::string& json, const std::string& key) {
+  const std::string pat = "\"" + key + "\":";
+  auto at = json.find(pat);
+  if (at == std::string::npos) return std::nullopt;
+  const char* p = json.c_str() + at + pat.size();
+  while (*p == ' ') ++p;
+  if (std::string_view(p, 4) == "null") return NAN;
+  if (std::string_view(p, 4) == "true") return 1.0;
+  if (std::string_view(p, 5) == "false") return 0.0;
+  char* end = nullptr;
+  const double v = std::strtod(p, &end);
+  if (end == p) return std::nullopt;
+  return v;
+}
+
+bool completed(const fs::path& dir) {
+  return read_text(dir / "summary.json").find("\"status\": \"completed\"") != std::string::npos;
+}
+
+// Starts `exe run CASE --out DIR --set ... -q [--restart]` with output to DIR/run.log.
+pid_t start(const fs::path& exe, const fs::path& case_file, Run& r) {
+  fs::create_directories(r.dir);
+  const bool restart = fs::exists(r.dir / "checkpoint.bin");
+  std::vector<std::string> args = {exe.string(), "run", case_file.string(), "--out", r.dir.string(), "-q"};
+  for (const auto& s : r.sets) args.push_back("--set"), args.push_back(s);
+  if (restart) args.push_back("--restart");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = (r.dir / "run.log").string();
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error("study: cannot start " + exe.string() + ": " + std::strerror(rc));
+  return pid;
+}
+
+struct Curve {
+  std::vector<double> t, v;
+};
+
+Curve read_curve(const fs::path& dir, const std::string& column) {
+  std::ifstream in(dir / "history.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) names.push_back(c);
+  }
+  const auto it = std::find(names.begin(), names.end(), column);
+  if (it == names.end()) throw std::runtime_error((dir / "history.csv").string() + ": no column '" + column + "'");
+  const std::size_t col = it - names.begin();
+  Curve c;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> row;
+    while (std::getline(ss, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    if (row.size() <= col) continue;
+    c.t.push_back(row[1]), c.v.push_back(row[col]);
+  }
+  return c;
+}
+
+double value_at(const Curve& c, double t) {
+  auto it = std::lower_bound(c.t.begin(), c.t.end(), t - 1e-12);
+  if (it == c.t.end()) return c.v.back();
+  const std::size_t k = it - c.t.begin();
+  if (k == 0 || std::abs(c.t[k] - t) < 1e-12) return c.v[k];
+  const double s = (t - c.t[k - 1]) / (c.t[k] - c.t[k - 1]);
+  return (1 - s) * c.v[k - 1] + s * c.v[k];
+}
+
+// max over the coarse curve's times in the window of |a − b|.
+double curve_difference(const Curve& coarse, const Curve& fine, const std::array<double, 2>& w) {
+  double e = 0;
+  for (std::size_t k = 0; k < coarse.t.size(); ++k)
+    if (coarse.t[k] >= w[0] && coarse.t[k] <= w[1]) e = std::max(e, std::abs(coarse.v[k] - value_at(fine, coarse.t[k])));
+  return e;
+}
+
+std::string fmt(double v, const char* f = "%.6g") {
+  if (std::isnan(v)) return "nan";
+  char b[48];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quiet) {
+  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  // Resolve every level (validating its overrides) and merge identical cases.
+  std::vector<Run> runs;
+  std::map<std::string, std::size_t> by_id;
+  std::map<std::string, std::vector<Level>> levels;
+  for (const auto& fam : study.families)
+    for (std::size_t k = 0; k < fam.values.size(); ++k) {
+      std::vector<std::string> sets = study.sets;
+      sets.insert(sets.end(), fam.sets.begin(), fam.sets.end());
+      sets.push_back(fam.parameter + "=" + number_text(fam.values[k]));
+      const auto config = cases::read_case(study.case_file, sets);
+      const std::string id = hex_hash(cases::to_toml(config));
+      auto [it, fresh] = by_id.emplace(id, runs.size());
+      if (fresh) {
+        Run r;
+        r.id = id, r.label = fam.name + "_" + number_text(fam.values[k]), r.sets = sets;
+        r.dir = out / "runs" / (r.label + "_" + id);
+        runs.push_back(r);
+      }
+      levels[fam.name].push_back({it->second, fam.values[k], fam.spacing[k]});
+    }
+  fs::create_directories(out / "runs");
+  const fs::path exe = fs::read_symlink("/proc/self/exe");
+
+  // Run what is not completed, `jobs` at a time.
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (completed(runs[i].dir)) runs[i].done = true;
+    else todo.push_back(i);
+  if (!quiet)
+    std::printf("study %s: %zu runs (%zu already completed), %d at a time\n", study.file.filename().c_str(), runs.size(),
+                runs.size() - todo.size(), jobs);
+  std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
+  std::size_t next = 0;
+  int finished = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && int(running.size()) < jobs) {
+      Run& r = runs[todo[next++]];
+      const pid_t pid = start(exe, study.case_file, r);
+      running[pid] = {&r - runs.data(), std::chrono::steady_clock::now()};
+      if (!quiet) std::printf("  started  %-28s %s\n", r.label.c_str(), r.dir.string().c_str()), std::fflush(stdout);
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    Run& r = runs[it->second.first];
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.done = r.exit_code == 0 && completed(r.dir);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
+    running.erase(it);
+    ++finished;
+    if (!quiet)
+      std::printf("  [%d/%zu] %-24s %s (%.0f s)%s\n", finished, todo.size(), r.label.c_str(),
+                  r.done ? "completed" : "FAILED", secs, r.done ? "" : ("; see " + (r.dir / "run.log").string()).c_str()),
+          std::fflush(stdout);
+  }
+  int failed = 0;
+  for (const auto& r : runs) failed += !r.done;
+
+  // levels.csv: what ran where.
+  std::ostringstream lv;
+  lv << "family,parameter,value,spacing,run,status,wall_seconds\n";
+  for (const auto& fam : study.families)
+    for (const auto& l : levels[fam.name]) {
+      const Run& r = runs[l.run];
+      const std::string js = read_text(r.dir / "summary.json");
+      lv << fam.name << "," << fam.parameter << "," << number_text(l.value) << "," << number_text(l.h) << ","
+         << fs::relative(r.dir, out).string() << "," << (r.done ? "completed" : "failed") << ","
+         << fmt(json_number(js, "wall_seconds").value_or(NAN)) << "\n";
+    }
+  io::write_file_atomically(out / "levels.csv", lv.str());
+
+  // Convergence of every output, per family.
+  std::ostringstream csv, md, cv;
+  csv << "family,parameter,output,h1,h2,h3,f1,f2,f3,r21,r32,order,extrapolated,gci_fine,change_finest,behaviour\n";
+  md << "# Convergence study: " << study.file.filename().string() << "\n\ncase: `" << study.case_file.string()
+     << "`\n\nLevels finest first (h1 < h2 < h3). Observed order p, Richardson extrapolation and the fine-level "
+        "GCI (safety factor 1.25) after Celik et al. (2008).\n\n"
+     << "| family | output | h1, h2, h3 | f1 | f2 | f3 | p | extrapolated | GCI fine | abs(f1 - f2) | behaviour |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  cv << "family,column,t0,t1,h_coarse,h_mid,h_fine,difference_coarse_mid,difference_mid_fine,order\n";
+  for (const auto& fam : study.families) {
+    const auto& ls = levels[fam.name];
+    bool all = true;
+    for (const auto& l : ls) all &= runs[l.run].done;
+    if (!all) {
+      md << "| " << fam.name << " | (runs failed or missing) | | | | | | | | | |\n";
+      continue;
+    }
+    for (const auto& key : study.outputs) {
+      std::vector<double> h, f;
+      for (const auto& l : ls) {
+        h.push_back(l.h);
+        f.push_back(json_number(read_text(runs[l.run].dir / "summary.json"), key).value_or(NAN));
+      }
+      const GridConvergence g = grid_convergence(h, f);
+      csv << fam.name << "," << fam.parameter << "," << key << "," << fmt(g.h[0]) << "," << fmt(g.h[1]) << ","
+          << fmt(g.h[2]) << "," << fmt(g.f[0], "%.10g") << "," << fmt(g.f[1], "%.10g") << "," << fmt(g.f[2], "%.10g")
+          << "," << fmt(g.r21) << "," << fmt(g.r32) << "," << fmt(g.order) << "," << fmt(g.extrapolated, "%.10g") << ","
+          << fmt(g.gci_fine) << "," << fmt(g.change_finest) << "," << g.behaviour << "\n";
+      md << "| " << fam.name << " | " << key << " | " << fmt(g.h[0]) << ", " << fmt(g.h[1]) << ", " << fmt(g.h[2])
+         << " | " << fmt(g.f[0]) << " | " << fmt(g.f[1]) << " | " << fmt(g.f[2]) << " | " << fmt(g.order, "%.2f")
+         << " | " << fmt(g.extrapolated) << " | " << fmt(100 * g.gci_fine, "%.3g") << " % | " << fmt(g.change_finest, "%.3g")
+         << " | " << g.behaviour << " |\n";
+    }
+    if (!study.curve.empty()) {
+      // Levels coarse to fine; the curve difference of successive pairs on the coarse times.
+      std::vector<Level> sorted = ls;
+      std::sort(sorted.begin(), sorted.end(), [](const Level& a, const Level& b) { return a.h > b.h; });
+      const std::size_t n = sorted.size();
+      const Curve c = read_curve(runs[sorted[n - 3].run].dir, study.curve),
+                  m = read_curve(runs[sorted[n - 2].run].dir, study.curve),
+                  fcur = read_curve(runs[sorted[n - 1].run].dir, study.curve);
+      // Both differences on the coarse level's times, so they are sampled alike.
+      const double e_cm = curve_difference(c, m, study.curve_window);
+      double e_mf2 = 0;
+      for (std::size_t k = 0; k < c.t.size(); ++k)
+        if (c.t[k] >= study.curve_window[0] && c.t[k] <= study.curve_window[1])
+          e_mf2 = std::max(e_mf2, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
+      const double r = sorted[n - 2].h / sorted[n - 1].h;
+      const double p = std::log(e_cm / e_mf2) / std::log(r);
+      cv << fam.name << "," << study.curve << "," << fmt(study.curve_window[0]) << "," << fmt(study.curve_window[1]) << ","
+         << fmt(sorted[n - 3].h) << "," << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << ","
+         << fmt(e_mf2) << "," << fmt(p) << "\n";
+    }
+  }
+  io::write_file_atomically(out / "study.csv", csv.str());
+  if (!study.curve.empty()) {
+    io::write_file_atomically(out / "curve_orders.csv", cv.str());
+    md << "\n## Whole-curve order of `" << study.curve << "`\n\nmax over the coarsest level's times"
+       << " in the window of the difference between successive levels; p = ln(e_cm / e_mf) / ln(h_mid / h_fine).\n\n"
+       << "| family | window [s] | h coarse, mid, fine | e coarse-mid | e mid-fine | p |\n|---|---|---|---|---|---|\n";
+    std::stringstream ss(cv.str());
+    std::string line;
+    std::getline(ss, line);
+    while (std::getline(ss, line)) {
+      std::vector<std::string> c;
+      std::stringstream ls(line);
+      std::string cell;
+      while (std::getline(ls, cell, ',')) c.push_back(cell);
+      const bool whole = study.curve_window[0] < -1e299 && study.curve_window[1] > 1e299;
+      md << "| " << c[0] << " | " << (whole ? std::string("whole run") : "[" + c[2] + ", " + c[3] + "]") << " | " << c[4] << ", " << c[5] << ", " << c[6] << " | "
+         << c[7] << " | " << c[8] << " | " << fmt(std::strtod(c[9].c_str(), nullptr), "%.2f") << " |\n";
+    }
+  }
+  io::write_file_atomically(out / "study.md", md.str());
+  if (!quiet) std::printf("%s", md.str().c_str());
+
+  // Plots (matplotlib is Debian's, behind /usr/bin/python3): a failure is reported, not fatal.
+  const char* py = std::getenv("PYTHON");
+  const std::string cmd = std::string(py ? py : "/usr/bin/python3") + " '" VALVEFSI_SOURCE_DIR "/scripts/plot_study.py' '" +
+                          out.string() + "'" + (quiet ? " > /dev/null" : "");
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "valvefsi study: warning: the plots failed (%s)\n", cmd.c_str());
+  return failed;
+}
+
+}  // namespace valvefsi::app

@@ -1,0 +1,120 @@
+// Convergence studies: the observed-order / Richardson / GCI arithmetic on exact data, and
+// `valvefsi study` end to end on a short valve case, where it must find BDF2's second and
+// backward Euler's first order in the leaflet angle θ(t), and resume without rerunning.
+#include "apps/study/grid_convergence.hpp"
+#include "tests/support/run_valvefsi.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace valvefsi;
+using namespace valvefsi::testsupport;
+
+TEST(GridConvergence, RecoversOrderAndLimitOfAnExactPowerLaw) {
+  // f = 2 + 0.3 h^p on unequal ratios (1.5, then 2): Celik's iteration must give p exactly.
+  for (double p : {1.0, 2.0, 3.0}) {
+    const std::vector<double> h = {0.01, 0.015, 0.03};
+    std::vector<double> f;
+    for (double x : h) f.push_back(2 + 0.3 * std::pow(x, p));
+    const auto g = app::grid_convergence({h[2], h[0], h[1]}, {f[2], f[0], f[1]});  // any order
+    EXPECT_NEAR(g.order, p, 1e-9) << p;
+    EXPECT_NEAR(g.extrapolated, 2.0, 1e-12) << p;
+    EXPECT_EQ(g.behaviour, "monotone");
+    EXPECT_NEAR(g.r21, 1.5, 1e-15);
+    EXPECT_NEAR(g.r32, 2.0, 1e-15);
+    // GCI = 1.25 |f1 - f2| / |f1| / (r^p - 1) = 1.25 times the true relative error of f1.
+    EXPECT_NEAR(g.gci_fine, 1.25 * 0.3 * std::pow(0.01, p) / f[0], 1e-12);
+  }
+}
+
+TEST(GridConvergence, FlagsOscillationAndRejectsTooFewLevels) {
+  const auto g = app::grid_convergence({1, 2, 4}, {1.0, 1.1, 0.9});
+  EXPECT_EQ(g.behaviour, "oscillatory");
+  const auto c = app::grid_convergence({1, 2, 4}, {3.0, 3.0, 3.0});
+  EXPECT_EQ(c.behaviour, "converged");
+  EXPECT_EQ(c.gci_fine, 0.0);
+  EXPECT_THROW(app::grid_convergence({1, 2}, {1, 2}), std::invalid_argument);
+  EXPECT_THROW(app::grid_convergence({1, 1, 2}, {1, 2, 3}), std::invalid_argument);
+}
+
+namespace {
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& f) {
+  std::ifstream in(f);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> head;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) head.push_back(c);
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string c;
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; std::getline(ss, c, ','); ++k) row[head.at(k)] = c;
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+TEST(StudyCli, TimeStepFamiliesShowSecondOrderForBdf2AndFirstForBackwardEuler) {
+  // The TU/e case on a coarse mesh over the first 0.12 s of opening (no stop, no remesh),
+  // Δt = 10, 5, 2.5 ms for each scheme; the whole θ(t) curve and θ_max are compared.
+  const fs::path dir = scratch(), out = dir / "study";
+  const fs::path study = dir / "study.toml";
+  std::ofstream(study) << "[study]\ncase = \"" << (kCasesDir / "tue_validation.toml").string() << "\"\n"
+                       << "outputs = [\"theta_max_deg\", \"pressure_difference_max\"]\n"
+                       << "set = [\"mesh.size_scale=3\", \"time.end=0.12\", \"output.fields_every=0\"]\n"
+                       << "curve = \"theta [deg]\"\njobs = 2\n"
+                       << "[[family]]\nname = \"bdf2\"\nparameter = \"time.dt\"\nvalues = [0.0025, 0.005, 0.01]\n"
+                       << "[[family]]\nname = \"backward_euler\"\nparameter = \"time.dt\"\nvalues = [0.0025, 0.005, 0.01]\n"
+                       << "set = [\"time.scheme=backward_euler\"]\n";
+  const Result r = run_valvefsi({"study", study.string(), "--out", out.string()}, dir / "first");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("6 runs (0 already completed)"), std::string::npos) << r.out;
+  std::map<std::string, double> curve_order;
+  for (const auto& row : read_csv(out / "curve_orders.csv")) curve_order[row.at("family")] = std::stod(row.at("order"));
+  std::printf("[ measured ] whole-curve order of theta(t): BDF2 %.3f, backward Euler %.3f\n", curve_order["bdf2"],
+              curve_order["backward_euler"]);
+  EXPECT_GE(curve_order.at("bdf2"), 1.7);
+  EXPECT_NEAR(curve_order.at("backward_euler"), 1.0, 0.15);
+  std::map<std::string, double> extrapolated, gci;
+  for (const auto& row : read_csv(out / "study.csv")) {
+    if (row.at("output") != "theta_max_deg") continue;
+    extrapolated[row.at("family")] = std::stod(row.at("extrapolated"));
+    gci[row.at("family")] = std::stod(row.at("gci_fine"));
+    std::printf("[ measured ] %s theta_max: order %s, extrapolated %s, GCI %s\n", row.at("family").c_str(),
+                row.at("order").c_str(), row.at("extrapolated").c_str(), row.at("gci_fine").c_str());
+  }
+  // Both schemes converge to the same limit, within the finer scheme's uncertainty band.
+  EXPECT_NEAR(extrapolated.at("bdf2"), extrapolated.at("backward_euler"), 2e-3 * extrapolated.at("bdf2"));
+  EXPECT_LT(gci.at("bdf2"), gci.at("backward_euler"));
+  EXPECT_TRUE(fs::exists(out / "study.md"));
+  EXPECT_TRUE(fs::exists(out / "levels.csv"));
+
+  // Resume: nothing is run again, the report is the same.
+  const std::string before = read_text(out / "study.csv");
+  const Result again = run_valvefsi({"study", study.string(), "--out", out.string()}, dir / "again");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("6 runs (6 already completed)"), std::string::npos) << again.out;
+  EXPECT_EQ(read_text(out / "study.csv"), before);
+}
+
+TEST(StudyCli, BadStudyFileNamesTheKey) {
+  const fs::path dir = scratch();
+  const fs::path study = dir / "bad.toml";
+  std::ofstream(study) << "[study]\ncase = \"" << (kCasesDir / "tue_validation.toml").string() << "\"\n"
+                       << "outputs = [\"theta_max_deg\"]\n[[family]]\nname = \"dt\"\nparameter = \"time.dt\"\n"
+                       << "values = [0.001, 0.002]\n";
+  const Result r = run_valvefsi({"study", study.string(), "--out", (dir / "out").string()}, dir / "run");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("key 'family[0].values': at least three levels"), std::string::npos) << r.err;
+}
