@@ -49,7 +49,6 @@ add_subdirectory(fem)
 add_subdirectory(mesh)
 add_subdirectory(physics)
 add_subdirectory(apps)
-add_subdirectory(validation)
 
 enable_testing()
 add_subdirectory(tests)

@@ -148,7 +148,9 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
   if (!p.restart && p.on_step) p.on_step(HingedStep{0, 0.0, 0.0, xn, *disc, rep, st.now, 0, 0, 0, false, false, false});
   const double eps = 1e-12 * p.end;
   while (t < p.end - eps) {
-    dt = std::min(dt, p.end - t);
+    // The last step ends on `end` (unless it is within round-off of the step anyway, so a run
+    // restarted from a shorter one's final checkpoint keeps the straight run's times).
+    if (std::abs((p.end - t) - dt) > 1e-9 * dt) dt = std::min(dt, p.end - t);
     // Remesh at the current angle if the mesh moved to the predicted next angle would be
     // poor (the prediction is clamped to the stops).
     bool remeshed = false;

@@ -60,13 +60,13 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
   std::string last;
   for (std::string line; std::getline(h, line);) ++lines, last = line;
   EXPECT_EQ(lines, r.steps + 1);
-  // At rest on the upper stop, its moment balances the fluid's: columns fluid_moment (9)
-  // and stop_moment (10; lower minus upper reaction).
+  // At rest on the upper stop, its moment balances the fluid's: columns fluid_moment (10)
+  // and stop_moment (11; lower minus upper reaction).
   std::vector<double> v;
   std::stringstream ss(last);
   for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-  ASSERT_EQ(v.size(), 13u);
-  std::printf("at rest on the stop: fluid moment %.10e, stop moment %.10e N m/m\n", v[9], v[10]);
-  EXPECT_GT(v[9], 0.0);
-  EXPECT_NEAR(-v[10], v[9], 1e-6 * std::abs(v[9]));
+  ASSERT_EQ(v.size(), 14u);
+  std::printf("at rest on the stop: fluid moment %.10e, stop moment %.10e N m/m\n", v[10], v[11]);
+  EXPECT_GT(v[10], 0.0);
+  EXPECT_NEAR(-v[11], v[10], 1e-6 * std::abs(v[10]));
 }
