@@ -115,7 +115,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
   }
   auto body = physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
-  std::unique_ptr<io::CsvHistory> history, remesh_log;
+  std::unique_ptr<io::CsvHistory> history, remesh_log, newton_log;
   if (!p.out.empty()) {
     fs::create_directories(p.out);
     const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
@@ -131,6 +131,9 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
         std::vector<std::string>{"step", "time [s]", "theta [rad]", "quality_before", "quality_after", "nodes_before",
                                  "nodes_after"},
         mode, "remeshes.csv");
+    if (p.restart) io::truncate_history(p.out / "newton.csv", step0);
+    newton_log = std::make_unique<io::CsvHistory>(
+        p.out, std::vector<std::string>{"step", "iteration", "residual_norm", "relative_residual"}, mode, "newton.csv");
   }
   // Inlet nodes that carry the inflow (not on a wall or the body); per mesh, not per step.
   auto free_inlet_nodes = [&p](physics::HingedDiscretisation& d) {
@@ -253,6 +256,10 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       if (pressures.size() >= 2) row.push_back(dp);
       history->row(row);
     }
+    if (newton_log)
+      for (std::size_t k = 0; k < rep.residual_norms.size(); ++k)
+        newton_log->row({double(res.steps), double(k), rep.residual_norms[k],
+                         rep.residual_norms[k] / std::max(rep.residual_norms[0], 1e-300)});
     if (p.on_step)
       p.on_step(HingedStep{res.steps, t, dt_prev, x, *disc, rep, st.now, moment, stop_moment, dp, on_stop, remeshed, last});
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {

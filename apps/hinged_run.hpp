@@ -6,7 +6,8 @@
 // next angle would fall below a threshold, step halving on failure.
 //
 // With an output folder it writes as it goes: history.csv (one row per step), remeshes.csv
-// (one row per remesh: time, angle, quality before/after, nodes before/after) and, every
+// (one row per remesh: time, angle, quality before/after, nodes before/after), newton.csv
+// (the residual norm of every Newton iteration of every accepted step) and, every
 // `checkpoint_every` steps, checkpoint.bin, from which `restart` continues exactly (the
 // mesh in use is regenerated from the angle it was made at; its node fingerprint is checked).
 

@@ -127,9 +127,63 @@ lines = [
     f"{s['dofs']} unknowns on the last mesh, {s['newton_iterations']} Newton iterations, {s['factorizations']} "
     f"factorizations, {s['stop_active_steps']} steps on a stop, {s['wall_seconds']:.0f} s wall.",
 ]
+# Δp(inlet − outlet) over the third cycle: the thesis says it is zero at t' = 0.88 and 2.11 s
+# and spans about ±60 Pa in its plots (the closing impact excepted).
+t, dp = h["time_s"], h["pressure_difference_Pa"]
+m = t >= t0 - 1e-9
+tc, dc = t[m] - t0, dp[m]
+crossings = [tc[k] - dc[k] * (tc[k + 1] - tc[k]) / (dc[k + 1] - dc[k]) for k in range(len(tc) - 1)
+             if dc[k] != 0 and np.sign(dc[k]) != np.sign(dc[k + 1])]
+closing = np.argmin(dc)
+impact = tc[closing]
+before = [c for c in crossings if c < impact - 1e-3]
+after = [c for c in crossings if c >= impact - 1e-3]
+settle = np.abs(dc[tc > impact + 0.005]).max() if np.any(tc > impact + 0.005) else 0.0
+lines += ["", f"Δp(inlet − outlet), third cycle: zero at t' = " + ", ".join(f"{c:.3f}" for c in before) +
+          " s (thesis: 0.88 and 2.11 s)" + (f", then {len(after)} times while it settles after the closing impact "
+          f"(|Δp| ≤ {settle:.0f} Pa from 5 ms after it)" if after else "") + "; range " +
+          f"{dc.min():.0f} to {dc.max():.0f} Pa, the minimum at t' = "
+          f"{tc[closing]:.3f} s where the leaflet arrives on its closed stop (an inelastic impact stops it within one "
+          f"step); without that step the range is {np.delete(dc, [closing - 1, closing, closing + 1]).min():.0f} to "
+          f"{dc.max():.0f} Pa (thesis plots: about ±60 Pa)."]
 if n_theta:
     lines += ["", f"Uncertainty of θ_max: {n_theta}.", f"Uncertainty of its time: {n_time}.",
               "Combined as the root sum of squares of the mesh and time-step parts."]
+
+# The study: the acceptance criteria, and backward Euler beside BDF2.
+study_dir = out / "study"
+if study_rows:
+    lines += ["", "## Convergence (validation/tue/study.toml)", ""]
+    for fam, what in (("mesh", "meshes"), ("time_step_bdf2", "time steps (BDF2)"),
+                      ("time_step_backward_euler", "time steps (backward Euler)")):
+        for r in study_rows:
+            if r["family"] == fam and r["output"] == "theta_max_deg":
+                ch = float(r["change_finest"])
+                lines.append(f"- θ_max between the two finest {what}: {float(r['f2']):.3f}° → {float(r['f1']):.3f}°, "
+                             f"change {ch:.3f}° ({'below' if ch < 0.5 else 'NOT below'} 0.5°); observed order "
+                             f"{float(r['order']):.2f}, Richardson {float(r['extrapolated']):.3f}°.")
+    levels = list(csv.DictReader(open(study_dir / "levels.csv")))
+    by = {}
+    for lv in levels:
+        sm = json.load(open(study_dir / lv["run"] / "summary.json"))
+        by[(lv["family"], float(lv["value"]))] = sm
+    dts = sorted({float(l["value"]) for l in levels if l["family"].startswith("time_step")}, reverse=True)
+    if dts:
+        lines += ["", "### Backward Euler and BDF2 side by side (same mesh)", "",
+                  "| Δt [ms] | θ_max BE [deg] | θ_max BDF2 [deg] | t' of θ_max BE [s] | t' of θ_max BDF2 [s] | cycle difference BE / BDF2 [deg] |",
+                  "|---|---|---|---|---|---|"]
+        for dt in dts:
+            be, b2 = by.get(("time_step_backward_euler", dt)), by.get(("time_step_bdf2", dt))
+            if not be or not b2:
+                continue
+            lines.append(f"| {1000 * dt:.4g} | {be['theta_max_deg']:.3f} | {b2['theta_max_deg']:.3f} | {be['t_theta_max']:.4f} | "
+                         f"{b2['t_theta_max']:.4f} | {be['cycle_difference_deg']:.3f} / {b2['cycle_difference_deg']:.3f} |")
+    if (study_dir / "curve_orders.csv").exists():
+        lines += ["", "Observed temporal order of the whole curve θ(t) (three cycles, max difference of successive levels):"]
+        for r in csv.DictReader(open(study_dir / "curve_orders.csv")):
+            lines.append(f"- {r['family']}: p = {float(r['order']):.2f} (differences {r['difference_coarse_mid']} and "
+                         f"{r['difference_mid_fine']} deg)")
+    lines += ["", "Full tables and plots: `" + str(study_dir / "study.md") + "`, `study_*.png`."]
 open(out / "report.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 print(f"\nplot: {out / 'angle.png'}")
