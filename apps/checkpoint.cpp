@@ -1,5 +1,7 @@
 #include "apps/checkpoint.hpp"
 
+#include "mesh/binary_io.hpp"
+
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
@@ -8,26 +10,10 @@ namespace valvefsi::app {
 namespace {
 constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '2'};
 
-template <class T>
-void put(std::ofstream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::ifstream& i, T& v) {
-  i.read(reinterpret_cast<char*>(&v), sizeof v);
-}
-void put_vector(std::ofstream& o, const Eigen::VectorXd& v) {
-  const std::int64_t n = v.size();
-  put(o, n);
-  o.write(reinterpret_cast<const char*>(v.data()), n * sizeof(double));
-}
-void get_vector(std::ifstream& i, Eigen::VectorXd& v) {
-  std::int64_t n = 0;
-  get(i, n);
-  if (n < 0 || n > (1LL << 32)) throw std::runtime_error("bad vector size");
-  v.resize(n);
-  i.read(reinterpret_cast<char*>(v.data()), n * sizeof(double));
-}
+using binary_io::get;
+using binary_io::get_array;
+using binary_io::put;
+using binary_io::put_array;
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
@@ -39,19 +25,12 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
     put(o, c.step), put(o, c.time), put(o, c.dt), put(o, c.dt_previous), put(o, c.successes_since_cut);
     put(o, c.mesh_fingerprint), put(o, c.newton_iterations), put(o, c.factorizations), put(o, c.step_cuts);
     put(o, c.wall_seconds);
-    put_vector(o, c.x);
-    put_vector(o, c.x_previous);
+    put_array(o, c.x);
+    put_array(o, c.x_previous);
     const std::int64_t nf = c.field_files.size();
     put(o, nf);
-    for (const auto& [t, name] : c.field_files) {
-      put(o, t);
-      const std::int64_t len = name.size();
-      put(o, len);
-      o.write(name.data(), len);
-    }
-    const std::int64_t ne = c.extra.size();
-    put(o, ne);
-    o.write(reinterpret_cast<const char*>(c.extra.data()), ne * sizeof(double));
+    for (const auto& [t, name] : c.field_files) put(o, t), put_array(o, name);
+    put_array(o, c.extra);
     if (!o) throw std::runtime_error(tmp.string() + ": writing the checkpoint failed");
   }
   std::filesystem::rename(tmp, file);
@@ -68,23 +47,18 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     get(i, c.step), get(i, c.time), get(i, c.dt), get(i, c.dt_previous), get(i, c.successes_since_cut);
     get(i, c.mesh_fingerprint), get(i, c.newton_iterations), get(i, c.factorizations), get(i, c.step_cuts);
     get(i, c.wall_seconds);
-    get_vector(i, c.x);
-    get_vector(i, c.x_previous);
+    get_array(i, c.x);
+    get_array(i, c.x_previous);
     std::int64_t nf = 0;
     get(i, nf);
+    if (nf < 0 || nf > 10000000) throw std::runtime_error("bad size");
     for (std::int64_t k = 0; k < nf && i; ++k) {
-      double t;
-      std::int64_t len;
-      get(i, t), get(i, len);
-      std::string name(len, ' ');
-      i.read(name.data(), len);
+      double t = 0;
+      std::string name;
+      get(i, t), get_array(i, name, 4096);
       c.field_files.emplace_back(t, name);
     }
-    std::int64_t ne = 0;
-    get(i, ne);
-    if (ne < 0 || ne > (1LL << 32)) throw std::runtime_error("bad size");
-    c.extra.resize(ne);
-    i.read(reinterpret_cast<char*>(c.extra.data()), ne * sizeof(double));
+    get_array(i, c.extra);
   } catch (const std::exception&) {
     throw std::runtime_error(file.string() + ": checkpoint is corrupt");
   }

@@ -3,11 +3,11 @@
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/checkpoint.hpp"
+#include "apps/flow_fields.hpp"
 #include "apps/io/csv_history.hpp"
 #include "apps/io/progress_line.hpp"
 #include "apps/io/pvd_collection.hpp"
 #include "apps/io/summary_json.hpp"
-#include "apps/io/vtu_writer.hpp"
 #include "apps/shedding_statistics.hpp"
 #include "fem/dirichlet.hpp"
 #include "fem/newton.hpp"
@@ -129,20 +129,7 @@ class FlowRun {
     h.row(row);
   }
 
-  std::string write_fields(const Eigen::VectorXd& x, int step) {
-    std::vector<double> u(2 * mesh_.num_nodes()), p(mesh_.num_nodes(), 0.0);
-    for (int i = 0; i < mesh_.num_nodes(); ++i) {
-      u[2 * i] = x[space_.velocity(i, 0)];
-      u[2 * i + 1] = x[space_.velocity(i, 1)];
-      if (space_.is_vertex(i)) p[i] = x[space_.pressure(i)];
-    }
-    p = io::interpolate_vertex_field_to_mid_nodes(mesh_, std::move(p));
-    char name[64];
-    std::snprintf(name, sizeof name, "fields_%06d.vtu", step);
-    io::write_vtu(opt_.out / name, mesh_,
-                  {io::NodalField{"velocity", 2, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
-    return name;
-  }
+  std::string write_fields(const Eigen::VectorXd& x, int step) { return write_flow_fields(opt_.out, step, space_, x); }
 
   void fill_common_summary() {
     summary_.set("case", cfg_.name);

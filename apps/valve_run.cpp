@@ -2,11 +2,11 @@
 
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
+#include "apps/flow_fields.hpp"
 #include "apps/hinged_run.hpp"
 #include "apps/io/progress_line.hpp"
 #include "apps/io/pvd_collection.hpp"
 #include "apps/io/summary_json.hpp"
-#include "apps/io/vtu_writer.hpp"
 #include "physics/rigid_joint.hpp"
 
 #include <algorithm>
@@ -96,22 +96,6 @@ CycleStatistics cycle_statistics(const HingedRunResult& r, double period, double
   return s;
 }
 
-std::string write_fields(const fs::path& out, const app::HingedStep& s) {
-  const auto& mesh = s.disc.mesh();
-  const auto& space = s.disc.space();
-  std::vector<double> u(2 * mesh.num_nodes()), p(mesh.num_nodes(), 0.0);
-  for (int i = 0; i < mesh.num_nodes(); ++i) {
-    u[2 * i] = s.x[space.velocity(i, 0)];
-    u[2 * i + 1] = s.x[space.velocity(i, 1)];
-    if (space.is_vertex(i)) p[i] = s.x[space.pressure(i)];
-  }
-  p = io::interpolate_vertex_field_to_mid_nodes(mesh, std::move(p));
-  char name[64];
-  std::snprintf(name, sizeof name, "fields_%06d.vtu", s.step);
-  io::write_vtu(out / name, mesh, {io::NodalField{"velocity", 2, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
-  return name;
-}
-
 }  // namespace
 
 void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
@@ -170,7 +154,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     }
     const bool write = s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0);
     if (write) {
-      field_files.emplace_back(s.time, write_fields(opt.out, s));
+      field_files.emplace_back(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
       pvd->add(s.time, field_files.back().second);
     }
     if (!opt.quiet && s.step > 0 && (s.step % cfg.output.progress_every == 0 || s.last || s.remeshed)) {

@@ -2,6 +2,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/case_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/boundary_data.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/flow_fields.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shedding_statistics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hinged_run.cpp

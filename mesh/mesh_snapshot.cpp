@@ -1,5 +1,7 @@
 #include "mesh/mesh_snapshot.hpp"
 
+#include "mesh/binary_io.hpp"
+
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
@@ -8,27 +10,10 @@ namespace valvefsi::mesh {
 namespace {
 constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'M', 'S', 'H', '1'};
 
-template <class T>
-void put(std::ofstream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::ifstream& i, T& v) {
-  i.read(reinterpret_cast<char*>(&v), sizeof v);
-}
-template <class T>
-void put_array(std::ofstream& o, const std::vector<T>& v) {
-  put(o, std::int64_t(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
-}
-template <class T>
-void get_array(std::ifstream& i, std::vector<T>& v) {
-  std::int64_t n = -1;
-  get(i, n);
-  if (!i || n < 0 || n > (1LL << 31)) throw std::runtime_error("bad size");
-  v.resize(std::size_t(n));
-  i.read(reinterpret_cast<char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
-}
+using binary_io::get;
+using binary_io::get_array;
+using binary_io::put;
+using binary_io::put_array;
 }  // namespace
 
 void write_mesh_snapshot(const std::filesystem::path& file, const Mesh& m) {
@@ -42,11 +27,7 @@ void write_mesh_snapshot(const std::filesystem::path& file, const Mesh& m) {
     put_array(o, m.facets);
     put_array(o, m.facet_group);
     put(o, std::int64_t(m.group_tags.size()));
-    for (const auto& [name, tag] : m.group_tags) {
-      put(o, std::int64_t(name.size()));
-      o.write(name.data(), std::streamsize(name.size()));
-      put(o, tag);
-    }
+    for (const auto& [name, tag] : m.group_tags) put_array(o, name), put(o, tag);
     if (!o) throw std::runtime_error(tmp.string() + ": writing the mesh snapshot failed");
   }
   std::filesystem::rename(tmp, file);
@@ -68,11 +49,8 @@ Mesh read_mesh_snapshot(const std::filesystem::path& file) {
     get(i, groups);
     if (!i || groups < 0 || groups > 100000) throw std::runtime_error("bad size");
     for (std::int64_t g = 0; g < groups; ++g) {
-      std::int64_t len = -1;
-      get(i, len);
-      if (!i || len < 0 || len > 4096) throw std::runtime_error("bad size");
-      std::string name(std::size_t(len), ' ');
-      i.read(name.data(), len);
+      std::string name;
+      get_array(i, name, 4096);
       int tag = 0;
       get(i, tag);
       m.group_tags[name] = tag;

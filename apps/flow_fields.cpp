@@ -1,0 +1,25 @@
+#include "apps/flow_fields.hpp"
+
+#include "apps/io/vtu_writer.hpp"
+
+#include <cstdio>
+
+namespace valvefsi::app {
+
+std::string write_flow_fields(const std::filesystem::path& dir, int step, const physics::TaylorHoodSpace& space,
+                              const Eigen::VectorXd& x) {
+  const auto& mesh = space.mesh();
+  std::vector<double> u(2 * mesh.num_nodes()), p(mesh.num_nodes(), 0.0);
+  for (int i = 0; i < mesh.num_nodes(); ++i) {
+    u[2 * i] = x[space.velocity(i, 0)];
+    u[2 * i + 1] = x[space.velocity(i, 1)];
+    if (space.is_vertex(i)) p[i] = x[space.pressure(i)];
+  }
+  p = io::interpolate_vertex_field_to_mid_nodes(mesh, std::move(p));
+  char name[64];
+  std::snprintf(name, sizeof name, "fields_%06d.vtu", step);
+  io::write_vtu(dir / name, mesh, {io::NodalField{"velocity", 2, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
+  return name;
+}
+
+}  // namespace valvefsi::app
