@@ -3,3 +3,4 @@ valvefsi_test(test_ale SOURCES test_ale.cpp LIBS valvefsi_physics LABELS verific
 valvefsi_test(test_solution_transfer SOURCES test_solution_transfer.cpp LIBS valvefsi_physics LABELS unit)
 valvefsi_test(test_body_time_integrator SOURCES test_body_time_integrator.cpp LIBS valvefsi_physics LABELS unit)
 valvefsi_test(test_hinged_flow SOURCES test_hinged_flow.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_gap_coupling_model SOURCES test_gap_coupling_model.cpp LIBS valvefsi_physics LABELS unit)
