@@ -79,10 +79,22 @@ StudyConfig read_study(const std::filesystem::path& file) {
   c.jobs = int((*s)["jobs"].value<int64_t>().value_or(0));
   if (c.jobs < 0) r.fail("study.jobs", "must be >= 0 (0: the number of cores)");
   c.curve = (*s)["curve"].value<std::string>().value_or("");
-  const auto w = r.numbers(*s, "curve_window", "study.curve_window");
-  if (!w.empty()) {
-    if (w.size() != 2 || !(w[1] > w[0])) r.fail("study.curve_window", "expected [t0, t1] with t1 > t0");
-    c.curve_window = {w[0], w[1]};
+  if (const toml::array* w = (*s)["curve_window"].as_array()) {
+    // [t0, t1] or [[t0, t1], ...]
+    std::vector<const toml::array*> pairs;
+    if (!w->empty() && w->get(0)->is_array())
+      for (const auto& e : *w) pairs.push_back(e.as_array());
+    else
+      pairs.push_back(w);
+    c.curve_windows.clear();
+    for (const toml::array* a : pairs) {
+      if (!a || a->size() != 2) r.fail("study.curve_window", "expected [t0, t1] or a list of [t0, t1]");
+      const double t0 = r.number(*a->get(0), "study.curve_window"), t1 = r.number(*a->get(1), "study.curve_window");
+      if (!(t1 > t0)) r.fail("study.curve_window", "each window needs t1 > t0");
+      c.curve_windows.push_back({t0, t1});
+    }
+  } else if (s->contains("curve_window")) {
+    r.fail("study.curve_window", "expected [t0, t1] or a list of [t0, t1]");
   }
   const toml::array* fams = root["family"].as_array();
   if (!fams || fams->empty()) r.fail("family", "at least one [[family]] is required");

@@ -274,17 +274,18 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
       const Curve c = read_curve(runs[sorted[n - 3].run].dir, study.curve),
                   m = read_curve(runs[sorted[n - 2].run].dir, study.curve),
                   fcur = read_curve(runs[sorted[n - 1].run].dir, study.curve);
-      // Both differences on the coarse level's times, so they are sampled alike.
-      const double e_cm = curve_difference(c, m, study.curve_window);
-      double e_mf2 = 0;
-      for (std::size_t k = 0; k < c.t.size(); ++k)
-        if (c.t[k] >= study.curve_window[0] && c.t[k] <= study.curve_window[1])
-          e_mf2 = std::max(e_mf2, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
-      const double r = sorted[n - 2].h / sorted[n - 1].h;
-      const double p = std::log(e_cm / e_mf2) / std::log(r);
-      cv << fam.name << "," << study.curve << "," << fmt(study.curve_window[0]) << "," << fmt(study.curve_window[1]) << ","
-         << fmt(sorted[n - 3].h) << "," << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << ","
-         << fmt(e_mf2) << "," << fmt(p) << "\n";
+      for (const auto& w : study.curve_windows) {
+        // Both differences on the coarse level's times, so they are sampled alike.
+        const double e_cm = curve_difference(c, m, w);
+        double e_mf = 0;
+        for (std::size_t k = 0; k < c.t.size(); ++k)
+          if (c.t[k] >= w[0] && c.t[k] <= w[1]) e_mf = std::max(e_mf, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
+        const double r = sorted[n - 2].h / sorted[n - 1].h;
+        const double p = std::log(e_cm / e_mf) / std::log(r);
+        cv << fam.name << "," << study.curve << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
+           << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << "," << fmt(e_mf) << ","
+           << fmt(p) << "\n";
+      }
     }
   }
   io::write_file_atomically(out / "study.csv", csv.str());
@@ -301,7 +302,7 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
       std::stringstream ls(line);
       std::string cell;
       while (std::getline(ls, cell, ',')) c.push_back(cell);
-      const bool whole = study.curve_window[0] < -1e299 && study.curve_window[1] > 1e299;
+      const bool whole = std::strtod(c[2].c_str(), nullptr) < -1e299 && std::strtod(c[3].c_str(), nullptr) > 1e299;
       md << "| " << c[0] << " | " << (whole ? std::string("whole run") : "[" + c[2] + ", " + c[3] + "]") << " | " << c[4] << ", " << c[5] << ", " << c[6] << " | "
          << c[7] << " | " << c[8] << " | " << fmt(std::strtod(c[9].c_str(), nullptr), "%.2f") << " |\n";
     }

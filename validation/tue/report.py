@@ -45,9 +45,12 @@ def uncertainty(study_rows, family, output):
         if r["family"] == family and r["output"] == output:
             p, r21 = float(r["order"]), float(r["r21"])
             f1, f2 = float(r["f1"]), float(r["f2"])
-            if r["behaviour"] != "monotone" or not math.isfinite(p) or p <= 0:
-                return dict(u=1.25 * max(abs(f1 - f2), abs(float(r["f3"]) - f2)), p=p, f1=f1, f2=f2,
-                            ext=float(r["extrapolated"]), note=r["behaviour"] + ": 1.25 x the largest level change")
+            if r["behaviour"] != "monotone" or not math.isfinite(p) or not 0.5 <= p <= 5:
+                # No usable observed order (oscillating levels, or a quantity quantised by the
+                # step like the time of the maximum): 1.25 times the largest level change.
+                why = r["behaviour"] if r["behaviour"] != "monotone" else f"order {p:.2f} outside [0.5, 5]"
+                return dict(u=1.25 * max(abs(f1 - f2), abs(float(r["f3"]) - f2)), p=float("nan"), f1=f1, f2=f2,
+                            ext=float(r["extrapolated"]), note=why + ": 1.25 x the largest level change")
             rp = r21 ** p
             return dict(u=1.25 * abs(f1 - f2) * rp / (rp - 1), p=p, f1=f1, f2=f2, ext=float(r["extrapolated"]),
                         note="GCI of the middle level")
@@ -97,7 +100,7 @@ def band(output):
         u = uncertainty(study_rows, fam, output)
         if u:
             parts.append(u["u"])
-            notes.append(f"{fam} ±{u['u']:.3g} (p = {u['p']:.2f}, {u['note']})")
+            notes.append(f"{fam} ±{u['u']:.3g} (" + (f"p = {u['p']:.2f}, " if math.isfinite(u["p"]) else "") + f"{u['note']})")
     if not parts:
         return "(no study)", ""
     return f"±{math.sqrt(sum(x * x for x in parts)):.2g}", "; ".join(notes)
@@ -179,10 +182,12 @@ if study_rows:
             lines.append(f"| {1000 * dt:.4g} | {be['theta_max_deg']:.3f} | {b2['theta_max_deg']:.3f} | {be['t_theta_max']:.4f} | "
                          f"{b2['t_theta_max']:.4f} | {be['cycle_difference_deg']:.3f} / {b2['cycle_difference_deg']:.3f} |")
     if (study_dir / "curve_orders.csv").exists():
-        lines += ["", "Observed temporal order of the whole curve θ(t) (three cycles, max difference of successive levels):"]
+        lines += ["", "Observed order of the whole curve θ(t) per time window (max difference of successive levels on "
+                  "the coarsest level's times):", "", "| family | window t [s] | coarse − mid [deg] | mid − fine [deg] | p |",
+                  "|---|---|---|---|---|"]
         for r in csv.DictReader(open(study_dir / "curve_orders.csv")):
-            lines.append(f"- {r['family']}: p = {float(r['order']):.2f} (differences {r['difference_coarse_mid']} and "
-                         f"{r['difference_mid_fine']} deg)")
+            lines.append(f"| {r['family']} | [{r['t0']}, {r['t1']}] | {float(r['difference_coarse_mid']):.3g} | "
+                         f"{float(r['difference_mid_fine']):.3g} | {float(r['order']):.2f} |")
     lines += ["", "Full tables and plots: `" + str(study_dir / "study.md") + "`, `study_*.png`."]
 open(out / "report.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
