@@ -11,10 +11,12 @@
 #include "apps/shedding_statistics.hpp"
 #include "fem/dirichlet.hpp"
 #include "fem/newton.hpp"
+#include "physics/backflow_stabilisation.hpp"
 #include "physics/flow_functionals.hpp"
 #include "physics/navier_stokes.hpp"
 
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -54,6 +56,10 @@ class FlowRun {
                 config.newton.reuse_factorization, config.newton.reuse_contraction}) {
     std::vector<std::vector<int>> groups;
     ns_.add_couplings(groups);
+    for (const auto& b : config.boundaries)
+      if (b.type == cases::BoundaryType::DoNothing && b.backflow_stabilisation > 0)
+        backflow_.push_back(std::make_unique<physics::BackflowStabilisation>(
+            space_, std::vector<std::string>{b.name}, config.fluid.density, b.backflow_stabilisation));
     J_ = fem::CscMatrix::from_couplings(layout_.total(), groups);
     if (!cfg_.forces.boundary.empty()) force_nodes_ = mesh_.nodes_on(mesh_.tag(cfg_.forces.boundary));
     for (std::size_t k = 0; k < cfg_.forces.pressure_points.size(); ++k) {
@@ -93,6 +99,7 @@ class FlowRun {
       F.setZero(x.size());
       if (J) J->set_zero();
       ns_.add(x, F, J);
+      for (const auto& t : backflow_) t->add(x, F, J);
       bc_.apply(x, F, J);
     };
   }
@@ -348,6 +355,7 @@ class FlowRun {
   fem::BlockLayout layout_;
   physics::TaylorHoodSpace space_;
   physics::NavierStokes ns_;
+  std::vector<std::unique_ptr<physics::BackflowStabilisation>> backflow_;  // stabilised outlets
   fem::NewtonSolver newton_;
   fem::CscMatrix J_;
   fem::DirichletConditions bc_;

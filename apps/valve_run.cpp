@@ -127,6 +127,8 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.setup.hinge.inertia = joint.inertia;
   p.setup.hinge.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
+  if (const double beta = boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+    p.setup.backflow_groups = {{"outlet", beta}};
   p.inflow = [&inlet](double t) { return inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0]; };
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   p.dt = cfg.time.dt, p.end = cfg.time.end;

@@ -15,6 +15,11 @@ HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, double thet
   HingeParameters p = setup.hinge;
   p.reference_angle = theta;
   hinged_ = std::make_unique<HingedFlow>(*mesh_, *space_, *ns_, *motion_, layout_, p);
+  for (const auto& [group, beta] : setup.backflow_groups) {
+    backflow_.push_back(std::make_unique<BackflowStabilisation>(*space_, std::vector<std::string>{group},
+                                                                setup.fluid.density, beta));
+    hinged_->add_fluid_term(backflow_.back().get());
+  }
   const std::set<int> body(hinged_->body_nodes().begin(), hinged_->body_nodes().end());
   for (const auto& g : setup.no_slip_groups)
     for (int node : mesh_->nodes_on(mesh_->tag(g)))

@@ -7,6 +7,7 @@
 // which keeps the BDF mesh velocity consistent across the remesh.
 
 #include "fem/dirichlet.hpp"
+#include "physics/backflow_stabilisation.hpp"
 #include "physics/hinged_flow.hpp"
 #include "physics/solution_transfer.hpp"
 
@@ -21,6 +22,8 @@ struct HingedSetup {
   mesh::MeshMotionOptions motion;
   HingeParameters hinge;                           // reference_angle is set per mesh
   std::vector<std::string> no_slip_groups;         // fixed walls (body nodes excluded)
+  // Open boundaries with a backflow-stabilised (directional do-nothing) condition, and β.
+  std::vector<std::pair<std::string, double>> backflow_groups;
 };
 
 class HingedDiscretisation {
@@ -57,6 +60,7 @@ class HingedDiscretisation {
   std::unique_ptr<NavierStokes> ns_;
   std::unique_ptr<mesh::MeshMotion> motion_;
   std::unique_ptr<HingedFlow> hinged_;
+  std::vector<std::unique_ptr<BackflowStabilisation>> backflow_;
   fem::DirichletConditions walls_;
   fem::CscMatrix J_;
 };

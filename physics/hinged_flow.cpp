@@ -60,6 +60,7 @@ void HingedFlow::assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::Vecto
   F.setZero(x.size());
   if (J) J->set_zero();
   ns_.add(x, F, J);  // unreduced: the rows of the body nodes hold the reactions
+  for (const auto* t : extra_) t->add(x, F, J);
   // Body equation I θ̈ + Σ (x_i − x_h) × R_i = 0 (M = −Σ lever × R).
   double body = body_ ? p_.inertia * body_->acceleration(theta) : 0.0;
   for (int node : body_nodes_) {
@@ -114,6 +115,7 @@ double HingedFlow::fluid_moment(const Eigen::VectorXd& x) {
   move_mesh(x[theta_]);
   Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
   ns_.add(x, R, nullptr);
+  for (const auto* t : extra_) t->add(x, R, nullptr);
   double m = 0;
   for (int node : body_nodes_) {
     const Eigen::Vector2d lever = mesh_.nodes[node] - p_.hinge;

@@ -52,6 +52,9 @@ class HingedFlow {
   // The system matrix with the fluid pattern, the body row and the (dense) θ column.
   fem::CscMatrix make_matrix() const;
 
+  // A further fluid term (e.g. an outlet's backflow stabilisation), assembled with the
+  // Navier–Stokes residual wherever it is; not owned.
+  void add_fluid_term(const fem::ResidualModel* term) { extra_.push_back(term); }
   // Conditions on the other boundaries (walls, inlet); must not include body nodes.
   void set_dirichlet(const fem::DirichletConditions* bc) { bc_ = bc; }
   // Prepares the step n → n+1: fluid time levels (for NavierStokes), the body's
@@ -84,6 +87,7 @@ class HingedFlow {
   const std::vector<Eigen::Vector2d>* x_now_ = nullptr;
   const std::vector<Eigen::Vector2d>* x_before_ = nullptr;
   Eigen::VectorXd w_;  // mesh velocity
+  std::vector<const fem::ResidualModel*> extra_;
 };
 
 }  // namespace valvefsi::physics

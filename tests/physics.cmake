@@ -4,3 +4,5 @@ valvefsi_test(test_solution_transfer SOURCES test_solution_transfer.cpp LIBS val
 valvefsi_test(test_body_time_integrator SOURCES test_body_time_integrator.cpp LIBS valvefsi_physics LABELS unit)
 valvefsi_test(test_hinged_flow SOURCES test_hinged_flow.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_gap_coupling_model SOURCES test_gap_coupling_model.cpp LIBS valvefsi_physics LABELS unit)
+valvefsi_test(test_backflow_stabilisation SOURCES test_backflow_stabilisation.cpp LIBS valvefsi_physics LABELS verification)
+target_include_directories(test_backflow_stabilisation PRIVATE ${PROJECT_SOURCE_DIR})

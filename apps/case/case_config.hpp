@@ -101,6 +101,9 @@ struct BoundaryConfig {
   double pulse_amplitude = 0.0;                    // m/s
   double period = 1.0;                             // s
   double start_time = 0.0;                         // s: the pulse's phase at the run's t = 0
+  // DoNothing only: β of the directional do-nothing condition (physics/backflow_stabilisation),
+  // 0 = the plain zero-traction outlet.
+  double backflow_stabilisation = 0.0;
   bool operator==(const BoundaryConfig&) const = default;
 };
 

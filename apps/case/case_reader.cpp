@@ -173,13 +173,22 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     bc.name = name;
     // Validate the spelling of keys before requiring `type`.
     b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
-            "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time"});
+            "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time",
+            "backflow_stabilisation"});
     if (!b.enumeration("type", bc.type, kBoundaryTypes))
       b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\")");
+    if (bc.type == BoundaryType::DoNothing) {
+      if (b.number("backflow_stabilisation", bc.backflow_stabilisation, "") &&
+          !(bc.backflow_stabilisation >= 0 && bc.backflow_stabilisation <= 1))
+        b.fail("backflow_stabilisation", "must be in [0, 1] (1 cancels the kinetic energy backflow brings in), got " +
+                                             fmt(bc.backflow_stabilisation));
+    } else if (b.has("backflow_stabilisation")) {
+      b.fail("backflow_stabilisation", "only allowed on a do_nothing boundary");
+    }
     if (bc.type != BoundaryType::Velocity) {
       const std::string why = "only allowed on a velocity boundary (type = \"velocity\"), this one "
                               "is " + quote(name_of(bc.type, kBoundaryTypes));
-      b.only({"type"}, {},
+      b.only({"type", "backflow_stabilisation"}, {},
              {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
               {"profile_to", why}, {"time_function", why}, {"time_scale", why}, {"pulse_mean", why},
               {"pulse_amplitude", why}, {"period", why}, {"start_time", why}});
@@ -393,6 +402,7 @@ std::string to_toml(const CaseConfig& c) {
   for (const BoundaryConfig& b : c.boundaries) {
     o << "\n[boundary." << toml_key(b.name) << "]\n";
     o << "type = " << quote(name_of(b.type, kBoundaryTypes)) << "\n";
+    if (b.type == BoundaryType::DoNothing) num("backflow_stabilisation", b.backflow_stabilisation);
     if (b.type != BoundaryType::Velocity) continue;
     o << "profile = " << quote(name_of(b.profile, kProfiles)) << "\n";
     if (b.time_function != TimeFunction::AorticPulse) num("peak_velocity", b.peak_velocity, "m/s");
