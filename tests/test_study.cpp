@@ -106,6 +106,15 @@ TEST(StudyCli, TimeStepFamiliesShowSecondOrderForBdf2AndFirstForBackwardEuler) {
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.out.find("6 runs (6 already completed)"), std::string::npos) << again.out;
   EXPECT_EQ(read_text(out / "study.csv"), before);
+
+  // Runs are matched by the case they ran, not by their folder's name (which a change of
+  // the resolved-case text, e.g. a new key at its default, would change).
+  const auto first_run = *fs::directory_iterator(out / "runs");
+  fs::rename(first_run.path(), out / "runs" / "renamed_run");
+  const Result renamed = run_valvefsi({"study", study.string(), "--out", out.string()}, dir / "renamed");
+  ASSERT_EQ(renamed.exit_code, 0) << renamed.err;
+  EXPECT_NE(renamed.out.find("6 runs (6 already completed)"), std::string::npos) << renamed.out;
+  EXPECT_EQ(read_text(out / "study.csv"), before);
 }
 
 TEST(StudyCli, BadStudyFileNamesTheKey) {

@@ -47,6 +47,10 @@ GridConvergence grid_convergence(std::vector<double> h, std::vector<double> f) {
   }
   g.order = p;
   const double rp = std::pow(g.r21, p);
+  if (!(p > 1e-8) || !std::isfinite(rp)) {  // no convergence to extrapolate (e.g. equal changes)
+    g.extrapolated = NAN, g.gci_fine = NAN;
+    return g;
+  }
   g.extrapolated = (rp * g.f[0] - g.f[1]) / (rp - 1);
   g.gci_fine = g.f[0] != 0 ? 1.25 * std::abs(e21 / g.f[0]) / (rp - 1) : NAN;
   return g;

@@ -15,7 +15,7 @@ struct GridConvergence {
   double h[3] = {0, 0, 0}, f[3] = {0, 0, 0};
   double r21 = 0, r32 = 0;        // h2/h1, h3/h2
   double order = 0;               // observed p
-  double extrapolated = 0;        // Richardson: f1 + (f1 − f2)/(r21^p − 1)
+  double extrapolated = 0;        // Richardson: f1 + (f1 − f2)/(r21^p − 1); NaN when p ≈ 0
   double gci_fine = 0;            // 1.25 |(f1 − f2)/f1| / (r21^p − 1), relative
   double change_finest = 0;       // |f1 − f2|
   std::string behaviour;          // "monotone", "oscillatory", "converged" (f1 = f2 = f3)

@@ -7,9 +7,10 @@
 // families a history column (e.g. "theta [deg]") can be compared as a whole curve, giving
 // the observed temporal order of the solution itself (curve_orders.csv).
 //
-// Resumable: every run has its own folder under DIR/runs, named by a hash of its resolved
-// case; a folder whose summary.json says "completed" is not run again, one with a
-// checkpoint is continued with --restart. Levels of different families that resolve to
+// Resumable: every run has its own folder under DIR/runs (named by a hash of its resolved
+// case). A folder is matched to a level by the case it ran (its case.toml, read back: keys
+// added to ValveFSI since, at their defaults, do not invalidate it); one whose summary.json
+// says "completed" is not run again, one with a checkpoint is continued with --restart. Levels of different families that resolve to
 // the same case (the shared base level) are one run.
 //
 // Study file keys (errors name the file and key, one line):

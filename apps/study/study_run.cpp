@@ -160,6 +160,19 @@ std::string fmt(double v, const char* f = "%.6g") {
 
 int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quiet) {
   if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  // Runs already in the folder, by the case each one ran (its case.toml, read with today's
+  // reader: a key added since, with its default, leaves an old run valid).
+  std::vector<std::pair<cases::CaseConfig, fs::path>> existing;
+  std::error_code ec;
+  if (fs::is_directory(out / "runs", ec))
+    for (const auto& e : fs::directory_iterator(out / "runs")) {
+      try {
+        auto c = cases::read_case(e.path() / "case.toml");
+        c.file.clear(), c.name.clear();
+        existing.emplace_back(std::move(c), e.path());
+      } catch (const std::exception&) {  // not a run folder, or not readable: ignored
+      }
+    }
   // Resolve every level (validating its overrides) and merge identical cases.
   std::vector<Run> runs;
   std::map<std::string, std::size_t> by_id;
@@ -176,6 +189,10 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
         Run r;
         r.id = id, r.label = fam.name + "_" + number_text(fam.values[k]), r.sets = sets;
         r.dir = out / "runs" / (r.label + "_" + id);
+        cases::CaseConfig key = config;
+        key.file.clear(), key.name.clear();
+        for (const auto& [c, dir] : existing)
+          if (c == key) r.dir = dir;
         runs.push_back(r);
       }
       levels[fam.name].push_back({it->second, fam.values[k], fam.spacing[k]});
