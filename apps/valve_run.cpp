@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 namespace valvefsi::app {
 namespace fs = std::filesystem;
@@ -148,7 +149,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   std::vector<std::pair<double, std::string>> field_files;
   p.field_files = &field_files;
   std::unique_ptr<io::PvdCollection> pvd;
-  io::ProgressLine progress(cfg.time.end);
+  std::unique_ptr<io::ProgressLine> progress;  // from the first step this process runs (a restart's estimate is its own)
   p.on_step = [&](const HingedStep& s) {
     if (!pvd) {  // first call: the collection so far (a restart's files come from the checkpoint)
       pvd = std::make_unique<io::PvdCollection>(opt.out / "fields.pvd");
@@ -159,9 +160,10 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
       field_files.emplace_back(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
       pvd->add(s.time, field_files.back().second);
     }
+    if (!progress) progress = std::make_unique<io::ProgressLine>(cfg.time.end, s.step == 0 ? 0.0 : s.time - s.dt);
     if (!opt.quiet && s.step > 0 && (s.step % cfg.output.progress_every == 0 || s.last || s.remeshed)) {
-      std::string line = progress.format(s.step, s.time, s.newton.iterations, s.newton.residual_norms.back(),
-                                         progress.elapsed_seconds());
+      std::string line = progress->format(s.step, s.time, s.newton.iterations, s.newton.residual_norms.back(),
+                                          progress->elapsed_seconds());
       std::printf("%s  theta %.2f deg%s%s\n", line.c_str(), s.body.q * 180 / M_PI, s.on_stop ? " (on stop)" : "",
                   s.remeshed ? "  remeshed" : "");
       std::fflush(stdout);
