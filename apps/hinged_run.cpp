@@ -113,7 +113,8 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     xn[disc->hinged().angle_dof()] = p.initial_angle;
     xnn = xn;
   }
-  auto body = physics::BodyTimeIntegrator::bdf(p.scheme);
+  auto body = p.body_family ? physics::BodyTimeIntegrator::newmark(*p.body_family)
+                            : physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
   std::unique_ptr<io::CsvHistory> history, remesh_log, newton_log;
   if (!p.out.empty()) {

@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,7 +39,10 @@ struct HingedRunParameters {
   physics::HingedSetup setup;                 // geometry, fluid, motion, hinge, walls
   std::string inlet_group = "inlet";
   std::function<double(double t)> inflow;     // plug inflow velocity along +x [m/s] at time t
-  fem::BdfOrder scheme = fem::BdfOrder::Two;  // fluid and body alike
+  fem::BdfOrder scheme = fem::BdfOrder::Two;  // fluid and body alike, unless body_family is set
+  // The body by the thesis's (α, β, γ) family instead (the fluid then uses `scheme`, BDF1 in
+  // the thesis's setting).
+  std::optional<physics::NewmarkFamily> body_family;
   double dt = 2.45e-3, end = 0.1;             // s
   double initial_angle = 0.384;               // rad
   double lower = -1e300, upper = 1e300;       // opening stops [rad]

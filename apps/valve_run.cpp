@@ -132,6 +132,10 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     p.setup.backflow_groups = {{"outlet", beta}};
   p.inflow = [&inlet](double t) { return inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0]; };
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
+  if (cfg.body.integrator == cases::BodyConfig::Integrator::Family) {
+    p.body_family = physics::NewmarkFamily{cfg.body.alpha, cfg.body.beta, cfg.body.gamma};
+    p.setup.hinge.surface_velocity_from_mesh = true;  // the fluid sees (xⁿ⁺¹ − xⁿ)/Δt, as in the thesis
+  }
   p.dt = cfg.time.dt, p.end = cfg.time.end;
   p.initial_angle = joint.initial, p.lower = joint.lower, p.upper = joint.upper;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;

@@ -73,10 +73,11 @@ void HingedFlow::assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::Vecto
     }
   }
   F[theta_] = body;
-  // Slaved velocity on the body: u_i − θ̇ e_z × (x_i − x_h).
+  // Slaved velocity on the body: u_i − θ̇ e_z × (x_i − x_h), or u_i − w_i (the mesh velocity).
   const double thetadot = body_ ? body_->velocity(theta) : 0.0;
   for (int node : body_nodes_) {
-    const Eigen::Vector2d ub = thetadot * ez_cross(mesh_.nodes[node] - p_.hinge);
+    const Eigen::Vector2d ub = p_.surface_velocity_from_mesh ? Eigen::Vector2d(w_.segment<2>(2 * node))
+                                                              : Eigen::Vector2d(thetadot * ez_cross(mesh_.nodes[node] - p_.hinge));
     for (int i = 0; i < 2; ++i) {
       const int r = space_.velocity(node, i);
       F[r] = x[r] - ub[i];

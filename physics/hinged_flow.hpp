@@ -37,6 +37,11 @@ struct HingeParameters {
   double reference_angle = 0;  // θ at which the mesh is the reference mesh [rad]
   std::string body_group;      // boundary group of the body's surface
   double angle_step = 1e-6;    // central-difference step of the θ column [rad]
+  // The fluid on the body surface takes the mesh velocity (the BDF formula of the node
+  // positions: (xⁿ⁺¹ − xⁿ)/Δt for backward Euler) instead of θ̇ e_z × (x − x_h). This is the
+  // thesis's coupling (eq. VII.9), needed with the (α, β, γ) body integrators, whose θ̇ is
+  // not the fluid's difference quotient; with BDF for both the two agree to O(Δθ²).
+  bool surface_velocity_from_mesh = false;
 };
 
 class HingedFlow {

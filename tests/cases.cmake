@@ -16,3 +16,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_validation_small.cpp)
   target_include_directories(test_validation_small PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(test_validation_small valvefsi)
 endif()
+
+# The thesis's body integrator family on the chapter VII valve (Table VII.3 patterns).
+valvefsi_test(test_integrator_family_valve SOURCES test_integrator_family_valve.cpp LABELS verification)
+target_include_directories(test_integrator_family_valve PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_integrator_family_valve valvefsi)

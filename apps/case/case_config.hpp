@@ -154,6 +154,11 @@ struct BodyConfig {
   // Length of the leaflet as meshed [m], when a case reads the geometry differently from the
   // URDF's collision box (the 22 mm / 22° / 20 mm inconsistency); 0: the box length.
   double geometric_length = 0;
+  // Time integration of the body: with the fluid (time.scheme, BDF1/BDF2 for both), or the
+  // thesis's (α, β, γ) family of eq. VII.11 with a backward-Euler fluid (ch. VII).
+  enum class Integrator { TimeScheme, Family };
+  Integrator integrator = Integrator::TimeScheme;
+  double alpha = 1, beta = 1, gamma = 0;  // Family only (presets fill them)
   bool operator==(const BodyConfig&) const = default;
 };
 

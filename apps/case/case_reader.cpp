@@ -357,6 +357,10 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_time(top, c.time);
   if (c.body.present && c.time.scheme == TimeScheme::Steady)
     throw CaseError(name, "time.scheme", "a case with a moving [body] needs \"backward_euler\" or \"bdf2\", not \"steady\"");
+  if (c.body.integrator == BodyConfig::Integrator::Family && c.time.scheme != TimeScheme::BackwardEuler)
+    throw CaseError(name, "body.integrator",
+                    "the (alpha, beta, gamma) family runs with a backward-Euler fluid, as in the thesis: set time.scheme = "
+                    "\"backward_euler\"");
   read_newton(top, c.newton);
   read_forces(top, c, c.forces);
   read_output(top, c.output);

@@ -31,6 +31,50 @@ void read_valve_channel(const Scope& s, ValveChannelParams& g) {
   positive(s, "refine_distance", g.refine_distance, "m");
 }
 
+namespace {
+
+// Named members of the (α, β, γ) family (REFERENCE.md §2, Table VII.3).
+struct FamilyPreset {
+  std::string_view name;
+  double alpha, beta, gamma;
+};
+constexpr FamilyPreset kFamilyPresets[] = {
+    {"backward_euler", 1, 1, 0},     {"newmark_trapezoidal", 0.25, 0.5, 0.25},
+    {"newmark_implicit", 0.5, 1, 0}, {"newmark_damped", 0.4, 0.6, 0.1},
+};
+
+void read_body_integrator(const Scope& s, BodyConfig& b) {
+  std::string name = "time_scheme";
+  s.string("integrator", name);
+  const bool custom = name == "family";
+  if (name == "time_scheme") {
+    for (std::string_view k : {"alpha", "beta", "gamma"})
+      if (s.has(k)) s.fail(k, "only with integrator = \"family\"");
+    b.integrator = BodyConfig::Integrator::TimeScheme;
+    return;
+  }
+  b.integrator = BodyConfig::Integrator::Family;
+  if (custom) {
+    for (std::string_view k : {"alpha", "beta", "gamma"})
+      if (!s.has(k)) s.fail(k, "required with integrator = \"family\" (eq. VII.11)");
+    s.number("alpha", b.alpha, ""), s.number("beta", b.beta, ""), s.number("gamma", b.gamma, "");
+    if (!(b.alpha > 0))
+      s.fail("alpha", "must be > 0: alpha = 0 is the explicit scheme, which is partitioned, not monolithic; got " + fmt(b.alpha));
+    return;
+  }
+  for (const auto& p : kFamilyPresets)
+    if (p.name == name) {
+      for (std::string_view k : {"alpha", "beta", "gamma"})
+        if (s.has(k)) s.fail(k, "not with the preset integrator = " + quote(name) + " (use \"family\")");
+      b.alpha = p.alpha, b.beta = p.beta, b.gamma = p.gamma;
+      return;
+    }
+  s.fail("integrator", "unknown value " + quote(name) + "; allowed: \"time_scheme\", \"family\", \"backward_euler\", "
+                       "\"newmark_trapezoidal\", \"newmark_implicit\", \"newmark_damped\"");
+}
+
+}  // namespace
+
 void read_body(const Scope& top, const std::filesystem::path& case_file, CaseConfig& c) {
   auto bs = top.sub("body");
   const bool valve = c.mesh.source == MeshSource::ValveChannel;
@@ -40,7 +84,7 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   }
   const Scope& s = *bs;
   if (!valve) s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\" (the only mesh with a moving body)");
-  s.only({"urdf", "joint", "surface", "geometric_length"});
+  s.only({"urdf", "joint", "surface", "geometric_length", "integrator", "alpha", "beta", "gamma"});
   BodyConfig& b = c.body;
   b.present = true;
   std::string f;
@@ -57,6 +101,7 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   if (b.surface != "leaflet")
     s.fail("surface", "the valve_channel mesh's body surface is \"leaflet\", got " + quote(b.surface));
   if (s.number("geometric_length", b.geometric_length, "m")) require_positive(s, "geometric_length", b.geometric_length);
+  read_body_integrator(s, b);
 
   physics::RigidJoint j;
   try {
@@ -144,6 +189,14 @@ void write_body_sections(std::ostream& o, const CaseConfig& c) {
   o << "\n[body]\nurdf = " << quote(c.body.urdf.string()) << "\njoint = " << quote(c.body.joint)
     << "\nsurface = " << quote(c.body.surface) << "\n";
   if (c.body.geometric_length > 0) num(o, "geometric_length", c.body.geometric_length, "m");
+  if (c.body.integrator == BodyConfig::Integrator::Family) {
+    o << "integrator = \"family\"\n";
+    num(o, "alpha", c.body.alpha);
+    num(o, "beta", c.body.beta);
+    num(o, "gamma", c.body.gamma);
+  } else {
+    o << "integrator = \"time_scheme\"\n";
+  }
   o << "\n[mesh_motion]\nmodel = " << quote(name_of(c.mesh_motion.model, kMotionModels)) << "\n";
   num(o, "stiffening", c.mesh_motion.stiffening);
   num(o, "poisson_ratio", c.mesh_motion.poisson_ratio);
