@@ -35,20 +35,19 @@ struct LoopState {
 std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
   std::vector<double> e = {s.mesh_angle, s.now.q, s.now.qdot, s.now.qddot, s.before.q, s.before.qdot,
                            s.before.qddot, double(s.was_on_stop), double(r.remeshes), double(r.stop_active_steps),
-                           double(r.impacts), double(r.worst_iterations), r.theta_max, r.t_theta_max, r.theta_min,
-                           r.min_quality, double(r.time.size())};
+                           double(r.impacts), double(r.worst_iterations), r.min_quality, double(r.time.size())};
   for (std::size_t k = 0; k < r.time.size(); ++k)
     e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k])});
   return e;
 }
 
 void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, const fs::path& file) {
-  constexpr std::size_t head = 17;
+  constexpr std::size_t head = 14;
   if (e.size() < head) throw std::runtime_error(file.string() + ": not a checkpoint of a hinged-body run");
   s.mesh_angle = e[0], s.now = {e[1], e[2], e[3]}, s.before = {e[4], e[5], e[6]}, s.was_on_stop = e[7] != 0;
   r.remeshes = int(e[8]), r.stop_active_steps = int(e[9]), r.impacts = int(e[10]), r.worst_iterations = int(e[11]);
-  r.theta_max = e[12], r.t_theta_max = e[13], r.theta_min = e[14], r.min_quality = e[15];
-  const std::size_t n = std::size_t(e[16]);
+  r.min_quality = e[12];
+  const std::size_t n = std::size_t(e[13]);
   if (e.size() != head + 4 * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
   for (std::size_t k = 0; k < n; ++k) {
     const double* v = &e[head + 4 * k];
@@ -246,8 +245,6 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     const double dp = pressures.size() >= 2 ? pressures[0] - pressures[1] : NAN;
     res.time.push_back(t), res.theta.push_back(st.now.q), res.pressure_difference.push_back(dp);
     res.iterations.push_back(rep.iterations);
-    if (st.now.q > res.theta_max) res.theta_max = st.now.q, res.t_theta_max = t;
-    res.theta_min = std::min(res.theta_min, st.now.q);
     const bool last = t >= p.end - eps;
     if (history) {
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),

@@ -14,6 +14,8 @@
 #include "fem/newton.hpp"
 #include "physics/hinged_discretisation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -65,10 +67,16 @@ struct HingedRunResult {
   int impacts = 0;  // arrivals on a stop
   int dofs = 0;     // unknowns of the last mesh
   long factorizations = 0;
-  double theta_max = -1e300, t_theta_max = 0, theta_min = 1e300, wall_seconds = 0;
+  double wall_seconds = 0;
   double min_quality = 1;                     // lowest mesh quality accepted in the run
   std::vector<double> time, theta, pressure_difference;  // per accepted step
   std::vector<int> iterations;                           // Newton iterations per step
+  // Over the accepted steps (the series above); NaN before the first step.
+  double theta_max() const { return theta.empty() ? NAN : *std::max_element(theta.begin(), theta.end()); }
+  double theta_min() const { return theta.empty() ? NAN : *std::min_element(theta.begin(), theta.end()); }
+  double t_theta_max() const {
+    return theta.empty() ? NAN : time[std::max_element(theta.begin(), theta.end()) - theta.begin()];
+  }
 };
 
 // Throws std::runtime_error naming the step and time if a step fails after all cuts, and

@@ -199,8 +199,8 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     summary.set("cycle_" + std::to_string(c + 1) + "_theta_max_deg", cs.cycle_theta_max[c] * deg);
   summary.set("pressure_difference_max", cs.dp_max);
   summary.set("pressure_difference_min", cs.dp_min);
-  summary.set("run_theta_max_deg", r.theta_max * deg);
-  summary.set("run_t_theta_max", r.t_theta_max);
+  summary.set("run_theta_max_deg", r.theta_max() * deg);
+  summary.set("run_t_theta_max", r.t_theta_max());
   summary.set("remeshes", r.remeshes);
   summary.set("min_mesh_quality", r.min_quality);
   summary.set("dofs", r.dofs);

@@ -38,13 +38,13 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
   const auto r = app::run_hinged(p);
   std::printf("free leaflet: %d steps, theta max %.6f rad at t = %.4f s (stop %.3f), %d remeshes, %d steps on a stop, "
               "worst %d Newton iterations, %ld factorizations, %.1f s\n",
-              r.steps, r.theta_max, r.t_theta_max, p.upper, r.remeshes, r.stop_active_steps, r.worst_iterations,
+              r.steps, r.theta_max(), r.t_theta_max(), p.upper, r.remeshes, r.stop_active_steps, r.worst_iterations,
               r.factorizations, r.wall_seconds);
   EXPECT_EQ(r.steps, 80);
   EXPECT_GT(r.remeshes, 0);
   EXPECT_LE(r.worst_iterations, 8);
-  EXPECT_GE(r.theta_min, p.lower - 1e-9);
-  EXPECT_LE(r.theta_max, p.upper + 1e-9);
+  EXPECT_GE(r.theta_min(), p.lower - 1e-9);
+  EXPECT_LE(r.theta_max(), p.upper + 1e-9);
   EXPECT_NEAR(r.theta.back(), p.upper, 1e-9);  // resting on the stop at the end
   EXPECT_GT(r.stop_active_steps, 0);
   // No chatter: one impact, and from the first arrival on the leaflet stays on the stop
