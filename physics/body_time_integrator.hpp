@@ -36,8 +36,9 @@ class BodyTimeIntegrator {
   // BDF of the given order; the first step of BDF2 (no q^{n-1}) is BDF1.
   static BodyTimeIntegrator bdf(fem::BdfOrder order) { return BodyTimeIntegrator(Scheme::Bdf, order, {}); }
   // Throws std::invalid_argument for α = 0 (the explicit family has no q̈(q) formula:
-  // it is a partitioned scheme, not an implicit one).
-  static BodyTimeIntegrator newmark(NewmarkFamily f);
+  // it is a partitioned scheme, not an implicit one) unless `allow_explicit`: a partitioned
+  // coupling drives the body by q̈ (the *_from_acceleration formulas), which exist for α = 0.
+  static BodyTimeIntegrator newmark(NewmarkFamily f, bool allow_explicit = false);
 
   // Prepares a step of size dt from the levels n (now) and n−1 (before; ignored by BDF1
   // and by the Newmark family); dt_previous ≤ 0 means there is no level n−1.
@@ -45,6 +46,17 @@ class BodyTimeIntegrator {
 
   double velocity(double q) const { return v0_ + v1_ * q; }      // q̇^{n+1}
   double acceleration(double q) const { return a0_ + a1_ * q; }  // q̈^{n+1}
+  // The same formulas driven by q̈^{n+1} (a partitioned coupling's unknown); valid for every
+  // scheme, including the explicit α = 0, where q^{n+1} does not depend on q̈^{n+1}.
+  double position_from_acceleration(double qddot) const { return q0_ + qa_ * qddot; }
+  double velocity_from_acceleration(double qddot) const { return w0_ + wa_ * qddot; }
+  BodyState state_from_acceleration(double qddot) const {
+    return {position_from_acceleration(qddot), velocity_from_acceleration(qddot), qddot};
+  }
+  // dq^{n+1}/dq̈^{n+1} (> 0; 0 for the explicit scheme).
+  double dposition_dacceleration() const { return qa_; }
+  // q(q̈) can be inverted: the monolithic formulas q̇(q), q̈(q) exist.
+  bool implicit() const { return qa_ != 0; }
   double dvelocity_dq() const { return v1_; }
   double dacceleration_dq() const { return a1_; }
   BodyState state(double q) const { return {q, velocity(q), acceleration(q)}; }
@@ -54,7 +66,8 @@ class BodyTimeIntegrator {
   Scheme scheme_;
   fem::BdfOrder order_;
   NewmarkFamily family_;
-  double v0_ = 0, v1_ = 0, a0_ = 0, a1_ = 0;
+  double v0_ = 0, v1_ = 0, a0_ = 0, a1_ = 0;  // q̇ = v0 + v1 q, q̈ = a0 + a1 q
+  double q0_ = 0, qa_ = 0, w0_ = 0, wa_ = 0;  // q = q0 + qa q̈, q̇ = w0 + wa q̈
 };
 
 }  // namespace valvefsi::physics

@@ -73,8 +73,12 @@ void HingedFlow::assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::Vecto
     }
   }
   F[theta_] = body;
+  if (prescribed_) {
+    F[theta_] = theta - theta_given_;
+    if (J) J->set_identity_row(theta_);
+  }
   // Slaved velocity on the body: u_i − θ̇ e_z × (x_i − x_h), or u_i − w_i (the mesh velocity).
-  const double thetadot = body_ ? body_->velocity(theta) : 0.0;
+  const double thetadot = prescribed_ ? thetadot_given_ : body_ ? body_->velocity(theta) : 0.0;
   for (int node : body_nodes_) {
     const Eigen::Vector2d ub = p_.surface_velocity_from_mesh ? Eigen::Vector2d(w_.segment<2>(2 * node))
                                                               : Eigen::Vector2d(thetadot * ez_cross(mesh_.nodes[node] - p_.hinge));
@@ -92,8 +96,17 @@ void HingedFlow::residual_only(const Eigen::VectorXd& x, Eigen::VectorXd& F) {
   assemble_at_current_mesh(x, F, nullptr);
 }
 
+void HingedFlow::prescribe_motion(double theta, double thetadot) {
+  prescribed_ = true;
+  theta_given_ = theta, thetadot_given_ = thetadot;
+}
+
 void HingedFlow::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
-  if (J) {
+  if (J && prescribed_) {
+    // θ is fixed by its own row: its column (zero off the diagonal) is not needed.
+    move_mesh(x[theta_]);
+    assemble_at_current_mesh(x, F, J);
+  } else if (J) {
     // The θ column by central differences of the whole residual (mesh motion included).
     const double h = p_.angle_step;
     Eigen::VectorXd xp = x, xm = x, Fp, Fm;

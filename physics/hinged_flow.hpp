@@ -74,6 +74,14 @@ class HingedFlow {
   // Hydrodynamic moment about the hinge [N m per metre] at x (moves the mesh to x's θ).
   double fluid_moment(const Eigen::VectorXd& x);
 
+  // Partitioned coupling: the body's motion (θ, θ̇) is given. The body row becomes
+  // θ − θ_given = 0 and the θ column is not differenced, so a Newton solve with this is a
+  // fluid solve on the mesh at θ_given, with the body surface moving at θ̇_given (or at the
+  // mesh velocity, with surface_velocity_from_mesh) — the same fluid equations and the same
+  // matrix pattern as the monolithic solve.
+  void prescribe_motion(double theta, double thetadot);
+  void release_motion() { prescribed_ = false; }
+
  private:
   void residual_only(const Eigen::VectorXd& x, Eigen::VectorXd& F);
   void assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
@@ -93,6 +101,8 @@ class HingedFlow {
   const std::vector<Eigen::Vector2d>* x_before_ = nullptr;
   Eigen::VectorXd w_;  // mesh velocity
   std::vector<const fem::ResidualModel*> extra_;
+  bool prescribed_ = false;
+  double theta_given_ = 0, thetadot_given_ = 0;
 };
 
 }  // namespace valvefsi::physics

@@ -76,3 +76,26 @@ TEST(BodyTimeIntegrator, DerivativesAreThoseOfTheAffineFormulas) {
   EXPECT_NEAR((integ.acceleration(0.6) - integ.acceleration(0.4)) / 0.2, integ.dacceleration_dq(), 1e-6);
   EXPECT_THROW(BodyTimeIntegrator::newmark({0, 0, 0}), std::invalid_argument);
 }
+
+// The acceleration-driven formulas (a partitioned coupling's) are the inverse of the
+// position-driven ones (the monolithic Newton's), for BDF1/2 and the family.
+TEST(BodyTimeIntegrator, AccelerationDrivenFormulasInvertThePositionDrivenOnes) {
+  const BodyState now{0.5, 1.0, 3.0}, before{0.49, 0.8, 2.0};
+  for (auto integ : {BodyTimeIntegrator::bdf(valvefsi::fem::BdfOrder::One),
+                     BodyTimeIntegrator::bdf(valvefsi::fem::BdfOrder::Two),
+                     BodyTimeIntegrator::newmark(NewmarkFamily::trapezoidal()),
+                     BodyTimeIntegrator::newmark({0.4, 1, 0})}) {
+    integ.start_step(0.01, 0.02, now, before);
+    ASSERT_TRUE(integ.implicit());
+    const double q = 0.513;
+    const BodyState s = integ.state_from_acceleration(integ.acceleration(q));
+    EXPECT_NEAR(s.q, q, 1e-13);
+    EXPECT_NEAR(s.qdot, integ.velocity(q), 1e-10);
+  }
+  // The explicit scheme (thesis Table VII.1): q^{n+1} = q^n + Δt q̇^n, q̇^{n+1} = q̇^n + Δt q̈^n.
+  auto ex = BodyTimeIntegrator::newmark({0, 0, 0}, true);
+  ex.start_step(0.01, 0.0, now, before);
+  EXPECT_FALSE(ex.implicit());
+  EXPECT_DOUBLE_EQ(ex.position_from_acceleration(123.0), 0.5 + 0.01 * 1.0);
+  EXPECT_DOUBLE_EQ(ex.velocity_from_acceleration(123.0), 1.0 + 0.01 * 3.0);
+}
