@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -35,19 +36,20 @@ struct LoopState {
 std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
   std::vector<double> e = {s.mesh_angle, s.now.q, s.now.qdot, s.now.qddot, s.before.q, s.before.qdot,
                            s.before.qddot, double(s.was_on_stop), double(r.remeshes), double(r.stop_active_steps),
-                           double(r.impacts), double(r.worst_iterations), r.min_quality, double(r.time.size())};
+                           double(r.impacts), double(r.worst_iterations), r.min_quality, double(r.fluid_solves),
+                           double(r.time.size())};
   for (std::size_t k = 0; k < r.time.size(); ++k)
     e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k])});
   return e;
 }
 
 void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, const fs::path& file) {
-  constexpr std::size_t head = 14;
+  constexpr std::size_t head = 15;
   if (e.size() < head) throw std::runtime_error(file.string() + ": not a checkpoint of a hinged-body run");
   s.mesh_angle = e[0], s.now = {e[1], e[2], e[3]}, s.before = {e[4], e[5], e[6]}, s.was_on_stop = e[7] != 0;
   r.remeshes = int(e[8]), r.stop_active_steps = int(e[9]), r.impacts = int(e[10]), r.worst_iterations = int(e[11]);
-  r.min_quality = e[12];
-  const std::size_t n = std::size_t(e[13]);
+  r.min_quality = e[12], r.fluid_solves = long(e[13]);
+  const std::size_t n = std::size_t(e[14]);
   if (e.size() != head + 4 * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
   for (std::size_t k = 0; k < n; ++k) {
     const double* v = &e[head + 4 * k];
@@ -65,6 +67,48 @@ std::vector<double> probe_pressures(physics::HingedDiscretisation& d, const Eige
   const mesh::PointLocator locator(d.mesh());
   for (const auto& pt : points) p.push_back(physics::pressure_at(d.space(), x, locator.nearest(pt)));
   return p;
+}
+
+struct PartitionedStep {
+  fem::CouplingReport report;
+  std::vector<int> fluid_iterations;  // Newton iterations of each fluid solve
+};
+
+// One step of a partitioned mode: the fluid solved with the body's motion given by θ̈ (through
+// the body's integrator, started for the step), the moment balance iterated outside it
+// (fem::solve_partitioned). x: in, the start; out, the last fluid solution. rep: the step as
+// one Newton report (all fluid iterations; the last solve's residual norms).
+PartitionedStep solve_partitioned_step(const HingedRunParameters& p, const physics::BodyTimeIntegrator& body,
+                                       double predictor, physics::HingedDiscretisation& disc, fem::NewtonSolver& newton,
+                                       const fem::AssembleFn& assemble, Eigen::VectorXd& x, fem::NewtonReport& rep) {
+  PartitionedStep out;
+  const int th = disc.hinged().angle_dof();
+  // The accelerations whose positions stay within the stops (θ rises with θ̈).
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  if (body.implicit()) {
+    const double q0 = body.position_from_acceleration(0), qa = body.dposition_dacceleration();
+    lo = (p.lower - q0) / qa, hi = (p.upper - q0) / qa;
+  }
+  fem::NewtonReport last;
+  last.residual_norms = {0.0};
+  int total = 0;
+  auto force = [&](double qddot) {
+    const auto s = body.state_from_acceleration(qddot);
+    disc.hinged().prescribe_motion(s.q, s.qdot);
+    x[th] = s.q;
+    last = newton.solve(x, disc.matrix(), assemble);
+    total += last.iterations;
+    out.fluid_iterations.push_back(last.iterations);
+    if (!last.converged) throw std::runtime_error("the fluid solve did not converge: " + last.reason);
+    return disc.hinged().fluid_moment(x);
+  };
+  out.report = fem::solve_partitioned(p.coupling, p.setup.hinge.inertia, predictor, force, lo, hi);
+  disc.hinged().release_motion();
+  rep = last;
+  rep.iterations = total;
+  rep.converged = out.report.converged;
+  if (!rep.converged) rep.reason = "partitioned coupling: " + out.report.reason;
+  return out;
 }
 
 }  // namespace
@@ -112,10 +156,11 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     xn[disc->hinged().angle_dof()] = p.initial_angle;
     xnn = xn;
   }
-  auto body = p.body_family ? physics::BodyTimeIntegrator::newmark(*p.body_family)
+  const bool partitioned = p.coupling.mode != fem::CouplingMode::Monolithic;
+  auto body = p.body_family ? physics::BodyTimeIntegrator::newmark(*p.body_family, partitioned)
                             : physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
-  std::unique_ptr<io::CsvHistory> history, remesh_log, newton_log;
+  std::unique_ptr<io::CsvHistory> history, remesh_log, newton_log, coupling_log;
   if (!p.out.empty()) {
     fs::create_directories(p.out);
     const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
@@ -134,6 +179,15 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     if (p.restart) io::truncate_history(p.out / "newton.csv", step0);
     newton_log = std::make_unique<io::CsvHistory>(
         p.out, std::vector<std::string>{"step", "iteration", "residual_norm", "relative_residual"}, mode, "newton.csv");
+    if (partitioned) {
+      if (p.restart) io::truncate_history(p.out / "coupling.csv", step0);
+      coupling_log = std::make_unique<io::CsvHistory>(
+          p.out,
+          std::vector<std::string>{"step", "time [s]", "dt [s]", "converged", "subiteration", "theta_ddot [rad/s2]", "theta [rad]",
+                                   "fluid_moment [N m/m]", "residual [N m/m]", "dM_dthetaddot [kg m2/m]",
+                                   "fluid_newton_iterations"},
+          mode, "coupling.csv");
+    }
   }
   // Inlet nodes that carry the inflow (not on a wall or the body); per mesh, not per step.
   auto free_inlet_nodes = [&p](physics::HingedDiscretisation& d) {
@@ -183,6 +237,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     // Held by pointer in the coupling until the step's outputs are written: they live here.
     const auto Xn = disc->positions_at(st.now.q, st.now.q), Xnn = disc->positions_at(st.before.q, st.now.q);
     fem::DirichletConditions bc;
+    PartitionedStep coupled;  // partitioned modes
     for (int cuts = 0;; ++cuts) {
       body.start_step(dt, dt_prev, st.now, st.before);
       physics::TimeLevels tl;
@@ -196,14 +251,29 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       disc->hinged().start_step(tl, &body, &Xn, &Xnn);
       x = xn;
       bc.set_values(x);
-      try {
-        rep = newton.solve(
-            x, disc->matrix(),
-            [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* J) { disc->hinged().assemble(v, F, J); },
-            &stops);
-      } catch (const std::runtime_error& e) {  // an inverted cell during the iteration
-        rep.converged = false;
-        rep.reason = e.what();
+      const auto assemble = [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* J) {
+        disc->hinged().assemble(v, F, J);
+      };
+      if (partitioned) {
+        coupled = solve_partitioned_step(p, body, st.now.qddot, *disc, newton, assemble, x, rep);
+        const auto& cr = coupled.report;
+        res.fluid_solves += long(cr.history.size());
+        // Every attempt, also those that fail (a diverging subiteration is the point of Table VII.4).
+        if (coupling_log)
+          for (std::size_t k = 0; k < cr.history.size(); ++k) {
+            const auto& h = cr.history[k];
+            coupling_log->row({double(res.steps + 1), t + dt, dt, double(cr.converged), double(k), h.qddot,
+                               body.position_from_acceleration(h.qddot), h.force, h.residual, cr.derivative,
+                               double(coupled.fluid_iterations[k])});
+          }
+      } else {
+        try {
+          rep = newton.solve(x, disc->matrix(), assemble, &stops);
+        } catch (const std::runtime_error& e) {  // an inverted cell during the iteration
+          rep.converged = false;
+          rep.reason = e.what();
+        }
+        ++res.fluid_solves;
       }
       res.newton_iterations += rep.iterations;
       if (rep.converged) break;
@@ -220,12 +290,18 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       ++res.step_cuts;
       newton.invalidate_factorization();  // the mass term changed with dt
     }
+    double stop_moment = stops.lambda.size() ? stops.lambda[0] - stops.lambda[1] : 0.0;
+    bool on_stop = stops.lambda.size() && stops.lambda.maxCoeff() > 0;
+    const auto& cr = coupled.report;
+    physics::BodyState next = partitioned ? body.state_from_acceleration(cr.qddot) : body.state(x[th]);
+    if (partitioned) {
+      stop_moment = cr.stop_force, on_stop = cr.on_lower || cr.on_upper;
+      x[th] = next.q;  // the explicit mode accepts F/I after its solve: the angle follows it
+    }
     disc->hinged().move_mesh(x[th]);
     const double moment = disc->hinged().fluid_moment(x);
-    const double stop_moment = stops.lambda.size() ? stops.lambda[0] - stops.lambda[1] : 0.0;
-    const bool on_stop = stops.lambda.size() && stops.lambda.maxCoeff() > 0;
     if (on_stop) ++res.stop_active_steps;
-    st.before = st.now, st.now = body.state(x[th]);
+    st.before = st.now, st.now = next;
     xnn = xn, xn = x;
     dt_prev = dt, t += dt, ++res.steps;
     if (on_stop && !st.was_on_stop) {

@@ -3,7 +3,8 @@
 // monolithically per step: ALE Navier–Stokes + hinge angle + mesh motion in one Newton
 // iteration, the opening stops as inequality constraints inside it (impacts inelastic: the
 // body's velocity history is dropped on arrival), remeshing when the mesh quality at the
-// next angle would fall below a threshold, step halving on failure.
+// next angle would fall below a threshold, step halving on failure. Or, for comparison, by
+// the thesis's partitioned coupling modes (HingedRunParameters::coupling).
 //
 // With an output folder it writes as it goes: history.csv (one row per step), remeshes.csv
 // (one row per remesh: time, angle, quality before/after, nodes before/after), newton.csv
@@ -12,6 +13,7 @@
 // mesh in use is regenerated from the angle it was made at; its node fingerprint is checked).
 
 #include "fem/newton.hpp"
+#include "fem/partitioned_coupling.hpp"
 #include "physics/hinged_discretisation.hpp"
 
 #include <algorithm>
@@ -45,6 +47,11 @@ struct HingedRunParameters {
   // The body by the thesis's (α, β, γ) family instead (the fluid then uses `scheme`, BDF1 in
   // the thesis's setting).
   std::optional<physics::NewmarkFamily> body_family;
+  // Monolithic (one Newton system per step), or one of the thesis's partitioned modes: the
+  // same fluid solver called with the body's motion given, the moment balance M = I θ̈
+  // iterated outside it (fem/partitioned_coupling.hpp). Partitioned runs write coupling.csv
+  // (every fluid solve: its θ̈, θ, moment and residual M − I θ̈).
+  fem::PartitionedCouplingSettings coupling{fem::CouplingMode::Monolithic};
   double dt = 2.45e-3, end = 0.1;             // s
   double initial_angle = 0.384;               // rad
   double lower = -1e300, upper = 1e300;       // opening stops [rad]
@@ -65,6 +72,7 @@ struct HingedRunParameters {
 struct HingedRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, stop_active_steps = 0, step_cuts = 0;
   int impacts = 0;  // arrivals on a stop
+  long fluid_solves = 0;  // Newton solves: one per monolithic step, one per subiteration partitioned
   int dofs = 0;     // unknowns of the last mesh
   long factorizations = 0;
   double wall_seconds = 0;

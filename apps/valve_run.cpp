@@ -136,6 +136,16 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     p.body_family = physics::NewmarkFamily{cfg.body.alpha, cfg.body.beta, cfg.body.gamma};
     p.setup.hinge.surface_velocity_from_mesh = true;  // the fluid sees (xⁿ⁺¹ − xⁿ)/Δt, as in the thesis
   }
+  {
+    const auto& k = cfg.coupling;
+    using M = cases::CouplingConfig::Mode;
+    p.coupling.mode = k.mode == M::Explicit   ? fem::CouplingMode::Explicit
+                      : k.mode == M::Relaxed  ? fem::CouplingMode::Relaxed
+                      : k.mode == M::Derivative ? fem::CouplingMode::Derivative
+                                                : fem::CouplingMode::Monolithic;
+    p.coupling.omega = k.omega, p.coupling.delta = k.delta, p.coupling.relative_drop = k.relative_drop;
+    p.coupling.absolute_tolerance = k.absolute_tolerance, p.coupling.max_subiterations = k.max_subiterations;
+  }
   p.dt = cfg.time.dt, p.end = cfg.time.end;
   p.initial_angle = joint.initial, p.lower = joint.lower, p.upper = joint.upper;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
@@ -206,6 +216,15 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   summary.set("dofs", r.dofs);
   summary.set("steps", r.steps);
   summary.set("step_cuts", r.step_cuts);
+  {
+    using M = cases::CouplingConfig::Mode;
+    const auto m = cfg.coupling.mode;
+    summary.set("coupling", std::string(m == M::Explicit     ? "explicit"
+                                        : m == M::Relaxed    ? "relaxed"
+                                        : m == M::Derivative ? "derivative"
+                                                             : "monolithic"));
+  }
+  summary.set("fluid_solves", r.fluid_solves);
   summary.set("newton_iterations", r.newton_iterations);
   summary.set("worst_newton_iterations", r.worst_iterations);
   summary.set("factorizations", r.factorizations);

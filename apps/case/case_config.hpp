@@ -172,6 +172,20 @@ struct MeshMotionConfig {
   bool operator==(const MeshMotionConfig&) const = default;
 };
 
+// [coupling]: how the body and the fluid are coupled in each step. Monolithic is ValveFSI's
+// own (one Newton system); the others are the thesis's partitioned modes (ch. VII.2.5,
+// fem/partitioned_coupling.hpp), kept to compare with.
+struct CouplingConfig {
+  enum class Mode { Monolithic, Explicit, Relaxed, Derivative };
+  Mode mode = Mode::Monolithic;
+  double omega = 0.025;          // relaxed: relaxation factor (thesis Table VII.4)
+  double delta = 0.1;            // derivative: θ̈ perturbation [rad/s²] (thesis eq. VII.40)
+  double relative_drop = 1e-3;   // subiterations converged at |M − Iθ̈| ≤ this × the first
+  double absolute_tolerance = 0; // ... or at |M − Iθ̈| ≤ this [N m/m]
+  int max_subiterations = 30;    // fluid solves per step
+  bool operator==(const CouplingConfig&) const = default;
+};
+
 struct CaseConfig {
   std::filesystem::path file;        // the case file as given
   std::string name;                  // [case] name; default: the file's stem
@@ -184,6 +198,7 @@ struct CaseConfig {
   OutputConfig output;
   BodyConfig body;
   MeshMotionConfig mesh_motion;
+  CouplingConfig coupling;
   bool operator==(const CaseConfig&) const = default;
 };
 

@@ -147,6 +147,11 @@ inline constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view,
                                                 {"aortic_pulse", TimeFunction::AorticPulse}});
 inline constexpr auto kMotionModels = std::to_array<std::pair<std::string_view, mesh::MotionModel>>({{"laplace", mesh::MotionModel::kLaplace},
                                             {"elasticity", mesh::MotionModel::kElasticity}});
+inline constexpr auto kCouplingModes = std::to_array<std::pair<std::string_view, CouplingConfig::Mode>>(
+    {{"monolithic", CouplingConfig::Mode::Monolithic},
+     {"explicit", CouplingConfig::Mode::Explicit},
+     {"relaxed", CouplingConfig::Mode::Relaxed},
+     {"derivative", CouplingConfig::Mode::Derivative}});
 inline constexpr auto kTimeSchemes = std::to_array<std::pair<std::string_view, TimeScheme>>({{"steady", TimeScheme::Steady},
                                             {"backward_euler", TimeScheme::BackwardEuler},
                                             {"bdf2", TimeScheme::BDF2}});

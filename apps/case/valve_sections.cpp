@@ -41,6 +41,7 @@ struct FamilyPreset {
 constexpr FamilyPreset kFamilyPresets[] = {
     {"backward_euler", 1, 1, 0},     {"newmark_trapezoidal", 0.25, 0.5, 0.25},
     {"newmark_implicit", 0.5, 1, 0}, {"newmark_damped", 0.4, 0.6, 0.1},
+    {"explicit", 0, 0, 0},  // Table VII.1: partitioned only (see read_coupling)
 };
 
 void read_body_integrator(const Scope& s, BodyConfig& b) {
@@ -58,8 +59,7 @@ void read_body_integrator(const Scope& s, BodyConfig& b) {
     for (std::string_view k : {"alpha", "beta", "gamma"})
       if (!s.has(k)) s.fail(k, "required with integrator = \"family\" (eq. VII.11)");
     s.number("alpha", b.alpha, ""), s.number("beta", b.beta, ""), s.number("gamma", b.gamma, "");
-    if (!(b.alpha > 0))
-      s.fail("alpha", "must be > 0: alpha = 0 is the explicit scheme, which is partitioned, not monolithic; got " + fmt(b.alpha));
+    if (!(b.alpha >= 0)) s.fail("alpha", "must be >= 0, got " + fmt(b.alpha));
     return;
   }
   for (const auto& p : kFamilyPresets)
@@ -70,7 +70,7 @@ void read_body_integrator(const Scope& s, BodyConfig& b) {
       return;
     }
   s.fail("integrator", "unknown value " + quote(name) + "; allowed: \"time_scheme\", \"family\", \"backward_euler\", "
-                       "\"newmark_trapezoidal\", \"newmark_implicit\", \"newmark_damped\"");
+                       "\"newmark_trapezoidal\", \"newmark_implicit\", \"newmark_damped\", \"explicit\"");
 }
 
 }  // namespace
@@ -158,6 +158,38 @@ void read_mesh_motion(const Scope& top, CaseConfig& c) {
     s.fail("remesh_quality", "must be in [0, 1) (0: never remesh), got " + fmt(m.remesh_quality));
 }
 
+void read_coupling(const Scope& top, CaseConfig& c) {
+  CouplingConfig& k = c.coupling;
+  if (auto cs = top.sub("coupling")) {
+    const Scope& s = *cs;
+    if (!c.body.present) s.fail("mode", "[coupling] is only allowed with a moving [body]");
+    s.only({"mode", "omega", "delta", "relative_drop", "absolute_tolerance", "max_subiterations"});
+    s.enumeration("mode", k.mode, kCouplingModes);
+    using M = CouplingConfig::Mode;
+    auto only_with = [&](std::string_view key, std::initializer_list<M> modes) {
+      if (!s.has(key)) return;
+      for (M m : modes)
+        if (k.mode == m) return;
+      s.fail(key, "not used with mode = " + quote(name_of(k.mode, kCouplingModes)));
+    };
+    only_with("omega", {M::Relaxed});
+    only_with("delta", {M::Derivative});
+    for (auto key : {"relative_drop", "absolute_tolerance", "max_subiterations"}) only_with(key, {M::Relaxed, M::Derivative});
+    if (s.number("omega", k.omega, "") && !(k.omega > 0 && k.omega <= 1)) s.fail("omega", "must be in (0, 1], got " + fmt(k.omega));
+    if (s.number("delta", k.delta, "rad/s2") && !(k.delta > 0)) s.fail("delta", "must be > 0 [rad/s2], got " + fmt(k.delta));
+    if (s.number("relative_drop", k.relative_drop, "") && !(k.relative_drop > 0 && k.relative_drop < 1))
+      s.fail("relative_drop", "must be in (0, 1), got " + fmt(k.relative_drop));
+    if (s.number("absolute_tolerance", k.absolute_tolerance, "N m/m") && !(k.absolute_tolerance >= 0))
+      s.fail("absolute_tolerance", "must be >= 0 [N m/m], got " + fmt(k.absolute_tolerance));
+    if (s.integer("max_subiterations", k.max_subiterations) && k.max_subiterations < 2)
+      s.fail("max_subiterations", "must be >= 2, got " + std::to_string(k.max_subiterations));
+  }
+  if (c.body.present && c.body.integrator == BodyConfig::Integrator::Family && c.body.alpha == 0 &&
+      k.mode == CouplingConfig::Mode::Monolithic)
+    top.fail("body", "integrator with alpha = 0 (the explicit scheme) has no implicit form: it needs a partitioned "
+                     "[coupling] mode (\"explicit\", \"relaxed\" or \"derivative\")");
+}
+
 namespace {
 void num(std::ostream& o, std::string_view key, double v, std::string_view comment = "") {
   o << key << " = " << toml_float(v);
@@ -201,6 +233,15 @@ void write_body_sections(std::ostream& o, const CaseConfig& c) {
   num(o, "stiffening", c.mesh_motion.stiffening);
   num(o, "poisson_ratio", c.mesh_motion.poisson_ratio);
   num(o, "remesh_quality", c.mesh_motion.remesh_quality);
+  const auto& k = c.coupling;
+  o << "\n[coupling]\nmode = " << quote(name_of(k.mode, kCouplingModes)) << "\n";
+  if (k.mode == CouplingConfig::Mode::Relaxed) num(o, "omega", k.omega);
+  if (k.mode == CouplingConfig::Mode::Derivative) num(o, "delta", k.delta, "rad/s2");
+  if (k.mode == CouplingConfig::Mode::Relaxed || k.mode == CouplingConfig::Mode::Derivative) {
+    num(o, "relative_drop", k.relative_drop);
+    num(o, "absolute_tolerance", k.absolute_tolerance, "N m/m");
+    o << "max_subiterations = " << k.max_subiterations << "\n";
+  }
 }
 
 }  // namespace valvefsi::cases::detail

@@ -20,6 +20,10 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
 // [mesh_motion]: only with a [body].
 void read_mesh_motion(const Scope& top, CaseConfig& c);
 
+// [coupling]: only with a [body]; read after it (the explicit body integrator needs a
+// partitioned mode).
+void read_coupling(const Scope& top, CaseConfig& c);
+
 void write_valve_channel(std::ostream& o, const ValveChannelParams& g);
 void write_body_sections(std::ostream& o, const CaseConfig& c);
 

@@ -56,6 +56,10 @@ inline constexpr BadCase kBadCases[] = {
     {"valve_steady.toml", "key 'time.scheme'", "a case with a moving [body] needs"},
     {"valve_pulse_with_peak.toml", "key 'boundary.inlet.peak_velocity'", "not used with time_function = \"aortic_pulse\""},
     {"valve_leaflet_length_key.toml", "key 'mesh.valve_channel.leaflet_length'", "comes from the [body] URDF"},
+    {"valve_coupling_unknown_mode.toml", "key 'coupling.mode'",
+     "unknown value \"strong\"; allowed: \"monolithic\", \"explicit\", \"relaxed\", \"derivative\""},
+    {"valve_coupling_omega_with_derivative.toml", "key 'coupling.omega'", "not used with mode = \"derivative\""},
+    {"valve_explicit_monolithic.toml", "key 'body'", "needs a partitioned [coupling] mode"},
 };
 
 }  // namespace valvefsi::test

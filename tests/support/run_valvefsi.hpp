@@ -162,9 +162,9 @@ struct History {
   }
 };
 
-inline History read_history(const fs::path& out_dir) {
+inline History read_history(const fs::path& out_dir, const std::string& file = "history.csv") {
   History h;
-  std::ifstream in(out_dir / "history.csv");
+  std::ifstream in(out_dir / file);
   std::string line;
   if (!std::getline(in, line)) return h;
   {

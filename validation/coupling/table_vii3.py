@@ -9,23 +9,13 @@ second-order Newmark alternating in sign, β = 1/γ = 0 with α = 0.4 growing �
 
 Writes OUT/table_vii3.md (default OUT: validation/coupling/out). Environment: VALVEFSI.
 """
-import csv
-import os
-import subprocess
 import sys
 from pathlib import Path
 
-here = Path(__file__).resolve().parent
-repo = here.parent.parent
-exe = os.environ.get("VALVEFSI", str(repo / "build/apps/valvefsi"))
-args = sys.argv[1:]
-out = Path(args.pop(0)) if args and not args[0].startswith("--") else here / "out"
-extra = []
-while args:
-    flag = args.pop(0)
-    if flag != "--set" or not args:
-        sys.exit("usage: table_vii3.py [OUT] [--set KEY=VALUE ...]")
-    extra += ["--set", args.pop(0)]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import CH7_BLOOD, parse_args, rows, run  # noqa: E402
+
+out, extra = parse_args("table_vii3.py [OUT] [--set KEY=VALUE ...]")
 
 # (label, alpha, beta, gamma, thesis θ̈1..3)
 SCHEMES = [
@@ -40,24 +30,18 @@ SCHEMES = [
     ("β=1, γ=0, α=1.5", 1.5, 1.0, 0.0, (5.077, 6.751, 7.312)),
 ]
 
-out.mkdir(parents=True, exist_ok=True)
-rows = []
+table = []
 for label, a, b, g, thesis in SCHEMES:
-    run = out / f"alpha{a}_beta{b}_gamma{g}"
-    cmd = [exe, "run", str(repo / "cases/aortic_rigid_ch7_blood.toml"), "--out", str(run), "-q",
-           "--set", "time.end=0.00735", "--set", "body.integrator=family",
-           "--set", f"body.alpha={a}", "--set", f"body.beta={b}", "--set", f"body.gamma={g}"] + extra
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"table_vii3: {label} failed: {r.stderr.strip()}")
-    hist = list(csv.DictReader(open(run / "history.csv")))
-    ours = [float(h["theta_ddot [rad/s2]"]) for h in hist[:3]]
-    rows.append((label, ours, thesis))
+    sets = ["time.end=0.00735", "body.integrator=family", f"body.alpha={a}", f"body.beta={b}", f"body.gamma={g}"]
+    sets += extra
+    run(CH7_BLOOD, out / f"alpha{a}_beta{b}_gamma{g}", sets)
+    hist = rows(out / f"alpha{a}_beta{b}_gamma{g}" / "history.csv")
+    table.append((label, [float(h["theta_ddot [rad/s2]"]) for h in hist[:3]], thesis))
 
 lines = ["# Table VII.3: θ̈ [rad/s²] at the first three steps, blood, I = 1.9545e-6, Δt = 2.45 ms", "",
          "Monolithic (ValveFSI) beside the thesis's partitioned result with converged subiterations.", "",
          "| scheme | ours θ̈₁ | θ̈₂ | θ̈₃ | thesis θ̈₁ | θ̈₂ | θ̈₃ |", "|---|---|---|---|---|---|---|"]
-for label, ours, thesis in rows:
+for label, ours, thesis in table:
     lines.append(f"| {label} | " + " | ".join(f"{v:.3f}" for v in ours) + " | " + " | ".join(f"{v:.3f}" for v in thesis) + " |")
 (out / "table_vii3.md").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))
