@@ -5,6 +5,7 @@ add_library(valvefsi_mesh
   msh_reader.cpp
   channel_cylinder.cpp
   valve_channel.cpp
+  block_channel.cpp
   quality.cpp
   point_locator.cpp
   measure.cpp

@@ -44,8 +44,7 @@ Eigen::VectorXd HingedDiscretisation::transfer_from(HingedDiscretisation& old, c
 }
 
 double HingedDiscretisation::quality_at(double theta) {
-  const auto d = motion_->rigid_motion_data(setup_.hinge.body_group, setup_.hinge.hinge, theta - theta_ref_);
-  return motion_->min_quality_after(motion_->solve(d));
+  return motion_->min_quality_after(motion_->solve(hinged_->body_displacement(theta)));
 }
 
 }  // namespace valvefsi::physics

@@ -4,7 +4,6 @@
 
 namespace valvefsi::physics {
 namespace {
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a[0] * b[1] - a[1] * b[0]; }
 Eigen::Vector2d ez_cross(const Eigen::Vector2d& a) { return {-a[1], a[0]}; }
 }  // namespace
 
@@ -38,9 +37,18 @@ void HingedFlow::start_step(const TimeLevels& fluid, const BodyTimeIntegrator* b
   ns_.set_time_levels(fluid_);
 }
 
+Eigen::Vector2d HingedFlow::direction(int node) const {
+  return p_.prismatic ? p_.axis : ez_cross(mesh_.nodes[node] - p_.hinge);
+}
+
+Eigen::VectorXd HingedFlow::body_displacement(double theta) const {
+  const double q = theta - p_.reference_angle;
+  return p_.prismatic ? motion_.rigid_motion_data(p_.body_group, p_.hinge, 0.0, q * p_.axis)
+                      : motion_.rigid_motion_data(p_.body_group, p_.hinge, q);
+}
+
 void HingedFlow::move_mesh(double theta) {
-  const Eigen::VectorXd d =
-      motion_.solve(motion_.rigid_motion_data(p_.body_group, p_.hinge, theta - p_.reference_angle));
+  const Eigen::VectorXd d = motion_.solve(body_displacement(theta));
   for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
   if (fluid_.steady || !x_now_) {
     w_.setZero();
@@ -61,15 +69,16 @@ void HingedFlow::assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::Vecto
   if (J) J->set_zero();
   ns_.add(x, F, J);  // unreduced: the rows of the body nodes hold the reactions
   for (const auto* t : extra_) t->add(x, F, J);
-  // Body equation I θ̈ + Σ (x_i − x_h) × R_i = 0 (M = −Σ lever × R).
+  // Body equation I θ̈ + Σ d_i · R_i = 0 with d_i = ∂x_i/∂θ (M = −Σ d_i · R_i: for a hinge
+  // d_i · R = (x_i − x_h) × R, the moment).
   double body = body_ ? p_.inertia * body_->acceleration(theta) : 0.0;
   for (int node : body_nodes_) {
-    const Eigen::Vector2d lever = mesh_.nodes[node] - p_.hinge;
+    const Eigen::Vector2d d = direction(node);
     const int rx = space_.velocity(node, 0), ry = space_.velocity(node, 1);
-    body += lever[0] * F[ry] - lever[1] * F[rx];
+    body += d[0] * F[rx] + d[1] * F[ry];
     if (J) {
-      J->for_each_in_row(rx, [&](int c, double v) { J->add(theta_, c, -lever[1] * v); });
-      J->for_each_in_row(ry, [&](int c, double v) { J->add(theta_, c, lever[0] * v); });
+      J->for_each_in_row(rx, [&](int c, double v) { J->add(theta_, c, d[0] * v); });
+      J->for_each_in_row(ry, [&](int c, double v) { J->add(theta_, c, d[1] * v); });
     }
   }
   F[theta_] = body;
@@ -81,7 +90,7 @@ void HingedFlow::assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::Vecto
   const double thetadot = prescribed_ ? thetadot_given_ : body_ ? body_->velocity(theta) : 0.0;
   for (int node : body_nodes_) {
     const Eigen::Vector2d ub = p_.surface_velocity_from_mesh ? Eigen::Vector2d(w_.segment<2>(2 * node))
-                                                              : Eigen::Vector2d(thetadot * ez_cross(mesh_.nodes[node] - p_.hinge));
+                                                              : Eigen::Vector2d(thetadot * direction(node));
     for (int i = 0; i < 2; ++i) {
       const int r = space_.velocity(node, i);
       F[r] = x[r] - ub[i];
@@ -131,10 +140,7 @@ double HingedFlow::fluid_moment(const Eigen::VectorXd& x) {
   ns_.add(x, R, nullptr);
   for (const auto* t : extra_) t->add(x, R, nullptr);
   double m = 0;
-  for (int node : body_nodes_) {
-    const Eigen::Vector2d lever = mesh_.nodes[node] - p_.hinge;
-    m -= cross(lever, Eigen::Vector2d(R[space_.velocity(node, 0)], R[space_.velocity(node, 1)]));
-  }
+  for (int node : body_nodes_) m -= direction(node).dot(Eigen::Vector2d(R[space_.velocity(node, 0)], R[space_.velocity(node, 1)]));
   return m;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// One rigid body on a revolute hinge, coupled monolithically to ALE Navier–Stokes.
+// One rigid body on a revolute hinge (or a prismatic slide, see HingeParameters::prismatic),
+// coupled monolithically to ALE Navier–Stokes.
 //
 // Unknowns: the fluid (u, p) and the hinge angle θ [rad, right-handed about +z]. The mesh
 // is not an unknown: its nodes follow θ through the linear extension d = E g(θ) of the
@@ -42,6 +43,11 @@ struct HingeParameters {
   // thesis's coupling (eq. VII.9), needed with the (α, β, γ) body integrators, whose θ̇ is
   // not the fluid's difference quotient; with BDF for both the two agree to O(Δθ²).
   bool surface_velocity_from_mesh = false;
+  // A prismatic joint instead (a block sliding along the unit `axis`): the coordinate is the
+  // slide position s [m] (reference_angle is then the s the mesh was made at), the body
+  // equation m s̈ − F·axis = 0 with the fluid force F, and `inertia` is the mass [kg/m].
+  bool prismatic = false;
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
 };
 
 class HingedFlow {
@@ -71,7 +77,11 @@ class HingedFlow {
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
   // Moves the mesh to the angle θ and sets the mesh velocity (used by assemble).
   void move_mesh(double theta);
-  // Hydrodynamic moment about the hinge [N m per metre] at x (moves the mesh to x's θ).
+  // The body's rigid displacement at θ from the reference mesh, on the body nodes (the data
+  // of the mesh-motion extension).
+  Eigen::VectorXd body_displacement(double theta) const;
+  // Hydrodynamic moment about the hinge [N m per metre] at x (moves the mesh to x's θ); for a
+  // prismatic body the fluid force along the axis [N/m].
   double fluid_moment(const Eigen::VectorXd& x);
 
   // Partitioned coupling: the body's motion (θ, θ̇) is given. The body row becomes
@@ -85,6 +95,8 @@ class HingedFlow {
  private:
   void residual_only(const Eigen::VectorXd& x, Eigen::VectorXd& F);
   void assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
+  // ∂x_i/∂q at a body node: e_z × (x_i − x_h) for a hinge, the axis for a slide.
+  Eigen::Vector2d direction(int node) const;
 
   mesh::Mesh& mesh_;
   const TaylorHoodSpace& space_;
