@@ -31,6 +31,12 @@ mesh::ValveChannelGeometry scaled_valve_channel(const cases::MeshConfig& m) {
   return g;
 }
 
+mesh::BlockChannelGeometry scaled_block_channel(const cases::MeshConfig& m) {
+  auto g = m.block_channel;
+  g.h_far *= m.size_scale, g.h_gap *= m.size_scale;
+  return g;
+}
+
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   const std::string file = config.file.string();
   mesh::Mesh m;
@@ -39,6 +45,8 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
       m = mesh::read_msh(config.mesh.file);
     else if (config.mesh.source == cases::MeshSource::ValveChannel)
       m = mesh::mesh_valve_channel(scaled_valve_channel(config.mesh));
+    else if (config.mesh.source == cases::MeshSource::BlockChannel)
+      m = mesh::mesh_block_channel(scaled_block_channel(config.mesh));
     else
       m = mesh::mesh_channel_cylinder(scaled_channel_cylinder(config.mesh));
   } catch (const std::exception& e) {

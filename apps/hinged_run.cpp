@@ -6,6 +6,7 @@
 #include "mesh/point_locator.hpp"
 #include "physics/flow_functionals.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,10 @@ namespace valvefsi::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// history.csv columns 6–11 for a prismatic body.
+const std::array<std::string, 6> kSlideColumns = {"s [m]", "s [mm]", "s_dot [m/s]", "s_ddot [m/s2]",
+                                                  "fluid_force [N/m]", "stop_force [N/m]"};
 
 double fingerprint(const mesh::Mesh& m) {
   double f = 0;
@@ -157,6 +162,8 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     xnn = xn;
   }
   const bool partitioned = p.coupling.mode != fem::CouplingMode::Monolithic;
+  const bool prismatic = p.setup.hinge.prismatic;
+  const double display = prismatic ? 1000.0 : 180 / M_PI;  // the second position column: mm or deg
   auto body = p.body_family ? physics::BodyTimeIntegrator::newmark(*p.body_family, partitioned)
                             : physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
@@ -168,6 +175,8 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     std::vector<std::string> columns = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
                                         "inflow_velocity [m/s]", "theta [rad]", "theta [deg]", "theta_dot [rad/s]", "theta_ddot [rad/s2]",
                                         "fluid_moment [N m/m]", "stop_moment [N m/m]", "remeshed", "nodes"};
+    if (prismatic)  // a slide: position s, its derivatives, the force along the axis
+      std::copy(kSlideColumns.begin(), kSlideColumns.end(), columns.begin() + 6);
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) columns.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) columns.push_back("pressure_difference [Pa]");
     history = std::make_unique<io::CsvHistory>(p.out, columns, mode);
@@ -183,9 +192,12 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       if (p.restart) io::truncate_history(p.out / "coupling.csv", step0);
       coupling_log = std::make_unique<io::CsvHistory>(
           p.out,
-          std::vector<std::string>{"step", "time [s]", "dt [s]", "converged", "subiteration", "theta_ddot [rad/s2]", "theta [rad]",
-                                   "fluid_moment [N m/m]", "residual [N m/m]", "dM_dthetaddot [kg m2/m]",
-                                   "fluid_newton_iterations"},
+          prismatic ? std::vector<std::string>{"step", "time [s]", "dt [s]", "converged", "subiteration", "s_ddot [m/s2]",
+                                               "s [m]", "fluid_force [N/m]", "residual [N/m]", "dF_dsddot [kg/m]",
+                                               "fluid_newton_iterations"}
+                    : std::vector<std::string>{"step", "time [s]", "dt [s]", "converged", "subiteration",
+                                               "theta_ddot [rad/s2]", "theta [rad]", "fluid_moment [N m/m]",
+                                               "residual [N m/m]", "dM_dthetaddot [kg m2/m]", "fluid_newton_iterations"},
           mode, "coupling.csv");
     }
   }
@@ -324,7 +336,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     const bool last = t >= p.end - eps;
     if (history) {
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
-                                 p.inflow(t), st.now.q, st.now.q * 180 / M_PI, st.now.qdot, st.now.qddot, moment, stop_moment,
+                                 p.inflow(t), st.now.q, st.now.q * display, st.now.qdot, st.now.qddot, moment, stop_moment,
                                  remeshed ? 1.0 : 0.0, double(disc->mesh().num_nodes())};
       row.insert(row.end(), pressures.begin(), pressures.end());
       if (pressures.size() >= 2) row.push_back(dp);
@@ -357,8 +369,8 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       for (int r = res.remeshes - 1; r >= 0 && fs::exists(mesh_file(r)); --r) fs::remove(mesh_file(r));
     }
     if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
-      std::printf("step %d  t = %.4f s  theta = %.2f deg  newton %d  remeshes %d\n", res.steps, t,
-                  st.now.q * 180 / M_PI, rep.iterations, res.remeshes);
+      std::printf("step %d  t = %.4f s  %s = %.2f %s  newton %d  remeshes %d\n", res.steps, t, prismatic ? "s" : "theta",
+                  st.now.q * display, prismatic ? "mm" : "deg", rep.iterations, res.remeshes);
   }
   res.dofs = disc->size();
   res.factorizations = factorizations_prior + newton.lu_statistics().factorizations;  // a new mesh's pattern is analysed anew

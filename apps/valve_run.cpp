@@ -108,24 +108,38 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
   }
   const auto& inlet = boundary(cfg, "inlet");
-  const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
+  const bool block = joint.type == physics::RigidJoint::Type::Prismatic;
 
   HingedRunParameters p;
   // Every mesh (first and remeshed) goes through the case-mesh checks (groups, orientation).
-  p.setup.mesh_at = [geometry, &cfg](double theta) {
-    mesh::ValveChannelGeometry g = geometry;
-    g.theta = theta;
-    cases::CaseConfig at = cfg;
-    at.mesh.valve_channel = g;
-    at.mesh.size_scale = 1.0;  // already scaled
-    return build_case_mesh(at);
-  };
+  if (block) {
+    const mesh::BlockChannelGeometry geometry = scaled_block_channel(cfg.mesh);
+    p.setup.mesh_at = [geometry, joint, &cfg](double s) {
+      cases::CaseConfig at = cfg;
+      at.mesh.block_channel = geometry;
+      at.mesh.block_channel.block_x = joint.origin[0] + s * joint.axis[0];
+      at.mesh.size_scale = 1.0;  // already scaled
+      return build_case_mesh(at);
+    };
+    p.setup.hinge.prismatic = true;
+    p.setup.hinge.axis = joint.axis;
+  } else {
+    const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
+    p.setup.mesh_at = [geometry, &cfg](double theta) {
+      mesh::ValveChannelGeometry g = geometry;
+      g.theta = theta;
+      cases::CaseConfig at = cfg;
+      at.mesh.valve_channel = g;
+      at.mesh.size_scale = 1.0;  // already scaled
+      return build_case_mesh(at);
+    };
+  }
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
   p.setup.motion.model = cfg.mesh_motion.model;
   p.setup.motion.stiffening = cfg.mesh_motion.stiffening;
   p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
   p.setup.hinge.hinge = joint.origin;
-  p.setup.hinge.inertia = joint.inertia;
+  p.setup.hinge.inertia = block ? joint.mass : joint.inertia;
   p.setup.hinge.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
@@ -178,7 +192,8 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     if (!opt.quiet && s.step > 0 && (s.step % cfg.output.progress_every == 0 || s.last || s.remeshed)) {
       std::string line = progress->format(s.step, s.time, s.newton.iterations, s.newton.residual_norms.back(),
                                           progress->elapsed_seconds());
-      std::printf("%s  theta %.2f deg%s%s\n", line.c_str(), s.body.q * 180 / M_PI, s.on_stop ? " (on stop)" : "",
+      std::printf("%s  %s %.2f %s%s%s\n", line.c_str(), block ? "s" : "theta", s.body.q * (block ? 1000 : 180 / M_PI),
+                  block ? "mm" : "deg", s.on_stop ? " (on stop)" : "",
                   s.remeshed ? "  remeshed" : "");
       std::fflush(stdout);
     }
@@ -201,16 +216,21 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   summary.set("status", "completed");
   summary.set("cycles", cs.cycles);
   summary.set("period", cs.period);
-  summary.set("theta_max_deg", cs.theta_max * deg);
-  summary.set("t_theta_max", cs.t_theta_max);
-  summary.set("theta_min_deg", cs.theta_min * deg);
-  summary.set("cycle_difference_deg", cs.cycle_difference * deg);
-  for (std::size_t c = 0; c < cs.cycle_theta_max.size(); ++c)
-    summary.set("cycle_" + std::to_string(c + 1) + "_theta_max_deg", cs.cycle_theta_max[c] * deg);
+  if (block) {  // a slide: positions in m, no angle statistics
+    summary.set("position_max_m", r.theta_max());
+    summary.set("position_min_m", r.theta_min());
+  } else {
+    summary.set("theta_max_deg", cs.theta_max * deg);
+    summary.set("t_theta_max", cs.t_theta_max);
+    summary.set("theta_min_deg", cs.theta_min * deg);
+    summary.set("cycle_difference_deg", cs.cycle_difference * deg);
+    for (std::size_t c = 0; c < cs.cycle_theta_max.size(); ++c)
+      summary.set("cycle_" + std::to_string(c + 1) + "_theta_max_deg", cs.cycle_theta_max[c] * deg);
+    summary.set("run_theta_max_deg", r.theta_max() * deg);
+    summary.set("run_t_theta_max", r.t_theta_max());
+  }
   summary.set("pressure_difference_max", cs.dp_max);
   summary.set("pressure_difference_min", cs.dp_min);
-  summary.set("run_theta_max_deg", r.theta_max() * deg);
-  summary.set("run_t_theta_max", r.t_theta_max());
   summary.set("remeshes", r.remeshes);
   summary.set("min_mesh_quality", r.min_quality);
   summary.set("dofs", r.dofs);
@@ -232,7 +252,10 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   summary.set("impacts", r.impacts);
   summary.set("wall_seconds", r.wall_seconds);
   summary.write(opt.out / "summary.json");
-  if (!opt.quiet)
+  if (!opt.quiet && block)
+    std::printf("%s: s from %.4g to %.4g m, %d steps, %ld fluid solves, %.0f s\n", cfg.name.c_str(), r.theta_min(),
+                r.theta_max(), r.steps, r.fluid_solves, r.wall_seconds);
+  else if (!opt.quiet)
     std::printf("%s: theta_max %.2f deg at t' = %.3f s (last period), cycle difference %.3f deg, %d remeshes, "
                 "%d steps, %ld factorizations, %.0f s\n",
                 cfg.name.c_str(), cs.theta_max * deg, cs.t_theta_max, cs.cycle_difference * deg, r.remeshes, r.steps,

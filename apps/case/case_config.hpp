@@ -2,6 +2,7 @@
 // A case, as read from its TOML file: typed, validated, SI units. Every key and its
 // default is documented in cases/KEYS.md; keep the two in step.
 
+#include "mesh/block_channel.hpp"
 #include "mesh/channel_cylinder.hpp"
 #include "mesh/mesh_motion.hpp"
 #include "mesh/valve_channel.hpp"
@@ -36,7 +37,7 @@ class CaseError : public std::runtime_error {
   std::string file_, key_;
 };
 
-enum class MeshSource { ChannelCylinder, File, ValveChannel };
+enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel };
 
 // Physical groups (boundary names) of the generated channel_cylinder mesh: a case on that mesh
 // must give a [boundary.NAME] for each, and no other.
@@ -56,12 +57,18 @@ using ValveChannelParams = mesh::ValveChannelGeometry;
 // (the fourth, "leaflet", is the body's surface: its velocity is the body's).
 inline constexpr std::array<std::string_view, 3> kValveChannelBoundaries = {"inlet", "outlet", "wall"};
 
+// [mesh.block_channel]: the finite-element version of the thesis's 1D gap test (ch. VII.2):
+// a block sliding along a channel. The channel keys are read from the table; the block's
+// size (its URDF collision box), centre (joint origin) and so the gap come from [body].
+using BlockChannelParams = mesh::BlockChannelGeometry;
+
 struct MeshConfig {
   MeshSource source = MeshSource::ChannelCylinder;
   std::filesystem::path file;  // MeshSource::File: absolute, normalised; the TOML value is
                                // relative to the case file's folder (or absolute)
   ChannelCylinderParams channel_cylinder;
   ValveChannelParams valve_channel;
+  BlockChannelParams block_channel;
   int order = 2;               // geometric order of the elements (2 = curved)
   double size_scale = 1.0;     // multiplies every element size of a generated mesh
   bool operator==(const MeshConfig&) const = default;

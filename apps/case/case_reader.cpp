@@ -75,13 +75,15 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
   auto ms = top.sub("mesh");
   if (!ms) return;  // all defaults: the generated channel_cylinder mesh
   const Scope& s = *ms;
-  s.only({"source", "file", "order", "size_scale"}, {"channel_cylinder", "valve_channel"});
+  s.only({"source", "file", "order", "size_scale"}, {"channel_cylinder", "valve_channel", "block_channel"});
   s.enumeration("source", m.source, kMeshSources);
   if (s.integer("order", m.order) && m.order != 1 && m.order != 2)
     s.fail("order", "must be 1 or 2, got " + std::to_string(m.order));
   positive(s, "size_scale", m.size_scale, "");
   if (m.source != MeshSource::ValveChannel && s.has("valve_channel"))
     s.fail("valve_channel", "only allowed when mesh.source = \"valve_channel\"");
+  if (m.source != MeshSource::BlockChannel && s.has("block_channel"))
+    s.fail("block_channel", "only allowed when mesh.source = \"block_channel\"");
   if (m.source != MeshSource::ChannelCylinder && s.has("channel_cylinder"))
     s.fail("channel_cylinder", "only allowed when mesh.source = \"channel_cylinder\"");
 
@@ -104,6 +106,10 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
   if (s.has("file")) s.fail("file", "only allowed when mesh.source = \"file\"");
   if (m.source == MeshSource::ValveChannel) {
     if (auto vs = s.sub("valve_channel")) read_valve_channel(*vs, m.valve_channel);
+    return;
+  }
+  if (m.source == MeshSource::BlockChannel) {
+    if (auto bs = s.sub("block_channel")) read_block_channel(*bs, m.block_channel);
     return;
   }
   auto cs = s.sub("channel_cylinder");
@@ -153,16 +159,16 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
   const Scope& s = *bs;
   if (s.table().empty()) top.fail("boundary", need);
   const bool generated = mesh.source != MeshSource::File;
-  const bool valve = mesh.source == MeshSource::ValveChannel;
+  const bool valve = mesh.source == MeshSource::ValveChannel || mesh.source == MeshSource::BlockChannel;
   std::vector<std::string_view> names(kChannelCylinderBoundaries.begin(), kChannelCylinderBoundaries.end());
   if (valve) names.assign(kValveChannelBoundaries.begin(), kValveChannelBoundaries.end());
-  const std::string mesh_name = valve ? "valve_channel" : "channel_cylinder";
+  const std::string mesh_name(name_of(mesh.source, kMeshSources));
   std::string listed;
   for (auto n : names) listed += (listed.empty() ? "" : ", ") + std::string(n);
   out.clear();
   for (auto&& [k, node] : s.table()) {
     std::string name(k.str());
-    if (valve && name == "leaflet")
+    if (valve && (name == "leaflet" || name == "block"))
       s.fail(name, "is the body's surface ([body]): its velocity is the body's, it takes no [boundary] table");
     if (generated && std::find(names.begin(), names.end(), name) == names.end())
       s.fail(name, "unknown boundary: the " + mesh_name + " mesh has " + listed + did_you_mean(name, names));
@@ -386,6 +392,7 @@ std::string to_toml(const CaseConfig& c) {
   o << "order = " << c.mesh.order << "\n";
   if (c.mesh.source != MeshSource::File) num("size_scale", c.mesh.size_scale);
   if (c.mesh.source == MeshSource::ValveChannel) write_valve_channel(o, c.mesh.valve_channel);
+  if (c.mesh.source == MeshSource::BlockChannel) write_block_channel(o, c.mesh.block_channel);
   if (c.mesh.source == MeshSource::ChannelCylinder) {
     const ChannelCylinderParams& g = c.mesh.channel_cylinder;
     o << "\n[mesh.channel_cylinder]\n";

@@ -135,7 +135,8 @@ using Names = std::array<std::pair<std::string_view, E>, N>;
 
 inline constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, MeshSource>>({{"channel_cylinder", MeshSource::ChannelCylinder},
                                             {"file", MeshSource::File},
-                                            {"valve_channel", MeshSource::ValveChannel}});
+                                            {"valve_channel", MeshSource::ValveChannel},
+                                            {"block_channel", MeshSource::BlockChannel}});
 inline constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
                                                 {"velocity", BoundaryType::Velocity},
                                                 {"do_nothing", BoundaryType::DoNothing}});

@@ -78,12 +78,15 @@ void read_body_integrator(const Scope& s, BodyConfig& b) {
 void read_body(const Scope& top, const std::filesystem::path& case_file, CaseConfig& c) {
   auto bs = top.sub("body");
   const bool valve = c.mesh.source == MeshSource::ValveChannel;
+  const bool block = c.mesh.source == MeshSource::BlockChannel;
   if (!bs) {
     if (valve) top.fail("body", "required table [body] is missing: a valve_channel mesh needs the leaflet's URDF");
+    if (block) top.fail("body", "required table [body] is missing: a block_channel mesh needs the block's URDF");
     return;
   }
   const Scope& s = *bs;
-  if (!valve) s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\" (the only mesh with a moving body)");
+  if (!valve && !block)
+    s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\" or \"block_channel\" (the meshes with a moving body)");
   s.only({"urdf", "joint", "surface", "geometric_length", "integrator", "alpha", "beta", "gamma"});
   BodyConfig& b = c.body;
   b.present = true;
@@ -97,9 +100,13 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   if (!std::filesystem::is_regular_file(b.urdf, ec))
     s.fail("urdf", "URDF file not found: " + b.urdf.string() + " (relative paths are taken from the case file's folder)");
   if (!s.string("joint", b.joint)) s.fail("joint", "required key is missing (the name of the URDF joint)");
+  const std::string surface = block ? "block" : "leaflet";
+  b.surface = surface;
   s.string("surface", b.surface);
-  if (b.surface != "leaflet")
-    s.fail("surface", "the valve_channel mesh's body surface is \"leaflet\", got " + quote(b.surface));
+  if (b.surface != surface)
+    s.fail("surface", "the " + std::string(block ? "block_channel" : "valve_channel") + " mesh's body surface is " +
+                          quote(surface) + ", got " + quote(b.surface));
+  if (block && s.has("geometric_length")) s.fail("geometric_length", "only for a valve_channel leaflet");
   if (s.number("geometric_length", b.geometric_length, "m")) require_positive(s, "geometric_length", b.geometric_length);
   read_body_integrator(s, b);
 
@@ -109,6 +116,10 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   } catch (const std::exception& e) {
     const std::string what = e.what();
     s.fail(what.find("no joint named") != std::string::npos ? "joint" : "urdf", what);
+  }
+  if (block) {
+    fill_block_from_joint(s, j, b.urdf, c.mesh.block_channel);
+    return;
   }
   if (j.type != physics::RigidJoint::Type::Revolute)
     s.fail("joint", "joint " + quote(b.joint) + " of " + b.urdf.string() + " is prismatic; a leaflet needs a revolute hinge");

@@ -5,6 +5,10 @@
 #include "apps/case/toml_scope.hpp"
 
 #include <filesystem>
+
+namespace valvefsi::physics {
+struct RigidJoint;
+}
 #include <ostream>
 
 namespace valvefsi::cases::detail {
@@ -16,6 +20,14 @@ void read_valve_channel(const Scope& s, ValveChannelParams& g);
 // (length, thickness, hinge point, initial angle) and checks that it fits in the channel.
 // Required with mesh.source = "valve_channel", rejected otherwise.
 void read_body(const Scope& top, const std::filesystem::path& case_file, CaseConfig& c);
+
+// [mesh.block_channel]: the channel keys (the block comes from [body]).
+void read_block_channel(const Scope& s, BlockChannelParams& g);
+void write_block_channel(std::ostream& o, const BlockChannelParams& g);
+// The block of a block_channel case from its prismatic joint: size, gap and centre; checks
+// that it fits (failing on `s`'s keys).
+void fill_block_from_joint(const Scope& s, const physics::RigidJoint& j, const std::filesystem::path& urdf,
+                           BlockChannelParams& g);
 
 // [mesh_motion]: only with a [body].
 void read_mesh_motion(const Scope& top, CaseConfig& c);

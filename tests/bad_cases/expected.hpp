@@ -1,6 +1,6 @@
 // The message each broken case file in this folder must give: read by tests/test_case.cpp
 // (through the C++ API) and tests/test_valvefsi_cli.cpp (through the valvefsi program), so
-// both check the same expectations. Each file is a valid shipped case (cylinder_2d1 or tue_validation) with one defect.
+// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation or gap_block) with one defect.
 // Needs VALVEFSI_SOURCE_DIR (set by valvefsi_test).
 #pragma once
 
@@ -60,6 +60,8 @@ inline constexpr BadCase kBadCases[] = {
      "unknown value \"strong\"; allowed: \"monolithic\", \"explicit\", \"relaxed\", \"derivative\""},
     {"valve_coupling_omega_with_derivative.toml", "key 'coupling.omega'", "not used with mode = \"derivative\""},
     {"valve_explicit_monolithic.toml", "key 'body'", "needs a partitioned [coupling] mode"},
+    {"block_revolute_joint.toml", "key 'body.joint'", "is revolute; a block_channel block slides on a prismatic joint"},
+    {"block_off_centre.toml", "key 'body.urdf'", "the block must sit on the channel's centre line"},
 };
 
 }  // namespace valvefsi::test
