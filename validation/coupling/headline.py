@@ -15,7 +15,9 @@ and wall time, and their ratios to monolithic backward Euler. From the dM/dθ̈ 
 coupling.csv: the step where the coupling is stiffest (largest −(dM/dθ̈)/I, smallest critical
 ω = 2/(1 − (dM/dθ̈)/I)).
 
-    /usr/bin/python3 validation/coupling/headline.py [OUT] [--set KEY=VALUE ...]
+    /usr/bin/python3 validation/coupling/headline.py [OUT] [--reuse] [--set KEY=VALUE ...]
+
+--reuse reports on the runs already in OUT instead of running them again.
 
 Writes OUT/headline.md and OUT/headline.csv (default OUT: validation/coupling/out). About 15 min.
 """
@@ -26,7 +28,10 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import CH7_BLOOD, parse_args, rows, run, summary  # noqa: E402
 
-out, extra = parse_args("headline.py [OUT] [--set KEY=VALUE ...]")
+reuse = "--reuse" in sys.argv
+if reuse:
+    sys.argv.remove("--reuse")
+out, extra = parse_args("headline.py [OUT] [--reuse] [--set KEY=VALUE ...]")
 I = 1.9545e-6
 CYCLE = ["time.end=2.45", "output.fields_every=0", "output.checkpoint_every=1000000"]
 RUNS = [
@@ -40,33 +45,53 @@ RUNS = [
 results = []
 for label, tag, sets in RUNS:
     o = out / f"headline_{tag}"
-    print(f"headline: {label} ...", flush=True)
-    code, err = run(CH7_BLOOD, o, CYCLE + sets + extra, check=False)
-    s = summary(o)
+    if reuse and (o / "summary.json").exists():  # --reuse: report on the runs already there
+        s = summary(o)
+        code, err = (0 if s.get("status") == "completed" else 1), s.get("error", "")
+    else:
+        print(f"headline: {label} ...", flush=True)
+        code, err = run(CH7_BLOOD, o, CYCLE + sets + extra, check=False)
+        s = summary(o)
     h = rows(o / "history.csv")
     results.append(dict(label=label, tag=tag, ok=code == 0, error=err, s=s, steps=len(h),
                         t_end=float(h[-1]["time [s]"]) if h else 0.0,
+                        theta=[float(r["theta [deg]"]) for r in h], time=[float(r["time [s]"]) for r in h],
                         theta_max=max(float(r["theta [deg]"]) for r in h) if h else float("nan")))
 
 ref = results[0]
+# θ_max sits on the opening stop (92.82°) for every scheme, so accuracy is also measured as the
+# largest angle difference to monolithic backward Euler over the steps both reached (same Δt,
+# same times), and the time of arrival on the stop.
+UPPER = max(ref["theta"])
+
+
+def arrival(r):
+    return next((t for t, th in zip(r["time"], r["theta"]) if th >= UPPER - 1e-6), float("nan"))
+
+
+for r in results:
+    n = min(len(r["theta"]), len(ref["theta"]))
+    r["max_dtheta"] = max(abs(a - b) for a, b in zip(r["theta"][:n], ref["theta"][:n])) if n else float("nan")
 lines = ["# One cycle of aortic_rigid_ch7_blood, monolithic against partitioned", "",
          "Same mesh, fluid solver and Newton settings (modified Newton, tolerance 1e-10); run one after the other.", "",
-         "| coupling | θ_max [deg] | Δθ_max vs monolithic BE [deg] | steps | fluid solves / step | Newton its / step "
-         "| factorizations | wall [s] | wall / monolithic BE |",
-         "|---|---|---|---|---|---|---|---|---|"]
+         "| coupling | θ_max [deg] | max \\|θ − θ_BE\\| over the cycle [deg] | on the stop at [s] | steps | fluid solves / step "
+         "| Newton its / step | factorizations | wall [s] | wall / monolithic BE |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
 table = []
 for r in results:
     s = r["s"]
     steps = max(r["steps"], 1)
     wall = s.get("wall_seconds", float("nan"))
     status = "" if r["ok"] else f" (failed at t = {r['t_end']:.4f} s)"
-    row = dict(coupling=r["label"] + status, theta_max_deg=r["theta_max"], dtheta_deg=r["theta_max"] - ref["theta_max"],
+    row = dict(coupling=r["label"] + status, theta_max_deg=r["theta_max"], max_dtheta_deg=r["max_dtheta"],
+               t_on_stop=arrival(r),
                steps=r["steps"], fluid_solves_per_step=s.get("fluid_solves", float("nan")) / steps,
                newton_per_step=s.get("newton_iterations", float("nan")) / steps,
                factorizations=s.get("factorizations", float("nan")), wall_seconds=wall,
                wall_ratio=wall / ref["s"].get("wall_seconds", float("nan")))
     table.append(row)
-    lines.append(f"| {row['coupling']} | {row['theta_max_deg']:.3f} | {row['dtheta_deg']:+.3f} | {row['steps']} | "
+    lines.append(f"| {row['coupling']} | {row['theta_max_deg']:.3f} | {row['max_dtheta_deg']:.3f} | "
+                 f"{row['t_on_stop']:.4f} | {row['steps']} | "
                  f"{row['fluid_solves_per_step']:.2f} | {row['newton_per_step']:.2f} | {row['factorizations']:.0f} | "
                  f"{wall:.1f} | {row['wall_ratio']:.2f} |")
 for r in results:

@@ -59,7 +59,7 @@ for gamma in (0.5, 0.0):
                          f"{float(r['theta_dot [rad/s]']):.3f} | {a:.5g} | {THESIS[dt][k]:.5g} | {ratio} |")
             prev = a
         if code != 0:
-            lines.append(f"| {dt:g} | {len(h) + 1} | | | | failed: {err.split(': ', 2)[-1][:90]} | {THESIS[dt][len(h)]:.5g} | |")
+            lines.append(f"| {dt:g} | {len(h) + 1} | | | | failed ({err.split('partitioned coupling: ')[-1][:110]}) | {THESIS[dt][len(h)]:.5g} | |")
     lines.append("")
 (out / "table_vii12.md").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))
