@@ -13,6 +13,7 @@ add_library(valvefsi_physics
   gap_coupling_model.cpp
   backflow_stabilisation.cpp
   beam_segment_leaflet.cpp
+  flexible_leaflet_flow.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)

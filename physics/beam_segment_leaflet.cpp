@@ -75,6 +75,12 @@ void BeamSegmentLeaflet::accept_step(const Eigen::VectorXd& x) {
   th_n_ = th, thd_n_ = thd, xc_n_ = xc, xcd_n_ = xcd;
 }
 
+Eigen::VectorXd BeamSegmentLeaflet::angle_rates(const Eigen::VectorXd& theta) const {
+  if (!dynamic_) return Eigen::VectorXd::Zero(p_.segments);
+  const auto& a = bdf_.a;
+  return (a[0] * theta + a[1] * th_n_ + a[2] * th_nn_) / dt_;
+}
+
 Eigen::MatrixXd BeamSegmentLeaflet::mass_matrix(const Eigen::VectorXd& theta) const {
   const int N = p_.segments;
   Eigen::MatrixXd M = inertia_ * Eigen::MatrixXd::Identity(N, N);

@@ -84,6 +84,10 @@ class BeamSegmentLeaflet : public fem::ResidualModel {
 
   void set_loads(std::vector<BeamPointLoad> loads) { loads_ = std::move(loads); }
 
+  // θ̇ at n+1 by the step's BDF formula (zero when static), and dθ̇_j/dθ_j.
+  Eigen::VectorXd angle_rates(const Eigen::VectorXd& theta) const;
+  double drate_dangle() const { return dynamic_ ? bdf_.a[0] / dt_ : 0.0; }
+
   // Linearised mass and stiffness matrices about θ (for natural frequencies): the inertia
   // term's ∂/∂θ̈ and ∂V/∂θ's Jacobian.
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& theta) const;

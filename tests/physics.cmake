@@ -7,3 +7,4 @@ valvefsi_test(test_gap_coupling_model SOURCES test_gap_coupling_model.cpp LIBS v
 valvefsi_test(test_backflow_stabilisation SOURCES test_backflow_stabilisation.cpp LIBS valvefsi_physics LABELS verification)
 target_include_directories(test_backflow_stabilisation PRIVATE ${PROJECT_SOURCE_DIR})
 valvefsi_test(test_beam_segment_leaflet SOURCES test_beam_segment_leaflet.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_flexible_leaflet_flow SOURCES test_flexible_leaflet_flow.cpp LIBS valvefsi_physics LABELS verification)

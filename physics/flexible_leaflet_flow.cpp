@@ -1,0 +1,161 @@
+#include "physics/flexible_leaflet_flow.hpp"
+
+#include <limits>
+#include <set>
+
+namespace valvefsi::physics {
+
+FlexibleLeafletFlow::FlexibleLeafletFlow(mesh::Mesh& mesh, const TaylorHoodSpace& space, NavierStokes& ns,
+                                         mesh::MeshMotion& motion, BeamSegmentLeaflet& beam,
+                                         const Eigen::VectorXd& reference_angles, FlexibleLeafletParameters p)
+    : mesh_(mesh), space_(space), ns_(ns), motion_(motion), beam_(beam), p_(std::move(p)),
+      body_nodes_(mesh.nodes_on(mesh.tag(p_.body_group))), reference_(motion.reference().nodes),
+      w_(Eigen::VectorXd::Zero(2 * mesh.num_nodes())) {
+  // Each surface node to the segment whose centre line is nearest, in that segment's frame.
+  const auto joints = beam_.joints(reference_angles);
+  for (int node : body_nodes_) {
+    const Eigen::Vector2d X = reference_[node];
+    Attachment best{0, 0, 0};
+    double dmin = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < beam_.segments(); ++i) {
+      const Eigen::Vector2d a = joints[i], ab = joints[i + 1] - a;
+      const double s = std::clamp((X - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double d = (X - (a + s * ab)).norm();
+      if (d < dmin - 1e-15) {
+        dmin = d;
+        const Eigen::Vector2d t = ab.normalized(), n(-t[1], t[0]);
+        best = {i, (X - a).dot(t), (X - a).dot(n)};
+      }
+    }
+    attach_.push_back(best);
+  }
+}
+
+Eigen::Vector2d FlexibleLeafletFlow::surface_point(int k, const Eigen::VectorXd& theta) const {
+  const auto& a = attach_[k];
+  return beam_.point(theta, a.segment, a.s, a.n);
+}
+
+fem::CscMatrix FlexibleLeafletFlow::make_matrix(int size) const {
+  std::vector<std::vector<int>> groups;
+  ns_.add_couplings(groups);
+  beam_.add_couplings(groups);
+  const int o = beam_.offset(), N = beam_.segments();
+  const fem::CscMatrix fluid = fem::CscMatrix::from_couplings(size, groups);
+  std::set<int> reach;
+  for (int node : body_nodes_)
+    for (int i = 0; i < 2; ++i) fluid.for_each_in_row(space_.velocity(node, i), [&](int c, double) { reach.insert(c); });
+  std::vector<std::pair<int, int>> entries;
+  for (int j = 0; j < N; ++j)
+    for (int c : reach) entries.emplace_back(o + j, c);
+  for (int r = 0; r < size; ++r)
+    for (int j = 0; j < N; ++j) entries.emplace_back(r, o + j);
+  return fem::CscMatrix::from_couplings(size, groups, entries);
+}
+
+void FlexibleLeafletFlow::start_step(const TimeLevels& fluid, const std::vector<Eigen::Vector2d>* x_now,
+                                     const std::vector<Eigen::Vector2d>* x_before) {
+  fluid_ = fluid;
+  x_now_ = x_now;
+  x_before_ = x_before;
+  ns_.set_time_levels(fluid_);
+}
+
+void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * mesh_.num_nodes());
+  for (std::size_t k = 0; k < body_nodes_.size(); ++k)
+    g.segment<2>(2 * body_nodes_[k]) = surface_point(int(k), theta) - reference_[body_nodes_[k]];
+  const Eigen::VectorXd d = motion_.solve(g);
+  for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
+  if (fluid_.steady || !x_now_) {
+    w_.setZero();
+  } else {
+    const auto& a = fluid_.bdf.a;
+    for (int i = 0; i < mesh_.num_nodes(); ++i) {
+      Eigen::Vector2d v = a[0] * mesh_.nodes[i] + a[1] * (*x_now_)[i];
+      if (fluid_.bdf.order == 2) v += a[2] * (*x_before_)[i];
+      w_.segment<2>(2 * i) = v / fluid_.dt;
+    }
+  }
+  ns_.set_mesh_velocity(&w_);
+}
+
+void FlexibleLeafletFlow::coupled_terms(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
+  const int o = beam_.offset();
+  const Eigen::VectorXd theta = beam_.angles(x);
+  F.setZero(x.size());
+  if (J) J->set_zero();
+  ns_.add(x, F, J);  // unreduced: the body nodes' rows hold the reactions
+  // Beam rows: Σ_k ∂x_k/∂θ_j · R_k (the fluid force's virtual work, with the sign of a residual).
+  for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
+    const auto& a = attach_[k];
+    const int rx = space_.velocity(body_nodes_[k], 0), ry = space_.velocity(body_nodes_[k], 1);
+    for (int j = 0; j <= a.segment; ++j) {
+      const Eigen::Vector2d d = beam_.dpoint(theta, a.segment, a.s, a.n, j);
+      F[o + j] += d[0] * F[rx] + d[1] * F[ry];
+      if (J) {
+        J->for_each_in_row(rx, [&](int c, double v) { J->add(o + j, c, d[0] * v); });
+        J->for_each_in_row(ry, [&](int c, double v) { J->add(o + j, c, d[1] * v); });
+      }
+    }
+  }
+  // Slaved surface velocity.
+  const Eigen::VectorXd rates = beam_.angle_rates(theta);
+  for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
+    const auto& a = attach_[k];
+    const int node = body_nodes_[k];
+    Eigen::Vector2d ub = Eigen::Vector2d::Zero();
+    if (p_.surface_velocity_from_mesh)
+      ub = w_.segment<2>(2 * node);
+    else
+      for (int j = 0; j <= a.segment; ++j) ub += rates[j] * beam_.dpoint(theta, a.segment, a.s, a.n, j);
+    for (int i = 0; i < 2; ++i) {
+      const int r = space_.velocity(node, i);
+      F[r] = x[r] - ub[i];
+      if (J) J->set_identity_row(r);
+    }
+  }
+  if (bc_) bc_->apply(x, F, J);
+}
+
+void FlexibleLeafletFlow::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
+  const int o = beam_.offset(), N = beam_.segments();
+  std::vector<Eigen::VectorXd> columns;
+  if (J) {
+    const double h = p_.angle_step;
+    for (int j = 0; j < N; ++j) {
+      Eigen::VectorXd xp = x, xm = x, Fp, Fm;
+      xp[o + j] += h, xm[o + j] -= h;
+      move_mesh(beam_.angles(xp));
+      coupled_terms(xp, Fp, nullptr);
+      move_mesh(beam_.angles(xm));
+      coupled_terms(xm, Fm, nullptr);
+      columns.push_back((Fp - Fm) / (2 * h));
+    }
+  }
+  move_mesh(beam_.angles(x));
+  coupled_terms(x, F, J);
+  if (J)
+    for (int j = 0; j < N; ++j) {
+      auto vals = J->column_values(o + j);
+      const auto rows = J->column_rows(o + j);
+      for (std::size_t e = 0; e < vals.size(); ++e) vals[e] = columns[j][rows[e]];
+    }
+  beam_.add(x, F, J);  // springs, inertia, loads: exact
+}
+
+Eigen::VectorXd FlexibleLeafletFlow::fluid_forces(const Eigen::VectorXd& x) {
+  const Eigen::VectorXd theta = beam_.angles(x);
+  move_mesh(theta);
+  Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
+  ns_.add(x, R, nullptr);
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(beam_.segments());
+  for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
+    const auto& a = attach_[k];
+    const Eigen::Vector2d Rk(R[space_.velocity(body_nodes_[k], 0)], R[space_.velocity(body_nodes_[k], 1)]);
+    for (int j = 0; j <= a.segment; ++j) Q[j] -= beam_.dpoint(theta, a.segment, a.s, a.n, j).dot(Rk);
+  }
+  return Q;
+}
+
+}  // namespace valvefsi::physics
