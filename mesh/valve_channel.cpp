@@ -41,6 +41,52 @@ double hinge_x_of(const ValveChannelGeometry& g) {
   return g.hinge_x ? *g.hinge_x : g.inflow_length;
 }
 
+std::vector<double> segment_angles(const ValveChannelGeometry& g) {
+  return g.leaflet_angles.empty() ? std::vector<double>{g.theta} : g.leaflet_angles;
+}
+
+// The leaflet outline without the root disc: the centre line offset by ±t/2, mitred at the
+// joints, as one closed polygon (upper face from the root to the tip, the tip edge, the lower
+// face back), with each vertex's arc length along the centre line.
+struct Outline {
+  std::vector<Vector2d> points;
+  std::vector<double> s;
+};
+
+Outline leaflet_outline(const ValveChannelGeometry& g, const Vector2d& H) {
+  const auto th = segment_angles(g);
+  const int N = int(th.size());
+  const double dl = g.leaflet_length / N, t = g.leaflet_thickness;
+  std::vector<Vector2d> J = {H};
+  for (double a : th) J.push_back(J.back() + dl * leaflet_dir(a));
+  Outline o;
+  for (int side : {1, -1}) {
+    std::vector<Vector2d> face;
+    std::vector<double> fs;
+    for (int i = 0; i <= N; ++i) {
+      Vector2d m;
+      if (i == 0) m = leaflet_normal(th[0]);
+      else if (i == N) m = leaflet_normal(th[N - 1]);
+      else {  // mitre: along the bisector of the two normals, long enough to keep the offset t/2
+        const Vector2d a = leaflet_normal(th[i - 1]), b = leaflet_normal(th[i]);
+        m = (a + b) / (1 + a.dot(b));
+      }
+      face.push_back(J[i] + side * 0.5 * t * m);
+      fs.push_back(i * dl);
+    }
+    if (side < 0) std::reverse(face.begin(), face.end()), std::reverse(fs.begin(), fs.end());
+    o.points.insert(o.points.end(), face.begin(), face.end());
+    o.s.insert(o.s.end(), fs.begin(), fs.end());
+  }
+  return o;
+}
+
+double segment_distance(const Vector2d& a, const Vector2d& b, const Vector2d& x) {
+  const Vector2d ab = b - a;
+  const double s = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (x - (a + s * ab)).norm();
+}
+
 // One piece of the rigid boundary: a segment a-b, or an arc of (centre, radius) between
 // the polar angles [a0, a1] (a0 < a1).
 struct Piece {
@@ -128,21 +174,21 @@ Gap gap_of(const ValveChannelGeometry& g) {
   const Layout L = layout(g);
   const Layout& layout_ = L;
   const double len = g.leaflet_length, t = g.leaflet_thickness;
-  const Vector2d H = L.pts.hinge, d = leaflet_dir(g.theta), n = leaflet_normal(g.theta);
+  const Vector2d H = L.pts.hinge;
+  const Outline o = leaflet_outline(g, H);
   std::vector<Vector2d> samples;
   const double s0 = 2 * t;
-  const int ns = 800;
   Gap best{std::numeric_limits<double>::infinity(), "", H};
-  for (int side = -1; side <= 1; side += 2)
-    for (int k = 0; k <= ns; ++k)
-      samples.push_back(H + (0.5 * len + 0.5 * len * k / ns) * d + side * 0.5 * t * n);
-  for (int k = 1; k < 20; ++k) samples.push_back(H + len * d + (-0.5 + k / 20.0) * t * n);
-  // Near the hinge (2 t <= s < L/2) only whether the faces stay inside the fluid counts:
-  // their distance to the wall corner they are attached to is not a gap.
-  for (int side = -1; side <= 1; side += 2)
-    for (int k = 0; k < ns; ++k) {
-      const Vector2d x = H + (s0 + (0.5 * len - s0) * k / ns) * d + side * 0.5 * t * n;
-      if (!inside_domain(g, layout_, x)) samples.push_back(x);
+  // Along each outline edge (faces and tip). The outer half of the leaflet (s >= L/2) counts
+  // as a gap; nearer the hinge (2 t <= s < L/2) only whether the faces stay inside the fluid
+  // counts: their distance to the wall corner they are attached to is not a gap.
+  const int per_edge = std::max(20, 1600 / int(o.points.size()));
+  for (std::size_t e = 0; e + 1 < o.points.size(); ++e)
+    for (int k = 0; k <= per_edge; ++k) {
+      const double f = double(k) / per_edge;
+      const Vector2d x = (1 - f) * o.points[e] + f * o.points[e + 1];
+      const double sx = (1 - f) * o.s[e] + f * o.s[e + 1];
+      if (sx >= 0.5 * len - 1e-12 || (sx >= s0 && !inside_domain(g, layout_, x))) samples.push_back(x);
     }
   for (const auto& x : samples) {
     double dmin = std::numeric_limits<double>::infinity();
@@ -171,6 +217,10 @@ void validate(const ValveChannelGeometry& g, const Gap& gap) {
   require(g.refine_distance > 0, "refine_distance must be positive");
   require(g.min_gap >= 0, "min_gap must be >= 0");
   require(std::isfinite(g.theta), "theta must be finite");
+  for (double a : g.leaflet_angles) require(std::isfinite(a), "leaflet_angles must be finite");
+  const auto th = segment_angles(g);
+  for (std::size_t i = 1; i < th.size(); ++i)
+    require(std::abs(th[i] - th[i - 1]) < 0.5 * kPi, "neighbouring leaflet segments must differ by less than 90 deg");
   require(g.hinge_offset >= 0 && g.hinge_offset < g.channel_height,
           "hinge_offset must be in [0, channel_height)");
   const double xh = hinge_x_of(g);
@@ -186,16 +236,13 @@ void validate(const ValveChannelGeometry& g, const Gap& gap) {
   }
 }
 
-// Signed distance to the leaflet solid (rectangle fused with the root disc).
-double leaflet_sdf(const ValveChannelGeometry& g, const Vector2d& H, const Vector2d& x) {
-  const Vector2d d = leaflet_dir(g.theta), n = leaflet_normal(g.theta);
-  const Vector2d v = x - H;
-  // Rectangle centred at s = L/2, u = 0, half sizes L/2, t/2.
-  const double qs = std::abs(v.dot(d) - g.leaflet_length / 2) - g.leaflet_length / 2;
-  const double qu = std::abs(v.dot(n)) - g.leaflet_thickness / 2;
-  const double rect = std::hypot(std::max(qs, 0.0), std::max(qu, 0.0)) + std::min(std::max(qs, qu), 0.0);
-  const double disc = v.norm() - g.leaflet_thickness / 2;
-  return std::min(rect, disc);
+// Distance to the leaflet's outline (the mitred polygon or the root disc's circle).
+double leaflet_outline_distance(const ValveChannelGeometry& g, const Vector2d& H, const Vector2d& x) {
+  const Outline o = leaflet_outline(g, H);
+  double d = std::abs((x - H).norm() - g.leaflet_thickness / 2);
+  for (std::size_t e = 0; e < o.points.size(); ++e)
+    d = std::min(d, segment_distance(o.points[e], o.points[(e + 1) % o.points.size()], x));
+  return d;
 }
 
 struct Curves {
@@ -219,9 +266,12 @@ Curves build_geometry(const ValveChannelGeometry& g, const Layout& L) {
 
   const Vector2d H = L.pts.hinge;
   const double t = g.leaflet_thickness;
-  const int rect = occ::addRectangle(H.x(), H.y() - t / 2, 0, g.leaflet_length, t);
-  occ::rotate({{2, rect}}, H.x(), H.y(), 0, 0, 0, 1, g.theta - kPi / 2);
-  gmsh::vectorpair tools = {{2, rect}, {2, occ::addDisk(H.x(), H.y(), 0, t / 2, t / 2)}};
+  const Outline o = leaflet_outline(g, H);
+  std::vector<int> corners, edges;
+  for (const auto& q : o.points) corners.push_back(occ::addPoint(q.x(), q.y(), 0));
+  for (std::size_t e = 0; e < corners.size(); ++e) edges.push_back(occ::addLine(corners[e], corners[(e + 1) % corners.size()]));
+  const int body = occ::addPlaneSurface({occ::addCurveLoop(edges)});
+  gmsh::vectorpair tools = {{2, body}, {2, occ::addDisk(H.x(), H.y(), 0, t / 2, t / 2)}};
   if (g.hinge_offset > 0)
     tools.push_back({2, occ::addRectangle(H.x() - t / 2, H.y(), 0, t, g.hinge_offset)});
   gmsh::vectorpair fluid;
@@ -245,7 +295,7 @@ Curves build_geometry(const ValveChannelGeometry& g, const Layout& L) {
       tag = kValveInlet;
     } else if (std::abs(x.x() - Lt) < tol) {
       tag = kValveOutlet;
-    } else if (std::abs(leaflet_sdf(g, H, x)) < tol &&
+    } else if (leaflet_outline_distance(g, H, x) < tol &&
                !(g.hinge_offset > 0 && std::abs(std::abs(x.x() - H.x()) - t / 2) < tol &&
                  x.y() > H.y() - tol)) {
       tag = kValveLeaflet;
@@ -337,8 +387,14 @@ void set_size_fields(const ValveChannelGeometry& g, const Layout& L, const Curve
 ValveChannelPoints valve_channel_points(const ValveChannelGeometry& g) { return layout(g).pts; }
 
 Eigen::Vector2d leaflet_tip(const ValveChannelGeometry& g) {
-  const Vector2d H(hinge_x_of(g), g.channel_height - g.hinge_offset);
-  return H + g.leaflet_length * leaflet_dir(g.theta);
+  return leaflet_joints(g).back();
+}
+
+std::vector<Eigen::Vector2d> leaflet_joints(const ValveChannelGeometry& g) {
+  const auto th = segment_angles(g);
+  std::vector<Vector2d> J = {Vector2d(hinge_x_of(g), g.channel_height - g.hinge_offset)};
+  for (double a : th) J.push_back(J.back() + g.leaflet_length / double(th.size()) * leaflet_dir(a));
+  return J;
 }
 
 double leaflet_wall_gap(const ValveChannelGeometry& g) { return gap_of(g).value; }

@@ -39,6 +39,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <vector>
 
 namespace valvefsi::mesh {
 
@@ -53,6 +54,11 @@ struct ValveChannelGeometry {
   std::optional<double> hinge_x;      // hinge x [m]; empty = inflow_length (cavity edge)
   double hinge_offset = 0;            // hinge below the top wall [m], >= 0 (post of width t)
   double theta = 0.384;               // [rad] from the downward vertical, + downstream
+  // A flexible leaflet instead (the ch. XI segment chain): one angle per segment, N equal
+  // segments of leaflet_length / N from the hinge; empty: the rigid leaflet at theta. The
+  // outline is the chain's centre line offset by ±t/2 with mitred joints, the rounded root
+  // as for the rigid leaflet, a square tip.
+  std::vector<double> leaflet_angles;
   double min_gap = 2e-4;              // smallest fluid gap leaflet <-> any wall [m]
   double h_far = 0.0016;              // element size far from the leaflet [m]
   double h_leaflet = 0.0004;          // element size on the leaflet surface [m]
@@ -76,8 +82,10 @@ struct ValveChannelPoints {
 };
 ValveChannelPoints valve_channel_points(const ValveChannelGeometry& g);
 
-// Tip of the leaflet centre line, H + L (sin theta, -cos theta).
+// Tip of the leaflet centre line, H + L (sin theta, -cos theta) (the chain's last joint).
 Eigen::Vector2d leaflet_tip(const ValveChannelGeometry& g);
+// The joints of the leaflet's centre line, hinge to tip (two points for a rigid leaflet).
+std::vector<Eigen::Vector2d> leaflet_joints(const ValveChannelGeometry& g);
 
 // Smallest distance from the free part of the leaflet outline (the outer half of both
 // faces, and the tip edge) to the boundary (walls, sinus, fillet, post, inlet, outlet);

@@ -1,5 +1,6 @@
 #include "physics/flexible_leaflet_flow.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <set>
 
@@ -11,23 +12,25 @@ FlexibleLeafletFlow::FlexibleLeafletFlow(mesh::Mesh& mesh, const TaylorHoodSpace
     : mesh_(mesh), space_(space), ns_(ns), motion_(motion), beam_(beam), p_(std::move(p)),
       body_nodes_(mesh.nodes_on(mesh.tag(p_.body_group))), reference_(motion.reference().nodes),
       w_(Eigen::VectorXd::Zero(2 * mesh.num_nodes())) {
-  // Each surface node to the segment whose centre line is nearest, in that segment's frame.
+  // Each surface node to the segment whose face it lies on: among the segments it projects
+  // onto, the one from whose centre line it is nearest to t/2 away (at a joint's concave side
+  // the neighbour's line is nearer than t/2, so plain nearest-segment would be wrong there);
+  // nodes that project onto none (behind the root) go to the nearest segment.
   const auto joints = beam_.joints(reference_angles);
+  const double half = beam_.parameters().thickness / 2, dl = beam_.segment_length();
   for (int node : body_nodes_) {
     const Eigen::Vector2d X = reference_[node];
-    Attachment best{0, 0, 0};
-    double dmin = std::numeric_limits<double>::infinity();
+    Attachment best{-1, 0, 0}, nearest{0, 0, 0};
+    double best_score = std::numeric_limits<double>::infinity(), dmin = best_score;
     for (int i = 0; i < beam_.segments(); ++i) {
-      const Eigen::Vector2d a = joints[i], ab = joints[i + 1] - a;
-      const double s = std::clamp((X - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const double d = (X - (a + s * ab)).norm();
-      if (d < dmin - 1e-15) {
-        dmin = d;
-        const Eigen::Vector2d t = ab.normalized(), n(-t[1], t[0]);
-        best = {i, (X - a).dot(t), (X - a).dot(n)};
-      }
+      const Eigen::Vector2d a = joints[i], t = (joints[i + 1] - a) / dl, n(-t[1], t[0]);
+      const double s = (X - a).dot(t), off = (X - a).dot(n);
+      if (s >= -1e-9 * dl && s <= dl * (1 + 1e-9) && std::abs(std::abs(off) - half) < best_score)
+        best_score = std::abs(std::abs(off) - half), best = {i, s, off};
+      const double d = (X - (a + std::clamp(s, 0.0, dl) * t)).norm();
+      if (d < dmin) dmin = d, nearest = {i, s, off};
     }
-    attach_.push_back(best);
+    attach_.push_back(best.segment >= 0 ? best : nearest);
   }
 }
 

@@ -284,3 +284,46 @@ TEST(ValveChannel, HingeOffsetWithShorterLeafletMeshes) {
   g.leaflet_length = 0.022;
   EXPECT_NE(message_of([&] { mesh_valve_channel(g); }).find("bottom wall"), std::string::npos);
 }
+
+// A flexible leaflet (the ch. XI segment chain: N = 10 segments, 15 mm, 0.6 mm thick, each
+// turned 0.08 rad further than the last): the mitred outline keeps both faces' total length at
+// 2 L (the inner face loses what the outer gains at each joint), so the leaflet boundary is
+// 2 L + t + the exposed root arc, as for the rigid leaflet; every face node lies on the chain's
+// centre line offset by t/2.
+TEST(ValveChannel, CurvedSegmentChainLeafletMeshesOnItsOutline) {
+  ValveChannelGeometry g = base_geometry();
+  g.leaflet_length = 0.015, g.leaflet_thickness = 6e-4;
+  for (int i = 0; i < 10; ++i) g.leaflet_angles.push_back(0.384 + 0.08 * i);
+  const Mesh m = mesh_valve_channel(g);
+  const double t = g.leaflet_thickness;
+  const double exact = 2 * g.leaflet_length + t + 0.5 * t * std::acos(t / (4 * g.sinus_radius));
+  const double len = p2_length(m, m.tag("leaflet"));
+  const auto J = leaflet_joints(g);
+  ASSERT_EQ(J.size(), 11u);
+  double worst = 0;
+  int faces = 0;
+  for (int node : m.nodes_on(m.tag("leaflet"))) {
+    const Vector2d x = m.nodes[node];
+    if ((x - J[0]).norm() < t) continue;  // the root disc
+    if ((x - J[10]).norm() < 0.6 * t) continue;  // the tip edge (nearer the centre line)
+    // On the face of some segment: offset t/2 from its line, within its extent (the mitre
+    // points end each face edge).
+    double off = 1e300;
+    for (int i = 0; i < 10; ++i) {
+      const Vector2d ab = J[i + 1] - J[i];
+      const double s = (x - J[i]).dot(ab) / ab.squaredNorm();
+      if (s < -0.05 || s > 1.05) continue;
+      off = std::min(off, std::abs(std::abs(cross(ab.normalized(), x - J[i])) - t / 2));
+    }
+    worst = std::max(worst, off);
+    ++faces;
+  }
+  std::printf("[ measure  ] curved leaflet: %d cells; boundary length %.9e m (exact %.9e); %d face nodes off the "
+              "offset centre line by at most %.2e m\n",
+              m.num_cells(), len, exact, faces, worst);
+  EXPECT_NEAR(len, exact, 1e-7 * exact);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(faces, 40);
+  const auto q = cell_quality(m);
+  EXPECT_GT(*std::min_element(q.begin(), q.end()), 0.2);
+}
