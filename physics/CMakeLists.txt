@@ -14,6 +14,7 @@ add_library(valvefsi_physics
   backflow_stabilisation.cpp
   beam_segment_leaflet.cpp
   flexible_leaflet_flow.cpp
+  flexible_discretisation.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)

@@ -58,6 +58,13 @@ void BeamSegmentLeaflet::set_state(const Eigen::VectorXd& theta0) {
   xcd_n_ = xcd_nn_ = std::vector<Eigen::Vector2d>(p_.segments, Eigen::Vector2d::Zero());
 }
 
+void BeamSegmentLeaflet::set_history(const BeamHistory& h) {
+  if (h.theta_n.size() != p_.segments || h.centre_n.size() != std::size_t(p_.segments))
+    throw std::invalid_argument("BeamSegmentLeaflet::set_history: the history has another number of segments");
+  th_n_ = h.theta_n, th_nn_ = h.theta_nn, thd_n_ = h.rate_n, thd_nn_ = h.rate_nn;
+  xc_n_ = h.centre_n, xc_nn_ = h.centre_nn, xcd_n_ = h.velocity_n, xcd_nn_ = h.velocity_nn;
+}
+
 void BeamSegmentLeaflet::start_step(fem::BdfOrder order, double dt, double dt_previous) {
   dynamic_ = true;
   dt_ = dt;

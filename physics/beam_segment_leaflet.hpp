@@ -53,6 +53,13 @@ struct BeamPointLoad {
   Eigen::Vector2d force = Eigen::Vector2d::Zero();  // [N per metre of depth]
 };
 
+// The time history a step needs (levels n and n−1: angles, centres and their rates), to carry
+// it over to a new BeamSegmentLeaflet on a new mesh, or into a checkpoint.
+struct BeamHistory {
+  Eigen::VectorXd theta_n, theta_nn, rate_n, rate_nn;
+  std::vector<Eigen::Vector2d> centre_n, centre_nn, velocity_n, velocity_nn;
+};
+
 class BeamSegmentLeaflet : public fem::ResidualModel {
  public:
   // Appends the "beam" block (N angles) to `layout`.
@@ -81,6 +88,10 @@ class BeamSegmentLeaflet : public fem::ResidualModel {
   void set_static() { dynamic_ = false; }
   // Rolls the history: the step's angles become level n.
   void accept_step(const Eigen::VectorXd& x);
+  BeamHistory history() const { return {th_n_, th_nn_, thd_n_, thd_nn_, xc_n_, xc_nn_, xcd_n_, xcd_nn_}; }
+  void set_history(const BeamHistory& h);
+  // Drops the rates (an inelastic stop, or a restart from rest): both levels at θⁿ, at rest.
+  void stop() { set_state(th_n_); }
 
   void set_loads(std::vector<BeamPointLoad> loads) { loads_ = std::move(loads); }
 

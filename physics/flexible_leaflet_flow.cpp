@@ -64,11 +64,15 @@ void FlexibleLeafletFlow::start_step(const TimeLevels& fluid, const std::vector<
   ns_.set_time_levels(fluid_);
 }
 
-void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
+Eigen::VectorXd FlexibleLeafletFlow::body_displacement(const Eigen::VectorXd& theta) const {
   Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * mesh_.num_nodes());
   for (std::size_t k = 0; k < body_nodes_.size(); ++k)
     g.segment<2>(2 * body_nodes_[k]) = surface_point(int(k), theta) - reference_[body_nodes_[k]];
-  const Eigen::VectorXd d = motion_.solve(g);
+  return g;
+}
+
+void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
+  const Eigen::VectorXd d = motion_.solve(body_displacement(theta));
   for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
   if (fluid_.steady || !x_now_) {
     w_.setZero();
@@ -89,6 +93,7 @@ void FlexibleLeafletFlow::coupled_terms(const Eigen::VectorXd& x, Eigen::VectorX
   F.setZero(x.size());
   if (J) J->set_zero();
   ns_.add(x, F, J);  // unreduced: the body nodes' rows hold the reactions
+  for (const auto* t : extra_) t->add(x, F, J);
   // Beam rows: Σ_k ∂x_k/∂θ_j · R_k (the fluid force's virtual work, with the sign of a residual).
   for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
     const auto& a = attach_[k];
@@ -152,6 +157,7 @@ Eigen::VectorXd FlexibleLeafletFlow::fluid_forces(const Eigen::VectorXd& x) {
   move_mesh(theta);
   Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
   ns_.add(x, R, nullptr);
+  for (const auto* t : extra_) t->add(x, R, nullptr);
   Eigen::VectorXd Q = Eigen::VectorXd::Zero(beam_.segments());
   for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
     const auto& a = attach_[k];

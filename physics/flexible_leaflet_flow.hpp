@@ -51,6 +51,10 @@ class FlexibleLeafletFlow {
   const std::vector<int>& body_nodes() const { return body_nodes_; }
   fem::CscMatrix make_matrix(int size) const;
   void set_dirichlet(const fem::DirichletConditions* bc) { bc_ = bc; }
+  // A further fluid term (an outlet's backflow stabilisation), assembled with Navier–Stokes.
+  void add_fluid_term(const fem::ResidualModel* term) { extra_.push_back(term); }
+  // The surface nodes' displacement from the reference mesh at θ (the mesh motion's data).
+  Eigen::VectorXd body_displacement(const Eigen::VectorXd& theta) const;
   // The step n → n+1: fluid time levels, the beam already started (BeamSegmentLeaflet::
   // start_step), and the node positions at n and n−1 (for the mesh velocity).
   void start_step(const TimeLevels& fluid, const std::vector<Eigen::Vector2d>* x_now,
@@ -85,6 +89,7 @@ class FlexibleLeafletFlow {
   const std::vector<Eigen::Vector2d>* x_now_ = nullptr;
   const std::vector<Eigen::Vector2d>* x_before_ = nullptr;
   Eigen::VectorXd w_;
+  std::vector<const fem::ResidualModel*> extra_;
 };
 
 }  // namespace valvefsi::physics

@@ -1,0 +1,166 @@
+#include "apps/flexible_run.hpp"
+
+#include "apps/io/csv_history.hpp"
+#include "mesh/point_locator.hpp"
+#include "physics/flow_functionals.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+namespace valvefsi::app {
+namespace {
+namespace fs = std::filesystem;
+
+std::vector<int> free_inlet_nodes(const FlexibleRunParameters& p, physics::FlexibleDiscretisation& d) {
+  std::set<int> taken(d.flow().body_nodes().begin(), d.flow().body_nodes().end());
+  for (const auto& g : p.setup.no_slip_groups)
+    for (int node : d.mesh().nodes_on(d.mesh().tag(g))) taken.insert(node);
+  std::vector<int> free;
+  for (int node : d.mesh().nodes_on(d.mesh().tag(p.inlet_group)))
+    if (!taken.count(node)) free.push_back(node);
+  return free;
+}
+}  // namespace
+
+FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
+  const auto start = std::chrono::steady_clock::now();
+  FlexibleRunResult res;
+  auto disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, p.initial_angles);
+  const int N = disc->beam().segments();
+  disc->beam().set_state(p.initial_angles);
+  auto angles = [&](const Eigen::VectorXd& v) { return disc->beam().angles(v); };
+  Eigen::VectorXd xn = Eigen::VectorXd::Zero(disc->size()), xnn, x;
+  xn.segment(disc->beam().offset(), N) = p.initial_angles;
+  xnn = xn;
+  std::unique_ptr<io::CsvHistory> history, shape, remesh_log, newton_log;
+  if (!p.out.empty()) {
+    fs::create_directories(p.out);
+    std::vector<std::string> cols = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
+                                     "inflow_velocity [m/s]", "tip_x [m]", "tip_y [m]", "root_angle [rad]",
+                                     "tip_angle [rad]", "remeshed", "nodes"};
+    for (std::size_t k = 0; k < p.pressure_points.size(); ++k) cols.push_back("pressure_" + std::to_string(k) + " [Pa]");
+    if (p.pressure_points.size() >= 2) cols.push_back("pressure_difference [Pa]");
+    history = std::make_unique<io::CsvHistory>(p.out, cols);
+    std::vector<std::string> sc = {"step", "time [s]"};
+    for (int i = 0; i <= N; ++i) sc.push_back("x" + std::to_string(i) + " [m]"), sc.push_back("y" + std::to_string(i) + " [m]");
+    shape = std::make_unique<io::CsvHistory>(p.out, sc, io::CsvHistory::Mode::truncate, "shape.csv");
+    remesh_log = std::make_unique<io::CsvHistory>(
+        p.out, std::vector<std::string>{"step", "time [s]", "quality_before", "quality_after", "nodes_before", "nodes_after"},
+        io::CsvHistory::Mode::truncate, "remeshes.csv");
+    newton_log = std::make_unique<io::CsvHistory>(
+        p.out, std::vector<std::string>{"step", "iteration", "residual_norm", "relative_residual"},
+        io::CsvHistory::Mode::truncate, "newton.csv");
+  }
+  auto write_shape = [&](int step, double t, const Eigen::VectorXd& th) {
+    if (!shape) return;
+    std::vector<double> row = {double(step), t};
+    for (const auto& j : disc->beam().joints(th)) row.push_back(j[0]), row.push_back(j[1]);
+    shape->row(row);
+  };
+  std::vector<int> inlet = free_inlet_nodes(p, *disc);
+  fem::NewtonSolver newton(p.newton);
+  fem::NewtonReport rep;
+  rep.converged = true, rep.residual_norms = {0.0};
+  write_shape(0, 0, p.initial_angles);
+  if (p.on_step) p.on_step(FlexibleStep{0, 0.0, 0.0, xn, *disc, rep, false, false});
+  double t = 0, dt = p.dt, dt_prev = 0;
+  const double eps = 1e-12 * p.end;
+  while (t < p.end - eps) {
+    if (std::abs((p.end - t) - dt) > 1e-9 * dt) dt = std::min(dt, p.end - t);
+    bool remeshed = false;
+    const Eigen::VectorXd th_n = angles(xn);
+    const Eigen::VectorXd predicted = th_n + dt * disc->beam().history().rate_n;
+    const double quality = disc->quality_at(predicted);
+    if (quality < p.remesh_quality) {
+      const int nodes_before = disc->mesh().num_nodes();
+      auto fresh = std::make_unique<physics::FlexibleDiscretisation>(p.setup, th_n);
+      fresh->beam().set_history(disc->beam().history());
+      Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn), xnn2 = fresh->transfer_from(*disc, xnn);
+      disc = std::move(fresh), xn = xn2, xnn = xnn2;
+      inlet = free_inlet_nodes(p, *disc);
+      ++res.remeshes, remeshed = true;
+      if (remesh_log)
+        remesh_log->row({double(res.steps + 1), t, quality, disc->quality_at(th_n), double(nodes_before),
+                         double(disc->mesh().num_nodes())});
+      newton.invalidate_factorization();  // a new matrix (its pattern is analysed anew)
+    }
+    const auto Xn = disc->positions_at(th_n, th_n), Xnn = disc->positions_at(angles(xnn), th_n);
+    fem::DirichletConditions bc;
+    for (int cuts = 0;; ++cuts) {
+      disc->beam().start_step(p.scheme, dt, dt_prev);
+      physics::TimeLevels tl;
+      tl.steady = false, tl.dt = dt, tl.time = t + dt;
+      tl.bdf = fem::bdf_coefficients(p.scheme, dt, dt_prev);
+      tl.previous = &xn, tl.before_previous = &xnn;
+      bc = disc->walls();
+      const double U = p.inflow(t + dt);
+      for (int node : inlet) bc.add(disc->space().velocity(node, 0), U), bc.add(disc->space().velocity(node, 1), 0.0);
+      disc->flow().set_dirichlet(&bc);
+      disc->flow().start_step(tl, &Xn, &Xnn);
+      x = xn;
+      bc.set_values(x);
+      try {
+        rep = newton.solve(x, disc->matrix(), [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* J) {
+          disc->flow().assemble(v, F, J);
+        });
+      } catch (const std::runtime_error& e) {  // an inverted cell during the iteration
+        rep.converged = false, rep.reason = e.what();
+      }
+      res.newton_iterations += rep.iterations;
+      if (rep.converged) break;
+      if (cuts >= p.max_step_cuts) {
+        char msg[256];
+        std::snprintf(msg, sizeof msg, "step %d at t = %.6g s: Newton failed after %d step cuts (dt = %.3g s): %s",
+                      res.steps + 1, t, cuts, dt, rep.reason.c_str());
+        throw std::runtime_error(msg);
+      }
+      if (p.progress_every > 0)
+        std::printf("step %d at t = %.6g s: %s; retrying with dt = %.4g s\n", res.steps + 1, t, rep.reason.c_str(), dt / 2);
+      dt /= 2, ++res.step_cuts;
+      newton.invalidate_factorization();
+    }
+    disc->beam().accept_step(x);
+    disc->flow().move_mesh(angles(x));
+    xnn = xn, xn = x;
+    dt_prev = dt, t += dt, ++res.steps;
+    dt = std::min(p.dt, 2 * dt);
+    res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
+    const Eigen::VectorXd th = angles(x);
+    res.min_quality = std::min(res.min_quality, disc->quality_at(th));
+    const Eigen::Vector2d tip = disc->beam().joints(th).back();
+    res.time.push_back(t), res.tip_x.push_back(tip[0]), res.tip_y.push_back(tip[1]);
+    res.iterations.push_back(rep.iterations);
+    const bool last = t >= p.end - eps;
+    if (history) {
+      std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
+                                 p.inflow(t), tip[0], tip[1], th[0], th[N - 1], remeshed ? 1.0 : 0.0,
+                                 double(disc->mesh().num_nodes())};
+      if (!p.pressure_points.empty()) {
+        const mesh::PointLocator locator(disc->mesh());
+        std::vector<double> pr;
+        for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
+        row.insert(row.end(), pr.begin(), pr.end());
+        if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
+      }
+      history->row(row);
+    }
+    write_shape(res.steps, t, th);
+    if (newton_log)
+      for (std::size_t k = 0; k < rep.residual_norms.size(); ++k)
+        newton_log->row({double(res.steps), double(k), rep.residual_norms[k],
+                         rep.residual_norms[k] / std::max(rep.residual_norms[0], 1e-300)});
+    if (p.on_step) p.on_step(FlexibleStep{res.steps, t, dt_prev, x, *disc, rep, remeshed, last});
+    if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
+      std::printf("step %d  t = %.4f s  tip (%.2f, %.2f) mm  newton %d  remeshes %d\n", res.steps, t, tip[0] * 1e3,
+                  tip[1] * 1e3, rep.iterations, res.remeshes);
+  }
+  res.dofs = disc->size();
+  res.factorizations = newton.lu_statistics().factorizations;
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+}  // namespace valvefsi::app

@@ -1,0 +1,58 @@
+#pragma once
+// Time loop of a flow with a flexible leaflet (the ch. XI segment chain), solved
+// monolithically per step: ALE Navier–Stokes + the beam's angles + mesh motion in one
+// Newton iteration, remeshing (with the leaflet in its deformed shape) when the mesh quality
+// at the predicted next angles would fall below a threshold, step halving on failure.
+//
+// With an output folder it writes as it goes: history.csv (per step: Newton iterations, the
+// tip's position, the root and tip angles, remesh flag, nodes, probe pressures), shape.csv
+// (per step: every joint of the chain, hinge to tip, for leaflet-shape plots), remeshes.csv
+// and newton.csv. Not yet: checkpoints (a stopped flexible run restarts from t = 0).
+
+#include "fem/newton.hpp"
+#include "physics/flexible_discretisation.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace valvefsi::app {
+
+struct FlexibleStep {
+  int step = 0;
+  double time = 0, dt = 0;
+  const Eigen::VectorXd& x;
+  physics::FlexibleDiscretisation& disc;  // its mesh is at the step's angles
+  const fem::NewtonReport& newton;
+  bool remeshed = false, last = false;
+};
+
+struct FlexibleRunParameters {
+  physics::FlexibleSetup setup;
+  std::string inlet_group = "inlet";
+  std::function<double(double t)> inflow;     // plug inflow along +x [m/s]
+  fem::BdfOrder scheme = fem::BdfOrder::Two;  // fluid and beam alike
+  double dt = 1e-3, end = 0.01;               // s
+  Eigen::VectorXd initial_angles;             // the leaflet at rest at t = 0
+  double remesh_quality = 0.3;
+  int max_step_cuts = 4;
+  fem::NewtonSettings newton{1e-10, 1e-12, 15};
+  std::vector<Eigen::Vector2d> pressure_points;  // history gets p at each, and p0 − p1
+  std::filesystem::path out;
+  int progress_every = 0;
+  std::function<void(const FlexibleStep&)> on_step;  // after the initial state and every step
+};
+
+struct FlexibleRunResult {
+  int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, step_cuts = 0, dofs = 0;
+  long factorizations = 0;
+  double wall_seconds = 0, min_quality = 1;
+  std::vector<double> time, tip_x, tip_y;  // per accepted step
+  std::vector<int> iterations;
+};
+
+// Throws std::runtime_error naming the step and time if a step fails after all cuts.
+FlexibleRunResult run_flexible(const FlexibleRunParameters& p);
+
+}  // namespace valvefsi::app
