@@ -14,6 +14,15 @@ double aortic_pulse(const cases::BoundaryConfig& b, double t) {
                     : b.pulse_mean + 0.5 * b.pulse_amplitude * std::sin(2 * M_PI * (tau + 0.26) / 1.26);
 }
 
+double systolic_pulse(const cases::BoundaryConfig& b, double t) {
+  double tau = std::fmod(t, b.period);
+  if (tau < 0) tau += b.period;
+  if (tau < b.systole_duration) return std::sin(M_PI * tau / b.systole_duration);
+  tau -= b.systole_duration;
+  if (tau < b.backflow_duration) return -b.backflow_fraction * std::sin(M_PI * tau / b.backflow_duration);
+  return 0.0;
+}
+
 Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t) {
   double shape = 1.0;
   if (b.profile == cases::Profile::Parabolic) {
@@ -27,6 +36,7 @@ Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vec
     case cases::TimeFunction::Sine: f = std::sin(M_PI * t / b.time_scale); break;
     case cases::TimeFunction::Ramp: f = t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0; break;
     case cases::TimeFunction::AorticPulse: f = aortic_pulse(b, t); break;
+    case cases::TimeFunction::SystolicPulse: f = systolic_pulse(b, t); break;
   }
   return b.peak_velocity * shape * f * Eigen::Vector2d(b.direction[0], b.direction[1]);
 }

@@ -156,6 +156,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
       std::printf("step %d  t = %.4f s  tip (%.2f, %.2f) mm  newton %d  remeshes %d\n", res.steps, t, tip[0] * 1e3,
                   tip[1] * 1e3, rep.iterations, res.remeshes);
+    if (p.progress_every > 0) std::fflush(stdout);
   }
   res.dofs = disc->size();
   res.factorizations = newton.lu_statistics().factorizations;

@@ -4,6 +4,7 @@
 #include "apps/case/case_config.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/flow_run.hpp"
+#include "apps/flexible_case.hpp"
 #include "apps/valve_run.hpp"
 #include "apps/study/study.hpp"
 #include "fem/block_layout.hpp"
@@ -74,7 +75,9 @@ int main(int argc, char** argv) {
     if (chk->parsed()) return check(case_file, sets);
     if (study->parsed()) return app::run_study(app::read_study(study_file), out_dir, jobs, quiet) == 0 ? 0 : 3;
     const auto config = cases::read_case(case_file, sets);
-    if (config.body.present)
+    if (config.beam.present)
+      app::run_flexible_case(config, {out_dir, restart, quiet});
+    else if (config.body.present)
       app::run_valve_case(config, {out_dir, restart, quiet});
     else
       app::run_flow_case(config, {out_dir, restart, quiet});

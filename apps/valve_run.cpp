@@ -20,9 +20,7 @@ namespace valvefsi::app {
 namespace fs = std::filesystem;
 using cases::CaseConfig;
 
-namespace {
-
-const cases::BoundaryConfig& boundary(const CaseConfig& c, const std::string& name) {
+const cases::BoundaryConfig& case_boundary(const CaseConfig& c, const std::string& name) {
   for (const auto& b : c.boundaries)
     if (b.name == name) return b;
   throw cases::CaseError(c.file.string(), "boundary." + name, "missing");
@@ -30,20 +28,22 @@ const cases::BoundaryConfig& boundary(const CaseConfig& c, const std::string& na
 
 // What the hinged loop supports, checked before any work: a plug inflow along +x at the
 // inlet, a natural outlet, no-slip walls.
-void check_supported(const CaseConfig& c) {
+void check_valve_case(const CaseConfig& c) {
   const std::string f = c.file.string();
-  const auto& in = boundary(c, "inlet");
+  const auto& in = case_boundary(c, "inlet");
   if (in.type != cases::BoundaryType::Velocity)
     throw cases::CaseError(f, "boundary.inlet.type", "a valve case needs a velocity inlet, \"velocity\"");
   if (in.profile != cases::Profile::Uniform)
     throw cases::CaseError(f, "boundary.inlet.profile", "a valve case takes a plug inflow, \"uniform\"");
   if (in.direction != std::array<double, 2>{1.0, 0.0})
     throw cases::CaseError(f, "boundary.inlet.direction", "a valve case's inflow is along +x, [1, 0]");
-  if (boundary(c, "outlet").type != cases::BoundaryType::DoNothing)
+  if (case_boundary(c, "outlet").type != cases::BoundaryType::DoNothing)
     throw cases::CaseError(f, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
-  if (boundary(c, "wall").type != cases::BoundaryType::NoSlip)
+  if (case_boundary(c, "wall").type != cases::BoundaryType::NoSlip)
     throw cases::CaseError(f, "boundary.wall.type", "the channel walls are \"no_slip\"");
 }
+
+namespace {
 
 // Angle statistics of the last full inflow period (or of the whole run without a period).
 struct CycleStatistics {
@@ -100,14 +100,14 @@ CycleStatistics cycle_statistics(const HingedRunResult& r, double period, double
 }  // namespace
 
 void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
-  check_supported(cfg);
+  check_valve_case(cfg);
   physics::RigidJoint joint;
   try {
     joint = physics::read_joint(cfg.body.urdf, cfg.body.joint);
   } catch (const std::exception& e) {
     throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
   }
-  const auto& inlet = boundary(cfg, "inlet");
+  const auto& inlet = case_boundary(cfg, "inlet");
   const bool block = joint.type == physics::RigidJoint::Type::Prismatic;
 
   HingedRunParameters p;
@@ -142,7 +142,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.setup.hinge.inertia = block ? joint.mass : joint.inertia;
   p.setup.hinge.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
-  if (const double beta = boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+  if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
     p.setup.backflow_groups = {{"outlet", beta}};
   p.inflow = [&inlet](double t) { return inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0]; };
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;

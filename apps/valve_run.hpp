@@ -15,4 +15,10 @@ namespace valvefsi::app {
 
 void run_valve_case(const cases::CaseConfig& config, const RunOptions& options);
 
+// The boundary of that name (CaseError if the case has none).
+const cases::BoundaryConfig& case_boundary(const cases::CaseConfig& c, const std::string& name);
+// What the valve loops support, checked before any work: a plug inflow along +x at the inlet,
+// a natural outlet, no-slip walls. Throws CaseError naming the key.
+void check_valve_case(const cases::CaseConfig& c);
+
 }  // namespace valvefsi::app

@@ -7,6 +7,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/shedding_statistics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hinged_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flexible_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/flexible_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/grid_convergence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp

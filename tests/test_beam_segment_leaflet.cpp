@@ -74,9 +74,15 @@ TEST(BeamSegmentLeaflet, CantileverTipDeflectionConvergesToEulerBernoulli) {
     std::printf("[ measured ] N = %2d: uniform load error %.3e%s, tip load error %.3e%s\n", N, eu,
                 eu_prev ? (" (order " + std::to_string(order(eu_prev, eu)).substr(0, 4) + ")").c_str() : "", et,
                 et_prev ? (" (order " + std::to_string(order(et_prev, et)).substr(0, 4) + ")").c_str() : "");
-    if (eu_prev) EXPECT_GT(order(eu_prev, eu), 1.8);
-    if (et_prev) EXPECT_GT(order(et_prev, et), 1.8);
-    if (N >= 20) EXPECT_LT(std::max(eu, et), 0.01);  // 1 % at N = 10 exactly: N = 20 recommended
+    if (eu_prev) {
+      EXPECT_GT(order(eu_prev, eu), 1.8);
+    }
+    if (et_prev) {
+      EXPECT_GT(order(et_prev, et), 1.8);
+    }
+    if (N >= 20) {
+      EXPECT_LT(std::max(eu, et), 0.01);  // 1 % at N = 10 exactly: N = 20 recommended
+    }
     eu_prev = eu, et_prev = et;
   }
 }

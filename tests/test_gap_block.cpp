@@ -26,7 +26,9 @@ std::vector<double> run_accelerations(const std::string& tag, std::vector<std::s
   const fs::path out = scratch(tag);
   sets.insert(sets.begin(), {"mesh.size_scale=3", "output.progress_every=1000"});
   const Result r = run_case(kCasesDir / "gap_block.toml", out, sets);
-  if (expect_exit != kAnyExit) EXPECT_EQ(r.exit_code, expect_exit) << r.err;
+  if (expect_exit != kAnyExit) {
+    EXPECT_EQ(r.exit_code, expect_exit) << r.err;
+  }
   if (dir) *dir = out;
   const History h = read_history(out);
   std::vector<double> a;

@@ -82,7 +82,7 @@ struct FluidConfig {
 
 enum class BoundaryType { NoSlip, Velocity, DoNothing };
 enum class Profile { Uniform, Parabolic };           // spatial shape of a velocity inlet
-enum class TimeFunction { Constant, Sine, Ramp, AorticPulse };  // temporal modulation of a velocity inlet
+enum class TimeFunction { Constant, Sine, Ramp, AorticPulse, SystolicPulse };  // temporal modulation of a velocity inlet
 
 // [boundary.NAME]: NAME is a physical group of the mesh.
 struct BoundaryConfig {
@@ -108,6 +108,12 @@ struct BoundaryConfig {
   double pulse_amplitude = 0.0;                    // m/s
   double period = 1.0;                             // s
   double start_time = 0.0;                         // s: the pulse's phase at the run's t = 0
+  // SystolicPulse (a documented analytic physiological aortic inflow, for ch. XI): with
+  // τ = t mod period, f = sin(π τ / systole) during systole, then a short backflow
+  // f = −backflow_fraction sin(π (τ − systole) / backflow_duration), then 0 (diastole).
+  double systole_duration = 0.3;                   // s
+  double backflow_duration = 0.05;                 // s
+  double backflow_fraction = 0.1;                  // of peak_velocity
   // DoNothing only: β of the directional do-nothing condition (physics/backflow_stabilisation),
   // 0 = the plain zero-traction outlet.
   double backflow_stabilisation = 0.0;
@@ -193,6 +199,19 @@ struct CouplingConfig {
   bool operator==(const CouplingConfig&) const = default;
 };
 
+// [beam]: the leaflet is flexible, the thesis's ch. XI segment chain
+// (physics/beam_segment_leaflet.hpp). The [body] URDF still gives the hinge, the initial
+// angle, the length and thickness (its collision box) and the mass per metre of depth (its
+// inertial mass, spread uniformly: μ = mass / box length). The stress-free shape is straight
+// at the initial angle. Solved monolithically with the fluid's time scheme.
+struct BeamConfig {
+  bool present = false;
+  int segments = 10;              // N
+  double bending_stiffness = 0;   // EI [N m² per metre of depth]
+  double hinge_stiffness = 0;     // k_s,hinge [N m/rad per metre]
+  bool operator==(const BeamConfig&) const = default;
+};
+
 struct CaseConfig {
   std::filesystem::path file;        // the case file as given
   std::string name;                  // [case] name; default: the file's stem
@@ -206,6 +225,7 @@ struct CaseConfig {
   BodyConfig body;
   MeshMotionConfig mesh_motion;
   CouplingConfig coupling;
+  BeamConfig beam;
   bool operator==(const CaseConfig&) const = default;
 };
 

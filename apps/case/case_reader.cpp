@@ -180,7 +180,7 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     // Validate the spelling of keys before requiring `type`.
     b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
             "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time",
-            "backflow_stabilisation"});
+            "systole_duration", "backflow_duration", "backflow_fraction", "backflow_stabilisation"});
     if (!b.enumeration("type", bc.type, kBoundaryTypes))
       b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\")");
     if (bc.type == BoundaryType::DoNothing) {
@@ -197,7 +197,8 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
       b.only({"type", "backflow_stabilisation"}, {},
              {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
               {"profile_to", why}, {"time_function", why}, {"time_scale", why}, {"pulse_mean", why},
-              {"pulse_amplitude", why}, {"period", why}, {"start_time", why}});
+              {"pulse_amplitude", why}, {"period", why}, {"start_time", why}, {"systole_duration", why},
+              {"backflow_duration", why}, {"backflow_fraction", why}});
       out.push_back(bc);
       continue;
     }
@@ -217,8 +218,24 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
       b.number("start_time", bc.start_time, "s");
       bc.peak_velocity = 1.0;
     } else {
-      for (std::string_view k : {"pulse_mean", "pulse_amplitude", "period", "start_time"})
+      const bool systolic = bc.time_function == TimeFunction::SystolicPulse;
+      for (std::string_view k : {"pulse_mean", "pulse_amplitude", "start_time"})
         if (b.has(k)) b.fail(k, "only allowed with time_function = \"aortic_pulse\"");
+      if (!systolic && b.has("period")) b.fail("period", "only allowed with time_function = \"aortic_pulse\" or \"systolic_pulse\"");
+      for (std::string_view k : {"systole_duration", "backflow_duration", "backflow_fraction"})
+        if (!systolic && b.has(k)) b.fail(k, "only allowed with time_function = \"systolic_pulse\"");
+      if (systolic) {
+        if (b.has("time_scale")) b.fail("time_scale", "not used with time_function = \"systolic_pulse\" (period and durations)");
+        if (!b.number("period", bc.period, "s")) b.fail("period", "required key is missing with time_function = \"systolic_pulse\"");
+        require_positive(b, "period", bc.period);
+        positive(b, "systole_duration", bc.systole_duration, "s");
+        if (b.number("backflow_duration", bc.backflow_duration, "s") && bc.backflow_duration < 0)
+          b.fail("backflow_duration", "must be >= 0, got " + fmt(bc.backflow_duration));
+        if (b.number("backflow_fraction", bc.backflow_fraction, "") && bc.backflow_fraction < 0)
+          b.fail("backflow_fraction", "must be >= 0, got " + fmt(bc.backflow_fraction));
+        if (bc.systole_duration + bc.backflow_duration > bc.period)
+          b.fail("backflow_duration", "systole_duration + backflow_duration must not exceed the period " + fmt(bc.period));
+      }
       if (!b.number("peak_velocity", bc.peak_velocity, "m/s"))
         b.fail("peak_velocity", "required key is missing on a velocity boundary");
     }
@@ -340,7 +357,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   c.file = file;
   c.name = file.stem().string();
   const Scope top(name, overridden, root, "");
-  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling"});
+  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling", "beam"});
   for (auto&& [k, node] : root)  // every top-level entry is a table
     if (!node.is_table())
       top.fail(k.str(), "expected a table [" + std::string(k.str()) + "], got " +
@@ -359,6 +376,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_body(top, file, c);
   read_mesh_motion(top, c);
   read_coupling(top, c);
+  read_beam(top, c);
   read_fluid(top, c.fluid);
   read_boundaries(top, c.mesh, c.boundaries);
   read_time(top, c.time);
@@ -428,6 +446,11 @@ std::string to_toml(const CaseConfig& c) {
       num("pulse_amplitude", b.pulse_amplitude, "m/s");
       num("period", b.period, "s");
       num("start_time", b.start_time, "s");
+    } else if (b.time_function == TimeFunction::SystolicPulse) {
+      num("period", b.period, "s");
+      num("systole_duration", b.systole_duration, "s");
+      num("backflow_duration", b.backflow_duration, "s");
+      num("backflow_fraction", b.backflow_fraction);
     } else {
       num("time_scale", b.time_scale, "s");
     }

@@ -145,7 +145,8 @@ inline constexpr auto kProfiles = std::to_array<std::pair<std::string_view, Prof
 inline constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view, TimeFunction>>({{"constant", TimeFunction::Constant},
                                                 {"sine", TimeFunction::Sine},
                                                 {"ramp", TimeFunction::Ramp},
-                                                {"aortic_pulse", TimeFunction::AorticPulse}});
+                                                {"aortic_pulse", TimeFunction::AorticPulse},
+                                                {"systolic_pulse", TimeFunction::SystolicPulse}});
 inline constexpr auto kMotionModels = std::to_array<std::pair<std::string_view, mesh::MotionModel>>({{"laplace", mesh::MotionModel::kLaplace},
                                             {"elasticity", mesh::MotionModel::kElasticity}});
 inline constexpr auto kCouplingModes = std::to_array<std::pair<std::string_view, CouplingConfig::Mode>>(

@@ -201,6 +201,29 @@ void read_coupling(const Scope& top, CaseConfig& c) {
                      "[coupling] mode (\"explicit\", \"relaxed\" or \"derivative\")");
 }
 
+void read_beam(const Scope& top, CaseConfig& c) {
+  auto bs = top.sub("beam");
+  if (!bs) return;
+  const Scope& s = *bs;
+  if (!c.body.present || c.mesh.source != MeshSource::ValveChannel)
+    s.fail("segments", "[beam] needs a [body] leaflet on a valve_channel mesh (its URDF gives hinge, length, mass)");
+  s.only({"segments", "bending_stiffness", "hinge_stiffness"});
+  BeamConfig& b = c.beam;
+  b.present = true;
+  if (!s.integer("segments", b.segments)) s.fail("segments", "required key is missing (the number of segments N)");
+  if (b.segments < 1 || b.segments > 200) s.fail("segments", "must be in [1, 200], got " + std::to_string(b.segments));
+  if (!s.number("bending_stiffness", b.bending_stiffness, "N m2"))
+    s.fail("bending_stiffness", "required key is missing (EI per metre of depth, N m^2)");
+  require_positive(s, "bending_stiffness", b.bending_stiffness);
+  if (!s.number("hinge_stiffness", b.hinge_stiffness, "N m/rad"))
+    s.fail("hinge_stiffness", "required key is missing (k_s,hinge per metre of depth, N m/rad)");
+  require_positive(s, "hinge_stiffness", b.hinge_stiffness);
+  if (c.body.integrator != BodyConfig::Integrator::TimeScheme)
+    top.fail("body", "integrator: a [beam] leaflet is integrated with the fluid's time scheme (\"time_scheme\")");
+  if (c.coupling.mode != CouplingConfig::Mode::Monolithic)
+    top.fail("coupling", "mode: a [beam] leaflet is solved monolithically only");
+}
+
 namespace {
 void num(std::ostream& o, std::string_view key, double v, std::string_view comment = "") {
   o << key << " = " << toml_float(v);
@@ -244,6 +267,11 @@ void write_body_sections(std::ostream& o, const CaseConfig& c) {
   num(o, "stiffening", c.mesh_motion.stiffening);
   num(o, "poisson_ratio", c.mesh_motion.poisson_ratio);
   num(o, "remesh_quality", c.mesh_motion.remesh_quality);
+  if (c.beam.present) {
+    o << "\n[beam]\nsegments = " << c.beam.segments << "\n";
+    num(o, "bending_stiffness", c.beam.bending_stiffness, "N m2");
+    num(o, "hinge_stiffness", c.beam.hinge_stiffness, "N m/rad");
+  }
   const auto& k = c.coupling;
   o << "\n[coupling]\nmode = " << quote(name_of(k.mode, kCouplingModes)) << "\n";
   if (k.mode == CouplingConfig::Mode::Relaxed) num(o, "omega", k.omega);

@@ -36,6 +36,10 @@ void read_mesh_motion(const Scope& top, CaseConfig& c);
 // partitioned mode).
 void read_coupling(const Scope& top, CaseConfig& c);
 
+// [beam]: only with a [body] on a valve_channel mesh, monolithic coupling and the time
+// scheme's body integrator.
+void read_beam(const Scope& top, CaseConfig& c);
+
 void write_valve_channel(std::ostream& o, const ValveChannelParams& g);
 void write_body_sections(std::ostream& o, const CaseConfig& c);
 

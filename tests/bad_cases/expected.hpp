@@ -1,6 +1,6 @@
 // The message each broken case file in this folder must give: read by tests/test_case.cpp
 // (through the C++ API) and tests/test_valvefsi_cli.cpp (through the valvefsi program), so
-// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation or gap_block) with one defect.
+// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation, gap_block or flexible_leaflet_ch11) with one defect.
 // Needs VALVEFSI_SOURCE_DIR (set by valvefsi_test).
 #pragma once
 
@@ -62,6 +62,9 @@ inline constexpr BadCase kBadCases[] = {
     {"valve_explicit_monolithic.toml", "key 'body'", "needs a partitioned [coupling] mode"},
     {"block_revolute_joint.toml", "key 'body.joint'", "is revolute; a block_channel block slides on a prismatic joint"},
     {"block_off_centre.toml", "key 'body.urdf'", "the block must sit on the channel's centre line"},
+    {"valve_beam_zero_segments.toml", "key 'beam.segments'", "must be in [1, 200], got 0"},
+    {"valve_beam_partitioned.toml", "key 'coupling'", "a [beam] leaflet is solved monolithically only"},
+    {"systolic_pulse_without_period.toml", "key 'boundary.inlet.period'", "required key is missing with time_function = \"systolic_pulse\""},
 };
 
 }  // namespace valvefsi::test

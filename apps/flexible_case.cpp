@@ -1,0 +1,112 @@
+#include "apps/flexible_case.hpp"
+
+#include "apps/boundary_data.hpp"
+#include "apps/case_mesh.hpp"
+#include "apps/flexible_run.hpp"
+#include "apps/flow_fields.hpp"
+#include "apps/io/pvd_collection.hpp"
+#include "apps/io/summary_json.hpp"
+#include "apps/valve_run.hpp"
+#include "physics/rigid_joint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+namespace valvefsi::app {
+namespace fs = std::filesystem;
+
+void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
+  check_valve_case(cfg);
+  if (opt.restart)
+    throw cases::CaseError(cfg.file.string(), "beam", "a flexible-leaflet run cannot be restarted yet; run it again");
+  physics::RigidJoint joint;
+  try {
+    joint = physics::read_joint(cfg.body.urdf, cfg.body.joint);
+  } catch (const std::exception& e) {
+    throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
+  }
+  const auto& inlet = case_boundary(cfg, "inlet");
+  const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
+  const int N = cfg.beam.segments;
+
+  FlexibleRunParameters p;
+  p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& angles) {
+    cases::CaseConfig at = cfg;
+    at.mesh.valve_channel = geometry;
+    at.mesh.valve_channel.leaflet_angles.assign(angles.data(), angles.data() + angles.size());
+    at.mesh.size_scale = 1.0;  // already scaled
+    return build_case_mesh(at);
+  };
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
+  p.setup.motion.model = cfg.mesh_motion.model;
+  p.setup.motion.stiffening = cfg.mesh_motion.stiffening;
+  p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
+  auto& b = p.setup.beam;
+  b.hinge = joint.origin;
+  b.length = geometry.leaflet_length;  // as meshed
+  b.segments = N;
+  b.bending_stiffness = cfg.beam.bending_stiffness;
+  b.hinge_stiffness = cfg.beam.hinge_stiffness;
+  b.mass_per_length = joint.mass / joint.box[0];  // the URDF's mass spread over its box
+  b.thickness = joint.box[1];
+  b.hinge_angle = joint.initial;
+  b.rest_angles.assign(N, joint.initial);  // stress-free: straight at the initial angle
+  p.setup.coupling.body_group = cfg.body.surface;
+  p.setup.no_slip_groups = {"wall"};
+  if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+    p.setup.backflow_groups = {{"outlet", beta}};
+  p.inflow = [&inlet](double t) { return inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0]; };
+  p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
+  p.dt = cfg.time.dt, p.end = cfg.time.end;
+  p.initial_angles = Eigen::VectorXd::Constant(N, joint.initial);
+  p.remesh_quality = cfg.mesh_motion.remesh_quality;
+  p.max_step_cuts = cfg.time.max_step_cuts;
+  p.newton = {cfg.newton.rtol, cfg.newton.atol, cfg.newton.max_iterations, 1e8, cfg.newton.reuse_factorization,
+              cfg.newton.reuse_contraction};
+  for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  p.out = opt.out;
+  p.progress_every = opt.quiet ? 0 : cfg.output.progress_every;
+
+  fs::create_directories(opt.out);
+  fs::remove(opt.out / "summary.json");
+  std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
+  io::PvdCollection pvd(opt.out / "fields.pvd");
+  p.on_step = [&](const FlexibleStep& s) {
+    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0))
+      pvd.add(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
+  };
+  io::SummaryJson summary;
+  summary.set("case", cfg.name);
+  FlexibleRunResult r;
+  try {
+    r = run_flexible(p);
+  } catch (const std::exception& e) {
+    summary.set("status", "failed");
+    summary.set("error", std::string(e.what()));
+    summary.write(opt.out / "summary.json");
+    throw RunError(e.what());
+  }
+  summary.set("status", "completed");
+  summary.set("segments", N);
+  summary.set("tip_x_max", *std::max_element(r.tip_x.begin(), r.tip_x.end()));
+  summary.set("tip_y_min", *std::min_element(r.tip_y.begin(), r.tip_y.end()));
+  summary.set("remeshes", r.remeshes);
+  summary.set("min_mesh_quality", r.min_quality);
+  summary.set("dofs", r.dofs);
+  summary.set("steps", r.steps);
+  summary.set("step_cuts", r.step_cuts);
+  summary.set("newton_iterations", r.newton_iterations);
+  summary.set("worst_newton_iterations", r.worst_iterations);
+  summary.set("factorizations", r.factorizations);
+  summary.set("wall_seconds", r.wall_seconds);
+  summary.write(opt.out / "summary.json");
+  if (!opt.quiet)
+    std::printf("%s: %d steps, tip x max %.2f mm, tip y min %.2f mm, %d remeshes, %d Newton iterations (worst %d), %.0f s\n",
+                cfg.name.c_str(), r.steps, 1e3 * *std::max_element(r.tip_x.begin(), r.tip_x.end()),
+                1e3 * *std::min_element(r.tip_y.begin(), r.tip_y.end()), r.remeshes, r.newton_iterations,
+                r.worst_iterations, r.wall_seconds);
+}
+
+}  // namespace valvefsi::app

@@ -1,0 +1,17 @@
+#pragma once
+// Runs a flexible-leaflet case — the valve_channel mesh with a [body] leaflet made flexible by
+// a [beam] table (the ch. XI segment chain) — and writes its output folder: summary.json,
+// history.csv, shape.csv, remeshes.csv, newton.csv, fields.pvd + VTU, case.toml.
+//
+// summary.json: tip_x_max, tip_y_min (the tip's extremes over the run [m]), remeshes,
+// min_mesh_quality, dofs, steps, step_cuts, newton_iterations, worst_newton_iterations,
+// factorizations, wall_seconds.
+
+#include "apps/case/case_config.hpp"
+#include "apps/flow_run.hpp"
+
+namespace valvefsi::app {
+
+void run_flexible_case(const cases::CaseConfig& config, const RunOptions& options);
+
+}  // namespace valvefsi::app
