@@ -10,6 +10,7 @@
 #include "physics/rigid_joint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -66,6 +67,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   p.newton = {cfg.newton.rtol, cfg.newton.atol, cfg.newton.max_iterations, 1e8, cfg.newton.reuse_factorization,
               cfg.newton.reuse_contraction};
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  p.wss_profile_times = cfg.output.wss_profile_times;
   p.out = opt.out;
   p.progress_every = opt.quiet ? 0 : cfg.output.progress_every;
 
@@ -92,6 +94,11 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   summary.set("segments", N);
   summary.set("tip_x_max", *std::max_element(r.tip_x.begin(), r.tip_x.end()));
   summary.set("tip_y_min", *std::min_element(r.tip_y.begin(), r.tip_y.end()));
+  auto peak = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
+  summary.set("wss_ventricular_avg_max", peak(r.wss_ventricular_avg));
+  summary.set("wss_aortic_avg_max", peak(r.wss_aortic_avg));
+  summary.set("wss_ventricular_max", peak(r.wss_ventricular_max));
+  summary.set("wss_aortic_max", peak(r.wss_aortic_max));
   summary.set("remeshes", r.remeshes);
   summary.set("min_mesh_quality", r.min_quality);
   summary.set("dofs", r.dofs);

@@ -3,7 +3,9 @@
 // a [beam] table (the ch. XI segment chain) — and writes its output folder: summary.json,
 // history.csv, shape.csv, remeshes.csv, newton.csv, fields.pvd + VTU, case.toml.
 //
-// summary.json: tip_x_max, tip_y_min (the tip's extremes over the run [m]), remeshes,
+// summary.json: tip_x_max, tip_y_min (the tip's extremes over the run [m]),
+// wss_ventricular_avg_max, wss_aortic_avg_max (the largest face-averaged wall shear stress of
+// any step [Pa]), wss_ventricular_max, wss_aortic_max (the largest local value), remeshes,
 // min_mesh_quality, dofs, steps, step_cuts, newton_iterations, worst_newton_iterations,
 // factorizations, wall_seconds.
 

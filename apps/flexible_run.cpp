@@ -3,6 +3,7 @@
 #include "apps/io/csv_history.hpp"
 #include "mesh/point_locator.hpp"
 #include "physics/flow_functionals.hpp"
+#include "physics/wall_shear_stress.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -35,12 +36,13 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
   Eigen::VectorXd xn = Eigen::VectorXd::Zero(disc->size()), xnn, x;
   xn.segment(disc->beam().offset(), N) = p.initial_angles;
   xnn = xn;
-  std::unique_ptr<io::CsvHistory> history, shape, remesh_log, newton_log;
+  std::unique_ptr<io::CsvHistory> history, shape, remesh_log, newton_log, profiles;
   if (!p.out.empty()) {
     fs::create_directories(p.out);
     std::vector<std::string> cols = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
                                      "inflow_velocity [m/s]", "tip_x [m]", "tip_y [m]", "root_angle [rad]",
-                                     "tip_angle [rad]", "remeshed", "nodes"};
+                                     "tip_angle [rad]", "wss_ventricular_avg [Pa]", "wss_ventricular_max [Pa]",
+                                     "wss_aortic_avg [Pa]", "wss_aortic_max [Pa]", "remeshed", "nodes"};
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) cols.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) cols.push_back("pressure_difference [Pa]");
     history = std::make_unique<io::CsvHistory>(p.out, cols);
@@ -53,7 +55,16 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     newton_log = std::make_unique<io::CsvHistory>(
         p.out, std::vector<std::string>{"step", "iteration", "residual_norm", "relative_residual"},
         io::CsvHistory::Mode::truncate, "newton.csv");
+    if (!p.wss_profile_times.empty())
+      profiles = std::make_unique<io::CsvHistory>(
+          p.out, std::vector<std::string>{"step", "time [s]", "face (-1 ventricular, 1 aortic)", "s [m]", "wss [Pa]"},
+          io::CsvHistory::Mode::truncate, "wss_profiles.csv");
   }
+  auto shear_of = [&](physics::FlexibleDiscretisation& d) {
+    return std::make_unique<physics::WallShearStress>(d.space(), p.setup.coupling.body_group, p.setup.fluid.viscosity);
+  };
+  auto shear = shear_of(*disc);
+  std::size_t next_profile = 0;
   auto write_shape = [&](int step, double t, const Eigen::VectorXd& th) {
     if (!shape) return;
     std::vector<double> row = {double(step), t};
@@ -81,6 +92,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn), xnn2 = fresh->transfer_from(*disc, xnn);
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
       inlet = free_inlet_nodes(p, *disc);
+      shear = shear_of(*disc);
       ++res.remeshes, remeshed = true;
       if (remesh_log)
         remesh_log->row({double(res.steps + 1), t, quality, disc->quality_at(th_n), double(nodes_before),
@@ -133,10 +145,21 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     const Eigen::Vector2d tip = disc->beam().joints(th).back();
     res.time.push_back(t), res.tip_x.push_back(tip[0]), res.tip_y.push_back(tip[1]);
     res.iterations.push_back(rep.iterations);
+    const auto samples = shear->samples(x, physics::segment_chain_faces(disc->beam().joints(th), p.setup.beam.thickness));
+    const auto ls = physics::WallShearStress::summarise(samples);
+    res.wss_ventricular_avg.push_back(ls.ventricular.average), res.wss_ventricular_max.push_back(ls.ventricular.maximum);
+    res.wss_aortic_avg.push_back(ls.aortic.average), res.wss_aortic_max.push_back(ls.aortic.maximum);
+    if (profiles && next_profile < p.wss_profile_times.size() && t >= p.wss_profile_times[next_profile] - eps) {
+      for (const auto& s : samples)
+        if (s.where.face != physics::LeafletFace::Neither)
+          profiles->row({double(res.steps), t, s.where.face == physics::LeafletFace::Aortic ? 1.0 : -1.0, s.where.s, s.wss});
+      while (next_profile < p.wss_profile_times.size() && t >= p.wss_profile_times[next_profile] - eps) ++next_profile;
+    }
     const bool last = t >= p.end - eps;
     if (history) {
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
-                                 p.inflow(t), tip[0], tip[1], th[0], th[N - 1], remeshed ? 1.0 : 0.0,
+                                 p.inflow(t), tip[0], tip[1], th[0], th[N - 1], ls.ventricular.average,
+                                 ls.ventricular.maximum, ls.aortic.average, ls.aortic.maximum, remeshed ? 1.0 : 0.0,
                                  double(disc->mesh().num_nodes())};
       if (!p.pressure_points.empty()) {
         const mesh::PointLocator locator(disc->mesh());

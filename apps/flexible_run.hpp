@@ -5,7 +5,9 @@
 // at the predicted next angles would fall below a threshold, step halving on failure.
 //
 // With an output folder it writes as it goes: history.csv (per step: Newton iterations, the
-// tip's position, the root and tip angles, remesh flag, nodes, probe pressures), shape.csv
+// tip's position, the root and tip angles, the wall shear stress on each face (mean and
+// maximum), remesh flag, nodes, probe pressures), wss_profiles.csv (along both faces at
+// chosen times), shape.csv
 // (per step: every joint of the chain, hinge to tip, for leaflet-shape plots), remeshes.csv
 // and newton.csv. Not yet: checkpoints (a stopped flexible run restarts from t = 0).
 
@@ -39,6 +41,9 @@ struct FlexibleRunParameters {
   int max_step_cuts = 4;
   fem::NewtonSettings newton{1e-10, 1e-12, 15};
   std::vector<Eigen::Vector2d> pressure_points;  // history gets p at each, and p0 − p1
+  // wss_profiles.csv gets the wall shear stress along both faces at the first step at or
+  // after each of these times [s].
+  std::vector<double> wss_profile_times;
   std::filesystem::path out;
   int progress_every = 0;
   std::function<void(const FlexibleStep&)> on_step;  // after the initial state and every step
@@ -49,6 +54,8 @@ struct FlexibleRunResult {
   long factorizations = 0;
   double wall_seconds = 0, min_quality = 1;
   std::vector<double> time, tip_x, tip_y;  // per accepted step
+  // Wall shear stress per step [Pa]: the face's length-weighted mean and its maximum.
+  std::vector<double> wss_ventricular_avg, wss_ventricular_max, wss_aortic_avg, wss_aortic_max;
   std::vector<int> iterations;
 };
 

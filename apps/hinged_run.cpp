@@ -5,6 +5,7 @@
 #include "mesh/mesh_snapshot.hpp"
 #include "mesh/point_locator.hpp"
 #include "physics/flow_functionals.hpp"
+#include "physics/wall_shear_stress.hpp"
 
 #include <array>
 #include <chrono>
@@ -44,7 +45,8 @@ std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
                            double(r.impacts), double(r.worst_iterations), r.min_quality, double(r.fluid_solves),
                            double(r.time.size())};
   for (std::size_t k = 0; k < r.time.size(); ++k)
-    e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k])});
+    e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k]), r.wss_ventricular_avg[k],
+                       r.wss_aortic_avg[k]});
   return e;
 }
 
@@ -55,11 +57,13 @@ void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, cons
   r.remeshes = int(e[8]), r.stop_active_steps = int(e[9]), r.impacts = int(e[10]), r.worst_iterations = int(e[11]);
   r.min_quality = e[12], r.fluid_solves = long(e[13]);
   const std::size_t n = std::size_t(e[14]);
-  if (e.size() != head + 4 * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
+  constexpr std::size_t per_step = 6;
+  if (e.size() != head + per_step * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
   for (std::size_t k = 0; k < n; ++k) {
-    const double* v = &e[head + 4 * k];
+    const double* v = &e[head + per_step * k];
     r.time.push_back(v[0]), r.theta.push_back(v[1]), r.pressure_difference.push_back(v[2]);
     r.iterations.push_back(int(v[3]));
+    r.wss_ventricular_avg.push_back(v[4]), r.wss_aortic_avg.push_back(v[5]);
   }
 }
 
@@ -179,6 +183,9 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       std::copy(kSlideColumns.begin(), kSlideColumns.end(), columns.begin() + 6);
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) columns.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) columns.push_back("pressure_difference [Pa]");
+    if (p.leaflet_length > 0)
+      for (const char* c : {"wss_ventricular_avg [Pa]", "wss_ventricular_max [Pa]", "wss_aortic_avg [Pa]", "wss_aortic_max [Pa]"})
+        columns.push_back(c);
     history = std::make_unique<io::CsvHistory>(p.out, columns, mode);
     remesh_log = std::make_unique<io::CsvHistory>(
         p.out,
@@ -330,6 +337,15 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
     res.min_quality = std::min(res.min_quality, disc->quality_at(st.now.q));
     const auto pressures = probe_pressures(*disc, x, p.pressure_points);
+    physics::LeafletShear shear;
+    if (p.leaflet_length > 0) {
+      // Built per step: cheap next to the step, and always on the mesh in use.
+      const physics::WallShearStress wss(disc->space(), p.setup.hinge.body_group, p.setup.fluid.viscosity);
+      const Eigen::Vector2d H = p.setup.hinge.hinge;
+      const Eigen::Vector2d tip = H + p.leaflet_length * Eigen::Vector2d(std::sin(st.now.q), -std::cos(st.now.q));
+      shear = physics::WallShearStress::summarise(wss.samples(x, physics::segment_chain_faces({H, tip}, p.leaflet_thickness)));
+    }
+    res.wss_ventricular_avg.push_back(shear.ventricular.average), res.wss_aortic_avg.push_back(shear.aortic.average);
     const double dp = pressures.size() >= 2 ? pressures[0] - pressures[1] : NAN;
     res.time.push_back(t), res.theta.push_back(st.now.q), res.pressure_difference.push_back(dp);
     res.iterations.push_back(rep.iterations);
@@ -340,6 +356,8 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
                                  remeshed ? 1.0 : 0.0, double(disc->mesh().num_nodes())};
       row.insert(row.end(), pressures.begin(), pressures.end());
       if (pressures.size() >= 2) row.push_back(dp);
+      if (p.leaflet_length > 0)
+        row.insert(row.end(), {shear.ventricular.average, shear.ventricular.maximum, shear.aortic.average, shear.aortic.maximum});
       history->row(row);
     }
     if (newton_log)

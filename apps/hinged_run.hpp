@@ -60,6 +60,10 @@ struct HingedRunParameters {
   fem::NewtonSettings newton{1e-10, 1e-12, 15};
   // Two points [m]: history.csv gets p at each and their difference (first − second).
   std::vector<Eigen::Vector2d> pressure_points;
+  // A leaflet (hinged body) of this length and thickness [m] from the hinge along
+  // (sin θ, −cos θ): history.csv gets the wall shear stress on its ventricular and aortic
+  // faces (mean and maximum) in four last columns; 0: none.
+  double leaflet_length = 0, leaflet_thickness = 0;
   std::filesystem::path out;                  // history.csv etc. go here (empty: none)
   int progress_every = 0;                     // progress line every N steps (0: none)
   int checkpoint_every = 0;                   // steps (0: no checkpoint); needs `out`
@@ -79,6 +83,8 @@ struct HingedRunResult {
   double min_quality = 1;                     // lowest mesh quality accepted in the run
   std::vector<double> time, theta, pressure_difference;  // per accepted step
   std::vector<int> iterations;                           // Newton iterations per step
+  // Face-averaged wall shear stress per step [Pa] (0 without a leaflet_length).
+  std::vector<double> wss_ventricular_avg, wss_aortic_avg;
   // Over the accepted steps (the series above); NaN before the first step.
   double theta_max() const { return theta.empty() ? NAN : *std::max_element(theta.begin(), theta.end()); }
   double theta_min() const { return theta.empty() ? NAN : *std::min_element(theta.begin(), theta.end()); }

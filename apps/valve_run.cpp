@@ -140,6 +140,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
   p.setup.hinge.hinge = joint.origin;
   p.setup.hinge.inertia = block ? joint.mass : joint.inertia;
+  if (!block) p.leaflet_length = cfg.mesh.valve_channel.leaflet_length, p.leaflet_thickness = cfg.mesh.valve_channel.leaflet_thickness;
   p.setup.hinge.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
@@ -228,6 +229,10 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
       summary.set("cycle_" + std::to_string(c + 1) + "_theta_max_deg", cs.cycle_theta_max[c] * deg);
     summary.set("run_theta_max_deg", r.theta_max() * deg);
     summary.set("run_t_theta_max", r.t_theta_max());
+  }
+  if (!block && !r.wss_aortic_avg.empty()) {
+    summary.set("wss_ventricular_avg_max", *std::max_element(r.wss_ventricular_avg.begin(), r.wss_ventricular_avg.end()));
+    summary.set("wss_aortic_avg_max", *std::max_element(r.wss_aortic_avg.begin(), r.wss_aortic_avg.end()));
   }
   summary.set("pressure_difference_max", cs.dp_max);
   summary.set("pressure_difference_min", cs.dp_min);

@@ -15,7 +15,8 @@ TEST(FlexibleCase, Ch11RunWritesSummaryHistoryAndShape) {
   EXPECT_EQ(s.string("status"), "completed");
   EXPECT_EQ(s.number("steps"), 5);
   EXPECT_EQ(s.number("segments"), 10);
-  for (const char* key : {"tip_x_max", "tip_y_min", "dofs", "newton_iterations", "factorizations", "wall_seconds"})
+  for (const char* key : {"tip_x_max", "tip_y_min", "dofs", "newton_iterations", "factorizations", "wall_seconds",
+                          "wss_ventricular_avg_max", "wss_aortic_avg_max"})
     EXPECT_TRUE(std::isfinite(s.number(key))) << key;
   // The leaflet hangs from (0.04, 0.02), 15 mm long: its tip starts at (0.04, 0.005) and the
   // systolic flow pushes it downstream.

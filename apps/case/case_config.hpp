@@ -155,6 +155,7 @@ struct OutputConfig {
   int fields_every = 0;      // write VTU every N steps (0: first and last only)
   int progress_every = 1;    // progress line every N steps
   int checkpoint_every = 50; // restart checkpoint every N steps
+  std::vector<double> wss_profile_times;  // [beam] cases: wall shear stress along the faces at these times [s]
   bool operator==(const OutputConfig&) const = default;
 };
 

@@ -322,7 +322,13 @@ void read_output(const Scope& top, OutputConfig& o) {
   auto os = top.sub("output");
   if (!os) return;
   const Scope& s = *os;
-  s.only({"fields_every", "progress_every", "checkpoint_every"});
+  s.only({"fields_every", "progress_every", "checkpoint_every", "wss_profile_times"});
+  if (s.numbers("wss_profile_times", o.wss_profile_times, "s")) {
+    for (std::size_t i = 0; i < o.wss_profile_times.size(); ++i)
+      if (o.wss_profile_times[i] < 0 || (i > 0 && o.wss_profile_times[i] <= o.wss_profile_times[i - 1]))
+        s.fail("wss_profile_times", "must be >= 0 and increasing, got entry " + std::to_string(i) + " = " +
+                                        fmt(o.wss_profile_times[i]));
+  }
   if (s.integer("fields_every", o.fields_every) && o.fields_every < 0)
     s.fail("fields_every", "must be >= 0, got " + std::to_string(o.fields_every));
   if (s.integer("progress_every", o.progress_every) && o.progress_every < 1)
@@ -480,6 +486,12 @@ std::string to_toml(const CaseConfig& c) {
   o << "\n[output]\nfields_every = " << c.output.fields_every << "\n";
   o << "progress_every = " << c.output.progress_every << "\n";
   o << "checkpoint_every = " << c.output.checkpoint_every << "\n";
+  if (!c.output.wss_profile_times.empty()) {
+    o << "wss_profile_times = [";
+    for (std::size_t i = 0; i < c.output.wss_profile_times.size(); ++i)
+      o << (i ? ", " : "") << toml_float(c.output.wss_profile_times[i]);
+    o << "]\n";
+  }
   write_body_sections(o, c);
   return o.str();
 }

@@ -282,6 +282,18 @@ class Scope {
     return true;
   }
 
+  // [t0, t1, ...]
+  bool numbers(std::string_view key, std::vector<double>& out, std::string_view unit) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of numbers [a, b, ...], got " + type_name(n->type()));
+    out.clear();
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(to_number(*a->get(i), key, unit, "entry " + std::to_string(i) + ": "));
+    return true;
+  }
+
   // [[x, y], ...]
   bool points(std::string_view key, std::vector<std::array<double, 2>>& out,
               std::string_view unit) const {
