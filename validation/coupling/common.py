@@ -27,8 +27,17 @@ def parse_args(usage):
     return out, extra
 
 
+REUSE = "--reuse" in sys.argv  # report on the runs already in OUT instead of running them again
+if REUSE:
+    sys.argv.remove("--reuse")
+
+
 def run(case, out, sets, restart=False, check=True):
-    """valvefsi run CASE --out OUT -q --set ...; returns the exit code (exits on failure if check)."""
+    """valvefsi run CASE --out OUT -q --set ...; returns (exit code, error) and exits on failure
+    if check. With --reuse on the command line, a run whose summary.json exists is not repeated."""
+    if REUSE and not restart and (Path(out) / "summary.json").exists():
+        s = summary(out)
+        return (0, "") if s.get("status") == "completed" else (3, s.get("error", ""))
     cmd = [exe, "run", str(case), "--out", str(out), "-q"] + (["--restart"] if restart else [])
     for s in sets:
         cmd += ["--set", s]

@@ -19,7 +19,9 @@ channel, the thesis's 1D test of ch. VII.2 in 2D) for gap fractions a and densit
      K_eff, and at 0.95 × the one at the geometric K, with the measured residual ratio per
      subiteration (1 − ω(1 + αK_eff) if the force is affine in s̈).
 
-    /usr/bin/python3 validation/coupling/gap_study.py [OUT] [--set KEY=VALUE ...]
+    /usr/bin/python3 validation/coupling/gap_study.py [OUT] [--reuse] [--set KEY=VALUE ...]
+
+--reuse reports on the runs already in OUT instead of running them again.
 
 Writes OUT/gap_study.md and OUT/gap_study.csv (default OUT: validation/coupling/out). About 10 min.
 """
@@ -69,19 +71,32 @@ def spurious(alpha, beta, gamma, K):
 
 def growth(acc):
     """The spurious eigenvalue's modulus from the accelerations: second differences e_n of s̈
-    (they remove the slowly varying physical acceleration and leave the mode c λⁿ times
-    (λ − 1)²), fitted by e_{n+1} = λ e_n (one real mode); if that leaves more than 1 % of e
-    unexplained, by the two-term recurrence e_{n+2} = c₁ e_{n+1} + c₀ e_n (a complex pair), whose
-    larger root is taken. 0 when e stays below 1e-5 of s̈ (the mode is killed at once)."""
-    e = np.diff(np.asarray(acc), 2)
-    if np.max(np.abs(e)) < 1e-5 * np.max(np.abs(acc)):
+    (they remove the slowly varying physical acceleration and leave the mode c λⁿ (λ − 1)²),
+    taken from the first step while |e| stays above 1e-3 of s̈ (below that is the physical
+    drift, of order 1e-5 to 1e-4 here), fitted by e_{n+1} = λ e_n (one real mode) or, if that
+    leaves more than 1 % unexplained and there are enough entries, by the two-term recurrence
+    e_{n+2} = c₁ e_{n+1} + c₀ e_n (a complex pair), whose larger root is taken. 0 when not even
+    the first two differences rise above 1e-3 of s̈: no spurious mode (killed at once)."""
+    acc = np.asarray(acc)
+    e = np.diff(acc, 2)
+    keep = 0
+    while keep < len(e) and abs(e[keep]) > 1e-3 * np.max(np.abs(acc)):
+        keep += 1
+    e = e[:keep]
+    if len(e) < 2:
         return 0.0
     lam = np.dot(e[1:], e[:-1]) / np.dot(e[:-1], e[:-1])
-    if np.linalg.norm(e[1:] - lam * e[:-1]) <= 1e-2 * np.linalg.norm(e[1:]):
+    if len(e) < 4 or np.linalg.norm(e[1:] - lam * e[:-1]) <= 1e-2 * np.linalg.norm(e[1:]):
         return float(abs(lam))
     A = np.column_stack([e[1:-1], e[:-2]])
     c, *_ = np.linalg.lstsq(A, e[2:], rcond=None)
     return float(max(abs(np.roots([1.0, -c[0], -c[1]]))))
+
+
+def spurious_content(acc):
+    """max |Δ²s̈| / |s̈|: what is left of any spurious mode (backward Euler: the drift only)."""
+    acc = np.asarray(acc)
+    return float(np.max(np.abs(np.diff(acc, 2))) / np.max(np.abs(acc)))
 
 
 def accelerations(o):
@@ -110,6 +125,7 @@ for a, ratio in GRID:
                                          f"body.gamma={ga}"], check=False)
         acc = accelerations(o)
         row[f"{name}: measured"] = growth(acc) if code == 0 else float("nan")
+        row[f"{name}: max |Δ²s̈|/s̈"] = spurious_content(acc) if code == 0 else float("nan")
         row[f"{name}: |λ| at K_eff"] = abs(spurious(al, be, ga, K_eff)[0])
         row[f"{name}: |λ| at K"] = abs(spurious(al, be, ga, K)[0])
         row[f"{name}: bounded"] = code == 0 and max(abs(v) for v in acc) < 100 * abs(acc[0])
@@ -126,8 +142,8 @@ for a, ratio in GRID:
     #    and at 0.95 × the one predicted from the geometric K.
     for label, omega in (("0.9 ω_c(K_eff)", 0.9 * 2 / (1 + K_eff)), ("1.1 ω_c(K_eff)", 1.1 * 2 / (1 + K_eff)),
                          ("0.95 ω_c(K)", 0.95 * 2 / (1 + K))):
-        omega = min(omega, 1.0)
-        o = out / f"gap_{tag}_relaxed_{label.split()[0]}_{label[-3]}"
+        omega = min(omega, 1.0)  # the relaxation factor is at most 1
+        o = out / f"gap_{tag}_relaxed_{label.split()[0]}_{'Keff' if 'K_eff' in label else 'K'}"
         code, err = run(CASE, o, base + ["time.end=0.001", "time.max_step_cuts=0", 'coupling.mode="relaxed"',
                                          f"coupling.omega={omega}", "coupling.relative_drop=1e-6",
                                          "coupling.max_subiterations=300"], check=False)
@@ -152,14 +168,18 @@ L = ["# The finite-element gap case: spurious modes, explicit coupling, relaxati
      "| a | ρ_f/ρ_s | K (eq. VII.14) | K_eff (measured) | K_eff/K |", "|---|---|---|---|---|"]
 for r in table:
     L.append(f"| {r['a']:g} | {r['density_ratio']:.4g} | {r['K']:.4g} | {r['K_eff']:.4g} | {r['K_eff'] / r['K']:.3f} |")
-L += ["", "Spurious-mode growth factor per step, monolithic (measured | eq. VII.17 at K_eff | at K):", "",
+L += ["", "Spurious-mode growth factor per step, monolithic (measured | eq. VII.17 at K_eff (error) | at K). "
+      "Backward Euler (λ = 0) shows no mode at all: its max |Δ²s̈|/s̈ is given instead (the physical drift; "
+      "the Newmark schemes: O(1)).", "",
       "| K | " + " | ".join(s[0] for s in SCHEMES) + " |", "|---|" + "---|" * len(SCHEMES)]
 for r in table:
     cells = []
     for name, *_ in SCHEMES:
         m, pe, pk = r[f"{name}: measured"], r[f"{name}: |λ| at K_eff"], r[f"{name}: |λ| at K"]
-        err = f" ({(m - pe) / pe * 100:+.1f} %)" if pe > 1e-9 else ""
-        cells.append(f"{m:.4f} \\| {pe:.4f}{err} \\| {pk:.4f}")
+        if pe < 1e-6:  # backward Euler: λ = 0 (the formula gives round-off)
+            cells.append(f"none: max \\|Δ²s̈\\|/s̈ = {r[f'{name}: max |Δ²s̈|/s̈']:.1e} \\| 0 \\| 0")
+            continue
+        cells.append(f"{m:.4f} \\| {pe:.4f} ({(m - pe) / pe * 100:+.1f} %) \\| {pk:.4f}")
     L.append(f"| {r['K']:.4g} | " + " | ".join(cells) + " |")
 L += ["", f"Explicit partitioned mode (α = β = γ = 0, stable iff K < 1): |s̈| of the last steps / |s̈₁| after {STEPS} steps; "
       "monolithic backward Euler bounded at every K:", "", "| K | Δt = 1 ms | Δt = 0.1 ms | monolithic BE bounded |", "|---|---|---|---|"]

@@ -22,15 +22,16 @@ coupling.csv: the step where the coupling is stiffest (largest −(dM/dθ̈)/I, 
 Writes OUT/headline.md and OUT/headline.csv (default OUT: validation/coupling/out). About 15 min.
 """
 import csv
+import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import CH7_BLOOD, parse_args, rows, run, summary  # noqa: E402
 
-reuse = "--reuse" in sys.argv
-if reuse:
-    sys.argv.remove("--reuse")
+import common  # noqa: E402
+
+reuse = common.REUSE
 out, extra = parse_args("headline.py [OUT] [--reuse] [--set KEY=VALUE ...]")
 I = 1.9545e-6
 CYCLE = ["time.end=2.45", "output.fields_every=0", "output.checkpoint_every=1000000"]
@@ -114,8 +115,9 @@ lines += ["", "From the dM/dθ̈ run (coupling.csv):", "",
           f"- stiffest coupling at t = {t_worst:.5f} s: −(dM/dθ̈)/I = {ratios[t_worst]:.1f}, critical ω = "
           f"{2 / (1 + ratios[t_worst]):.4f};",
           f"- softest at t = {t_easy:.5f} s: −(dM/dθ̈)/I = {ratios[t_easy]:.1f}, critical ω = {2 / (1 + ratios[t_easy]):.3f}"
-          f" (a fixed ω below the first converges everywhere, but needs ~{3 * 2.303 / (0.01 * (1 + ratios[t_easy])):.0f} "
-          "subiterations per 3 decades at ω = 0.01 there);",
+          f" (a fixed ω below the first converges everywhere, but the error then falls by |1 − ω(1 + K)| = "
+          f"{abs(1 - 0.01 * (1 + ratios[t_easy])):.3f} per subiteration at ω = 0.01 there: "
+          f"{math.log(1e-3) / math.log(abs(1 - 0.01 * (1 + ratios[t_easy]))):.0f} subiterations per 3 decades);",
           f"- fluid solves per step: mean {sum(per_step.values()) / len(per_step):.2f}, max {max(per_step.values())}."]
 with open(out / "headline.csv", "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(table[0].keys()))
