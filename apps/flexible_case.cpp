@@ -20,8 +20,6 @@ namespace fs = std::filesystem;
 
 void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   check_valve_case(cfg);
-  if (opt.restart)
-    throw cases::CaseError(cfg.file.string(), "beam", "a flexible-leaflet run cannot be restarted yet; run it again");
   physics::RigidJoint joint;
   try {
     joint = physics::read_joint(cfg.body.urdf, cfg.body.joint);
@@ -68,16 +66,26 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
               cfg.newton.reuse_contraction};
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
   p.wss_profile_times = cfg.output.wss_profile_times;
+  p.checkpoint_every = cfg.output.checkpoint_every;
+  p.restart = opt.restart;
   p.out = opt.out;
   p.progress_every = opt.quiet ? 0 : cfg.output.progress_every;
 
   fs::create_directories(opt.out);
   fs::remove(opt.out / "summary.json");
   std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
-  io::PvdCollection pvd(opt.out / "fields.pvd");
+  std::vector<std::pair<double, std::string>> field_files;  // restored by a restart
+  p.field_files = &field_files;
+  std::unique_ptr<io::PvdCollection> pvd;
   p.on_step = [&](const FlexibleStep& s) {
-    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0))
-      pvd.add(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
+    if (!pvd) {  // first call: the collection so far (a restart's files come from the checkpoint)
+      pvd = std::make_unique<io::PvdCollection>(opt.out / "fields.pvd");
+      for (const auto& [t, f] : field_files) pvd->add(t, f);
+    }
+    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0)) {
+      field_files.emplace_back(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
+      pvd->add(s.time, field_files.back().second);
+    }
   };
   io::SummaryJson summary;
   summary.set("case", cfg.name);

@@ -1,7 +1,8 @@
 #pragma once
 // Runs a flexible-leaflet case — the valve_channel mesh with a [body] leaflet made flexible by
 // a [beam] table (the ch. XI segment chain) — and writes its output folder: summary.json,
-// history.csv, shape.csv, remeshes.csv, newton.csv, fields.pvd + VTU, case.toml.
+// history.csv, shape.csv, remeshes.csv, newton.csv, wss_profiles.csv, fields.pvd + VTU,
+// case.toml and checkpoint.bin (restart: RunOptions::restart).
 //
 // summary.json: tip_x_max, tip_y_min (the tip's extremes over the run [m]),
 // wss_ventricular_avg_max, wss_aortic_avg_max (the largest face-averaged wall shear stress of

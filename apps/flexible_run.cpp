@@ -1,6 +1,8 @@
 #include "apps/flexible_run.hpp"
 
+#include "apps/checkpoint.hpp"
 #include "apps/io/csv_history.hpp"
+#include "mesh/mesh_snapshot.hpp"
 #include "mesh/point_locator.hpp"
 #include "physics/flow_functionals.hpp"
 #include "physics/wall_shear_stress.hpp"
@@ -24,47 +26,142 @@ std::vector<int> free_inlet_nodes(const FlexibleRunParameters& p, physics::Flexi
     if (!taken.count(node)) free.push_back(node);
   return free;
 }
+
+double fingerprint(const mesh::Mesh& m) {
+  double f = 0;
+  for (const auto& n : m.nodes) f += n[0] + 0.5 * n[1];
+  return f;
+}
+
+// Checkpoint.extra: the mesh's reference angles, the beam's history, counters, the series.
+void put(std::vector<double>& e, const Eigen::VectorXd& v) { e.insert(e.end(), v.data(), v.data() + v.size()); }
+void put(std::vector<double>& e, const std::vector<Eigen::Vector2d>& v) {
+  for (const auto& p : v) e.push_back(p[0]), e.push_back(p[1]);
+}
+constexpr int kPerStep = 8;
+
+std::vector<double> pack(const Eigen::VectorXd& reference, const physics::BeamHistory& h, const FlexibleRunResult& r,
+                         std::size_t next_profile) {
+  std::vector<double> e = {double(reference.size())};
+  put(e, reference), put(e, h.theta_n), put(e, h.theta_nn), put(e, h.rate_n), put(e, h.rate_nn);
+  put(e, h.centre_n), put(e, h.centre_nn), put(e, h.velocity_n), put(e, h.velocity_nn);
+  e.insert(e.end(), {double(r.remeshes), double(r.worst_iterations), r.min_quality, double(next_profile),
+                     double(r.time.size())});
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+    e.insert(e.end(), {r.time[k], r.tip_x[k], r.tip_y[k], double(r.iterations[k]), r.wss_ventricular_avg[k],
+                       r.wss_ventricular_max[k], r.wss_aortic_avg[k], r.wss_aortic_max[k]});
+  return e;
+}
+
+void unpack(const std::vector<double>& e, int N, Eigen::VectorXd& reference, physics::BeamHistory& h,
+            FlexibleRunResult& r, std::size_t& next_profile, const fs::path& file) {
+  const auto bad = [&] { return std::runtime_error(file.string() + ": not a checkpoint of this flexible-leaflet run"); };
+  std::size_t k = 0;
+  auto take = [&](int n) {
+    if (k + n > e.size()) throw bad();
+    Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(e.data() + k, n);
+    k += n;
+    return v;
+  };
+  auto points = [&](int n) {
+    const Eigen::VectorXd v = take(2 * n);
+    std::vector<Eigen::Vector2d> p(n);
+    for (int i = 0; i < n; ++i) p[i] = v.segment<2>(2 * i);
+    return p;
+  };
+  if (e.empty() || int(e[0]) != N) throw bad();
+  k = 1;
+  reference = take(N), h.theta_n = take(N), h.theta_nn = take(N), h.rate_n = take(N), h.rate_nn = take(N);
+  h.centre_n = points(N), h.centre_nn = points(N), h.velocity_n = points(N), h.velocity_nn = points(N);
+  const Eigen::VectorXd c = take(5);
+  r.remeshes = int(c[0]), r.worst_iterations = int(c[1]), r.min_quality = c[2], next_profile = std::size_t(c[3]);
+  const int n = int(c[4]);
+  const Eigen::VectorXd series = take(kPerStep * n);
+  if (k != e.size()) throw bad();
+  for (int i = 0; i < n; ++i) {
+    const double* v = series.data() + kPerStep * i;
+    r.time.push_back(v[0]), r.tip_x.push_back(v[1]), r.tip_y.push_back(v[2]), r.iterations.push_back(int(v[3]));
+    r.wss_ventricular_avg.push_back(v[4]), r.wss_ventricular_max.push_back(v[5]);
+    r.wss_aortic_avg.push_back(v[6]), r.wss_aortic_max.push_back(v[7]);
+  }
+}
 }  // namespace
 
 FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
   const auto start = std::chrono::steady_clock::now();
   FlexibleRunResult res;
-  auto disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, p.initial_angles);
-  const int N = disc->beam().segments();
-  disc->beam().set_state(p.initial_angles);
+  const int N = p.setup.beam.segments;
+  const fs::path ckfile = p.out.empty() ? fs::path() : p.out / "checkpoint.bin";
+  auto mesh_file = [&p](int remeshes) { return p.out / ("checkpoint_mesh_" + std::to_string(remeshes) + ".bin"); };
+  std::size_t next_profile = 0;
+  Checkpoint ck;
+  Eigen::VectorXd reference = p.initial_angles;  // the angles the mesh in use was made at
+  physics::BeamHistory beam_history;
+  std::unique_ptr<physics::FlexibleDiscretisation> disc;
+  if (p.restart) {
+    if (ckfile.empty()) throw std::runtime_error("restart needs an output folder");
+    ck = read_checkpoint(ckfile);
+    unpack(ck.extra, N, reference, beam_history, res, next_profile, ckfile);
+    if (p.field_files) *p.field_files = ck.field_files;
+    disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, reference,
+                                                             mesh::read_mesh_snapshot(mesh_file(res.remeshes)));
+  } else {
+    disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, p.initial_angles);
+  }
+  bool mesh_saved = p.restart;
+  double mesh_fingerprint = fingerprint(disc->mesh());  // of the mesh as generated
   auto angles = [&](const Eigen::VectorXd& v) { return disc->beam().angles(v); };
-  Eigen::VectorXd xn = Eigen::VectorXd::Zero(disc->size()), xnn, x;
-  xn.segment(disc->beam().offset(), N) = p.initial_angles;
-  xnn = xn;
+  Eigen::VectorXd xn, xnn, x;
+  double t = 0, dt = p.dt, dt_prev = 0, wall_prior = 0;
+  long factorizations_prior = 0;
+  int step0 = 0;
+  if (p.restart) {
+    if (ck.x.size() != disc->size() ||
+        std::abs(ck.mesh_fingerprint - mesh_fingerprint) > 1e-9 * std::abs(ck.mesh_fingerprint))
+      throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
+    xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
+    res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
+    factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
+    disc->beam().set_history(beam_history);
+    disc->flow().move_mesh(angles(xn));
+  } else {
+    disc->beam().set_state(p.initial_angles);
+    xn = Eigen::VectorXd::Zero(disc->size());
+    xn.segment(disc->beam().offset(), N) = p.initial_angles;
+    xnn = xn;
+  }
   std::unique_ptr<io::CsvHistory> history, shape, remesh_log, newton_log, profiles;
   if (!p.out.empty()) {
     fs::create_directories(p.out);
+    const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
+    if (p.restart)
+      for (const char* f : {"history.csv", "shape.csv", "remeshes.csv", "newton.csv", "wss_profiles.csv"})
+        if (fs::exists(p.out / f)) io::truncate_history(p.out / f, step0);
     std::vector<std::string> cols = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm",
                                      "inflow_velocity [m/s]", "tip_x [m]", "tip_y [m]", "root_angle [rad]",
                                      "tip_angle [rad]", "wss_ventricular_avg [Pa]", "wss_ventricular_max [Pa]",
                                      "wss_aortic_avg [Pa]", "wss_aortic_max [Pa]", "remeshed", "nodes"};
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) cols.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) cols.push_back("pressure_difference [Pa]");
-    history = std::make_unique<io::CsvHistory>(p.out, cols);
+    history = std::make_unique<io::CsvHistory>(p.out, cols, mode);
     std::vector<std::string> sc = {"step", "time [s]"};
     for (int i = 0; i <= N; ++i) sc.push_back("x" + std::to_string(i) + " [m]"), sc.push_back("y" + std::to_string(i) + " [m]");
-    shape = std::make_unique<io::CsvHistory>(p.out, sc, io::CsvHistory::Mode::truncate, "shape.csv");
+    shape = std::make_unique<io::CsvHistory>(p.out, sc, mode, "shape.csv");
     remesh_log = std::make_unique<io::CsvHistory>(
         p.out, std::vector<std::string>{"step", "time [s]", "quality_before", "quality_after", "nodes_before", "nodes_after"},
-        io::CsvHistory::Mode::truncate, "remeshes.csv");
+        mode, "remeshes.csv");
     newton_log = std::make_unique<io::CsvHistory>(
         p.out, std::vector<std::string>{"step", "iteration", "residual_norm", "relative_residual"},
-        io::CsvHistory::Mode::truncate, "newton.csv");
+        mode, "newton.csv");
     if (!p.wss_profile_times.empty())
       profiles = std::make_unique<io::CsvHistory>(
           p.out, std::vector<std::string>{"step", "time [s]", "face (-1 ventricular, 1 aortic)", "s [m]", "wss [Pa]"},
-          io::CsvHistory::Mode::truncate, "wss_profiles.csv");
+          mode, "wss_profiles.csv");
   }
   auto shear_of = [&](physics::FlexibleDiscretisation& d) {
     return std::make_unique<physics::WallShearStress>(d.space(), p.setup.coupling.body_group, p.setup.fluid.viscosity);
   };
   auto shear = shear_of(*disc);
-  std::size_t next_profile = 0;
   auto write_shape = [&](int step, double t, const Eigen::VectorXd& th) {
     if (!shape) return;
     std::vector<double> row = {double(step), t};
@@ -75,9 +172,10 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
   fem::NewtonSolver newton(p.newton);
   fem::NewtonReport rep;
   rep.converged = true, rep.residual_norms = {0.0};
-  write_shape(0, 0, p.initial_angles);
-  if (p.on_step) p.on_step(FlexibleStep{0, 0.0, 0.0, xn, *disc, rep, false, false});
-  double t = 0, dt = p.dt, dt_prev = 0;
+  if (!p.restart) {
+    write_shape(0, 0, p.initial_angles);
+    if (p.on_step) p.on_step(FlexibleStep{0, 0.0, 0.0, xn, *disc, rep, false, false});
+  }
   const double eps = 1e-12 * p.end;
   while (t < p.end - eps) {
     if (std::abs((p.end - t) - dt) > 1e-9 * dt) dt = std::min(dt, p.end - t);
@@ -88,6 +186,8 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     if (quality < p.remesh_quality) {
       const int nodes_before = disc->mesh().num_nodes();
       auto fresh = std::make_unique<physics::FlexibleDiscretisation>(p.setup, th_n);
+      mesh_fingerprint = fingerprint(fresh->mesh());  // as generated (the transfer moves it)
+      reference = th_n, mesh_saved = false;
       fresh->beam().set_history(disc->beam().history());
       Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn), xnn2 = fresh->transfer_from(*disc, xnn);
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
@@ -176,14 +276,33 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
         newton_log->row({double(res.steps), double(k), rep.residual_norms[k],
                          rep.residual_norms[k] / std::max(rep.residual_norms[0], 1e-300)});
     if (p.on_step) p.on_step(FlexibleStep{res.steps, t, dt_prev, x, *disc, rep, remeshed, last});
+    if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
+      Checkpoint c;
+      c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
+      c.mesh_fingerprint = mesh_fingerprint;
+      c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
+      c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
+      c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      c.x = xn, c.x_previous = xnn;
+      if (p.field_files) c.field_files = *p.field_files;
+      c.extra = pack(reference, disc->beam().history(), res, next_profile);
+      if (!mesh_saved) {  // the mesh in use, at its reference angles, once per remesh
+        disc->flow().move_mesh(reference);
+        mesh::write_mesh_snapshot(mesh_file(res.remeshes), disc->mesh());
+        disc->flow().move_mesh(th);
+        mesh_saved = true;
+      }
+      write_checkpoint(ckfile, c);
+      for (int r = res.remeshes - 1; r >= 0 && fs::exists(mesh_file(r)); --r) fs::remove(mesh_file(r));
+    }
     if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
       std::printf("step %d  t = %.4f s  tip (%.2f, %.2f) mm  newton %d  remeshes %d\n", res.steps, t, tip[0] * 1e3,
                   tip[1] * 1e3, rep.iterations, res.remeshes);
     if (p.progress_every > 0) std::fflush(stdout);
   }
   res.dofs = disc->size();
-  res.factorizations = newton.lu_statistics().factorizations;
-  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  res.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
+  res.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
 

@@ -9,7 +9,8 @@
 // maximum), remesh flag, nodes, probe pressures), wss_profiles.csv (along both faces at
 // chosen times), shape.csv
 // (per step: every joint of the chain, hinge to tip, for leaflet-shape plots), remeshes.csv
-// and newton.csv. Not yet: checkpoints (a stopped flexible run restarts from t = 0).
+// and newton.csv; every `checkpoint_every` steps checkpoint.bin (with the mesh in use saved as
+// checkpoint_mesh_R.bin once per remesh), from which `restart` continues exactly.
 
 #include "fem/newton.hpp"
 #include "physics/flexible_discretisation.hpp"
@@ -46,6 +47,10 @@ struct FlexibleRunParameters {
   std::vector<double> wss_profile_times;
   std::filesystem::path out;
   int progress_every = 0;
+  int checkpoint_every = 0;  // steps (0: none); needs `out`
+  bool restart = false;      // continue from out/checkpoint.bin
+  // Kept across restarts (saved in the checkpoint): the observer's (time, VTU file) list.
+  std::vector<std::pair<double, std::string>>* field_files = nullptr;
   std::function<void(const FlexibleStep&)> on_step;  // after the initial state and every step
 };
 
@@ -59,7 +64,8 @@ struct FlexibleRunResult {
   std::vector<int> iterations;
 };
 
-// Throws std::runtime_error naming the step and time if a step fails after all cuts.
+// Throws std::runtime_error naming the step and time if a step fails after all cuts, and
+// naming the file if a restart checkpoint is missing or belongs to another case.
 FlexibleRunResult run_flexible(const FlexibleRunParameters& p);
 
 }  // namespace valvefsi::app

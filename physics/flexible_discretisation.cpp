@@ -5,7 +5,10 @@
 namespace valvefsi::physics {
 
 FlexibleDiscretisation::FlexibleDiscretisation(const FlexibleSetup& setup, const Eigen::VectorXd& angles)
-    : setup_(setup), reference_(angles), mesh_(std::make_unique<mesh::Mesh>(setup.mesh_at(angles))) {
+    : FlexibleDiscretisation(setup, angles, setup.mesh_at(angles)) {}
+
+FlexibleDiscretisation::FlexibleDiscretisation(const FlexibleSetup& setup, const Eigen::VectorXd& angles, mesh::Mesh mesh)
+    : setup_(setup), reference_(angles), mesh_(std::make_unique<mesh::Mesh>(std::move(mesh))) {
   space_ = std::make_unique<TaylorHoodSpace>(*mesh_, layout_);
   ns_ = std::make_unique<NavierStokes>(*space_, setup.fluid);
   motion_ = std::make_unique<mesh::MeshMotion>(*mesh_, std::vector<std::string>{setup.coupling.body_group}, setup.motion);

@@ -29,6 +29,8 @@ struct FlexibleSetup {
 class FlexibleDiscretisation {
  public:
   FlexibleDiscretisation(const FlexibleSetup& setup, const Eigen::VectorXd& angles);
+  // On a given mesh whose leaflet is at the angles θ (a restart's saved mesh).
+  FlexibleDiscretisation(const FlexibleSetup& setup, const Eigen::VectorXd& angles, mesh::Mesh mesh);
 
   mesh::Mesh& mesh() { return *mesh_; }
   const TaylorHoodSpace& space() const { return *space_; }

@@ -30,3 +30,36 @@ TEST(FlexibleCase, Ch11RunWritesSummaryHistoryAndShape) {
   EXPECT_DOUBLE_EQ(shape.rows[0][2], 0.04);  // x0 = the hinge
   EXPECT_NEAR(shape.rows[0].back(), 0.005, 1e-12);  // y of the tip at rest
 }
+
+TEST(FlexibleCase, RestartContinuesToTheSameResultAsAStraightRun) {
+  // Full Newton: with the modified one the restarted run refactorizes where the straight run
+  // reused an older factorization, converging to the same tolerance by another path.
+  const std::vector<std::string> base = {"mesh.size_scale=2", "output.checkpoint_every=2", "newton.reuse_factorization=false"};
+  const fs::path straight = scratch("straight"), split = scratch("split");
+  auto sets = base;
+  sets.push_back("time.end=0.008");
+  ASSERT_EQ(run_case(kCasesDir / "flexible_leaflet_ch11.toml", straight, sets).exit_code, 0);
+  sets = base;
+  sets.push_back("time.end=0.005");  // stops after step 5; the last checkpoint is at step 5
+  ASSERT_EQ(run_case(kCasesDir / "flexible_leaflet_ch11.toml", split, sets).exit_code, 0);
+  sets = base;
+  sets.push_back("time.end=0.008");
+  const Result r = run_case(kCasesDir / "flexible_leaflet_ch11.toml", split, sets, true);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const History a = read_history(straight), b = read_history(split);
+  // The same steps to round-off: a restarted solver analyses the matrix pattern afresh (at
+  // step 6, not step 1), so UMFPACK's pivots, and the last digits, may differ.
+  ASSERT_EQ(a.rows.size(), 8u);
+  ASSERT_EQ(b.rows.size(), 8u);
+  const int residual = a.column("residual_norm");
+  for (std::size_t k = 0; k < 8; ++k)
+    for (std::size_t c = 0; c < a.columns.size(); ++c)
+      if (int(c) != residual)
+        EXPECT_NEAR(a.rows[k][c], b.rows[k][c], 1e-9 * std::max(1.0, std::abs(a.rows[k][c])))
+            << "step " << k + 1 << ", " << a.columns[c];
+  const History sa = read_history(straight, "shape.csv"), sb = read_history(split, "shape.csv");
+  ASSERT_EQ(sa.rows.size(), sb.rows.size());
+  for (std::size_t k = 0; k < sa.rows.size(); ++k)
+    for (std::size_t c = 0; c < sa.columns.size(); ++c) EXPECT_NEAR(sa.rows[k][c], sb.rows[k][c], 1e-12);
+  EXPECT_EQ(Summary(straight).number("newton_iterations"), Summary(split).number("newton_iterations"));
+}
