@@ -36,6 +36,7 @@ struct LoopState {
   double mesh_angle = 0;  // the angle the mesh in use was generated at
   physics::BodyState now, before;
   bool was_on_stop = false;
+  std::size_t next_profile = 0;  // the next of wss_profile_times to write
 };
 
 // Checkpoint.extra layout: loop state, counters, then the per-step series.
@@ -43,7 +44,7 @@ std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
   std::vector<double> e = {s.mesh_angle, s.now.q, s.now.qdot, s.now.qddot, s.before.q, s.before.qdot,
                            s.before.qddot, double(s.was_on_stop), double(r.remeshes), double(r.stop_active_steps),
                            double(r.impacts), double(r.worst_iterations), r.min_quality, double(r.fluid_solves),
-                           double(r.time.size())};
+                           double(s.next_profile), double(r.time.size())};
   for (std::size_t k = 0; k < r.time.size(); ++k)
     e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k]), r.wss_ventricular_avg[k],
                        r.wss_aortic_avg[k]});
@@ -51,12 +52,12 @@ std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
 }
 
 void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, const fs::path& file) {
-  constexpr std::size_t head = 15;
+  constexpr std::size_t head = 16;
   if (e.size() < head) throw std::runtime_error(file.string() + ": not a checkpoint of a hinged-body run");
   s.mesh_angle = e[0], s.now = {e[1], e[2], e[3]}, s.before = {e[4], e[5], e[6]}, s.was_on_stop = e[7] != 0;
   r.remeshes = int(e[8]), r.stop_active_steps = int(e[9]), r.impacts = int(e[10]), r.worst_iterations = int(e[11]);
-  r.min_quality = e[12], r.fluid_solves = long(e[13]);
-  const std::size_t n = std::size_t(e[14]);
+  r.min_quality = e[12], r.fluid_solves = long(e[13]), s.next_profile = std::size_t(e[14]);
+  const std::size_t n = std::size_t(e[15]);
   constexpr std::size_t per_step = 6;
   if (e.size() != head + per_step * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
   for (std::size_t k = 0; k < n; ++k) {
@@ -171,7 +172,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
   auto body = p.body_family ? physics::BodyTimeIntegrator::newmark(*p.body_family, partitioned)
                             : physics::BodyTimeIntegrator::bdf(p.scheme);
   fem::NewtonSolver newton(p.newton);
-  std::unique_ptr<io::CsvHistory> history, remesh_log, newton_log, coupling_log;
+  std::unique_ptr<io::CsvHistory> history, remesh_log, newton_log, coupling_log, profiles;
   if (!p.out.empty()) {
     fs::create_directories(p.out);
     const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
@@ -195,6 +196,12 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     if (p.restart) io::truncate_history(p.out / "newton.csv", step0);
     newton_log = std::make_unique<io::CsvHistory>(
         p.out, std::vector<std::string>{"step", "iteration", "residual_norm", "relative_residual"}, mode, "newton.csv");
+    if (p.leaflet_length > 0 && !p.wss_profile_times.empty()) {
+      if (p.restart) io::truncate_history(p.out / "wss_profiles.csv", step0);
+      profiles = std::make_unique<io::CsvHistory>(
+          p.out, std::vector<std::string>{"step", "time [s]", "face (-1 ventricular, 1 aortic)", "s [m]", "wss [Pa]"},
+          mode, "wss_profiles.csv");
+    }
     if (partitioned) {
       if (p.restart) io::truncate_history(p.out / "coupling.csv", step0);
       coupling_log = std::make_unique<io::CsvHistory>(
@@ -343,7 +350,15 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       const physics::WallShearStress wss(disc->space(), p.setup.hinge.body_group, p.setup.fluid.viscosity);
       const Eigen::Vector2d H = p.setup.hinge.hinge;
       const Eigen::Vector2d tip = H + p.leaflet_length * Eigen::Vector2d(std::sin(st.now.q), -std::cos(st.now.q));
-      shear = physics::WallShearStress::summarise(wss.samples(x, physics::segment_chain_faces({H, tip}, p.leaflet_thickness)));
+      const auto samples = wss.samples(x, physics::segment_chain_faces({H, tip}, p.leaflet_thickness));
+      shear = physics::WallShearStress::summarise(samples);
+      const auto& times = p.wss_profile_times;
+      if (profiles && st.next_profile < times.size() && t >= times[st.next_profile] - eps) {
+        for (const auto& s : samples)
+          if (s.where.face != physics::LeafletFace::Neither)
+            profiles->row({double(res.steps), t, s.where.face == physics::LeafletFace::Aortic ? 1.0 : -1.0, s.where.s, s.wss});
+        while (st.next_profile < times.size() && t >= times[st.next_profile] - eps) ++st.next_profile;
+      }
     }
     res.wss_ventricular_avg.push_back(shear.ventricular.average), res.wss_aortic_avg.push_back(shear.aortic.average);
     const double dp = pressures.size() >= 2 ? pressures[0] - pressures[1] : NAN;

@@ -64,6 +64,9 @@ struct HingedRunParameters {
   // (sin θ, −cos θ): history.csv gets the wall shear stress on its ventricular and aortic
   // faces (mean and maximum) in four last columns; 0: none.
   double leaflet_length = 0, leaflet_thickness = 0;
+  // With a leaflet: wss_profiles.csv gets the wall shear stress along both faces at the first
+  // step at or after each of these times [s].
+  std::vector<double> wss_profile_times;
   std::filesystem::path out;                  // history.csv etc. go here (empty: none)
   int progress_every = 0;                     // progress line every N steps (0: none)
   int checkpoint_every = 0;                   // steps (0: no checkpoint); needs `out`

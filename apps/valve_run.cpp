@@ -140,7 +140,10 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
   p.setup.hinge.hinge = joint.origin;
   p.setup.hinge.inertia = block ? joint.mass : joint.inertia;
-  if (!block) p.leaflet_length = cfg.mesh.valve_channel.leaflet_length, p.leaflet_thickness = cfg.mesh.valve_channel.leaflet_thickness;
+  if (!block) {
+    p.leaflet_length = cfg.mesh.valve_channel.leaflet_length, p.leaflet_thickness = cfg.mesh.valve_channel.leaflet_thickness;
+    p.wss_profile_times = cfg.output.wss_profile_times;
+  }
   p.setup.hinge.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)

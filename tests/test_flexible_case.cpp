@@ -63,3 +63,21 @@ TEST(FlexibleCase, RestartContinuesToTheSameResultAsAStraightRun) {
     for (std::size_t c = 0; c < sa.columns.size(); ++c) EXPECT_NEAR(sa.rows[k][c], sb.rows[k][c], 1e-12);
   EXPECT_EQ(Summary(straight).number("newton_iterations"), Summary(split).number("newton_iterations"));
 }
+
+// Rigid leaflets get the same wall shear stress output: four history columns, the summary
+// keys and the distributions along both faces at chosen times.
+TEST(FlexibleCase, RigidLeafletRunWritesWallShearStressToo) {
+  const fs::path out = scratch();
+  const Result r = run_case(kCasesDir / "aortic_rigid_ch7_blood.toml", out,
+                            {"mesh.size_scale=3", "time.end=0.0049", "output.wss_profile_times=[0.002]"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const History h = read_history(out);
+  const double v = h.rows.at(1).at(h.column("wss_ventricular_avg [Pa]")), a = h.rows.at(1).at(h.column("wss_aortic_avg [Pa]"));
+  std::printf("[ measured ] step 2: face-averaged wss ventricular %.4g Pa, aortic %.4g Pa\n", v, a);
+  EXPECT_GT(v, 0);
+  EXPECT_GT(a, 0);
+  EXPECT_NEAR(Summary(out).number("wss_ventricular_avg_max"), std::max(v, h.rows[0][h.column("wss_ventricular_avg [Pa]")]), 1e-9);
+  const History p = read_history(out, "wss_profiles.csv");
+  ASSERT_GT(p.rows.size(), 20u);
+  for (const auto& row : p.rows) EXPECT_EQ(row[0], 1);  // written once, at the first step after 2 ms
+}
