@@ -4,7 +4,6 @@
 #include "apps/case_mesh.hpp"
 #include "apps/flexible_run.hpp"
 #include "apps/flow_fields.hpp"
-#include "apps/io/pvd_collection.hpp"
 #include "apps/io/summary_json.hpp"
 #include "apps/valve_run.hpp"
 #include "physics/rigid_joint.hpp"
@@ -39,9 +38,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     return build_case_mesh(at);
   };
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
-  p.setup.motion.model = cfg.mesh_motion.model;
-  p.setup.motion.stiffening = cfg.mesh_motion.stiffening;
-  p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
+  p.setup.motion = motion_options(cfg);
   auto& b = p.setup.beam;
   b.hinge = joint.origin;
   b.length = geometry.leaflet_length;  // as meshed
@@ -62,8 +59,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   p.initial_angles = Eigen::VectorXd::Constant(N, joint.initial);
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
   p.max_step_cuts = cfg.time.max_step_cuts;
-  p.newton = {cfg.newton.rtol, cfg.newton.atol, cfg.newton.max_iterations, 1e8, cfg.newton.reuse_factorization,
-              cfg.newton.reuse_contraction};
+  p.newton = newton_settings(cfg);
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
   p.wss_profile_times = cfg.output.wss_profile_times;
   p.checkpoint_every = cfg.output.checkpoint_every;
@@ -74,30 +70,15 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   fs::create_directories(opt.out);
   fs::remove(opt.out / "summary.json");
   std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
-  std::vector<std::pair<double, std::string>> field_files;  // restored by a restart
-  p.field_files = &field_files;
-  std::unique_ptr<io::PvdCollection> pvd;
+  FieldSeries fields(opt.out);  // a restart's files come from the checkpoint
+  p.field_files = &fields.files();
   p.on_step = [&](const FlexibleStep& s) {
-    if (!pvd) {  // first call: the collection so far (a restart's files come from the checkpoint)
-      pvd = std::make_unique<io::PvdCollection>(opt.out / "fields.pvd");
-      for (const auto& [t, f] : field_files) pvd->add(t, f);
-    }
-    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0)) {
-      field_files.emplace_back(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
-      pvd->add(s.time, field_files.back().second);
-    }
+    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0))
+      fields.write(s.step, s.time, s.disc.space(), s.x);
   };
   io::SummaryJson summary;
   summary.set("case", cfg.name);
-  FlexibleRunResult r;
-  try {
-    r = run_flexible(p);
-  } catch (const std::exception& e) {
-    summary.set("status", "failed");
-    summary.set("error", std::string(e.what()));
-    summary.write(opt.out / "summary.json");
-    throw RunError(e.what());
-  }
+  const FlexibleRunResult r = run_or_record_failure(summary, opt.out, [&] { return run_flexible(p); });
   summary.set("status", "completed");
   summary.set("segments", N);
   summary.set("tip_x_max", *std::max_element(r.tip_x.begin(), r.tip_x.end()));

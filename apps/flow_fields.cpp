@@ -1,5 +1,7 @@
 #include "apps/flow_fields.hpp"
 
+#include "apps/io/pvd_collection.hpp"
+
 #include "apps/io/vtu_writer.hpp"
 
 #include <cstdio>
@@ -20,6 +22,18 @@ std::string write_flow_fields(const std::filesystem::path& dir, int step, const 
   std::snprintf(name, sizeof name, "fields_%06d.vtu", step);
   io::write_vtu(dir / name, mesh, {io::NodalField{"velocity", 2, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
   return name;
+}
+
+FieldSeries::FieldSeries(std::filesystem::path dir) : dir_(std::move(dir)) {}
+FieldSeries::~FieldSeries() = default;
+
+void FieldSeries::write(int step, double time, const physics::TaylorHoodSpace& space, const Eigen::VectorXd& x) {
+  if (!pvd_) {
+    pvd_ = std::make_unique<io::PvdCollection>(dir_ / "fields.pvd");
+    for (const auto& [t, f] : files_) pvd_->add(t, f);
+  }
+  files_.emplace_back(time, write_flow_fields(dir_, step, space, x));
+  pvd_->add(time, files_.back().second);
 }
 
 }  // namespace valvefsi::app

@@ -5,7 +5,6 @@
 #include "apps/flow_fields.hpp"
 #include "apps/hinged_run.hpp"
 #include "apps/io/progress_line.hpp"
-#include "apps/io/pvd_collection.hpp"
 #include "apps/io/summary_json.hpp"
 #include "physics/rigid_joint.hpp"
 
@@ -41,6 +40,17 @@ void check_valve_case(const CaseConfig& c) {
     throw cases::CaseError(f, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
   if (case_boundary(c, "wall").type != cases::BoundaryType::NoSlip)
     throw cases::CaseError(f, "boundary.wall.type", "the channel walls are \"no_slip\"");
+}
+
+mesh::MeshMotionOptions motion_options(const CaseConfig& c) {
+  mesh::MeshMotionOptions m;
+  m.model = c.mesh_motion.model, m.stiffening = c.mesh_motion.stiffening, m.poisson_ratio = c.mesh_motion.poisson_ratio;
+  return m;
+}
+
+fem::NewtonSettings newton_settings(const CaseConfig& c) {
+  return {c.newton.rtol, c.newton.atol, c.newton.max_iterations, 1e8, c.newton.reuse_factorization,
+          c.newton.reuse_contraction};
 }
 
 namespace {
@@ -135,9 +145,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
     };
   }
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
-  p.setup.motion.model = cfg.mesh_motion.model;
-  p.setup.motion.stiffening = cfg.mesh_motion.stiffening;
-  p.setup.motion.poisson_ratio = cfg.mesh_motion.poisson_ratio;
+  p.setup.motion = motion_options(cfg);
   p.setup.hinge.hinge = joint.origin;
   p.setup.hinge.inertia = block ? joint.mass : joint.inertia;
   if (!block) {
@@ -168,8 +176,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.initial_angle = joint.initial, p.lower = joint.lower, p.upper = joint.upper;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
   p.max_step_cuts = cfg.time.max_step_cuts;
-  p.newton = {cfg.newton.rtol, cfg.newton.atol, cfg.newton.max_iterations, 1e8, cfg.newton.reuse_factorization,
-              cfg.newton.reuse_contraction};
+  p.newton = newton_settings(cfg);
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
   p.out = opt.out;
   p.checkpoint_every = cfg.output.checkpoint_every;
@@ -178,20 +185,12 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   fs::create_directories(opt.out);
   fs::remove(opt.out / "summary.json");
   std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
-  std::vector<std::pair<double, std::string>> field_files;
-  p.field_files = &field_files;
-  std::unique_ptr<io::PvdCollection> pvd;
+  FieldSeries fields(opt.out);  // a restart's files come from the checkpoint
+  p.field_files = &fields.files();
   std::unique_ptr<io::ProgressLine> progress;  // from the first step this process runs (a restart's estimate is its own)
   p.on_step = [&](const HingedStep& s) {
-    if (!pvd) {  // first call: the collection so far (a restart's files come from the checkpoint)
-      pvd = std::make_unique<io::PvdCollection>(opt.out / "fields.pvd");
-      for (const auto& [t, f] : field_files) pvd->add(t, f);
-    }
-    const bool write = s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0);
-    if (write) {
-      field_files.emplace_back(s.time, write_flow_fields(opt.out, s.step, s.disc.space(), s.x));
-      pvd->add(s.time, field_files.back().second);
-    }
+    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0))
+      fields.write(s.step, s.time, s.disc.space(), s.x);
     if (!progress) progress = std::make_unique<io::ProgressLine>(cfg.time.end, s.step == 0 ? 0.0 : s.time - s.dt);
     if (!opt.quiet && s.step > 0 && (s.step % cfg.output.progress_every == 0 || s.last || s.remeshed)) {
       std::string line = progress->format(s.step, s.time, s.newton.iterations, s.newton.residual_norms.back(),
@@ -205,15 +204,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
 
   io::SummaryJson summary;
   summary.set("case", cfg.name);
-  HingedRunResult r;
-  try {
-    r = run_hinged(p);
-  } catch (const std::exception& e) {
-    summary.set("status", "failed");
-    summary.set("error", std::string(e.what()));
-    summary.write(opt.out / "summary.json");
-    throw RunError(e.what());
-  }
+  const HingedRunResult r = run_or_record_failure(summary, opt.out, [&] { return run_hinged(p); });
   const double period = inlet.time_function == cases::TimeFunction::AorticPulse ? inlet.period : 0.0;
   const auto cs = cycle_statistics(r, period, 0.0, joint.initial);
   const double deg = 180 / M_PI;

@@ -10,6 +10,9 @@
 
 #include "apps/case/case_config.hpp"
 #include "apps/flow_run.hpp"
+#include "apps/io/summary_json.hpp"
+#include "fem/newton.hpp"
+#include "mesh/mesh_motion.hpp"
 
 namespace valvefsi::app {
 
@@ -20,5 +23,23 @@ const cases::BoundaryConfig& case_boundary(const cases::CaseConfig& c, const std
 // What the valve loops support, checked before any work: a plug inflow along +x at the inlet,
 // a natural outlet, no-slip walls. Throws CaseError naming the key.
 void check_valve_case(const cases::CaseConfig& c);
+
+// The case's settings as the solver's types (shared by the rigid and the flexible loops).
+mesh::MeshMotionOptions motion_options(const cases::CaseConfig& c);
+fem::NewtonSettings newton_settings(const cases::CaseConfig& c);
+
+// Runs `loop`; if it throws, writes a "failed" summary.json (status and error) in `out` and
+// throws RunError with the message.
+template <class Loop>
+auto run_or_record_failure(io::SummaryJson& summary, const std::filesystem::path& out, Loop&& loop) {
+  try {
+    return loop();
+  } catch (const std::exception& e) {
+    summary.set("status", "failed");
+    summary.set("error", std::string(e.what()));
+    summary.write(out / "summary.json");
+    throw RunError(e.what());
+  }
+}
 
 }  // namespace valvefsi::app

@@ -74,16 +74,7 @@ Eigen::VectorXd FlexibleLeafletFlow::body_displacement(const Eigen::VectorXd& th
 void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
   const Eigen::VectorXd d = motion_.solve(body_displacement(theta));
   for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
-  if (fluid_.steady || !x_now_) {
-    w_.setZero();
-  } else {
-    const auto& a = fluid_.bdf.a;
-    for (int i = 0; i < mesh_.num_nodes(); ++i) {
-      Eigen::Vector2d v = a[0] * mesh_.nodes[i] + a[1] * (*x_now_)[i];
-      if (fluid_.bdf.order == 2) v += a[2] * (*x_before_)[i];
-      w_.segment<2>(2 * i) = v / fluid_.dt;
-    }
-  }
+  bdf_mesh_velocity(fluid_, mesh_.nodes, x_now_, x_before_, w_);
   ns_.set_mesh_velocity(&w_);
 }
 

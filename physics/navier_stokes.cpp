@@ -106,4 +106,17 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
   }
 }
 
+void bdf_mesh_velocity(const TimeLevels& tl, const std::vector<Eigen::Vector2d>& x,
+                       const std::vector<Eigen::Vector2d>* x_now, const std::vector<Eigen::Vector2d>* x_before,
+                       Eigen::VectorXd& w) {
+  w.setZero(2 * Eigen::Index(x.size()));
+  if (tl.steady || !x_now) return;
+  const auto& a = tl.bdf.a;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    Eigen::Vector2d v = a[0] * x[i] + a[1] * (*x_now)[i];
+    if (tl.bdf.order == 2) v += a[2] * (*x_before)[i];
+    w.segment<2>(2 * Eigen::Index(i)) = v / tl.dt;
+  }
+}
+
 }  // namespace valvefsi::physics

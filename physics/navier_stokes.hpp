@@ -41,6 +41,14 @@ struct TimeLevels {
   const Eigen::VectorXd* before_previous = nullptr; // x^{n-1} (BDF2)
 };
 
+// The mesh velocity of a moving mesh [m/s], node-major (w[2i], w[2i+1]): the BDF formula of
+// the node positions x (now, at n+1), x_now (n) and x_before (n−1), the same formula as the
+// fluid's time derivative (what keeps the geometric conservation law). Zero when steady or
+// without earlier positions.
+void bdf_mesh_velocity(const TimeLevels& tl, const std::vector<Eigen::Vector2d>& x,
+                       const std::vector<Eigen::Vector2d>* x_now, const std::vector<Eigen::Vector2d>* x_before,
+                       Eigen::VectorXd& w);
+
 // Body force per unit volume [N/m^3] as a function of position and time (used for
 // manufactured solutions; zero in the physical cases).
 using BodyForce = std::function<Eigen::Vector2d(const Eigen::Vector2d& x, double t)>;
