@@ -16,6 +16,7 @@ add_library(valvefsi_physics
   flexible_leaflet_flow.cpp
   flexible_discretisation.cpp
   wall_shear_stress.cpp
+  haemodynamic_indices.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)

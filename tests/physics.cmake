@@ -11,3 +11,4 @@ valvefsi_test(test_flexible_leaflet_flow SOURCES test_flexible_leaflet_flow.cpp 
 valvefsi_test(test_flexible_run SOURCES test_flexible_run.cpp LIBS valvefsi_app LABELS verification)
 target_include_directories(test_flexible_run PRIVATE ${PROJECT_SOURCE_DIR})
 valvefsi_test(test_wall_shear_stress SOURCES test_wall_shear_stress.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_haemodynamic_indices SOURCES test_haemodynamic_indices.cpp LIBS valvefsi_physics LABELS unit)
