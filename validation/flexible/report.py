@@ -9,14 +9,16 @@ Runs (2 at a time; each is the shipped case with --set overrides):
   base     N = 10, shipped mesh, Δt = 1 ms, 0 ≤ t ≤ 1 s   (shapes and shear)
   n15      N = 15                                0 ≤ t ≤ 0.45 s
   fine     N = 10, every element size × 0.7      0 ≤ t ≤ 0.45 s
+  n15fine  N = 15, every element size × 0.7      0 ≤ t ≤ 0.45 s
   dt05     N = 10, Δt = 0.5 ms                   0 ≤ t ≤ 0.45 s
+  dt025    N = 10, Δt = 0.25 ms                  0 ≤ t ≤ 0.45 s
   stiff    4 EI, k_s,hinge = 0.03                0 ≤ t ≤ 1 s
   q10      peak inflow 0.1 m/s (Q/10)            0 ≤ t ≤ 1 s
 
     /usr/bin/python3 validation/flexible/report.py [OUT] [--reuse]
 
 Writes OUT/report.md, shapes.png, wss.png, wss.csv (default OUT: validation/flexible/out).
-About 30 min on 2 cores.
+About 45 min on 2 cores.
 """
 import csv
 import json
@@ -41,17 +43,20 @@ args = [a for a in args if a != "--reuse"]
 out = Path(args[0]) if args else here / "out"
 out.mkdir(parents=True, exist_ok=True)
 
-SHAPES = ["base", "n15", "fine", "dt05"]
+SHAPES = ["base", "n15", "fine", "dt05", "n15fine"]
 RUNS = {
     "base": ["time.end=1.0"],
     "n15": ["time.end=0.45", "beam.segments=15"],
     "fine": ["time.end=0.45", "mesh.size_scale=0.7"],
     "dt05": ["time.end=0.45", "time.dt=0.0005", "output.fields_every=20"],
+    "dt025": ["time.end=0.45", "time.dt=0.00025", "output.fields_every=40"],
+    "n15fine": ["time.end=0.45", "beam.segments=15", "mesh.size_scale=0.7"],
     "stiff": ["time.end=1.0", "beam.bending_stiffness=1.08e-4", "beam.hinge_stiffness=0.03"],
     "q10": ["time.end=1.0", "boundary.inlet.peak_velocity=0.1"],
 }
 LABEL = {"base": "N = 10, Δt = 1 ms", "n15": "N = 15", "fine": "finer mesh (×0.7)", "dt05": "Δt = 0.5 ms",
-         "stiff": "4 EI, k_hinge = 0.03", "q10": "Q / 10"}
+         "stiff": "4 EI, k_hinge = 0.03", "q10": "Q / 10", "dt025": "Δt = 0.25 ms",
+         "n15fine": "N = 15, finer mesh"}
 OPENING = [0.0, 0.03, 0.06, 0.09, 0.12]
 CLOSING = [0.28, 0.31, 0.34, 0.37, 0.40]
 
@@ -102,7 +107,8 @@ def tip(h, t):
 
 # Shapes.
 fig, axes = plt.subplots(1, 2, figsize=(12, 5), sharey=True)
-styles = {"base": ("k", "-"), "n15": ("tab:blue", "--"), "fine": ("tab:red", ":"), "dt05": ("tab:green", "-.")}
+styles = {"base": ("k", "-"), "n15": ("tab:blue", "--"), "fine": ("tab:red", ":"), "dt05": ("tab:green", "-."),
+          "n15fine": ("tab:purple", (0, (5, 1)))}
 for ax, times, title in ((axes[0], OPENING, "opening"), (axes[1], CLOSING, "closing")):
     th = np.linspace(0, np.pi, 100)
     ax.plot(60 + 20 * np.cos(th), 20 + 20 * np.sin(th), color="0.6", lw=1)  # the sinus (mm)
@@ -164,12 +170,13 @@ def tip_difference(a, b, t_start=0.0, t_end=0.45):
     return 1e3 * d.max(), t[int(np.argmax(d))]
 
 
-L += ["", "Tip position differences from the base run, max [mm] (and when), over the opening (0–0.25 s), the "
-      "closing (0.25–0.45 s) and both:", "", "| against | opening | closing | 0–0.45 s |", "|---|---|---|---|"]
-for other, what in (("fine", "finer mesh (grid independence)"), ("dt05", "Δt = 0.5 ms (time step)"),
-                    ("n15", "N = 15 (segments)")):
-    if "base" in runs and other in runs:
-        cells = [tip_difference("base", other, a, b) for a, b in ((0, 0.25), (0.25, 0.45), (0, 0.45))]
+L += ["", "Tip position differences, max [mm] (and when), over the opening (0–0.12 s), the open phase "
+      "(0.12–0.25 s) and the closing (0.25–0.45 s):", "", "| against | opening | open | closing |", "|---|---|---|---|"]
+for ref, other, what in (("base", "fine", "finer mesh (grid independence)"), ("base", "dt05", "Δt = 0.5 ms (time step)"),
+                         ("dt05", "dt025", "Δt 0.5 → 0.25 ms (against dt05)"), ("base", "n15", "N = 15 (segments)"),
+                         ("n15", "n15fine", "N = 15, finer mesh (against n15)")):
+    if ref in runs and other in runs:
+        cells = [tip_difference(ref, other, a, b) for a, b in ((0, 0.12), (0.12, 0.25), (0.25, 0.45))]
         L.append(f"| {what} | " + " | ".join(f"{d:.3f} at {t:.3f} s" for d, t in cells) + " |")
 if "base" in runs:
     h = runs["base"][0]
