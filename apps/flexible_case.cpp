@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 
 void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   check_valve_case(cfg);
-  physics::RigidJoint joint;
-  try {
-    joint = physics::read_joint(cfg.body.urdf, cfg.body.joint);
-  } catch (const std::exception& e) {
-    throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
-  }
+  const physics::RigidJoint joint = read_case_joint(cfg);
   const auto& inlet = case_boundary(cfg, "inlet");
   const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
   const int N = cfg.beam.segments;
@@ -47,8 +42,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   b.hinge_stiffness = cfg.beam.hinge_stiffness;
   b.mass_per_length = joint.mass / joint.box[0];  // the URDF's mass spread over its box
   b.thickness = joint.box[1];
-  b.hinge_angle = joint.initial;
-  b.rest_angles.assign(N, joint.initial);  // stress-free: straight at the initial angle
+  b.hinge_angle = joint.initial;  // stress-free: straight at the initial angle
   p.setup.coupling.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)

@@ -2,6 +2,7 @@
 
 #include "apps/checkpoint.hpp"
 #include "apps/io/csv_history.hpp"
+#include "apps/run_loop_support.hpp"
 #include "mesh/mesh_snapshot.hpp"
 #include "mesh/point_locator.hpp"
 #include "physics/flow_functionals.hpp"
@@ -18,19 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<int> free_inlet_nodes(const FlexibleRunParameters& p, physics::FlexibleDiscretisation& d) {
-  std::set<int> taken(d.flow().body_nodes().begin(), d.flow().body_nodes().end());
-  for (const auto& g : p.setup.no_slip_groups)
-    for (int node : d.mesh().nodes_on(d.mesh().tag(g))) taken.insert(node);
-  std::vector<int> free;
-  for (int node : d.mesh().nodes_on(d.mesh().tag(p.inlet_group)))
-    if (!taken.count(node)) free.push_back(node);
-  return free;
-}
-
-double fingerprint(const mesh::Mesh& m) {
-  double f = 0;
-  for (const auto& n : m.nodes) f += n[0] + 0.5 * n[1];
-  return f;
+  return app::free_inlet_nodes(d.mesh(), p.inlet_group, d.flow().body_nodes(), p.setup.no_slip_groups);
 }
 
 // Checkpoint.extra: the mesh's reference angles, the beam's history, counters, the series.
@@ -109,7 +98,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, p.initial_angles);
   }
   bool mesh_saved = p.restart;
-  double mesh_fingerprint = fingerprint(disc->mesh());  // of the mesh as generated
+  double fingerprint = mesh_fingerprint(disc->mesh());  // of the mesh as generated
   auto angles = [&](const Eigen::VectorXd& v) { return disc->beam().angles(v); };
   Eigen::VectorXd xn, xnn, x;
   double t = 0, dt = p.dt, dt_prev = 0, wall_prior = 0;
@@ -117,7 +106,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
   int step0 = 0;
   if (p.restart) {
     if (ck.x.size() != disc->size() ||
-        std::abs(ck.mesh_fingerprint - mesh_fingerprint) > 1e-9 * std::abs(ck.mesh_fingerprint))
+        std::abs(ck.mesh_fingerprint - fingerprint) > 1e-9 * std::abs(ck.mesh_fingerprint))
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
     res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
@@ -186,7 +175,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     if (quality < p.remesh_quality) {
       const int nodes_before = disc->mesh().num_nodes();
       auto fresh = std::make_unique<physics::FlexibleDiscretisation>(p.setup, th_n);
-      mesh_fingerprint = fingerprint(fresh->mesh());  // as generated (the transfer moves it)
+      fingerprint = mesh_fingerprint(fresh->mesh());  // as generated (the transfer moves it)
       reference = th_n, mesh_saved = false;
       fresh->beam().set_history(disc->beam().history());
       Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn), xnn2 = fresh->transfer_from(*disc, xnn);
@@ -223,16 +212,8 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       }
       res.newton_iterations += rep.iterations;
       if (rep.converged) break;
-      if (cuts >= p.max_step_cuts) {
-        char msg[256];
-        std::snprintf(msg, sizeof msg, "step %d at t = %.6g s: Newton failed after %d step cuts (dt = %.3g s): %s",
-                      res.steps + 1, t, cuts, dt, rep.reason.c_str());
-        throw std::runtime_error(msg);
-      }
-      if (p.progress_every > 0)
-        std::printf("step %d at t = %.6g s: %s; retrying with dt = %.4g s\n", res.steps + 1, t, rep.reason.c_str(), dt / 2);
-      dt /= 2, ++res.step_cuts;
-      newton.invalidate_factorization();
+      cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
+                       res.step_cuts);
     }
     disc->beam().accept_step(x);
     disc->flow().move_mesh(angles(x));
@@ -279,7 +260,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
       Checkpoint c;
       c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
-      c.mesh_fingerprint = mesh_fingerprint;
+      c.mesh_fingerprint = fingerprint;
       c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
       c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

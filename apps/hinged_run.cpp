@@ -2,6 +2,7 @@
 
 #include "apps/checkpoint.hpp"
 #include "apps/io/csv_history.hpp"
+#include "apps/run_loop_support.hpp"
 #include "mesh/mesh_snapshot.hpp"
 #include "mesh/point_locator.hpp"
 #include "physics/flow_functionals.hpp"
@@ -24,12 +25,6 @@ namespace fs = std::filesystem;
 // history.csv columns 6–11 for a prismatic body.
 const std::array<std::string, 6> kSlideColumns = {"s [m]", "s [mm]", "s_dot [m/s]", "s_ddot [m/s2]",
                                                   "fluid_force [N/m]", "stop_force [N/m]"};
-
-double fingerprint(const mesh::Mesh& m) {
-  double f = 0;
-  for (const auto& n : m.nodes) f += n[0] + 0.5 * n[1];
-  return f;
-}
 
 // Everything of the loop that a restart must restore, besides the two solution levels.
 struct LoopState {
@@ -147,13 +142,13 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
   else
     disc = std::make_unique<physics::HingedDiscretisation>(p.setup, st.mesh_angle);
   bool mesh_saved = p.restart;
-  double mesh_fingerprint = fingerprint(disc->mesh());  // of the mesh as generated
+  double fingerprint = mesh_fingerprint(disc->mesh());  // of the mesh as generated
   Eigen::VectorXd xn, xnn, x;
   double dt_prev = 0, t = 0, dt = p.dt, wall_prior = 0;
   long factorizations_prior = 0;
   int step0 = 0;
   if (p.restart) {
-    if (ck.x.size() != disc->size() || std::abs(ck.mesh_fingerprint - mesh_fingerprint) >
+    if (ck.x.size() != disc->size() || std::abs(ck.mesh_fingerprint - fingerprint) >
                                            1e-9 * std::abs(ck.mesh_fingerprint))
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
@@ -215,17 +210,18 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
           mode, "coupling.csv");
     }
   }
-  // Inlet nodes that carry the inflow (not on a wall or the body); per mesh, not per step.
+  // Inlet nodes that carry the inflow; per mesh, not per step.
   auto free_inlet_nodes = [&p](physics::HingedDiscretisation& d) {
-    std::set<int> taken(d.hinged().body_nodes().begin(), d.hinged().body_nodes().end());
-    for (const auto& g : p.setup.no_slip_groups)
-      for (int node : d.mesh().nodes_on(d.mesh().tag(g))) taken.insert(node);
-    std::vector<int> free;
-    for (int node : d.mesh().nodes_on(d.mesh().tag(p.inlet_group)))
-      if (!taken.count(node)) free.push_back(node);
-    return free;
+    return app::free_inlet_nodes(d.mesh(), p.inlet_group, d.hinged().body_nodes(), p.setup.no_slip_groups);
   };
   std::vector<int> inlet_nodes = free_inlet_nodes(*disc);
+  // Wall shear stress on the leaflet's faces: its edge/cell lookup is built once per mesh.
+  auto shear_of = [&p](physics::HingedDiscretisation& d) {
+    return p.leaflet_length > 0
+               ? std::make_unique<physics::WallShearStress>(d.space(), p.setup.hinge.body_group, p.setup.fluid.viscosity)
+               : nullptr;
+  };
+  auto wss = shear_of(*disc);
   fem::NewtonReport rep;
   rep.converged = true, rep.residual_norms = {0.0};
   if (!p.restart && p.on_step) p.on_step(HingedStep{0, 0.0, 0.0, xn, *disc, rep, st.now, 0, 0, 0, false, false, false});
@@ -242,12 +238,13 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     if (quality < p.remesh_quality) {
       const int nodes_before = disc->mesh().num_nodes();
       auto fresh = std::make_unique<physics::HingedDiscretisation>(p.setup, st.now.q);
-      mesh_fingerprint = fingerprint(fresh->mesh());  // as generated (the transfer moves it)
+      fingerprint = mesh_fingerprint(fresh->mesh());  // as generated (the transfer moves it)
       Eigen::VectorXd xn2 = fresh->transfer_from(*disc, xn, st.now.q), xnn2 = fresh->transfer_from(*disc, xnn, st.before.q);
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
       mesh_saved = false;
       st.mesh_angle = st.now.q;
       inlet_nodes = free_inlet_nodes(*disc);
+      wss = shear_of(*disc);
       ++res.remeshes;
       remeshed = true;
       const double after = disc->quality_at(st.now.q);
@@ -303,18 +300,8 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       }
       res.newton_iterations += rep.iterations;
       if (rep.converged) break;
-      if (cuts >= p.max_step_cuts) {
-        char msg[256];
-        std::snprintf(msg, sizeof msg, "step %d at t = %.6g s: Newton failed after %d step cuts (dt = %.3g s): %s",
-                      res.steps + 1, t, cuts, dt, rep.reason.c_str());
-        throw std::runtime_error(msg);
-      }
-      if (p.progress_every > 0)
-        std::printf("step %d at t = %.6g s: %s; retrying with dt = %.4g s\n", res.steps + 1, t, rep.reason.c_str(),
-                    dt / 2);
-      dt /= 2;
-      ++res.step_cuts;
-      newton.invalidate_factorization();  // the mass term changed with dt
+      cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
+                       res.step_cuts);
     }
     double stop_moment = stops.lambda.size() ? stops.lambda[0] - stops.lambda[1] : 0.0;
     bool on_stop = stops.lambda.size() && stops.lambda.maxCoeff() > 0;
@@ -345,12 +332,10 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     res.min_quality = std::min(res.min_quality, disc->quality_at(st.now.q));
     const auto pressures = probe_pressures(*disc, x, p.pressure_points);
     physics::LeafletShear shear;
-    if (p.leaflet_length > 0) {
-      // Built per step: cheap next to the step, and always on the mesh in use.
-      const physics::WallShearStress wss(disc->space(), p.setup.hinge.body_group, p.setup.fluid.viscosity);
+    if (wss) {
       const Eigen::Vector2d H = p.setup.hinge.hinge;
       const Eigen::Vector2d tip = H + p.leaflet_length * Eigen::Vector2d(std::sin(st.now.q), -std::cos(st.now.q));
-      const auto samples = wss.samples(x, physics::segment_chain_faces({H, tip}, p.leaflet_thickness));
+      const auto samples = wss->samples(x, physics::segment_chain_faces({H, tip}, p.leaflet_thickness));
       shear = physics::WallShearStress::summarise(samples);
       const auto& times = p.wss_profile_times;
       if (profiles && st.next_profile < times.size() && t >= times[st.next_profile] - eps) {
@@ -384,7 +369,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
       Checkpoint c;
       c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
-      c.mesh_fingerprint = mesh_fingerprint;
+      c.mesh_fingerprint = fingerprint;
       c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
       c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -42,6 +42,14 @@ void check_valve_case(const CaseConfig& c) {
     throw cases::CaseError(f, "boundary.wall.type", "the channel walls are \"no_slip\"");
 }
 
+physics::RigidJoint read_case_joint(const CaseConfig& c) {
+  try {
+    return physics::read_joint(c.body.urdf, c.body.joint);
+  } catch (const std::exception& e) {
+    throw cases::CaseError(c.file.string(), "body.urdf", e.what());
+  }
+}
+
 mesh::MeshMotionOptions motion_options(const CaseConfig& c) {
   mesh::MeshMotionOptions m;
   m.model = c.mesh_motion.model, m.stiffening = c.mesh_motion.stiffening, m.poisson_ratio = c.mesh_motion.poisson_ratio;
@@ -111,12 +119,7 @@ CycleStatistics cycle_statistics(const HingedRunResult& r, double period, double
 
 void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   check_valve_case(cfg);
-  physics::RigidJoint joint;
-  try {
-    joint = physics::read_joint(cfg.body.urdf, cfg.body.joint);
-  } catch (const std::exception& e) {
-    throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
-  }
+  const physics::RigidJoint joint = read_case_joint(cfg);
   const auto& inlet = case_boundary(cfg, "inlet");
   const bool block = joint.type == physics::RigidJoint::Type::Prismatic;
 

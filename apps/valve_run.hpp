@@ -13,6 +13,7 @@
 #include "apps/io/summary_json.hpp"
 #include "fem/newton.hpp"
 #include "mesh/mesh_motion.hpp"
+#include "physics/rigid_joint.hpp"
 
 namespace valvefsi::app {
 
@@ -23,6 +24,8 @@ const cases::BoundaryConfig& case_boundary(const cases::CaseConfig& c, const std
 // What the valve loops support, checked before any work: a plug inflow along +x at the inlet,
 // a natural outlet, no-slip walls. Throws CaseError naming the key.
 void check_valve_case(const cases::CaseConfig& c);
+// The case's [body] joint from its URDF (CaseError on body.urdf if it cannot be read).
+physics::RigidJoint read_case_joint(const cases::CaseConfig& c);
 
 // The case's settings as the solver's types (shared by the rigid and the flexible loops).
 mesh::MeshMotionOptions motion_options(const cases::CaseConfig& c);

@@ -118,9 +118,9 @@ void BeamSegmentLeaflet::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::
   const int N = p_.segments, o = offset_;
   const Eigen::VectorXd th = angles(x), rest = rest_angles();
   // Springs: ∂V/∂θ_j = k_j φ_j − k_{j+1} φ_{j+1}.
+  // φ_i = (θ_i − θ⁰_i) − (θ_{i−1} − θ⁰_{i−1}), the wall's direction fixed at its rest (the hinge spring).
   for (int i = 0; i < N; ++i) {
-    const double prev = i == 0 ? p_.hinge_angle : th[i - 1], prev_rest = i == 0 ? p_.hinge_angle : rest[i - 1];
-    const double moment = spring(i) * ((th[i] - prev) - (rest[i] - prev_rest));
+    const double moment = spring(i) * ((th[i] - rest[i]) - (i > 0 ? th[i - 1] - rest[i - 1] : 0.0));
     F[o + i] += moment;
     if (i > 0) F[o + i - 1] -= moment;
     if (J) {

@@ -14,7 +14,7 @@
 //   r_j = Σ_i m ẍ_c,i · ∂x_c,i/∂θ_j + I_c θ̈_j + ∂V/∂θ_j − Q_j = 0,   j = 1..N,
 //
 // with V = Σ_i ½ k_i φ_i², φ_i = (θ_i − θ_{i−1}) − (θ⁰_i − θ⁰_{i−1}) (θ⁰: the stress-free
-// shape; θ_0 = θ⁰_0 the hinge's reference direction), k_1 = k_hinge, k_i = EI/Δl (i ≥ 2),
+// shape; the wall does not turn, so φ_1 = θ_1 − θ⁰_1), k_1 = k_hinge, k_i = EI/Δl (i ≥ 2),
 // m = μ Δl, I_c = m (Δl² + t²)/12, and Q_j the generalized external force (point loads here;
 // the fluid's consistent reactions when coupled).
 //
@@ -41,7 +41,7 @@ struct BeamSegmentParameters {
   double hinge_stiffness = 0.0075;    // k_hinge [N m/rad per metre]
   double mass_per_length = 0.66;      // μ = ρ t [kg/m per metre of depth]
   double thickness = 6e-4;            // t [m] (rotary inertia of a segment)
-  double hinge_angle = 0;             // θ⁰_0: reference direction of the hinge spring [rad]
+  double hinge_angle = 0;             // direction of a straight stress-free leaflet [rad]
   std::vector<double> rest_angles;    // θ⁰_i, the stress-free shape (empty: straight along hinge_angle)
 };
 
@@ -85,19 +85,15 @@ class BeamSegmentLeaflet : public fem::ResidualModel {
   // state saved by accept_step (initially: at rest at `theta0`).
   void set_state(const Eigen::VectorXd& theta0);
   void start_step(fem::BdfOrder order, double dt, double dt_previous);
-  void set_static() { dynamic_ = false; }
   // Rolls the history: the step's angles become level n.
   void accept_step(const Eigen::VectorXd& x);
   BeamHistory history() const { return {th_n_, th_nn_, thd_n_, thd_nn_, xc_n_, xc_nn_, xcd_n_, xcd_nn_}; }
   void set_history(const BeamHistory& h);
-  // Drops the rates (an inelastic stop, or a restart from rest): both levels at θⁿ, at rest.
-  void stop() { set_state(th_n_); }
 
   void set_loads(std::vector<BeamPointLoad> loads) { loads_ = std::move(loads); }
 
-  // θ̇ at n+1 by the step's BDF formula (zero when static), and dθ̇_j/dθ_j.
+  // θ̇ at n+1 by the step's BDF formula (zero when static).
   Eigen::VectorXd angle_rates(const Eigen::VectorXd& theta) const;
-  double drate_dangle() const { return dynamic_ ? bdf_.a[0] / dt_ : 0.0; }
 
   // Linearised mass and stiffness matrices about θ (for natural frequencies): the inertia
   // term's ∂/∂θ̈ and ∂V/∂θ's Jacobian.

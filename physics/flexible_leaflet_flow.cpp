@@ -143,19 +143,4 @@ void FlexibleLeafletFlow::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F,
   beam_.add(x, F, J);  // springs, inertia, loads: exact
 }
 
-Eigen::VectorXd FlexibleLeafletFlow::fluid_forces(const Eigen::VectorXd& x) {
-  const Eigen::VectorXd theta = beam_.angles(x);
-  move_mesh(theta);
-  Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
-  ns_.add(x, R, nullptr);
-  for (const auto* t : extra_) t->add(x, R, nullptr);
-  Eigen::VectorXd Q = Eigen::VectorXd::Zero(beam_.segments());
-  for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
-    const auto& a = attach_[k];
-    const Eigen::Vector2d Rk(R[space_.velocity(body_nodes_[k], 0)], R[space_.velocity(body_nodes_[k], 1)]);
-    for (int j = 0; j <= a.segment; ++j) Q[j] -= beam_.dpoint(theta, a.segment, a.s, a.n, j).dot(Rk);
-  }
-  return Q;
-}
-
 }  // namespace valvefsi::physics

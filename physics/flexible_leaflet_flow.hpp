@@ -62,8 +62,6 @@ class FlexibleLeafletFlow {
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
   // Moves the mesh to the angles θ and sets the mesh velocity.
   void move_mesh(const Eigen::VectorXd& theta);
-  // The generalized fluid force on each angle [N m/m] at x (moves the mesh to x's angles).
-  Eigen::VectorXd fluid_forces(const Eigen::VectorXd& x);
   // Positions of the body nodes at the angles θ.
   Eigen::Vector2d surface_point(int k, const Eigen::VectorXd& theta) const;
 

@@ -1,0 +1,51 @@
+#pragma once
+// Pieces the moving-body time loops (hinged_run, flexible_run) share.
+
+#include "fem/newton.hpp"
+#include "mesh/mesh.hpp"
+
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace valvefsi::app {
+
+// A cheap checksum of the node positions: a checkpoint records the mesh it was written on.
+inline double mesh_fingerprint(const mesh::Mesh& m) {
+  double f = 0;
+  for (const auto& n : m.nodes) f += n[0] + 0.5 * n[1];
+  return f;
+}
+
+// The nodes of `inlet` that carry the inflow: not on the body and not on a no-slip wall.
+inline std::vector<int> free_inlet_nodes(const mesh::Mesh& m, const std::string& inlet,
+                                         const std::vector<int>& body_nodes, const std::vector<std::string>& walls) {
+  std::set<int> taken(body_nodes.begin(), body_nodes.end());
+  for (const auto& g : walls)
+    for (int node : m.nodes_on(m.tag(g))) taken.insert(node);
+  std::vector<int> free;
+  for (int node : m.nodes_on(m.tag(inlet)))
+    if (!taken.count(node)) free.push_back(node);
+  return free;
+}
+
+// After a failed step `step` from time t with `cuts` halvings so far: throws naming step, time
+// and reason once max_cuts is reached; else halves dt (saying so if verbose), counts the cut
+// and makes the solver refactorize (the mass term changed with dt).
+inline void cut_step_or_fail(int step, double t, int cuts, int max_cuts, double& dt, const std::string& reason,
+                             bool verbose, fem::NewtonSolver& newton, int& step_cuts) {
+  if (cuts >= max_cuts) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg, "step %d at t = %.6g s: Newton failed after %d step cuts (dt = %.3g s): %s", step, t,
+                  cuts, dt, reason.c_str());
+    throw std::runtime_error(msg);
+  }
+  if (verbose) std::printf("step %d at t = %.6g s: %s; retrying with dt = %.4g s\n", step, t, reason.c_str(), dt / 2);
+  dt /= 2;
+  ++step_cuts;
+  newton.invalidate_factorization();
+}
+
+}  // namespace valvefsi::app
