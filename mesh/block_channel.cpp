@@ -43,9 +43,7 @@ int classify_curve(const BlockChannelGeometry& g, int curve) {
 
 Mesh mesh_block_channel(const BlockChannelGeometry& g) {
   validate(g);
-  GmshSession session;
-  GmshModel model("valvefsi_block_channel");
-  try {
+  return mesh_with_gmsh(kWhat, [&] {
     namespace occ = gmsh::model::occ;
     const int channel = occ::addRectangle(0, 0, 0, g.length, g.height);
     const int block = occ::addRectangle(g.block_x - g.block_length / 2, g.gap, 0, g.block_length, g.height - 2 * g.gap);
@@ -83,12 +81,7 @@ Mesh mesh_block_channel(const BlockChannelGeometry& g) {
     field::setNumber(thr, "DistMax", g.gap + g.block_length);
     field::setAsBackgroundMesh(thr);
     generate_curved_triangles_from_fields();
-  } catch (const std::runtime_error&) {
-    throw;
-  } catch (...) {
-    throw std::runtime_error(kWhat + ": Gmsh failed (" + gmsh_error_message() + ")");
-  }
-  return mesh_from_gmsh_model(kWhat);
+  });
 }
 
 }  // namespace valvefsi::mesh

@@ -109,19 +109,12 @@ void set_size_fields(const ChannelCylinderGeometry& g, const std::vector<int>& c
 
 Mesh mesh_channel_cylinder(const ChannelCylinderGeometry& g) {
   validate(g);
-  GmshSession session;
-  GmshModel model("valvefsi_channel_cylinder");
-  try {
+  return mesh_with_gmsh(kWhat, [&] {
     std::vector<int> cylinder;
     build_geometry(g, cylinder);
     set_size_fields(g, cylinder);
     generate_curved_triangles_from_fields();
-  } catch (const std::runtime_error&) {
-    throw;
-  } catch (...) {
-    throw std::runtime_error(kWhat + ": Gmsh failed (" + gmsh_error_message() + ")");
-  }
-  return mesh_from_gmsh_model(kWhat);
+  });
 }
 
 }  // namespace valvefsi::mesh

@@ -1,5 +1,7 @@
 #include "mesh/gmsh_session.hpp"
 
+#include "mesh/msh_reader.hpp"
+
 #include <gmsh.h>
 
 #include <cstdlib>
@@ -97,6 +99,19 @@ void generate_curved_triangles_from_fields() {
   ScopedOption algorithm("Mesh.Algorithm", 6);  // Frontal-Delaunay: well-shaped triangles
   gmsh::model::mesh::generate(2);
   gmsh::model::mesh::setOrder(2);
+}
+
+Mesh mesh_with_gmsh(const std::string& what, const std::function<void()>& build) {
+  GmshSession session;
+  GmshModel model("valvefsi_" + what);
+  try {
+    build();
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (...) {
+    throw std::runtime_error(what + ": Gmsh failed (" + gmsh_error_message() + ")");
+  }
+  return mesh_from_gmsh_model(what);
 }
 
 }  // namespace valvefsi::mesh

@@ -2,6 +2,9 @@
 // Gmsh is one global library state: initialize/finalize, options and the "current model"
 // are process-wide. These guards make that state safe to use from scoped code.
 
+#include "mesh/mesh.hpp"
+
+#include <functional>
 #include <string>
 
 namespace valvefsi::mesh {
@@ -46,6 +49,11 @@ class GmshModel {
   GmshModel(const GmshModel&) = delete;
   GmshModel& operator=(const GmshModel&) = delete;
 };
+
+// A generated mesh: `build` (geometry, physical groups, size fields, meshing) runs in a session
+// and a fresh model named "valvefsi_<what>"; std::runtime_error passes through, Gmsh's own
+// errors become "<what>: Gmsh failed (<reason>)"; the model's mesh is returned.
+Mesh mesh_with_gmsh(const std::string& what, const std::function<void()>& build);
 
 // Call only inside a catch block: the reason of the exception in flight, as one line.
 // Gmsh 4.8 throws non-std types, so this also consults Gmsh's last logged error.

@@ -403,18 +403,11 @@ Mesh mesh_valve_channel(const ValveChannelGeometry& g) {
   const Gap gap = gap_of(g);
   validate(g, gap);
   const Layout L = layout(g);
-  GmshSession session;
-  GmshModel model("valvefsi_valve_channel");
-  try {
+  Mesh m = mesh_with_gmsh(kWhat, [&] {
     const Curves curves = build_geometry(g, L);
     set_size_fields(g, L, curves, gap.value);
     generate_curved_triangles_from_fields();
-  } catch (const std::runtime_error&) {
-    throw;
-  } catch (...) {
-    throw std::runtime_error(kWhat + ": Gmsh failed (" + gmsh_error_message() + ")");
-  }
-  Mesh m = mesh_from_gmsh_model(kWhat);
+  });
   check_cells(m, kWhat);
   return m;
 }
