@@ -14,11 +14,17 @@ Runs (2 at a time; each is the shipped case with --set overrides):
   dt025    N = 10, Δt = 0.25 ms                  0 ≤ t ≤ 0.45 s
   stiff    4 EI, k_s,hinge = 0.03                0 ≤ t ≤ 1 s
   q10      peak inflow 0.1 m/s (Q/10)            0 ≤ t ≤ 1 s
+  perturb  peak inflow × (1 + 1e-6)              0 ≤ t ≤ 0.45 s  (sensitivity floor)
+  requal   remesh_quality 0.28 instead of 0.3    0 ≤ t ≤ 0.45 s  (sensitivity floor)
+
+The last two change no discretisation parameter (perturb) or only when the mesh is
+regenerated (requal): their distance from base is the floor below which the other
+differences cannot be read as discretisation error.
 
     /usr/bin/python3 validation/flexible/report.py [OUT] [--reuse]
 
 Writes OUT/report.md, shapes.png, wss.png, wss.csv (default OUT: validation/flexible/out).
-About 45 min on 2 cores.
+About 50 min on 2 cores.
 """
 import csv
 import json
@@ -53,10 +59,13 @@ RUNS = {
     "n15fine": ["time.end=0.45", "beam.segments=15", "mesh.size_scale=0.7"],
     "stiff": ["time.end=1.0", "beam.bending_stiffness=1.08e-4", "beam.hinge_stiffness=0.03"],
     "q10": ["time.end=1.0", "boundary.inlet.peak_velocity=0.1"],
+    "perturb": ["time.end=0.45", "boundary.inlet.peak_velocity=1.000001"],
+    "requal": ["time.end=0.45", "mesh_motion.remesh_quality=0.28"],
 }
 LABEL = {"base": "N = 10, Δt = 1 ms", "n15": "N = 15", "fine": "finer mesh (×0.7)", "dt05": "Δt = 0.5 ms",
          "stiff": "4 EI, k_hinge = 0.03", "q10": "Q / 10", "dt025": "Δt = 0.25 ms",
-         "n15fine": "N = 15, finer mesh"}
+         "n15fine": "N = 15, finer mesh", "perturb": "inflow × (1 + 1e-6)",
+         "requal": "remesh quality 0.28"}
 OPENING = [0.0, 0.03, 0.06, 0.09, 0.12]
 CLOSING = [0.28, 0.31, 0.34, 0.37, 0.40]
 
@@ -174,10 +183,22 @@ L += ["", "Tip position differences, max [mm] (and when), over the opening (0–
       "(0.12–0.25 s) and the closing (0.25–0.45 s):", "", "| against | opening | open | closing |", "|---|---|---|---|"]
 for ref, other, what in (("base", "fine", "finer mesh (grid independence)"), ("base", "dt05", "Δt = 0.5 ms (time step)"),
                          ("dt05", "dt025", "Δt 0.5 → 0.25 ms (against dt05)"), ("base", "n15", "N = 15 (segments)"),
-                         ("n15", "n15fine", "N = 15, finer mesh (against n15)")):
+                         ("n15", "n15fine", "N = 15, finer mesh (against n15)"),
+                         ("base", "perturb", "inflow × (1 + 1e-6) (sensitivity floor)"),
+                         ("base", "requal", "remesh quality 0.28 (sensitivity floor)")):
     if ref in runs and other in runs:
         cells = [tip_difference(ref, other, a, b) for a, b in ((0, 0.12), (0.12, 0.25), (0.25, 0.45))]
         L.append(f"| {what} | " + " | ".join(f"{d:.3f} at {t:.3f} s" for d, t in cells) + " |")
+# The closing as a whole, which the sensitivity floor leaves readable: when the tip first
+# comes back within 2 mm of its rest x, and the mean tip x over 0.35–0.45 s.
+L += ["", "Closing, per run: first time after 0.25 s with the tip within 2 mm of its rest x, and the tip x "
+      "mean / range over 0.35–0.45 s [mm]:", "", "| run | back within 2 mm at | x mean | x range |", "|---|---|---|---|"]
+for tag, (h, _, s) in runs.items():
+    t, x = h["time [s]"], h["tip_x [m]"]
+    near = (t > 0.25) & (x < x[0] + 0.002)
+    when = f"{t[near][0]:.3f} s" if near.any() else "not by " + f"{t[-1]:.2f} s"
+    w = (t > 0.35) & (t <= 0.45)
+    L.append(f"| {LABEL[tag]} | {when} | {1e3 * x[w].mean():.2f} | {1e3 * x[w].min():.2f}–{1e3 * x[w].max():.2f} |")
 if "base" in runs:
     h = runs["base"][0]
     x09 = tip(h, 0.09)[0]
