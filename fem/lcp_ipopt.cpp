@@ -5,6 +5,7 @@
 #include <IpTNLP.hpp>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <cmath>
 
@@ -107,30 +108,50 @@ LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
     r.message = "Ipopt did not solve the contact problem (status " + std::to_string(int(st)) + ")";
     return r;
   }
-  // Polish on the active set: contacts with a force well above Ipopt's tolerance, or
-  // with a closed gap.
+  // Polish: solve W_AA λ_A = −ĝ_A exactly on an active set A, starting from Ipopt's
+  // (contacts with a force above its tolerance, or a closed gap), and pivot one index at a
+  // time (drop the most negative force, or add the most violated gap) until λ ≥ 0 and
+  // ĝ + Wλ ≥ 0 hold to round-off. Ipopt's own answer meets the gaps only to its constraint
+  // tolerance, and a Newton step built on it would leave that much penetration.
   const double scale = std::max(1.0, nlp->lambda.cwiseAbs().maxCoeff());
-  std::vector<int> active;
-  for (int i = 0; i < m; ++i)
-    if (nlp->lambda[i] > 1e-9 * scale) active.push_back(i);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
-  if (!active.empty()) {
-    const int a = static_cast<int>(active.size());
-    Eigen::MatrixXd Waa(a, a);
-    Eigen::VectorXd ga(a);
-    for (int i = 0; i < a; ++i) {
-      ga[i] = g_hat[active[i]];
-      for (int j = 0; j < a; ++j) Waa(i, j) = W(active[i], active[j]);
+  const double gscale = std::max(1.0, g_hat.cwiseAbs().maxCoeff()), gtol = 1e-12 * gscale;
+  const Eigen::VectorXd ipopt_gap = g_hat + W * nlp->lambda;
+  std::vector<char> in(m, 0);
+  for (int i = 0; i < m; ++i) in[i] = nlp->lambda[i] > 1e-9 * scale || ipopt_gap[i] < 1e-9 * scale;
+  bool polished = false;
+  for (int pivot = 0; pivot < 4 * m + 10 && !polished; ++pivot) {
+    std::vector<int> active;
+    for (int i = 0; i < m; ++i)
+      if (in[i]) active.push_back(i);
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+    if (!active.empty()) {
+      const int a = static_cast<int>(active.size());
+      Eigen::MatrixXd Waa(a, a);
+      Eigen::VectorXd ga(a);
+      for (int i = 0; i < a; ++i) {
+        ga[i] = g_hat[active[i]];
+        for (int j = 0; j < a; ++j) Waa(i, j) = W(active[i], active[j]);
+      }
+      const Eigen::VectorXd la = Waa.completeOrthogonalDecomposition().solve(-ga);
+      for (int i = 0; i < a; ++i) lambda[active[i]] = la[i];
     }
-    const Eigen::VectorXd la = Waa.fullPivLu().solve(-ga);
-    for (int i = 0; i < a; ++i) lambda[active[i]] = la[i];
+    const Eigen::VectorXd gap = g_hat + W * lambda;
+    int worst = -1;
+    double worst_v = 0;
+    for (int i = 0; i < m; ++i) {
+      const double v = in[i] ? -lambda[i] / scale : -gap[i] / gscale;
+      const bool bad = in[i] ? lambda[i] < -1e-12 * scale : gap[i] < -gtol;
+      if (bad && v > worst_v) worst = i, worst_v = v;
+    }
+    if (worst < 0) {
+      r.lambda = lambda.cwiseMax(0.0);
+      r.gap = g_hat + W * r.lambda;
+      polished = true;
+    } else {
+      in[worst] = !in[worst];
+    }
   }
-  const Eigen::VectorXd gap = g_hat + W * lambda;
-  const double gtol = 1e-12 * std::max(1.0, g_hat.cwiseAbs().maxCoeff());
-  if ((lambda.array() >= 0).all() && (gap.array() >= -gtol).all()) {
-    r.lambda = lambda;
-    r.gap = gap;
-  } else {  // the polish changed the active set: keep Ipopt's answer
+  if (!polished) {  // keep Ipopt's answer
     r.lambda = nlp->lambda.cwiseMax(0.0);
     r.gap = g_hat + W * r.lambda;
   }

@@ -13,6 +13,15 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
   Eigen::VectorXd F(x.size());
   const int m = constraints ? constraints->size() : 0;
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+  auto relinearise = [&]() {
+    if (constraints && constraints->relinearise) constraints->relinearise(x, *constraints);
+  };
+  // The largest violation of the constraints at x (0 when all hold).
+  auto violation = [&]() {
+    double v = 0;
+    for (int i = 0; i < m; ++i) v = std::max(v, -constraints->value(i, x));
+    return v;
+  };
   // The residual of the constrained system, F − Gᵀλ, is what the convergence test sees.
   auto reacted = [&](Eigen::VectorXd& R) {
     for (int i = 0; i < m; ++i)
@@ -22,6 +31,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
   // With a held factorization only the residual is needed; otherwise the Jacobian too.
   bool jacobian_current = !reuse;
   assemble(x, F, jacobian_current ? &J : nullptr);
+  relinearise();
   Eigen::VectorXd Fr = F;
   reacted(Fr);
   const double f0 = Fr.norm();
@@ -45,7 +55,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       factorized_pattern_ = 0;
       return rep;
     }
-    if (f <= target) {
+    if (f <= target && (m == 0 || violation() <= constraints->gap_tolerance)) {
       rep.converged = true;
       if (constraints) constraints->lambda = lambda;
       return rep;
@@ -100,6 +110,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     // alone, and a fresh Jacobian only when the held factorization stops contracting.
     jacobian_current = !settings_.reuse_factorization;
     assemble(x, F, jacobian_current ? &J : nullptr);
+    relinearise();
     Fr = F;
     reacted(Fr);
     f = Fr.norm();

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <limits>
 #include <utility>
 #include <stdexcept>
 #include <string>
@@ -34,15 +35,25 @@ struct NewtonReport {
   std::string reason;                 // why it stopped, when not converged
 };
 
-// Linear inequality constraints g(x) = G x − b ≥ 0 (opening stops, contact) with reactions
-// λ ≥ 0: the system solved is F(x) − Gᵀλ = 0, g ≥ 0, λ ≥ 0, λᵀg = 0. In every iteration
-// the complementarity problem of the linearised step is solved exactly (fem/lcp_ipopt),
-// so the step satisfies the linearised constraints; as they are linear, at convergence
-// the constraints, the complementarity and the force balance F = Gᵀλ hold exactly.
+// Inequality constraints g(x) ≥ 0 (opening stops, contact) with reactions λ ≥ 0: the
+// system solved is F(x) − G(x)ᵀλ = 0, g ≥ 0, λ ≥ 0, λᵀg = 0, with G = ∂g/∂x. Each row is
+// stored linearised, g_i(y) ≈ G_i y − b_i. Linear constraints (stops) are exact as stored.
+// Nonlinear ones (contact gaps) set `relinearise`, which rewrites their rows and b at every
+// iterate x so that G_i x − b_i = g_i(x) and G_i = ∇g_i(x).
+// In every iteration the complementarity problem of the linearised step is solved exactly
+// (fem/lcp_ipopt), so the step meets the linearised constraints. Newton's fixed point has a
+// zero step, so there the linearisation is g itself: the constraints, the complementarity
+// and the force balance F = Gᵀλ hold exactly at convergence. What is left at a finite
+// iterate is the O(|Δx|²) of the last step; convergence is also required to bring every
+// g_i(x) above −gap_tolerance.
 struct InequalityConstraints {
   std::vector<std::vector<std::pair<int, double>>> rows;  // G, one sparse row per constraint
   Eigen::VectorXd b;
   Eigen::VectorXd lambda;  // out: the reactions at the solution
+  std::function<void(const Eigen::VectorXd& x, InequalityConstraints& c)> relinearise;
+  // Largest violation accepted at convergence, in the constraints' units (m for gaps). The
+  // default checks nothing: linear rows are met by every step to round-off.
+  double gap_tolerance = std::numeric_limits<double>::infinity();
   int size() const { return static_cast<int>(rows.size()); }
   double value(int i, const Eigen::VectorXd& x) const {
     double g = -b[i];

@@ -17,6 +17,10 @@ add_library(valvefsi_physics
   flexible_discretisation.cpp
   wall_shear_stress.cpp
   haemodynamic_indices.cpp
+  contact_gap.cpp
+  contact_surface.cpp
+  contact_set.cpp
+  rigid_hinge_body.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)

@@ -12,3 +12,4 @@ valvefsi_test(test_flexible_run SOURCES test_flexible_run.cpp LIBS valvefsi_app 
 target_include_directories(test_flexible_run PRIVATE ${PROJECT_SOURCE_DIR})
 valvefsi_test(test_wall_shear_stress SOURCES test_wall_shear_stress.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_haemodynamic_indices SOURCES test_haemodynamic_indices.cpp LIBS valvefsi_physics LABELS unit)
+valvefsi_test(test_contact SOURCES test_contact.cpp LIBS valvefsi_physics LABELS verification)

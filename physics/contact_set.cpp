@@ -1,0 +1,125 @@
+#include "physics/contact_set.hpp"
+
+#include "physics/contact_gap.hpp"
+
+#include <map>
+#include <stdexcept>
+
+namespace valvefsi::physics {
+
+void ContactSet::gather(const Eigen::VectorXd& x, std::vector<std::vector<SurfacePoint>>& points,
+                        std::vector<std::vector<SurfacePoint>>& outlines) const {
+  points.clear(), outlines.clear();
+  for (const auto* s : surfaces_) {
+    points.push_back(s->contact_points(x));
+    outlines.push_back(s->outline(x));
+  }
+}
+
+ContactSet::Evaluated ContactSet::evaluate(const Pair& p, const std::vector<std::vector<SurfacePoint>>& points,
+                                           const std::vector<std::vector<SurfacePoint>>& outlines) const {
+  const SurfacePoint& P = points[p.surface][p.point];
+  SurfacePoint A, B;  // the segment's ends (fixed for a wall: no derivatives)
+  if (p.wall >= 0) {
+    A.x = walls_[p.wall][p.segment];
+    B.x = walls_[p.wall][p.segment + 1];
+  } else {
+    const auto& o = outlines[p.body];
+    A = o[p.segment];
+    B = o[(p.segment + 1) % o.size()];
+  }
+  const PointSegmentGap g = point_segment_gap(P.x, A.x, B.x);
+  std::map<int, double> row;
+  for (const auto& [k, v] : P.d) row[k] += g.d_point.dot(v);
+  for (const auto& [k, v] : A.d) row[k] += g.d_a.dot(v);
+  for (const auto& [k, v] : B.d) row[k] += g.d_b.dot(v);
+  Evaluated e;
+  e.gap = g.gap - s_.min_gap;
+  e.row.assign(row.begin(), row.end());
+  e.position = P.x;
+  e.normal = g.d_point;
+  return e;
+}
+
+void ContactSet::select_candidates(const Eigen::VectorXd& x) {
+  std::vector<std::vector<SurfacePoint>> points, outlines;
+  gather(x, points, outlines);
+  pairs_.clear();
+  start_points_.clear();
+  for (int s = 0; s < int(surfaces_.size()); ++s) {
+    start_points_.emplace_back();
+    for (int k = 0; k < int(points[s].size()); ++k) {
+      const Eigen::Vector2d& p = points[s][k].x;
+      start_points_.back().push_back(p);
+      // Only segments the point faces: behind a segment's line (the far face of a thin
+      // leaflet, say) the signed distance is negative without any penetration.
+      auto near = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        const double d = point_segment_gap(p, a, b).gap;
+        return d >= 0 && d < s_.search_distance;
+      };
+      for (int w = 0; w < int(walls_.size()); ++w)
+        for (int j = 0; j + 1 < int(walls_[w].size()); ++j)
+          if (near(walls_[w][j], walls_[w][j + 1])) pairs_.push_back({s, k, w, -1, j});
+      for (int b = 0; b < int(surfaces_.size()); ++b) {
+        if (b == s) continue;
+        const auto& o = outlines[b];
+        for (int j = 0; j < int(o.size()); ++j)
+          if (near(o[j].x, o[(j + 1) % o.size()].x)) pairs_.push_back({s, k, -1, b, j});
+      }
+    }
+  }
+}
+
+void ContactSet::attach(fem::InequalityConstraints& c) const {
+  if (c.relinearise) throw std::logic_error("ContactSet::attach: the constraints already relinearise");
+  const int first = c.size();
+  const int m = candidates();
+  c.rows.resize(first + m);
+  c.b.conservativeResize(first + m);
+  c.gap_tolerance = s_.gap_tolerance;
+  c.relinearise = [this, first](const Eigen::VectorXd& x, fem::InequalityConstraints& cc) {
+    std::vector<std::vector<SurfacePoint>> points, outlines;
+    gather(x, points, outlines);
+    for (int i = 0; i < int(pairs_.size()); ++i) {
+      Evaluated e = evaluate(pairs_[i], points, outlines);
+      double gx = 0;
+      for (const auto& [k, v] : e.row) gx += v * x[k];
+      cc.rows[first + i] = std::move(e.row);
+      cc.b[first + i] = gx - e.gap;  // so that G x − b = g(x)
+    }
+  };
+  // The rows stay empty until the solver's first relinearisation, at its first iterate.
+}
+
+std::vector<ContactState> ContactSet::states(const Eigen::VectorXd& x, const fem::InequalityConstraints& c) const {
+  std::vector<std::vector<SurfacePoint>> points, outlines;
+  gather(x, points, outlines);
+  std::vector<ContactState> out;
+  const int first = c.size() - candidates();
+  for (int i = 0; i < candidates(); ++i) {
+    const Pair& p = pairs_[i];
+    const Evaluated e = evaluate(p, points, outlines);
+    ContactState st;
+    st.surface = p.surface, st.point = p.point, st.wall = p.wall, st.body = p.body, st.segment = p.segment;
+    st.gap = e.gap;
+    st.force = c.lambda.size() == c.size() ? c.lambda[first + i] : 0.0;
+    st.position = e.position;
+    st.normal = e.normal;
+    out.push_back(st);
+  }
+  return out;
+}
+
+bool ContactSet::moved_beyond_search(const Eigen::VectorXd& x) const {
+  // A pair left out was at least search_distance apart; closing it to g_min takes a relative
+  // motion of search_distance − g_min, half of it by each side at worst.
+  const double limit = 0.5 * (s_.search_distance - s_.min_gap);
+  for (int s = 0; s < int(surfaces_.size()); ++s) {
+    const auto pts = surfaces_[s]->contact_points(x);
+    for (int k = 0; k < int(pts.size()); ++k)
+      if ((pts[k].x - start_points_[s][k]).norm() > limit) return true;
+  }
+  return false;
+}
+
+}  // namespace valvefsi::physics

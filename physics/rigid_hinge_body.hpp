@@ -1,0 +1,57 @@
+#pragma once
+// A rigid body on a hinge outside any fluid: I θ̈ + k (θ − θ_rest) = M + (p(θ) − x_h) × f,
+// with a constant moment M and a force f of fixed direction on a point p carried by the
+// body. It is the body equation of physics/hinged_flow.hpp without the fluid's reactions,
+// for contact and stop problems in vacuum, where the exact answer is a moment balance.
+// Unknown: θ [rad] (as physics/rigid_joint.hpp), one block "hinge". Static (no inertia)
+// until start_step.
+
+#include "fem/block_layout.hpp"
+#include "fem/residual_model.hpp"
+#include "physics/body_time_integrator.hpp"
+
+#include <Eigen/Core>
+
+namespace valvefsi::physics {
+
+struct RigidHingeBodyParameters {
+  Eigen::Vector2d hinge = Eigen::Vector2d::Zero();
+  double inertia = 1e-6;      // about the hinge [kg m²/m]
+  double spring = 0;          // k [N m/rad per metre]
+  double spring_rest = 0;     // θ_rest [rad]
+};
+
+struct RigidHingeLoad {
+  double moment = 0;                                       // M [N m/m]
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();         // f [N/m]
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();         // p at θ = point_angle [m]
+  double point_angle = 0;
+};
+
+class RigidHingeBody : public fem::ResidualModel {
+ public:
+  RigidHingeBody(RigidHingeBodyParameters p, fem::BlockLayout& layout);
+  int offset() const { return offset_; }
+  void set_load(const RigidHingeLoad& l) { load_ = l; }
+  // Where the loaded point is at θ.
+  Eigen::Vector2d load_point(double theta) const;
+
+  // Dynamic from here on: a step of dt with the body's state at level n (and n−1).
+  void start_step(BodyTimeIntegrator integrator, double dt, double dt_previous);
+  void set_state(double theta) { now_ = before_ = {theta, 0, 0}; }
+  void accept_step(const Eigen::VectorXd& x);
+  const BodyState& state() const { return now_; }
+
+  void add_couplings(std::vector<std::vector<int>>& groups) const override;
+  void add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const override;
+
+ private:
+  RigidHingeBodyParameters p_;
+  int offset_;
+  RigidHingeLoad load_;
+  bool dynamic_ = false;
+  BodyTimeIntegrator integrator_ = BodyTimeIntegrator::bdf(fem::BdfOrder::One);
+  BodyState now_, before_;
+};
+
+}  // namespace valvefsi::physics
