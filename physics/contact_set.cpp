@@ -34,14 +34,14 @@ ContactSet::Evaluated ContactSet::evaluate(const Pair& p, const std::vector<std:
   for (const auto& [k, v] : A.d) row[k] += g.d_a.dot(v);
   for (const auto& [k, v] : B.d) row[k] += g.d_b.dot(v);
   Evaluated e;
-  e.gap = g.gap - s_.min_gap;
+  e.gap = g.gap - s_.min_gap - p.bound;
   e.row.assign(row.begin(), row.end());
   e.position = P.x;
   e.normal = g.d_point;
   return e;
 }
 
-void ContactSet::select_candidates(const Eigen::VectorXd& x) {
+void ContactSet::select_candidates(const Eigen::VectorXd& x, double dt) {
   std::vector<std::vector<SurfacePoint>> points, outlines;
   gather(x, points, outlines);
   pairs_.clear();
@@ -59,15 +59,40 @@ void ContactSet::select_candidates(const Eigen::VectorXd& x) {
       };
       for (int w = 0; w < int(walls_.size()); ++w)
         for (int j = 0; j + 1 < int(walls_[w].size()); ++j)
-          if (near(walls_[w][j], walls_[w][j + 1])) pairs_.push_back({s, k, w, -1, j});
+          if (near(walls_[w][j], walls_[w][j + 1])) pairs_.push_back({s, k, w, -1, j, 0.0});
       for (int b = 0; b < int(surfaces_.size()); ++b) {
         if (b == s) continue;
         const auto& o = outlines[b];
         for (int j = 0; j < int(o.size()); ++j)
-          if (near(o[j].x, o[(j + 1) % o.size()].x)) pairs_.push_back({s, k, -1, b, j});
+          if (near(o[j].x, o[(j + 1) % o.size()].x)) pairs_.push_back({s, k, -1, b, j, 0.0});
       }
     }
   }
+  if (s_.restitution > 0 && dt > 0)
+    for (auto& p : pairs_) {
+      const auto h = history_.find(p.key());
+      if (h == history_.end()) continue;
+      const GapHistory& g = h->second;
+      const bool impact = g.closed && !g.closed_before && g.has_before && g.rate_before < 0;
+      if (impact) p.bound = s_.restitution * -g.rate_before * dt;
+    }
+}
+
+void ContactSet::accept_step(const Eigen::VectorXd& x, const fem::InequalityConstraints& c, double dt) {
+  std::map<std::array<int, 5>, GapHistory> next;
+  for (const ContactState& st : states(x, c)) {
+    const std::array<int, 5> key = {st.surface, st.point, st.wall, st.body, st.segment};
+    GapHistory g;
+    g.gap = st.gap;
+    g.closed = st.force > 0 || st.gap <= s_.gap_tolerance;
+    if (const auto old = history_.find(key); old != history_.end()) {
+      g.gap_before = old->second.gap, g.closed_before = old->second.closed, g.has_before = true;
+      g.rate_before = (old->second.gap - old->second.gap_before) / dt;
+      if (!old->second.has_before) g.rate_before = 0;
+    }
+    next[key] = g;
+  }
+  history_ = std::move(next);
 }
 
 void ContactSet::attach(fem::InequalityConstraints& c) const {
@@ -101,7 +126,7 @@ std::vector<ContactState> ContactSet::states(const Eigen::VectorXd& x, const fem
     const Evaluated e = evaluate(p, points, outlines);
     ContactState st;
     st.surface = p.surface, st.point = p.point, st.wall = p.wall, st.body = p.body, st.segment = p.segment;
-    st.gap = e.gap;
+    st.gap = e.gap + p.bound;  // the geometric gap, without a restitution's departure
     st.force = c.lambda.size() == c.size() ? c.lambda[first + i] : 0.0;
     st.position = e.position;
     st.normal = e.normal;

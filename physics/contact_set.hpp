@@ -20,14 +20,23 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <map>
 #include <vector>
 
 namespace valvefsi::physics {
 
+// Impacts. With e = 0 (the default) they are inelastic: the constraint is on positions, so
+// the step that closes a gap ends the approach, and the next step starts at rest on the
+// contact. With a coefficient of restitution e > 0, the step after an impact (a pair closed
+// at level n that was open at n−1) requires g ≥ e |ġ⁻| Δt instead of g ≥ 0, with ġ⁻ the
+// pair's gap rate in the step before the impact: the point must leave at e times its approach
+// speed (Newton's impact law in the BDF1 velocity), unless the loads drive it away faster.
 struct ContactSettings {
   double min_gap = 1e-4;          // g_min [m]
   double search_distance = 2e-3;  // candidate pairs within this distance at the step's start [m]
   double gap_tolerance = 1e-10;   // Newton converges only with every g ≥ −this [m]
+  double restitution = 0;         // e in [0, 1]
 };
 
 // One candidate pair after a solve.
@@ -35,7 +44,7 @@ struct ContactState {
   int surface = 0, point = 0;   // which body and which of its contact points
   int wall = -1, body = -1;     // the obstacle: a wall polyline, or another surface
   int segment = 0;              // its segment
-  double gap = 0;               // g = distance − g_min [m]
+  double gap = 0;               // distance − g_min [m]
   double force = 0;             // λ [N/m]
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the contact point
   Eigen::Vector2d normal = Eigen::Vector2d::Zero();    // ∂distance/∂p: the direction λ pushes p
@@ -49,8 +58,11 @@ class ContactSet {
   // A moving body: its contact points touch the walls and the other bodies' outlines.
   void add_surface(const ContactSurface* s) { surfaces_.push_back(s); }
 
-  // Chooses the candidate pairs at x (the start of a step).
-  void select_candidates(const Eigen::VectorXd& x);
+  // Chooses the candidate pairs at x (the start of a step of size dt; dt is needed only
+  // for restitution).
+  void select_candidates(const Eigen::VectorXd& x, double dt = 0);
+  // Records the gaps of the accepted step (for restitution), with its forces from c.
+  void accept_step(const Eigen::VectorXd& x, const fem::InequalityConstraints& c, double dt);
   int candidates() const { return static_cast<int>(pairs_.size()); }
 
   // Appends one row per candidate to c and installs the relinearisation (c must not have
@@ -68,6 +80,13 @@ class ContactSet {
  private:
   struct Pair {
     int surface, point, wall, body, segment;
+    double bound = 0;  // g ≥ bound: 0, or the restitution's departure after an impact [m]
+    auto key() const { return std::array<int, 5>{surface, point, wall, body, segment}; }
+  };
+  // A pair's gaps at the last two accepted levels and its gap rate before them.
+  struct GapHistory {
+    double gap = 0, gap_before = 0, rate_before = 0;
+    bool closed = false, closed_before = false, has_before = false;
   };
   struct Evaluated {
     double gap;
@@ -84,6 +103,7 @@ class ContactSet {
   std::vector<const ContactSurface*> surfaces_;
   std::vector<Pair> pairs_;
   std::vector<std::vector<Eigen::Vector2d>> start_points_;
+  std::map<std::array<int, 5>, GapHistory> history_;
 };
 
 }  // namespace valvefsi::physics

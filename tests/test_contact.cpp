@@ -138,6 +138,59 @@ TEST(Contact, RigidLeafletDrivenOntoAWallStopsAndReleases) {
               theta_hit, worst, steps_after_reversal);
 }
 
+// The same leaflet with a coefficient of restitution e = 0.5: the step after the impact leaves
+// the wall at e times the approach speed, and the bounces die out onto the wall.
+TEST(Contact, RestitutionReversesHalfTheApproachSpeed) {
+  const double L = 0.01, F = 0.01, dt = 1e-3, e = 0.5;
+  fem::BlockLayout layout;
+  physics::RigidHingeBody body({{0, 0}, 1e-6, 0, 0}, layout);
+  body.set_load({0, {F, 0}, {0.5 * kT, -L}, 0});
+  body.set_state(0);
+  physics::RigidLeafletShape shape;
+  shape.length = L, shape.thickness = kT, shape.angle_index = body.offset();
+  physics::RigidLeafletSurface surface(shape);
+  ContactSettings cs;
+  cs.min_gap = 1e-4, cs.restitution = e;
+  ContactSet contact(cs);
+  contact.add_wall({{0.006, -0.012}, {0.006, 0.002}});
+  contact.add_surface(&surface);
+  auto J = matrix(layout.total(), {&body});
+  fem::NewtonSolver newton({1e-12, 1e-16, 30});
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(layout.total());
+  // The tip corner's gap to the wall per step (the contact point facing it).
+  std::vector<double> gap;
+  int impacts = 0;
+  double last_force = 0;
+  for (int n = 0; n < 700; ++n) {
+    body.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
+    contact.select_candidates(x, dt);
+    fem::InequalityConstraints c;
+    contact.attach(c);
+    const auto rep = newton.solve(x, J, assemble({&body}), &c);
+    ASSERT_TRUE(rep.converged) << "step " << n << ": " << rep.reason;
+    const auto st = contact.states(x, c);
+    ASSERT_GT(min_gap(st), -1e-9) << "step " << n;
+    gap.push_back(min_gap(st));
+    last_force = total_force(st);
+    contact.accept_step(x, c, dt);
+    body.accept_step(x);
+    const int k = int(gap.size()) - 1;
+    if (k >= 3 && gap[k - 1] < 1e-12 && gap[k - 2] > 1e-12) {  // step k leaves the wall after an impact at k−1
+      const double approach = (gap[k - 2] - gap[k - 3]) / dt, departure = (gap[k] - gap[k - 1]) / dt;
+      if (impacts == 0)
+        std::printf("restitution: approach %.6f m/s, departure %.6f m/s (ratio %.9f)\n", approach, departure,
+                    -departure / approach);
+      if (-approach * dt > 1e-9) {
+        EXPECT_NEAR(-departure / approach, e, 1e-9) << "impact " << impacts;
+      }
+      ++impacts;
+    }
+  }
+  EXPECT_GE(impacts, 3);
+  EXPECT_LT(gap.back(), 1e-12);  // at rest on the wall in the end
+  EXPECT_NEAR(last_force, F, 1e-6 * F);
+}
+
 namespace {
 // A 15 mm chain of 10 segments from the hinge (0, 0) along +x, stress-free straight, with a
 // wall below it at y_wall (the fluid above). The load q [N/m²] acts downwards on every
@@ -228,7 +281,9 @@ TEST(Contact, BeamBentOntoALowerWallLiesAlongItAndLiftsOffWhenTheLoadReverses) {
   EXPECT_GE(active, 3) << "a bent beam lying along the wall";
   EXPECT_GT(min_gap(st), -1e-9);
   for (const auto& c : st) {
-    if (c.force > 0) EXPECT_LT(std::abs(c.gap), 1e-9);  // complementarity
+    if (c.force > 0) {
+      EXPECT_LT(std::abs(c.gap), 1e-9);  // complementarity
+    }
   }
   std::vector<physics::ContactState> up;
   for (int k = 1; k <= 10; ++k) up = b.solve(x, -5.0 * k);
@@ -295,7 +350,9 @@ TEST(Contact, TwoLeafletsMeetAndTheContactCarriesTheAppliedMoment) {
       std::printf("two leaflets: contact from step %d, moment on A %.9e (applied %.3e), stop reaction %.6e\n", hit,
                   mA, -MA, c.lambda[0]);
     }
-    if (n > 300) EXPECT_EQ(lambda, 0.0) << "step " << n;
+    if (n > 300) {
+      EXPECT_EQ(lambda, 0.0) << "step " << n;
+    }
     A.accept_step(x), B.accept_step(x);
   }
   EXPECT_GT(x[0], 1.0);  // A swung back up
