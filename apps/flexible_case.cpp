@@ -42,7 +42,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   b.hinge_stiffness = cfg.beam.hinge_stiffness;
   b.mass_per_length = joint.mass / joint.box[0];  // the URDF's mass spread over its box
   b.thickness = joint.box[1];
-  b.hinge_angle = joint.initial;  // stress-free: straight at the initial angle
+  b.hinge_angle = cfg.beam.rest_angle.value_or(joint.initial);  // stress-free: straight
   p.setup.coupling.body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
@@ -55,6 +55,12 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   p.max_step_cuts = cfg.time.max_step_cuts;
   p.newton = newton_settings(cfg);
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  if (cfg.contact.present) {
+    physics::ContactSettings cs;
+    cs.min_gap = cfg.contact.min_gap, cs.search_distance = cfg.contact.search_distance;
+    cs.restitution = cfg.contact.restitution;
+    p.contact = cs;
+  }
   p.wss_profile_times = cfg.output.wss_profile_times;
   p.checkpoint_every = cfg.output.checkpoint_every;
   p.restart = opt.restart;
@@ -82,6 +88,10 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   summary.set("wss_aortic_avg_max", peak(r.wss_aortic_avg));
   summary.set("wss_ventricular_max", peak(r.wss_ventricular_max));
   summary.set("wss_aortic_max", peak(r.wss_aortic_max));
+  if (cfg.contact.present) {
+    summary.set("contact_active_steps", r.contact_active_steps);
+    summary.set("contact_force_max", r.contact_force_max);
+  }
   summary.set("remeshes", r.remeshes);
   summary.set("min_mesh_quality", r.min_quality);
   summary.set("dofs", r.dofs);

@@ -5,10 +5,12 @@
 #include "apps/run_loop_support.hpp"
 #include "mesh/mesh_snapshot.hpp"
 #include "mesh/point_locator.hpp"
+#include "physics/contact_walls.hpp"
 #include "physics/flow_functionals.hpp"
 #include "physics/wall_shear_stress.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -21,6 +23,18 @@ namespace fs = std::filesystem;
 std::vector<int> free_inlet_nodes(const FlexibleRunParameters& p, physics::FlexibleDiscretisation& d) {
   return app::free_inlet_nodes(d.mesh(), p.inlet_group, d.flow().body_nodes(), p.setup.no_slip_groups);
 }
+
+// The leaflet's contact with the walls, rebuilt with every mesh (its walls are the mesh's
+// facets, its surface the mesh's beam).
+struct LeafletContact {
+  physics::BeamLeafletSurface surface;
+  physics::ContactSet set;
+  LeafletContact(physics::FlexibleDiscretisation& d, const physics::ContactSettings& s, const std::string& group)
+      : surface(d.beam()), set(s) {
+    for (auto& w : physics::wall_polylines(d.mesh(), group)) set.add_wall(std::move(w));
+    set.add_surface(&surface);
+  }
+};
 
 // Checkpoint.extra: the mesh's reference angles, the beam's history, counters, the series.
 void put(std::vector<double>& e, const Eigen::VectorXd& v) { e.insert(e.end(), v.data(), v.data() + v.size()); }
@@ -35,7 +49,7 @@ std::vector<double> pack(const Eigen::VectorXd& reference, const physics::BeamHi
   put(e, reference), put(e, h.theta_n), put(e, h.theta_nn), put(e, h.rate_n), put(e, h.rate_nn);
   put(e, h.centre_n), put(e, h.centre_nn), put(e, h.velocity_n), put(e, h.velocity_nn);
   e.insert(e.end(), {double(r.remeshes), double(r.worst_iterations), r.min_quality, double(next_profile),
-                     double(r.time.size())});
+                     double(r.contact_active_steps), r.contact_force_max, double(r.time.size())});
   for (std::size_t k = 0; k < r.time.size(); ++k)
     e.insert(e.end(), {r.time[k], r.tip_x[k], r.tip_y[k], double(r.iterations[k]), r.wss_ventricular_avg[k],
                        r.wss_ventricular_max[k], r.wss_aortic_avg[k], r.wss_aortic_max[k]});
@@ -62,9 +76,10 @@ void unpack(const std::vector<double>& e, int N, Eigen::VectorXd& reference, phy
   k = 1;
   reference = take(N), h.theta_n = take(N), h.theta_nn = take(N), h.rate_n = take(N), h.rate_nn = take(N);
   h.centre_n = points(N), h.centre_nn = points(N), h.velocity_n = points(N), h.velocity_nn = points(N);
-  const Eigen::VectorXd c = take(5);
+  const Eigen::VectorXd c = take(7);
   r.remeshes = int(c[0]), r.worst_iterations = int(c[1]), r.min_quality = c[2], next_profile = std::size_t(c[3]);
-  const int n = int(c[4]);
+  r.contact_active_steps = int(c[4]), r.contact_force_max = c[5];
+  const int n = int(c[6]);
   const Eigen::VectorXd series = take(kPerStep * n);
   if (k != e.size()) throw bad();
   for (int i = 0; i < n; ++i) {
@@ -132,6 +147,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
                                      "wss_aortic_avg [Pa]", "wss_aortic_max [Pa]", "remeshed", "nodes"};
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) cols.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) cols.push_back("pressure_difference [Pa]");
+    if (p.contact) cols.insert(cols.end(), {"contacts", "contact_force [N/m]", "contact_gap_min [m]"});
     history = std::make_unique<io::CsvHistory>(p.out, cols, mode);
     std::vector<std::string> sc = {"step", "time [s]"};
     for (int i = 0; i <= N; ++i) sc.push_back("x" + std::to_string(i) + " [m]"), sc.push_back("y" + std::to_string(i) + " [m]");
@@ -158,6 +174,11 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     shape->row(row);
   };
   std::vector<int> inlet = free_inlet_nodes(p, *disc);
+  auto contact_of = [&](physics::FlexibleDiscretisation& d) {
+    return p.contact ? std::make_unique<LeafletContact>(d, *p.contact, p.contact_group) : nullptr;
+  };
+  auto contact = contact_of(*disc);
+  fem::InequalityConstraints constraints;
   fem::NewtonSolver newton(p.newton);
   fem::NewtonReport rep;
   rep.converged = true, rep.residual_norms = {0.0};
@@ -182,6 +203,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
       inlet = free_inlet_nodes(p, *disc);
       shear = shear_of(*disc);
+      contact = contact_of(*disc);
       ++res.remeshes, remeshed = true;
       if (remesh_log)
         remesh_log->row({double(res.steps + 1), t, quality, disc->quality_at(th_n), double(nodes_before),
@@ -203,13 +225,21 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       disc->flow().start_step(tl, &Xn, &Xnn);
       x = xn;
       bc.set_values(x);
+      constraints = fem::InequalityConstraints();
+      if (contact) {
+        contact->set.select_candidates(xn, dt);
+        contact->set.attach(constraints);
+      }
       try {
-        rep = newton.solve(x, disc->matrix(), [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* J) {
-          disc->flow().assemble(v, F, J);
-        });
+        rep = newton.solve(
+            x, disc->matrix(),
+            [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, fem::CscMatrix* J) { disc->flow().assemble(v, F, J); },
+            contact ? &constraints : nullptr);
       } catch (const std::runtime_error& e) {  // an inverted cell during the iteration
         rep.converged = false, rep.reason = e.what();
       }
+      if (rep.converged && contact && contact->set.moved_beyond_search(x))
+        rep.converged = false, rep.reason = "contact: a leaflet point moved more than (search_distance - min_gap)/2";
       res.newton_iterations += rep.iterations;
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
@@ -217,6 +247,18 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     }
     disc->beam().accept_step(x);
     disc->flow().move_mesh(angles(x));
+    int contacts = 0;
+    double contact_force = 0, contact_gap = NAN;
+    if (contact) {
+      contact->set.accept_step(x, constraints, dt);
+      contact_gap = INFINITY;
+      for (const auto& c : contact->set.states(x, constraints)) {
+        contacts += c.force > 0, contact_force += c.force;
+        contact_gap = std::min(contact_gap, c.gap);
+      }
+      res.contact_active_steps += contacts > 0;
+      res.contact_force_max = std::max(res.contact_force_max, contact_force);
+    }
     xnn = xn, xn = x;
     dt_prev = dt, t += dt, ++res.steps;
     dt = std::min(p.dt, 2 * dt);
@@ -249,6 +291,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
         row.insert(row.end(), pr.begin(), pr.end());
         if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
       }
+      if (contact) row.insert(row.end(), {double(contacts), contact_force, contact_gap});
       history->row(row);
     }
     write_shape(res.steps, t, th);

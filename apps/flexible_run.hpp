@@ -6,17 +6,20 @@
 //
 // With an output folder it writes as it goes: history.csv (per step: Newton iterations, the
 // tip's position, the root and tip angles, the wall shear stress on each face (mean and
-// maximum), remesh flag, nodes, probe pressures), wss_profiles.csv (along both faces at
+// maximum), remesh flag, nodes, probe pressures; with contact: the number of active
+// contacts, their total force and the smallest gap), wss_profiles.csv (along both faces at
 // chosen times), shape.csv
 // (per step: every joint of the chain, hinge to tip, for leaflet-shape plots), remeshes.csv
 // and newton.csv; every `checkpoint_every` steps checkpoint.bin (with the mesh in use saved as
 // checkpoint_mesh_R.bin once per remesh), from which `restart` continues exactly.
 
 #include "fem/newton.hpp"
+#include "physics/contact_set.hpp"
 #include "physics/flexible_discretisation.hpp"
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +45,10 @@ struct FlexibleRunParameters {
   int max_step_cuts = 4;
   fem::NewtonSettings newton{1e-10, 1e-12, 15};
   std::vector<Eigen::Vector2d> pressure_points;  // history gets p at each, and p0 − p1
+  // Contact of the leaflet with the walls of `contact_group` (physics/contact_set.hpp), as
+  // inequality constraints of every Newton step; none when empty.
+  std::optional<physics::ContactSettings> contact;
+  std::string contact_group = "wall";
   // wss_profiles.csv gets the wall shear stress along both faces at the first step at or
   // after each of these times [s].
   std::vector<double> wss_profile_times;
@@ -62,6 +69,8 @@ struct FlexibleRunResult {
   // Wall shear stress per step [Pa]: the face's length-weighted mean and its maximum.
   std::vector<double> wss_ventricular_avg, wss_ventricular_max, wss_aortic_avg, wss_aortic_max;
   std::vector<int> iterations;
+  int contact_active_steps = 0;  // steps with at least one contact force > 0
+  double contact_force_max = 0;  // the largest total contact force of a step [N/m]
 };
 
 // Throws std::runtime_error naming the step and time if a step fails after all cuts, and

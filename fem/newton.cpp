@@ -80,29 +80,56 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     if (m == 0) {
       x -= d0;
     } else {
-      // Gaps the unconstrained step would leave, and W = G J⁻¹ Gᵀ.
+      // Gaps the unconstrained step would leave. Only the constraints it would violate, S,
+      // enter W = G_S J⁻¹ G_Sᵀ (one back-substitution each); a constraint the corrected step
+      // then violates joins S, and the small problem is solved again. At the end every gap
+      // of the step holds, and those outside S carry no force, so this is the complementarity
+      // problem of all m constraints, at the cost of the active ones.
       Eigen::VectorXd g_hat(m);
-      Eigen::MatrixXd C(x.size(), m), W(m, m);
-      for (int j = 0; j < m; ++j) {
-        g_hat[j] = constraints->value(j, x - d0);
-        Eigen::VectorXd gj = Eigen::VectorXd::Zero(x.size());
-        for (const auto& [c, v] : constraints->rows[j]) gj[c] = v;
-        C.col(j) = lu_.solve(gj);
-      }
-      for (int i = 0; i < m; ++i)
-        for (int j = 0; j < m; ++j) {
-          double w = 0;
-          for (const auto& [c, v] : constraints->rows[i]) w += v * C(c, j);
-          W(i, j) = w;
+      for (int j = 0; j < m; ++j) g_hat[j] = constraints->value(j, x - d0);
+      const double tol = 1e-13 * std::max(1.0, g_hat.cwiseAbs().maxCoeff());
+      std::vector<int> S;
+      for (int j = 0; j < m; ++j)
+        if (g_hat[j] < -tol) S.push_back(j);
+      auto row_dot = [&](int i, const Eigen::VectorXd& v) {
+        double w = 0;
+        for (const auto& [c, val] : constraints->rows[i]) w += val * v[c];
+        return w;
+      };
+      std::vector<Eigen::VectorXd> C;  // J⁻¹ G_jᵀ for j in S, in S's order
+      Eigen::VectorXd dx = Eigen::VectorXd::Zero(x.size()), lambda_s;
+      while (!S.empty()) {
+        for (std::size_t k = C.size(); k < S.size(); ++k) {
+          Eigen::VectorXd gj = Eigen::VectorXd::Zero(x.size());
+          for (const auto& [c, v] : constraints->rows[S[k]]) gj[c] = v;
+          C.push_back(lu_.solve(gj));
         }
-      const LcpResult lcp = solve_lcp(W, g_hat);
-      if (!lcp.solved) {
-        rep.reason = "constraint subproblem: " + lcp.message;
-        factorized_pattern_ = 0;
-        return rep;
+        const int s = static_cast<int>(S.size());
+        Eigen::MatrixXd W(s, s);
+        Eigen::VectorXd gs(s);
+        for (int i = 0; i < s; ++i) {
+          gs[i] = g_hat[S[i]];
+          for (int j = 0; j < s; ++j) W(i, j) = row_dot(S[i], C[j]);
+        }
+        const LcpResult lcp = solve_lcp(W, gs);
+        if (!lcp.solved) {
+          rep.reason = "constraint subproblem: " + lcp.message;
+          factorized_pattern_ = 0;
+          return rep;
+        }
+        lambda_s = lcp.lambda;
+        dx.setZero();
+        for (int j = 0; j < s; ++j) dx += lambda_s[j] * C[j];
+        const std::size_t before = S.size();
+        std::vector<char> in(m, 0);
+        for (int j : S) in[j] = 1;
+        for (int i = 0; i < m; ++i)
+          if (!in[i] && g_hat[i] + row_dot(i, dx) < -tol) S.push_back(i);
+        if (S.size() == before) break;
       }
-      lambda = lcp.lambda;
-      x += -d0 + C * lambda;
+      lambda.setZero();
+      for (std::size_t j = 0; j < S.size(); ++j) lambda[S[j]] = lambda_s[j];
+      x += -d0 + dx;
     }
     ++rep.iterations;
     const double f_prev = f;

@@ -20,6 +20,7 @@ add_library(valvefsi_physics
   contact_gap.cpp
   contact_surface.cpp
   contact_set.cpp
+  contact_walls.cpp
   rigid_hinge_body.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})

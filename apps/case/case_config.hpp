@@ -204,13 +204,24 @@ struct CouplingConfig {
 // (physics/beam_segment_leaflet.hpp). The [body] URDF still gives the hinge, the initial
 // angle, the length and thickness (its collision box) and the mass per metre of depth (its
 // inertial mass, spread uniformly: μ = mass / box length). The stress-free shape is straight
-// at the initial angle. Solved monolithically with the fluid's time scheme.
+// at rest_angle (default: the initial angle). Solved monolithically with the fluid's time scheme.
 struct BeamConfig {
   bool present = false;
   int segments = 10;              // N
   double bending_stiffness = 0;   // EI [N m² per metre of depth]
   double hinge_stiffness = 0;     // k_s,hinge [N m/rad per metre]
+  std::optional<double> rest_angle;  // direction of the stress-free straight chain [rad]
   bool operator==(const BeamConfig&) const = default;
+};
+
+// [contact]: the leaflet's contact with the walls (physics/contact_set.hpp), as inequality
+// constraints of every Newton step. [beam] leaflets only.
+struct ContactConfig {
+  bool present = false;
+  double min_gap = 0;              // g_min, the fluid gap kept open [m]
+  double search_distance = 2e-3;   // candidate pairs within this distance at a step's start [m]
+  double restitution = 0;          // coefficient of restitution e in [0, 1] (0: inelastic)
+  bool operator==(const ContactConfig&) const = default;
 };
 
 struct CaseConfig {
@@ -227,6 +238,7 @@ struct CaseConfig {
   MeshMotionConfig mesh_motion;
   CouplingConfig coupling;
   BeamConfig beam;
+  ContactConfig contact;
   bool operator==(const CaseConfig&) const = default;
 };
 

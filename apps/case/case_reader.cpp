@@ -363,7 +363,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   c.file = file;
   c.name = file.stem().string();
   const Scope top(name, overridden, root, "");
-  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling", "beam"});
+  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling", "beam", "contact"});
   for (auto&& [k, node] : root)  // every top-level entry is a table
     if (!node.is_table())
       top.fail(k.str(), "expected a table [" + std::string(k.str()) + "], got " +
@@ -383,6 +383,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_mesh_motion(top, c);
   read_coupling(top, c);
   read_beam(top, c);
+  read_contact(top, c);
   read_fluid(top, c.fluid);
   read_boundaries(top, c.mesh, c.boundaries);
   read_time(top, c.time);

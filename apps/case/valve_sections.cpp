@@ -207,7 +207,7 @@ void read_beam(const Scope& top, CaseConfig& c) {
   const Scope& s = *bs;
   if (!c.body.present || c.mesh.source != MeshSource::ValveChannel)
     s.fail("segments", "[beam] needs a [body] leaflet on a valve_channel mesh (its URDF gives hinge, length, mass)");
-  s.only({"segments", "bending_stiffness", "hinge_stiffness"});
+  s.only({"segments", "bending_stiffness", "hinge_stiffness", "rest_angle"});
   BeamConfig& b = c.beam;
   b.present = true;
   if (!s.integer("segments", b.segments)) s.fail("segments", "required key is missing (the number of segments N)");
@@ -218,10 +218,35 @@ void read_beam(const Scope& top, CaseConfig& c) {
   if (!s.number("hinge_stiffness", b.hinge_stiffness, "N m/rad"))
     s.fail("hinge_stiffness", "required key is missing (k_s,hinge per metre of depth, N m/rad)");
   require_positive(s, "hinge_stiffness", b.hinge_stiffness);
+  if (double a; s.number("rest_angle", a, "rad")) {
+    if (!(std::abs(a) <= 3.2)) s.fail("rest_angle", "must be an angle in radians within [-3.2, 3.2], got " + fmt(a));
+    b.rest_angle = a;
+  }
   if (c.body.integrator != BodyConfig::Integrator::TimeScheme)
     top.fail("body", "integrator: a [beam] leaflet is integrated with the fluid's time scheme (\"time_scheme\")");
   if (c.coupling.mode != CouplingConfig::Mode::Monolithic)
     top.fail("coupling", "mode: a [beam] leaflet is solved monolithically only");
+}
+
+void read_contact(const Scope& top, CaseConfig& c) {
+  auto cs = top.sub("contact");
+  if (!cs) return;
+  const Scope& s = *cs;
+  if (!c.beam.present)
+    s.fail("min_gap", "[contact] is for [beam] leaflets; a rigid leaflet stops at its URDF joint limits");
+  s.only({"min_gap", "search_distance", "restitution"});
+  ContactConfig& k = c.contact;
+  k.present = true;
+  if (!s.number("min_gap", k.min_gap, "m")) s.fail("min_gap", "required key is missing (the fluid gap kept open, m)");
+  require_positive(s, "min_gap", k.min_gap);
+  if (k.min_gap < c.mesh.valve_channel.min_gap)
+    s.fail("min_gap", "must be at least mesh.valve_channel.min_gap = " + fmt(c.mesh.valve_channel.min_gap) +
+                          " m (a remesh needs that gap), got " + fmt(k.min_gap));
+  positive(s, "search_distance", k.search_distance, "m");
+  if (k.search_distance <= 2 * k.min_gap)
+    s.fail("search_distance", "must exceed 2 min_gap = " + fmt(2 * k.min_gap) + " m, got " + fmt(k.search_distance));
+  if (s.number("restitution", k.restitution, "") && !(k.restitution >= 0 && k.restitution <= 1))
+    s.fail("restitution", "must be in [0, 1] (0: inelastic impacts), got " + fmt(k.restitution));
 }
 
 namespace {
@@ -271,6 +296,13 @@ void write_body_sections(std::ostream& o, const CaseConfig& c) {
     o << "\n[beam]\nsegments = " << c.beam.segments << "\n";
     num(o, "bending_stiffness", c.beam.bending_stiffness, "N m2");
     num(o, "hinge_stiffness", c.beam.hinge_stiffness, "N m/rad");
+    if (c.beam.rest_angle) num(o, "rest_angle", *c.beam.rest_angle, "rad");
+  }
+  if (c.contact.present) {
+    o << "\n[contact]\n";
+    num(o, "min_gap", c.contact.min_gap, "m");
+    num(o, "search_distance", c.contact.search_distance, "m");
+    num(o, "restitution", c.contact.restitution);
   }
   const auto& k = c.coupling;
   o << "\n[coupling]\nmode = " << quote(name_of(k.mode, kCouplingModes)) << "\n";

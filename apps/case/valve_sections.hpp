@@ -40,6 +40,9 @@ void read_coupling(const Scope& top, CaseConfig& c);
 // scheme's body integrator.
 void read_beam(const Scope& top, CaseConfig& c);
 
+// [contact]: only with a [beam] leaflet; read after it and after the mesh.
+void read_contact(const Scope& top, CaseConfig& c);
+
 void write_valve_channel(std::ostream& o, const ValveChannelParams& g);
 void write_body_sections(std::ostream& o, const CaseConfig& c);
 

@@ -64,6 +64,9 @@ inline constexpr BadCase kBadCases[] = {
     {"block_off_centre.toml", "key 'body.urdf'", "the block must sit on the channel's centre line"},
     {"valve_beam_zero_segments.toml", "key 'beam.segments'", "must be in [1, 200], got 0"},
     {"valve_beam_partitioned.toml", "key 'coupling'", "a [beam] leaflet is solved monolithically only"},
+    {"valve_contact_gap_below_mesh.toml", "key 'contact.min_gap'", "must be at least mesh.valve_channel.min_gap = 2e-04 m (a remesh needs that gap), got 1e-04"},
+    {"valve_contact_restitution.toml", "key 'contact.restitution'", "must be in [0, 1] (0: inelastic impacts), got 1.5"},
+    {"valve_contact_rigid.toml", "key 'contact.min_gap'", "[contact] is for [beam] leaflets"},
     {"systolic_pulse_without_period.toml", "key 'boundary.inlet.period'", "required key is missing with time_function = \"systolic_pulse\""},
 };
 
