@@ -6,6 +6,7 @@ add_library(valvefsi_mesh
   channel_cylinder.cpp
   valve_channel.cpp
   block_channel.cpp
+  bileaflet_channel.cpp
   quality.cpp
   point_locator.cpp
   measure.cpp
