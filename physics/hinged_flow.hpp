@@ -1,25 +1,29 @@
 #pragma once
-// One rigid body on a revolute hinge (or a prismatic slide, see HingeParameters::prismatic),
-// coupled monolithically to ALE Navier–Stokes.
+// Rigid bodies on revolute hinges (or prismatic slides, see HingeParameters::prismatic),
+// coupled monolithically to ALE Navier–Stokes: one body (a leaflet, a block), or several
+// that move independently (the two leaflets of a bileaflet valve).
 //
-// Unknowns: the fluid (u, p) and the hinge angle θ [rad, right-handed about +z]. The mesh
-// is not an unknown: its nodes follow θ through the linear extension d = E g(θ) of the
-// body's rigid rotation about the hinge (mesh::MeshMotion), and the mesh velocity is the
-// BDF formula of the node positions, the same formula as the fluid's time derivative.
+// Unknowns: the fluid (u, p) and one coordinate per body q_k (a hinge angle θ_k [rad,
+// right-handed about +z] or a slide position [m]), the block "hinge" of size K. The mesh is
+// not an unknown: its nodes follow the q_k through the linear extension d = E Σ_k g_k(q_k)
+// of the bodies' rigid motions (mesh::MeshMotion, linear in its boundary data), and the mesh
+// velocity is the BDF formula of the node positions, the same formula as the fluid's time
+// derivative.
 //
 // Equations:
 //  - fluid momentum and continuity at every free node (NavierStokes, on the moved mesh);
-//  - body surface: u_i = θ̇ e_z × (x_i − x_h) at every node of the body's boundary group
-//    (these rows replace the fluid momentum rows there: the velocity is slaved);
-//  - body: I θ̈ − M = 0, with the hydrodynamic moment M = Σ_i (x_i − x_h) × F_i and
-//    F_i = −R_i the fluid's unreduced momentum residual at the slaved nodes — the
-//    consistent (volume-form) reaction, no stress recovery. θ̇, θ̈ come from the body's
-//    time integrator (affine in θ).
-// Jacobian: the (u, p) columns are exact (the body row is the lever-weighted sum of the
-// fluid's Jacobian rows at the slaved nodes); the θ column — the shape derivative of the
+//  - body surface: u_i = q̇_k ∂x_i/∂q_k at every node of body k's boundary group, with
+//    ∂x_i/∂θ = e_z × (x_i − x_h) for a hinge (these rows replace the fluid momentum rows
+//    there: the velocity is slaved);
+//  - body k: I_k q̈_k + Σ_i ∂x_i/∂q_k · R_i = 0 over its surface nodes, with R_i the fluid's
+//    unreduced momentum residual there: −Σ is the hydrodynamic moment (force for a slide),
+//    the consistent (volume-form) reaction, no stress recovery. q̇, q̈ come from each body's
+//    time integrator (affine in q).
+// Jacobian: the (u, p) columns are exact (a body row is the lever-weighted sum of the
+// fluid's Jacobian rows at its slaved nodes); each q_k column — the shape derivative of the
 // whole residual through the mesh motion and mesh velocity, plus the slaving and inertia
-// terms — is a central difference of the assembled residual in θ (one column, two residual
-// assemblies and two mesh-extension solves per Newton iteration).
+// terms — is a central difference of the assembled residual in q_k (two residual
+// assemblies and two mesh-extension solves per body per Newton iteration).
 
 #include "fem/bdf.hpp"
 #include "fem/dirichlet.hpp"
@@ -53,14 +57,22 @@ struct HingeParameters {
 class HingedFlow {
  public:
   // `mesh` is the mesh `space` was built on; its nodes are overwritten with the moved
-  // positions at every assembly. `motion` extends displacements of `body_group`.
-  // Appends the "hinge" block (one unknown) to `layout`.
+  // positions at every assembly. `motion` extends displacements of every body group.
+  // Appends the "hinge" block (one unknown per body) to `layout`.
   HingedFlow(mesh::Mesh& mesh, const TaylorHoodSpace& space, NavierStokes& ns, mesh::MeshMotion& motion,
-             fem::BlockLayout& layout, HingeParameters p);
+             fem::BlockLayout& layout, std::vector<HingeParameters> bodies);
+  HingedFlow(mesh::Mesh& mesh, const TaylorHoodSpace& space, NavierStokes& ns, mesh::MeshMotion& motion,
+             fem::BlockLayout& layout, HingeParameters p)
+      : HingedFlow(mesh, space, ns, motion, layout, std::vector<HingeParameters>{std::move(p)}) {}
 
-  int angle_dof() const { return theta_; }
-  const std::vector<int>& body_nodes() const { return body_nodes_; }
-  // The system matrix with the fluid pattern, the body row and the (dense) θ column.
+  int bodies() const { return static_cast<int>(p_.size()); }
+  int angle_dof(int k = 0) const { return theta_ + k; }
+  // The surface nodes of every body, sorted (of body k with body_nodes(k)).
+  const std::vector<int>& body_nodes() const { return all_body_nodes_; }
+  const std::vector<int>& body_nodes(int k) const { return body_nodes_[k]; }
+  // The coordinates q_k in x.
+  Eigen::VectorXd coordinates(const Eigen::VectorXd& x) const { return x.segment(theta_, bodies()); }
+  // The system matrix with the fluid pattern, the body rows and the (dense) q columns.
   fem::CscMatrix make_matrix() const;
 
   // A further fluid term (e.g. an outlet's backflow stabilisation), assembled with the
@@ -68,47 +80,54 @@ class HingedFlow {
   void add_fluid_term(const fem::ResidualModel* term) { extra_.push_back(term); }
   // Conditions on the other boundaries (walls, inlet); must not include body nodes.
   void set_dirichlet(const fem::DirichletConditions* bc) { bc_ = bc; }
-  // Prepares the step n → n+1: fluid time levels (for NavierStokes), the body's
+  // Prepares the step n → n+1: fluid time levels (for NavierStokes), each body's
   // integrator (already started for this step) and the node positions at n and n−1.
+  void start_step(const TimeLevels& fluid, std::vector<const BodyTimeIntegrator*> bodies,
+                  const std::vector<Eigen::Vector2d>* x_now, const std::vector<Eigen::Vector2d>* x_before);
   void start_step(const TimeLevels& fluid, const BodyTimeIntegrator* body, const std::vector<Eigen::Vector2d>* x_now,
-                  const std::vector<Eigen::Vector2d>* x_before);
+                  const std::vector<Eigen::Vector2d>* x_before) {
+    start_step(fluid, std::vector<const BodyTimeIntegrator*>(bodies(), body), x_now, x_before);
+  }
 
-  // The assembled residual and (optionally) Jacobian at x; moves the mesh to θ = x[angle].
+  // The assembled residual and (optionally) Jacobian at x; moves the mesh to x's q.
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
-  // Moves the mesh to the angle θ and sets the mesh velocity (used by assemble).
-  void move_mesh(double theta);
-  // The body's rigid displacement at θ from the reference mesh, on the body nodes (the data
-  // of the mesh-motion extension).
-  Eigen::VectorXd body_displacement(double theta) const;
-  // Hydrodynamic moment about the hinge [N m per metre] at x (moves the mesh to x's θ); for a
-  // prismatic body the fluid force along the axis [N/m].
-  double fluid_moment(const Eigen::VectorXd& x);
+  // Moves the mesh to the coordinates q and sets the mesh velocity (used by assemble).
+  void move_mesh(const Eigen::VectorXd& q);
+  void move_mesh(double theta) { move_mesh(Eigen::VectorXd::Constant(1, theta)); }
+  // The bodies' rigid displacements at q from the reference mesh, on the body nodes (the
+  // data of the mesh-motion extension).
+  Eigen::VectorXd body_displacement(const Eigen::VectorXd& q) const;
+  Eigen::VectorXd body_displacement(double theta) const { return body_displacement(Eigen::VectorXd::Constant(1, theta)); }
+  // Hydrodynamic moment about body k's hinge [N m per metre] at x (moves the mesh to x's q);
+  // for a prismatic body the fluid force along the axis [N/m].
+  double fluid_moment(const Eigen::VectorXd& x, int k = 0);
 
-  // Partitioned coupling: the body's motion (θ, θ̇) is given. The body row becomes
-  // θ − θ_given = 0 and the θ column is not differenced, so a Newton solve with this is a
-  // fluid solve on the mesh at θ_given, with the body surface moving at θ̇_given (or at the
-  // mesh velocity, with surface_velocity_from_mesh) — the same fluid equations and the same
-  // matrix pattern as the monolithic solve.
+  // Partitioned coupling (one body only): the body's motion (θ, θ̇) is given. The body row
+  // becomes θ − θ_given = 0 and the θ column is not differenced, so a Newton solve with this
+  // is a fluid solve on the mesh at θ_given, with the body surface moving at θ̇_given (or at
+  // the mesh velocity, with surface_velocity_from_mesh) — the same fluid equations and the
+  // same matrix pattern as the monolithic solve.
   void prescribe_motion(double theta, double thetadot);
   void release_motion() { prescribed_ = false; }
 
  private:
   void residual_only(const Eigen::VectorXd& x, Eigen::VectorXd& F);
   void assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
-  // ∂x_i/∂q at a body node: e_z × (x_i − x_h) for a hinge, the axis for a slide.
-  Eigen::Vector2d direction(int node) const;
+  // ∂x_i/∂q_k at a node of body k: e_z × (x_i − x_h) for a hinge, the axis for a slide.
+  Eigen::Vector2d direction(int k, int node) const;
 
   mesh::Mesh& mesh_;
   const TaylorHoodSpace& space_;
   NavierStokes& ns_;
   mesh::MeshMotion& motion_;
-  HingeParameters p_;
+  std::vector<HingeParameters> p_;
   int theta_;
-  std::vector<int> body_nodes_;
+  std::vector<std::vector<int>> body_nodes_;
+  std::vector<int> all_body_nodes_;
   std::vector<Eigen::Vector2d> reference_;
   const fem::DirichletConditions* bc_ = nullptr;
   TimeLevels fluid_;
-  const BodyTimeIntegrator* body_ = nullptr;
+  std::vector<const BodyTimeIntegrator*> body_;
   const std::vector<Eigen::Vector2d>* x_now_ = nullptr;
   const std::vector<Eigen::Vector2d>* x_before_ = nullptr;
   Eigen::VectorXd w_;  // mesh velocity
