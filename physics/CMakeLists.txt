@@ -12,6 +12,8 @@ add_library(valvefsi_physics
   rigid_joint.cpp
   gap_coupling_model.cpp
   backflow_stabilisation.cpp
+  boundary_facets.cpp
+  boundary_pressure.cpp
   beam_segment_leaflet.cpp
   flexible_leaflet_flow.cpp
   flexible_discretisation.cpp

@@ -11,6 +11,7 @@
 // Jacobian (the kink at u·n = 0 is taken on the outflow side).
 
 #include "fem/residual_model.hpp"
+#include "physics/boundary_facets.hpp"
 #include "physics/taylor_hood_space.hpp"
 
 #include <string>
@@ -28,13 +29,9 @@ class BackflowStabilisation final : public fem::ResidualModel {
   void add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const override;
 
  private:
-  struct Facet {
-    std::array<int, 3> nodes;  // v0, v1, mid (the facet's P2 nodes)
-    int interior;              // a vertex of the adjacent cell off the facet: fixes the outward side
-  };
   const TaylorHoodSpace& space_;
   double density_, beta_;
-  std::vector<Facet> facets_;
+  std::vector<BoundaryFacet> facets_;
 };
 
 }  // namespace valvefsi::physics
