@@ -30,16 +30,21 @@ Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vec
     const double s = std::clamp((x - a).dot(c - a) / (c - a).squaredNorm(), 0.0, 1.0);
     shape = 4 * s * (1 - s);
   }
-  double f = 1.0;
-  switch (b.time_function) {
-    case cases::TimeFunction::Constant: break;
-    case cases::TimeFunction::Sine: f = std::sin(M_PI * t / b.time_scale); break;
-    case cases::TimeFunction::Ramp: f = t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0; break;
-    case cases::TimeFunction::AorticPulse: f = aortic_pulse(b, t); break;
-    case cases::TimeFunction::SystolicPulse: f = systolic_pulse(b, t); break;
-  }
-  return b.peak_velocity * shape * f * Eigen::Vector2d(b.direction[0], b.direction[1]);
+  return b.peak_velocity * shape * time_factor(b, t) * Eigen::Vector2d(b.direction[0], b.direction[1]);
 }
+
+double time_factor(const cases::BoundaryConfig& b, double t) {
+  switch (b.time_function) {
+    case cases::TimeFunction::Constant: return 1.0;
+    case cases::TimeFunction::Sine: return std::sin(M_PI * t / b.time_scale);
+    case cases::TimeFunction::Ramp: return t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0;
+    case cases::TimeFunction::AorticPulse: return aortic_pulse(b, t);
+    case cases::TimeFunction::SystolicPulse: return systolic_pulse(b, t);
+  }
+  return 1.0;
+}
+
+double boundary_pressure(const cases::BoundaryConfig& b, double t) { return b.pressure * time_factor(b, t); }
 
 void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace& space, double t,
                     fem::DirichletConditions& bc) {
@@ -48,7 +53,9 @@ void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSp
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& b : config.boundaries) {
       const bool velocity = b.type == cases::BoundaryType::Velocity;
-      if ((pass == 0) != velocity || b.type == cases::BoundaryType::DoNothing) continue;
+      if ((pass == 0) != velocity || b.type == cases::BoundaryType::DoNothing ||
+          b.type == cases::BoundaryType::Pressure)
+        continue;
       for (int node : mesh.nodes_on(mesh.tag(b.name)))
         value[node] = velocity ? inflow_velocity(b, mesh.nodes[node], t) : Eigen::Vector2d::Zero();
     }

@@ -1,5 +1,6 @@
 #pragma once
-// Dirichlet data of a flow case: the velocity each boundary prescribes at a point and time.
+// Boundary data of a flow case: the velocity each boundary prescribes at a point and time,
+// and the pressure of a "pressure" boundary.
 
 #include "apps/case/case_config.hpp"
 #include "fem/dirichlet.hpp"
@@ -15,6 +16,11 @@ double aortic_pulse(const cases::BoundaryConfig& b, double t);
 // Velocity [m/s] of a "velocity" boundary at x [m], time t [s]:
 // peak_velocity · shape(x) · f(t) · direction.
 Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t);
+
+// f(t) of the boundary's time_function (1 for "constant").
+double time_factor(const cases::BoundaryConfig& b, double t);
+// p(t) = pressure · f(t) [Pa] of a "pressure" boundary.
+double boundary_pressure(const cases::BoundaryConfig& b, double t);
 
 // Collects the velocity conditions of all boundaries at time t. A node on two boundaries
 // (a channel corner) takes the no-slip value: no-slip conditions are written last.

@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<int> free_inlet_nodes(const FlexibleRunParameters& p, physics::FlexibleDiscretisation& d) {
+  if (!p.inflow) return {};  // a pressure inlet
   return app::free_inlet_nodes(d.mesh(), p.inlet_group, d.flow().body_nodes(), p.setup.no_slip_groups);
 }
 
@@ -167,6 +168,10 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     return std::make_unique<physics::WallShearStress>(d.space(), p.setup.coupling.body_group, p.setup.fluid.viscosity);
   };
   auto shear = shear_of(*disc);
+  auto inflow_of = [&](physics::FlexibleDiscretisation& d) {
+    return std::make_unique<physics::BoundaryFlowRate>(d.space(), std::vector<std::string>{p.inlet_group});
+  };
+  auto inflow_rate = inflow_of(*disc);
   auto write_shape = [&](int step, double t, const Eigen::VectorXd& th) {
     if (!shape) return;
     std::vector<double> row = {double(step), t};
@@ -203,6 +208,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       disc = std::move(fresh), xn = xn2, xnn = xnn2;
       inlet = free_inlet_nodes(p, *disc);
       shear = shear_of(*disc);
+      inflow_rate = inflow_of(*disc);
       contact = contact_of(*disc);
       ++res.remeshes, remeshed = true;
       if (remesh_log)
@@ -219,8 +225,9 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       tl.bdf = fem::bdf_coefficients(p.scheme, dt, dt_prev);
       tl.previous = &xn, tl.before_previous = &xnn;
       bc = disc->walls();
-      const double U = p.inflow(t + dt);
+      const double U = p.inflow ? p.inflow(t + dt) : 0.0;
       for (int node : inlet) bc.add(disc->space().velocity(node, 0), U), bc.add(disc->space().velocity(node, 1), 0.0);
+      disc->set_time(t + dt);
       disc->flow().set_dirichlet(&bc);
       disc->flow().start_step(tl, &Xn, &Xnn);
       x = xn;
@@ -280,8 +287,9 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     }
     const bool last = t >= p.end - eps;
     if (history) {
+      const double inflow = p.inflow ? p.inflow(t) : -(*inflow_rate)(x) / inflow_rate->length();
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
-                                 p.inflow(t), tip[0], tip[1], th[0], th[N - 1], ls.ventricular.average,
+                                 inflow, tip[0], tip[1], th[0], th[N - 1], ls.ventricular.average,
                                  ls.ventricular.maximum, ls.aortic.average, ls.aortic.maximum, remeshed ? 1.0 : 0.0,
                                  double(disc->mesh().num_nodes())};
       if (!p.pressure_points.empty()) {

@@ -37,7 +37,9 @@ struct FlexibleStep {
 struct FlexibleRunParameters {
   physics::FlexibleSetup setup;
   std::string inlet_group = "inlet";
-  std::function<double(double t)> inflow;     // plug inflow along +x [m/s]
+  // Plug inflow along +x [m/s] at the inlet; empty when the inlet is a pressure boundary
+  // (setup.pressure_groups), and history.csv's inflow velocity is then the inlet's mean.
+  std::function<double(double t)> inflow;
   fem::BdfOrder scheme = fem::BdfOrder::Two;  // fluid and beam alike
   double dt = 1e-3, end = 0.01;               // s
   Eigen::VectorXd initial_angles;             // the leaflet at rest at t = 0

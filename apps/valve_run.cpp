@@ -25,17 +25,19 @@ const cases::BoundaryConfig& case_boundary(const CaseConfig& c, const std::strin
   throw cases::CaseError(c.file.string(), "boundary." + name, "missing");
 }
 
-// What the hinged loop supports, checked before any work: a plug inflow along +x at the
-// inlet, a natural outlet, no-slip walls.
+// What the valve loops support, checked before any work: a plug inflow along +x at the
+// inlet (or, for a [beam] leaflet, a pressure inlet), a natural outlet, no-slip walls.
 void check_valve_case(const CaseConfig& c) {
   const std::string f = c.file.string();
   const auto& in = case_boundary(c, "inlet");
-  if (in.type != cases::BoundaryType::Velocity)
-    throw cases::CaseError(f, "boundary.inlet.type", "a valve case needs a velocity inlet, \"velocity\"");
-  if (in.profile != cases::Profile::Uniform)
-    throw cases::CaseError(f, "boundary.inlet.profile", "a valve case takes a plug inflow, \"uniform\"");
-  if (in.direction != std::array<double, 2>{1.0, 0.0})
-    throw cases::CaseError(f, "boundary.inlet.direction", "a valve case's inflow is along +x, [1, 0]");
+  if (in.type != cases::BoundaryType::Pressure) {  // a pressure inlet: [beam] only (read_case checks)
+    if (in.type != cases::BoundaryType::Velocity)
+      throw cases::CaseError(f, "boundary.inlet.type", "a valve case needs a velocity (or, with [beam], pressure) inlet");
+    if (in.profile != cases::Profile::Uniform)
+      throw cases::CaseError(f, "boundary.inlet.profile", "a valve case takes a plug inflow, \"uniform\"");
+    if (in.direction != std::array<double, 2>{1.0, 0.0})
+      throw cases::CaseError(f, "boundary.inlet.direction", "a valve case's inflow is along +x, [1, 0]");
+  }
   if (case_boundary(c, "outlet").type != cases::BoundaryType::DoNothing)
     throw cases::CaseError(f, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
   if (case_boundary(c, "wall").type != cases::BoundaryType::NoSlip)

@@ -19,6 +19,10 @@ FlexibleDiscretisation::FlexibleDiscretisation(const FlexibleSetup& setup, const
                                                                 setup.fluid.density, beta));
     flow_->add_fluid_term(backflow_.back().get());
   }
+  for (const auto& pg : setup.pressure_groups) {
+    pressure_.push_back(std::make_unique<BoundaryPressure>(*space_, std::vector<std::string>{pg.first}));
+    flow_->add_fluid_term(pressure_.back().get());
+  }
   const std::set<int> body(flow_->body_nodes().begin(), flow_->body_nodes().end());
   for (const auto& g : setup.no_slip_groups)
     for (int node : mesh_->nodes_on(mesh_->tag(g)))
@@ -46,6 +50,10 @@ Eigen::VectorXd FlexibleDiscretisation::transfer_from(FlexibleDiscretisation& ol
 
 double FlexibleDiscretisation::quality_at(const Eigen::VectorXd& theta) {
   return motion_->min_quality_after(motion_->solve(flow_->body_displacement(theta)));
+}
+
+void FlexibleDiscretisation::set_time(double t) {
+  for (std::size_t k = 0; k < pressure_.size(); ++k) pressure_[k]->set_pressure(setup_.pressure_groups[k].second(t));
 }
 
 }  // namespace valvefsi::physics

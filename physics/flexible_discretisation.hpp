@@ -8,6 +8,7 @@
 
 #include "fem/dirichlet.hpp"
 #include "physics/backflow_stabilisation.hpp"
+#include "physics/boundary_pressure.hpp"
 #include "physics/flexible_leaflet_flow.hpp"
 #include "physics/solution_transfer.hpp"
 
@@ -23,7 +24,9 @@ struct FlexibleSetup {
   BeamSegmentParameters beam;
   FlexibleLeafletParameters coupling;
   std::vector<std::string> no_slip_groups;                    // fixed walls (body nodes excluded)
-  std::vector<std::pair<std::string, double>> backflow_groups;  // backflow-stabilised outlets, β
+  std::vector<std::pair<std::string, double>> backflow_groups;  // backflow-stabilised open boundaries, β
+  // Open boundaries with a prescribed pressure p(t) [Pa] (physics/boundary_pressure.hpp).
+  std::vector<std::pair<std::string, std::function<double(double)>>> pressure_groups;
 };
 
 class FlexibleDiscretisation {
@@ -48,6 +51,8 @@ class FlexibleDiscretisation {
   Eigen::VectorXd transfer_from(FlexibleDiscretisation& old, const Eigen::VectorXd& x_old, TransferReport* report = nullptr);
   // Min radius ratio of the mesh moved to θ, 0 if a cell is inverted.
   double quality_at(const Eigen::VectorXd& theta);
+  // Sets the prescribed boundary pressures to their values at time t.
+  void set_time(double t);
 
  private:
   const FlexibleSetup& setup_;
@@ -60,6 +65,7 @@ class FlexibleDiscretisation {
   std::unique_ptr<BeamSegmentLeaflet> beam_;
   std::unique_ptr<FlexibleLeafletFlow> flow_;
   std::vector<std::unique_ptr<BackflowStabilisation>> backflow_;
+  std::vector<std::unique_ptr<BoundaryPressure>> pressure_;
   fem::DirichletConditions walls_;
   fem::CscMatrix J_;
 };

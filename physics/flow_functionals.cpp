@@ -1,6 +1,7 @@
 #include "physics/flow_functionals.hpp"
 
 #include "fem/lagrange_triangle.hpp"
+#include "fem/quadrature.hpp"
 
 namespace valvefsi::physics {
 
@@ -27,6 +28,25 @@ Eigen::Vector2d velocity_at(const TaylorHoodSpace& space, const Eigen::VectorXd&
   for (int a = 0; a < 6; ++a)
     for (int i = 0; i < 2; ++i) u[i] += N[a] * x[space.velocity(nodes[a], i)];
   return u;
+}
+
+double BoundaryFlowRate::operator()(const Eigen::VectorXd& x) const {
+  const mesh::Mesh& m = space_.mesh();
+  double q = 0;
+  for (const BoundaryFacet& f : facets_)
+    for (const auto& qp : fem::line_rule(3)) {
+      const auto [N, n] = facet_point(m, f, qp.s);
+      for (int a = 0; a < 3; ++a)
+        q += qp.weight * N[a] * (x[space_.velocity(f.nodes[a], 0)] * n[0] + x[space_.velocity(f.nodes[a], 1)] * n[1]);
+    }
+  return q;
+}
+
+double BoundaryFlowRate::length() const {
+  double l = 0;
+  for (const BoundaryFacet& f : facets_)
+    for (const auto& qp : fem::line_rule(3)) l += qp.weight * facet_point(space_.mesh(), f, qp.s).n.norm();
+  return l;
 }
 
 }  // namespace valvefsi::physics

@@ -2,6 +2,7 @@
 // Quantities of interest of a Taylor–Hood flow solution.
 
 #include "mesh/point_locator.hpp"
+#include "physics/boundary_facets.hpp"
 #include "physics/taylor_hood_space.hpp"
 
 #include <Eigen/Core>
@@ -23,5 +24,19 @@ double pressure_at(const TaylorHoodSpace& space, const Eigen::VectorXd& x, const
 
 // Velocity [m/s] (P2) at a located point.
 Eigen::Vector2d velocity_at(const TaylorHoodSpace& space, const Eigen::VectorXd& x, const mesh::CellPoint& at);
+
+// Volume flow rate out of boundary groups, Q = ∫ u·n ds [m²/s per metre of depth in 2D],
+// on the current node positions (exact for P2 on straight facets: Gauss with 3 points).
+class BoundaryFlowRate {
+ public:
+  BoundaryFlowRate(const TaylorHoodSpace& space, const std::vector<std::string>& groups)
+      : space_(space), facets_(boundary_facets(space.mesh(), groups, "flow rate")) {}
+  double operator()(const Eigen::VectorXd& x) const;
+  double length() const;  // ∫ ds [m]
+
+ private:
+  const TaylorHoodSpace& space_;
+  std::vector<BoundaryFacet> facets_;
+};
 
 }  // namespace valvefsi::physics

@@ -80,7 +80,7 @@ struct FluidConfig {
   bool operator==(const FluidConfig&) const = default;
 };
 
-enum class BoundaryType { NoSlip, Velocity, DoNothing };
+enum class BoundaryType { NoSlip, Velocity, DoNothing, Pressure };
 enum class Profile { Uniform, Parabolic };           // spatial shape of a velocity inlet
 enum class TimeFunction { Constant, Sine, Ramp, AorticPulse, SystolicPulse };  // temporal modulation of a velocity inlet
 
@@ -96,6 +96,9 @@ struct BoundaryConfig {
   // peak at its middle (the shape is evaluated by projecting x onto the segment).
   std::array<double, 2> profile_from = {0.0, 0.0}; // m
   std::array<double, 2> profile_to = {0.0, 0.41};  // m
+  // Pressure boundaries only: the traction −p(t) n with p(t) = pressure × f(t), f the time
+  // function (constant, sine, ramp or systolic_pulse) [Pa].
+  double pressure = 0.0;
   TimeFunction time_function = TimeFunction::Constant;
   // Constant: f = 1. Sine: f = sin(pi t / time_scale) (Schäfer–Turek 2D-3: time_scale = 8).
   // Ramp: f = (1 - cos(pi t / time_scale)) / 2 for t < time_scale, then 1.

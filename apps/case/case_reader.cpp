@@ -180,18 +180,30 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     // Validate the spelling of keys before requiring `type`.
     b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
             "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time",
-            "systole_duration", "backflow_duration", "backflow_fraction", "backflow_stabilisation"});
+            "systole_duration", "backflow_duration", "backflow_fraction", "backflow_stabilisation", "pressure"});
     if (!b.enumeration("type", bc.type, kBoundaryTypes))
-      b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\")");
-    if (bc.type == BoundaryType::DoNothing) {
+      b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\", \"pressure\")");
+    const bool pressure = bc.type == BoundaryType::Pressure;
+    if (bc.type == BoundaryType::DoNothing || pressure) {
       if (b.number("backflow_stabilisation", bc.backflow_stabilisation, "") &&
           !(bc.backflow_stabilisation >= 0 && bc.backflow_stabilisation <= 1))
         b.fail("backflow_stabilisation", "must be in [0, 1] (1 cancels the kinetic energy backflow brings in), got " +
                                              fmt(bc.backflow_stabilisation));
     } else if (b.has("backflow_stabilisation")) {
-      b.fail("backflow_stabilisation", "only allowed on a do_nothing boundary");
+      b.fail("backflow_stabilisation", "only allowed on a do_nothing or pressure boundary");
     }
-    if (bc.type != BoundaryType::Velocity) {
+    if (pressure) {
+      const std::string why = "not used on a pressure boundary (its traction is -p(t) n)";
+      b.only({"type", "pressure", "time_function", "time_scale", "period", "systole_duration", "backflow_duration",
+              "backflow_fraction", "backflow_stabilisation"},
+             {},
+             {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
+              {"profile_to", why}, {"pulse_mean", why}, {"pulse_amplitude", why}, {"start_time", why}});
+      if (!b.number("pressure", bc.pressure, "Pa")) b.fail("pressure", "required key is missing on a pressure boundary");
+    } else if (b.has("pressure")) {
+      b.fail("pressure", "only allowed on a pressure boundary (type = \"pressure\")");
+    }
+    if (bc.type != BoundaryType::Velocity && !pressure) {
       const std::string why = "only allowed on a velocity boundary (type = \"velocity\"), this one "
                               "is " + quote(name_of(bc.type, kBoundaryTypes));
       b.only({"type", "backflow_stabilisation"}, {},
@@ -205,6 +217,9 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     b.enumeration("profile", bc.profile, kProfiles);
     b.enumeration("time_function", bc.time_function, kTimeFunctions);
     const bool pulse = bc.time_function == TimeFunction::AorticPulse;
+    if (pulse && pressure)
+      b.fail("time_function", "\"aortic_pulse\" is a velocity waveform (eq. VIII.12); a pressure takes \"constant\", "
+                              "\"sine\", \"ramp\" or \"systolic_pulse\"");
     if (pulse) {
       const std::string why = "not used with time_function = \"aortic_pulse\" (the pulse gives the velocity "
                               "itself: pulse_mean, pulse_amplitude, period, start_time)";
@@ -236,7 +251,7 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
         if (bc.systole_duration + bc.backflow_duration > bc.period)
           b.fail("backflow_duration", "systole_duration + backflow_duration must not exceed the period " + fmt(bc.period));
       }
-      if (!b.number("peak_velocity", bc.peak_velocity, "m/s"))
+      if (!pressure && !b.number("peak_velocity", bc.peak_velocity, "m/s"))
         b.fail("peak_velocity", "required key is missing on a velocity boundary");
     }
     if (b.point("direction", bc.direction, "")) {
@@ -386,6 +401,11 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_contact(top, c);
   read_fluid(top, c.fluid);
   read_boundaries(top, c.mesh, c.boundaries);
+  if (c.body.present && !c.beam.present)
+    for (const auto& b : c.boundaries)
+      if (b.type == BoundaryType::Pressure)
+        throw CaseError(name, "boundary." + b.name + ".type",
+                        "a pressure boundary is for [beam] leaflets so far; a rigid leaflet's run takes a velocity inlet");
   read_time(top, c.time);
   if (c.body.present && c.time.scheme == TimeScheme::Steady)
     throw CaseError(name, "time.scheme", "a case with a moving [body] needs \"backward_euler\" or \"bdf2\", not \"steady\"");
@@ -439,13 +459,18 @@ std::string to_toml(const CaseConfig& c) {
   for (const BoundaryConfig& b : c.boundaries) {
     o << "\n[boundary." << toml_key(b.name) << "]\n";
     o << "type = " << quote(name_of(b.type, kBoundaryTypes)) << "\n";
-    if (b.type == BoundaryType::DoNothing) num("backflow_stabilisation", b.backflow_stabilisation);
-    if (b.type != BoundaryType::Velocity) continue;
-    o << "profile = " << quote(name_of(b.profile, kProfiles)) << "\n";
-    if (b.time_function != TimeFunction::AorticPulse) num("peak_velocity", b.peak_velocity, "m/s");
-    pt("direction", b.direction);
-    pt("profile_from", b.profile_from);
-    pt("profile_to", b.profile_to);
+    const bool pressure = b.type == BoundaryType::Pressure;
+    if (b.type == BoundaryType::DoNothing || pressure) num("backflow_stabilisation", b.backflow_stabilisation);
+    if (b.type != BoundaryType::Velocity && !pressure) continue;
+    if (pressure) {
+      num("pressure", b.pressure, "Pa");
+    } else {
+      o << "profile = " << quote(name_of(b.profile, kProfiles)) << "\n";
+      if (b.time_function != TimeFunction::AorticPulse) num("peak_velocity", b.peak_velocity, "m/s");
+      pt("direction", b.direction);
+      pt("profile_from", b.profile_from);
+      pt("profile_to", b.profile_to);
+    }
     o << "time_function = " << quote(name_of(b.time_function, kTimeFunctions)) << "\n";
     if (b.time_function == TimeFunction::AorticPulse) {
       o << "# peak_velocity and time_scale are not used by the pulse\n";

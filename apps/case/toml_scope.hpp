@@ -139,7 +139,8 @@ inline constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, M
                                             {"block_channel", MeshSource::BlockChannel}});
 inline constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
                                                 {"velocity", BoundaryType::Velocity},
-                                                {"do_nothing", BoundaryType::DoNothing}});
+                                                {"do_nothing", BoundaryType::DoNothing},
+                                                {"pressure", BoundaryType::Pressure}});
 inline constexpr auto kProfiles = std::to_array<std::pair<std::string_view, Profile>>({{"uniform", Profile::Uniform},
                                       {"parabolic", Profile::Parabolic}});
 inline constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view, TimeFunction>>({{"constant", TimeFunction::Constant},

@@ -67,6 +67,9 @@ inline constexpr BadCase kBadCases[] = {
     {"valve_contact_gap_below_mesh.toml", "key 'contact.min_gap'", "must be at least mesh.valve_channel.min_gap = 2e-04 m (a remesh needs that gap), got 1e-04"},
     {"valve_contact_restitution.toml", "key 'contact.restitution'", "must be in [0, 1] (0: inelastic impacts), got 1.5"},
     {"valve_contact_rigid.toml", "key 'contact.min_gap'", "[contact] is for [beam] leaflets"},
+    {"pressure_aortic_pulse.toml", "key 'boundary.inlet.time_function'", "\"aortic_pulse\" is a velocity waveform"},
+    {"pressure_with_peak_velocity.toml", "key 'boundary.inlet.peak_velocity'", "not used on a pressure boundary"},
+    {"pressure_rigid_leaflet.toml", "key 'boundary.inlet.type'", "a pressure boundary is for [beam] leaflets so far"},
     {"systolic_pulse_without_period.toml", "key 'boundary.inlet.period'", "required key is missing with time_function = \"systolic_pulse\""},
 };
 
