@@ -5,6 +5,7 @@
 #include "apps/flexible_run.hpp"
 #include "apps/flow_fields.hpp"
 #include "apps/io/summary_json.hpp"
+#include "apps/valve_indices.hpp"
 #include "apps/valve_run.hpp"
 #include "physics/rigid_joint.hpp"
 
@@ -60,6 +61,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   p.max_step_cuts = cfg.time.max_step_cuts;
   p.newton = newton_settings(cfg);
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
   if (cfg.contact.present) {
     physics::ContactSettings cs;
     cs.min_gap = cfg.contact.min_gap, cs.search_distance = cfg.contact.search_distance;
@@ -96,6 +98,12 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   if (cfg.contact.present) {
     summary.set("contact_active_steps", r.contact_active_steps);
     summary.set("contact_force_max", r.contact_force_max);
+  }
+  if (cfg.indices.present) {
+    ValveRunSeries vs;
+    vs.time = r.time, vs.flow_in = r.flow_in, vs.pressure_drop = r.pressure_drop, vs.orifice_velocity = r.orifice_velocity;
+    for (int c : r.contacts) vs.closed.push_back(c > 0);
+    report_indices(summary, opt.out, cfg.indices, vs);
   }
   summary.set("remeshes", r.remeshes);
   summary.set("min_mesh_quality", r.min_quality);

@@ -42,7 +42,7 @@ void put(std::vector<double>& e, const Eigen::VectorXd& v) { e.insert(e.end(), v
 void put(std::vector<double>& e, const std::vector<Eigen::Vector2d>& v) {
   for (const auto& p : v) e.push_back(p[0]), e.push_back(p[1]);
 }
-constexpr int kPerStep = 8;
+constexpr int kPerStep = 12;
 
 std::vector<double> pack(const Eigen::VectorXd& reference, const physics::BeamHistory& h, const FlexibleRunResult& r,
                          std::size_t next_profile) {
@@ -53,7 +53,8 @@ std::vector<double> pack(const Eigen::VectorXd& reference, const physics::BeamHi
                      double(r.contact_active_steps), r.contact_force_max, double(r.time.size())});
   for (std::size_t k = 0; k < r.time.size(); ++k)
     e.insert(e.end(), {r.time[k], r.tip_x[k], r.tip_y[k], double(r.iterations[k]), r.wss_ventricular_avg[k],
-                       r.wss_ventricular_max[k], r.wss_aortic_avg[k], r.wss_aortic_max[k]});
+                       r.wss_ventricular_max[k], r.wss_aortic_avg[k], r.wss_aortic_max[k], r.flow_in[k],
+                       r.pressure_drop[k], r.orifice_velocity[k], double(r.contacts[k])});
   return e;
 }
 
@@ -88,6 +89,8 @@ void unpack(const std::vector<double>& e, int N, Eigen::VectorXd& reference, phy
     r.time.push_back(v[0]), r.tip_x.push_back(v[1]), r.tip_y.push_back(v[2]), r.iterations.push_back(int(v[3]));
     r.wss_ventricular_avg.push_back(v[4]), r.wss_ventricular_max.push_back(v[5]);
     r.wss_aortic_avg.push_back(v[6]), r.wss_aortic_max.push_back(v[7]);
+    r.flow_in.push_back(v[8]), r.pressure_drop.push_back(v[9]), r.orifice_velocity.push_back(v[10]);
+    r.contacts.push_back(int(v[11]));
   }
 }
 }  // namespace
@@ -286,19 +289,23 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       while (next_profile < p.wss_profile_times.size() && t >= p.wss_profile_times[next_profile] - eps) ++next_profile;
     }
     const bool last = t >= p.end - eps;
+    // The series of the indices, and the probes.
+    const mesh::PointLocator locator(disc->mesh());
+    std::vector<double> pr;
+    for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
+    const double q_in = -(*inflow_rate)(x);
+    res.flow_in.push_back(q_in);
+    res.pressure_drop.push_back(pr.size() >= 2 ? pr[0] - pr[1] : NAN);
+    res.orifice_velocity.push_back(physics::velocity_at(disc->space(), x, locator.nearest(p.orifice_point))[0]);
+    res.contacts.push_back(contacts);
     if (history) {
-      const double inflow = p.inflow ? p.inflow(t) : -(*inflow_rate)(x) / inflow_rate->length();
+      const double inflow = p.inflow ? p.inflow(t) : q_in / inflow_rate->length();
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
                                  inflow, tip[0], tip[1], th[0], th[N - 1], ls.ventricular.average,
                                  ls.ventricular.maximum, ls.aortic.average, ls.aortic.maximum, remeshed ? 1.0 : 0.0,
                                  double(disc->mesh().num_nodes())};
-      if (!p.pressure_points.empty()) {
-        const mesh::PointLocator locator(disc->mesh());
-        std::vector<double> pr;
-        for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
-        row.insert(row.end(), pr.begin(), pr.end());
-        if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
-      }
+      row.insert(row.end(), pr.begin(), pr.end());
+      if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
       if (contact) row.insert(row.end(), {double(contacts), contact_force, contact_gap});
       history->row(row);
     }

@@ -51,6 +51,9 @@ struct FlexibleRunParameters {
   // inequality constraints of every Newton step; none when empty.
   std::optional<physics::ContactSettings> contact;
   std::string contact_group = "wall";
+  // The result's flow_in, pressure_drop and orifice_velocity series (for the haemodynamic
+  // indices): the velocity's x component is taken here [m].
+  Eigen::Vector2d orifice_point = Eigen::Vector2d::Zero();
   // wss_profiles.csv gets the wall shear stress along both faces at the first step at or
   // after each of these times [s].
   std::vector<double> wss_profile_times;
@@ -71,6 +74,11 @@ struct FlexibleRunResult {
   // Wall shear stress per step [Pa]: the face's length-weighted mean and its maximum.
   std::vector<double> wss_ventricular_avg, wss_ventricular_max, wss_aortic_avg, wss_aortic_max;
   std::vector<int> iterations;
+  // Per step, for the haemodynamic indices: the flow into the inlet [m²/s per metre], p0 − p1
+  // of the first two pressure points [Pa] (NaN without), u_x at orifice_point [m/s], and the
+  // number of active contacts.
+  std::vector<double> flow_in, pressure_drop, orifice_velocity;
+  std::vector<int> contacts;
   int contact_active_steps = 0;  // steps with at least one contact force > 0
   double contact_force_max = 0;  // the largest total contact force of a step [N/m]
 };

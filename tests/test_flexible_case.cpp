@@ -81,3 +81,27 @@ TEST(FlexibleCase, RigidLeafletRunWritesWallShearStressToo) {
   ASSERT_GT(p.rows.size(), 20u);
   for (const auto& row : p.rows) EXPECT_EQ(row[0], 1);  // written once, at the first step after 2 ms
 }
+
+TEST(FlexibleCase, ClosureCaseDrivesTheFlowByPressureAndReportsContactAndIndices) {
+  // flexible_leaflet_closure: a pressure inlet, [contact] against the walls and [indices];
+  // 6 steps on a coarse mesh, where the pressure has started the flow through the valve.
+  const fs::path out = scratch();
+  const Result r = run_case(kCasesDir / "flexible_leaflet_closure.toml", out, {"mesh.size_scale=2", "time.end=0.006"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Summary s(out);
+  EXPECT_EQ(s.string("status"), "completed");
+  EXPECT_EQ(s.number("contact_active_steps"), 0);  // the valve opens from its 0.26 mm gap
+  EXPECT_EQ(s.number("indices_depth_m"), 0.02);
+  // Forward flow from the first step: a positive stroke volume, and EOA = SV / VTI > 0.
+  EXPECT_GT(s.number("stroke_volume_ml"), 0);
+  EXPECT_GT(s.number("eoa_continuity_cm2"), 0);
+  EXPECT_TRUE(std::isfinite(s.number("dp_max_mmHg")));
+  EXPECT_EQ(s.number("closure_time_s"), -1);  // still open
+  const History h = read_history(out);
+  ASSERT_EQ(h.rows.size(), 6u);
+  const int u = h.column("inflow_velocity [m/s]"), gap = h.column("contact_gap_min [m]");
+  EXPECT_GT(h.rows.back()[u], h.rows.front()[u]);  // the pressure accelerates the flow
+  EXPECT_GT(h.rows.back()[u], 0);
+  for (const auto& row : h.rows) EXPECT_GT(row[gap], -1e-9);  // never closer than min_gap
+  EXPECT_TRUE(fs::exists(out / "indices.md"));
+}

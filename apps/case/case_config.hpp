@@ -227,6 +227,19 @@ struct ContactConfig {
   bool operator==(const ContactConfig&) const = default;
 };
 
+// [indices]: the clinical haemodynamic indices of a valve case over its last cycle
+// (physics/haemodynamic_indices.hpp): Δp between forces.pressure_points[0] and [1], the flow
+// through the inlet, the velocity at orifice_point. A 2D model is per metre of depth: `depth`
+// turns flows into volumes and lengths into areas.
+struct IndicesConfig {
+  bool present = false;
+  double depth = 0;                              // [m]
+  std::array<double, 2> orifice_point = {0, 0};  // where the Doppler velocity is taken [m]
+  double geometric_orifice = 0;                  // GOA per metre of depth [m]; 0: no performance index
+  double period = 0;                             // the cycle [s]; 0: the inlet's period
+  bool operator==(const IndicesConfig&) const = default;
+};
+
 struct CaseConfig {
   std::filesystem::path file;        // the case file as given
   std::string name;                  // [case] name; default: the file's stem
@@ -242,6 +255,7 @@ struct CaseConfig {
   CouplingConfig coupling;
   BeamConfig beam;
   ContactConfig contact;
+  IndicesConfig indices;
   bool operator==(const CaseConfig&) const = default;
 };
 

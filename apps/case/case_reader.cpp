@@ -333,6 +333,32 @@ void read_forces(const Scope& top, const CaseConfig& c, ForcesConfig& f) {
   }
 }
 
+void read_indices(const Scope& top, CaseConfig& c) {
+  auto is = top.sub("indices");
+  if (!is) return;
+  const Scope& s = *is;
+  s.only({"depth", "orifice_point", "geometric_orifice", "period"});
+  if (!c.beam.present)
+    s.fail("depth", "[indices] are computed by the [beam] leaflet run so far");
+  IndicesConfig& k = c.indices;
+  k.present = true;
+  if (!s.number("depth", k.depth, "m")) s.fail("depth", "required key is missing (the 2D model's depth, m)");
+  require_positive(s, "depth", k.depth);
+  if (!s.point("orifice_point", k.orifice_point, "m"))
+    s.fail("orifice_point", "required key is missing (where the Doppler velocity is taken, [x, y] m)");
+  if (s.number("geometric_orifice", k.geometric_orifice, "m")) require_positive(s, "geometric_orifice", k.geometric_orifice);
+  if (s.number("period", k.period, "s")) require_positive(s, "period", k.period);
+  if (c.forces.pressure_points.size() < 2)
+    s.fail("depth", "[indices] need two forces.pressure_points, upstream then downstream (their difference is the "
+                    "valve's pressure drop)");
+  const auto in = std::find_if(c.boundaries.begin(), c.boundaries.end(), [](const auto& b) { return b.name == "inlet"; });
+  const bool periodic = in != c.boundaries.end() && (in->time_function == TimeFunction::AorticPulse ||
+                                                     in->time_function == TimeFunction::SystolicPulse);
+  if (k.period == 0 && !periodic)
+    s.fail("period", "required key is missing: the inlet's time function has no period");
+  if (k.period == 0) k.period = in->period;
+}
+
 void read_output(const Scope& top, OutputConfig& o) {
   auto os = top.sub("output");
   if (!os) return;
@@ -378,7 +404,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   c.file = file;
   c.name = file.stem().string();
   const Scope top(name, overridden, root, "");
-  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling", "beam", "contact"});
+  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling", "beam", "contact", "indices"});
   for (auto&& [k, node] : root)  // every top-level entry is a table
     if (!node.is_table())
       top.fail(k.str(), "expected a table [" + std::string(k.str()) + "], got " +
@@ -415,6 +441,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
                     "\"backward_euler\"");
   read_newton(top, c.newton);
   read_forces(top, c, c.forces);
+  read_indices(top, c);
   read_output(top, c.output);
   return c;
 }
@@ -519,6 +546,13 @@ std::string to_toml(const CaseConfig& c) {
     o << "]\n";
   }
   write_body_sections(o, c);
+  if (c.indices.present) {
+    const auto& k = c.indices;
+    o << "\n[indices]\ndepth = " << toml_float(k.depth) << "  # m\n";
+    o << "orifice_point = [" << toml_float(k.orifice_point[0]) << ", " << toml_float(k.orifice_point[1]) << "]\n";
+    if (k.geometric_orifice > 0) o << "geometric_orifice = " << toml_float(k.geometric_orifice) << "  # m\n";
+    o << "period = " << toml_float(k.period) << "  # s\n";
+  }
   return o.str();
 }
 

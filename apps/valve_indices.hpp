@@ -1,0 +1,28 @@
+#pragma once
+// The haemodynamic indices of a valve run ([indices], physics/haemodynamic_indices.hpp) over
+// its last full cycle, into summary.json and a readable indices.md.
+
+#include "apps/case/case_config.hpp"
+#include "apps/io/summary_json.hpp"
+
+#include <filesystem>
+#include <vector>
+
+namespace valvefsi::app {
+
+// Per accepted step of a run.
+struct ValveRunSeries {
+  std::vector<double> time, flow_in, pressure_drop, orifice_velocity;
+  std::vector<bool> closed;  // the valve is shut (a contact or the closed stop is active)
+};
+
+// The cycle is [t_end − period, t_end] (the whole run when shorter; summary key
+// indices_window_s says which). Closure: the first closed step after the forward flow ends.
+// Writes the summary keys eoa_continuity_cm2, eoa_gorlin_cm2, dp_mean_forward_mmHg,
+// dp_max_mmHg, doppler_max_mmHg, doppler_mean_forward_mmHg, vti_cm, stroke_volume_ml,
+// closing_volume_ml, leakage_volume_ml, regurgitation_percent, performance_index (with a
+// geometric orifice), closure_time_s, indices_depth_m, indices_window_s; and OUT/indices.md.
+void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, const cases::IndicesConfig& cfg,
+                    const ValveRunSeries& s);
+
+}  // namespace valvefsi::app
