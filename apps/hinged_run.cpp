@@ -107,7 +107,7 @@ PartitionedStep solve_partitioned_step(const HingedRunParameters& p, const physi
     if (!last.converged) throw std::runtime_error("the fluid solve did not converge: " + last.reason);
     return disc.hinged().fluid_moment(x);
   };
-  out.report = fem::solve_partitioned(p.coupling, p.setup.hinge.inertia, predictor, force, lo, hi);
+  out.report = fem::solve_partitioned(p.coupling, p.setup.hinge().inertia, predictor, force, lo, hi);
   disc.hinged().release_motion();
   rep = last;
   rep.iterations = total;
@@ -162,7 +162,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     xnn = xn;
   }
   const bool partitioned = p.coupling.mode != fem::CouplingMode::Monolithic;
-  const bool prismatic = p.setup.hinge.prismatic;
+  const bool prismatic = p.setup.hinge().prismatic;
   const double display = prismatic ? 1000.0 : 180 / M_PI;  // the second position column: mm or deg
   auto body = p.body_family ? physics::BodyTimeIntegrator::newmark(*p.body_family, partitioned)
                             : physics::BodyTimeIntegrator::bdf(p.scheme);
@@ -218,7 +218,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
   // Wall shear stress on the leaflet's faces: its edge/cell lookup is built once per mesh.
   auto shear_of = [&p](physics::HingedDiscretisation& d) {
     return p.leaflet_length > 0
-               ? std::make_unique<physics::WallShearStress>(d.space(), p.setup.hinge.body_group, p.setup.fluid.viscosity)
+               ? std::make_unique<physics::WallShearStress>(d.space(), p.setup.hinge().body_group, p.setup.fluid.viscosity)
                : nullptr;
   };
   auto wss = shear_of(*disc);
@@ -333,7 +333,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     const auto pressures = probe_pressures(*disc, x, p.pressure_points);
     physics::LeafletShear shear;
     if (wss) {
-      const Eigen::Vector2d H = p.setup.hinge.hinge;
+      const Eigen::Vector2d H = p.setup.hinge().hinge;
       const Eigen::Vector2d tip = H + p.leaflet_length * Eigen::Vector2d(std::sin(st.now.q), -std::cos(st.now.q));
       const auto samples = wss->samples(x, physics::segment_chain_faces({H, tip}, p.leaflet_thickness));
       shear = physics::WallShearStress::summarise(samples);

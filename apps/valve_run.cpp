@@ -129,20 +129,21 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   // Every mesh (first and remeshed) goes through the case-mesh checks (groups, orientation).
   if (block) {
     const mesh::BlockChannelGeometry geometry = scaled_block_channel(cfg.mesh);
-    p.setup.mesh_at = [geometry, joint, &cfg](double s) {
+    p.setup.mesh_at = [geometry, joint, &cfg](const Eigen::VectorXd& q) {
+      const double s = q[0];
       cases::CaseConfig at = cfg;
       at.mesh.block_channel = geometry;
       at.mesh.block_channel.block_x = joint.origin[0] + s * joint.axis[0];
       at.mesh.size_scale = 1.0;  // already scaled
       return build_case_mesh(at);
     };
-    p.setup.hinge.prismatic = true;
-    p.setup.hinge.axis = joint.axis;
+    p.setup.hinge().prismatic = true;
+    p.setup.hinge().axis = joint.axis;
   } else {
     const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
-    p.setup.mesh_at = [geometry, &cfg](double theta) {
+    p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {
       mesh::ValveChannelGeometry g = geometry;
-      g.theta = theta;
+      g.theta = q[0];
       cases::CaseConfig at = cfg;
       at.mesh.valve_channel = g;
       at.mesh.size_scale = 1.0;  // already scaled
@@ -151,13 +152,13 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   }
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
   p.setup.motion = motion_options(cfg);
-  p.setup.hinge.hinge = joint.origin;
-  p.setup.hinge.inertia = block ? joint.mass : joint.inertia;
+  p.setup.hinge().hinge = joint.origin;
+  p.setup.hinge().inertia = block ? joint.mass : joint.inertia;
   if (!block) {
     p.leaflet_length = cfg.mesh.valve_channel.leaflet_length, p.leaflet_thickness = cfg.mesh.valve_channel.leaflet_thickness;
     p.wss_profile_times = cfg.output.wss_profile_times;
   }
-  p.setup.hinge.body_group = cfg.body.surface;
+  p.setup.hinge().body_group = cfg.body.surface;
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
     p.setup.backflow_groups = {{"outlet", beta}};
@@ -165,7 +166,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   if (cfg.body.integrator == cases::BodyConfig::Integrator::Family) {
     p.body_family = physics::NewmarkFamily{cfg.body.alpha, cfg.body.beta, cfg.body.gamma};
-    p.setup.hinge.surface_velocity_from_mesh = true;  // the fluid sees (xⁿ⁺¹ − xⁿ)/Δt, as in the thesis
+    p.setup.hinge().surface_velocity_from_mesh = true;  // the fluid sees (xⁿ⁺¹ − xⁿ)/Δt, as in the thesis
   }
   {
     const auto& k = cfg.coupling;

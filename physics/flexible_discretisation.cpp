@@ -32,17 +32,17 @@ FlexibleDiscretisation::FlexibleDiscretisation(const FlexibleSetup& setup, const
 
 std::vector<Eigen::Vector2d> FlexibleDiscretisation::positions_at(const Eigen::VectorXd& theta,
                                                                   const Eigen::VectorXd& theta_current) {
-  flow_->move_mesh(theta);
+  flow_->place_mesh(theta);
   std::vector<Eigen::Vector2d> x = mesh_->nodes;
-  flow_->move_mesh(theta_current);
+  flow_->place_mesh(theta_current);
   return x;
 }
 
 Eigen::VectorXd FlexibleDiscretisation::transfer_from(FlexibleDiscretisation& old, const Eigen::VectorXd& x_old,
                                                       TransferReport* report) {
   const Eigen::VectorXd theta = old.beam().angles(x_old);
-  old.flow().move_mesh(theta);
-  flow_->move_mesh(theta);
+  old.flow().place_mesh(theta);
+  flow_->place_mesh(theta);
   Eigen::VectorXd x = transfer_velocity(old.space(), x_old, *space_, size(), report);
   x.segment(beam_->offset(), beam_->segments()) = theta;
   return x;

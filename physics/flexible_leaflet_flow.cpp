@@ -71,9 +71,13 @@ Eigen::VectorXd FlexibleLeafletFlow::body_displacement(const Eigen::VectorXd& th
   return g;
 }
 
-void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
+void FlexibleLeafletFlow::place_mesh(const Eigen::VectorXd& theta) {
   const Eigen::VectorXd d = motion_.solve(body_displacement(theta));
   for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
+}
+
+void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
+  place_mesh(theta);
   bdf_mesh_velocity(fluid_, mesh_.nodes, x_now_, x_before_, w_);
   ns_.set_mesh_velocity(&w_);
 }

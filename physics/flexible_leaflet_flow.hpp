@@ -62,6 +62,8 @@ class FlexibleLeafletFlow {
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
   // Moves the mesh to the angles θ and sets the mesh velocity.
   void move_mesh(const Eigen::VectorXd& theta);
+  // Moves the nodes only, between steps (no mesh velocity: start_step's levels may be gone).
+  void place_mesh(const Eigen::VectorXd& theta);
   // Positions of the body nodes at the angles θ.
   Eigen::Vector2d surface_point(int k, const Eigen::VectorXd& theta) const;
 

@@ -1,20 +1,23 @@
 #include "physics/hinged_discretisation.hpp"
 
 #include <set>
+#include <stdexcept>
 
 namespace valvefsi::physics {
 
-HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, double theta)
-    : HingedDiscretisation(setup, theta, setup.mesh_at(theta)) {}
+HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, const Eigen::VectorXd& q)
+    : HingedDiscretisation(setup, q, setup.mesh_at(q)) {}
 
-HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, double theta, mesh::Mesh mesh)
-    : setup_(setup), theta_ref_(theta), mesh_(std::make_unique<mesh::Mesh>(std::move(mesh))) {
+HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, const Eigen::VectorXd& q, mesh::Mesh mesh)
+    : setup_(setup), q_ref_(q), mesh_(std::make_unique<mesh::Mesh>(std::move(mesh))) {
+  if (q.size() != int(setup.bodies.size())) throw std::invalid_argument("HingedDiscretisation: one coordinate per body");
   space_ = std::make_unique<TaylorHoodSpace>(*mesh_, layout_);
   ns_ = std::make_unique<NavierStokes>(*space_, setup.fluid);
-  motion_ = std::make_unique<mesh::MeshMotion>(*mesh_, std::vector<std::string>{setup.hinge.body_group}, setup.motion);
-  HingeParameters p = setup.hinge;
-  p.reference_angle = theta;
-  hinged_ = std::make_unique<HingedFlow>(*mesh_, *space_, *ns_, *motion_, layout_, p);
+  std::vector<std::string> groups;
+  std::vector<HingeParameters> bodies = setup.bodies;
+  for (std::size_t k = 0; k < bodies.size(); ++k) groups.push_back(bodies[k].body_group), bodies[k].reference_angle = q[k];
+  motion_ = std::make_unique<mesh::MeshMotion>(*mesh_, groups, setup.motion);
+  hinged_ = std::make_unique<HingedFlow>(*mesh_, *space_, *ns_, *motion_, layout_, bodies);
   for (const auto& [group, beta] : setup.backflow_groups) {
     backflow_.push_back(std::make_unique<BackflowStabilisation>(*space_, std::vector<std::string>{group},
                                                                 setup.fluid.density, beta));
@@ -27,24 +30,25 @@ HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, double thet
   J_ = hinged_->make_matrix();
 }
 
-std::vector<Eigen::Vector2d> HingedDiscretisation::positions_at(double theta, double theta_current) {
-  hinged_->move_mesh(theta);
+std::vector<Eigen::Vector2d> HingedDiscretisation::positions_at(const Eigen::VectorXd& q,
+                                                                 const Eigen::VectorXd& q_current) {
+  hinged_->place_mesh(q);
   std::vector<Eigen::Vector2d> x = mesh_->nodes;
-  hinged_->move_mesh(theta_current);
+  hinged_->place_mesh(q_current);
   return x;
 }
 
 Eigen::VectorXd HingedDiscretisation::transfer_from(HingedDiscretisation& old, const Eigen::VectorXd& x_old,
-                                                    double theta_old, TransferReport* report) {
-  old.hinged().move_mesh(theta_old);
-  hinged_->move_mesh(theta_old);
+                                                    const Eigen::VectorXd& q_old, TransferReport* report) {
+  old.hinged().place_mesh(q_old);
+  hinged_->place_mesh(q_old);
   Eigen::VectorXd x = transfer_velocity(old.space(), x_old, *space_, size(), report);
-  x[hinged_->angle_dof()] = x_old[old.hinged().angle_dof()];
+  for (int k = 0; k < hinged_->bodies(); ++k) x[hinged_->angle_dof(k)] = x_old[old.hinged().angle_dof(k)];
   return x;
 }
 
-double HingedDiscretisation::quality_at(double theta) {
-  return motion_->min_quality_after(motion_->solve(hinged_->body_displacement(theta)));
+double HingedDiscretisation::quality_at(const Eigen::VectorXd& q) {
+  return motion_->min_quality_after(motion_->solve(hinged_->body_displacement(q)));
 }
 
 }  // namespace valvefsi::physics

@@ -1,10 +1,11 @@
 #pragma once
 // Everything that lives on one mesh of a hinged-body flow — the mesh, its Taylor–Hood
-// space, the Navier–Stokes model, the mesh motion and the hinge coupling — as one object,
-// so a remesh replaces it whole. The mesh is a function of the hinge angle alone: a
-// remesh at θ builds a new reference mesh at θ (Gmsh, through `mesh_at`), and the node
-// positions of earlier time levels on the new mesh are its motion to the earlier angles,
-// which keeps the BDF mesh velocity consistent across the remesh.
+// space, the Navier–Stokes model, the mesh motion and the coupling of the body (or bodies:
+// the two leaflets of a bileaflet valve) — as one object, so a remesh replaces it whole. The
+// mesh is a function of the bodies' coordinates q alone: a remesh at q builds a new
+// reference mesh at q (Gmsh, through `mesh_at`), and the node positions of earlier time
+// levels on the new mesh are its motion to the earlier coordinates, which keeps the BDF mesh
+// velocity consistent across the remesh. The double overloads are the one-body case.
 
 #include "fem/dirichlet.hpp"
 #include "physics/backflow_stabilisation.hpp"
@@ -17,10 +18,12 @@
 namespace valvefsi::physics {
 
 struct HingedSetup {
-  std::function<mesh::Mesh(double theta)> mesh_at;  // a fresh mesh with the body at θ
+  std::function<mesh::Mesh(const Eigen::VectorXd& q)> mesh_at;  // a fresh mesh with the bodies at q
   FluidProperties fluid;
   mesh::MeshMotionOptions motion;
-  HingeParameters hinge;                           // reference_angle is set per mesh
+  std::vector<HingeParameters> bodies = {HingeParameters{}};  // reference_angle is set per mesh
+  HingeParameters& hinge() { return bodies.at(0); }  // the one body of a one-body flow
+  const HingeParameters& hinge() const { return bodies.at(0); }
   std::vector<std::string> no_slip_groups;         // fixed walls (body nodes excluded)
   // Open boundaries with a backflow-stabilised (directional do-nothing) condition, and β.
   std::vector<std::pair<std::string, double>> backflow_groups;
@@ -28,9 +31,12 @@ struct HingedSetup {
 
 class HingedDiscretisation {
  public:
-  HingedDiscretisation(const HingedSetup& setup, double theta);
-  // On a given mesh whose body is at θ (a restart's saved mesh).
-  HingedDiscretisation(const HingedSetup& setup, double theta, mesh::Mesh mesh);
+  HingedDiscretisation(const HingedSetup& setup, const Eigen::VectorXd& q);
+  // On a given mesh whose bodies are at q (a restart's saved mesh).
+  HingedDiscretisation(const HingedSetup& setup, const Eigen::VectorXd& q, mesh::Mesh mesh);
+  HingedDiscretisation(const HingedSetup& setup, double theta) : HingedDiscretisation(setup, one(theta)) {}
+  HingedDiscretisation(const HingedSetup& setup, double theta, mesh::Mesh mesh)
+      : HingedDiscretisation(setup, one(theta), std::move(mesh)) {}
 
   mesh::Mesh& mesh() { return *mesh_; }
   const TaylorHoodSpace& space() const { return *space_; }
@@ -40,20 +46,30 @@ class HingedDiscretisation {
   fem::CscMatrix& matrix() { return J_; }
   fem::DirichletConditions& walls() { return walls_; }
   int size() const { return layout_.total(); }
-  double reference_angle() const { return theta_ref_; }
+  const Eigen::VectorXd& reference() const { return q_ref_; }
+  double reference_angle() const { return q_ref_[0]; }
 
-  // Node positions of this mesh moved to angle θ (restores the mesh to θ_current after).
-  std::vector<Eigen::Vector2d> positions_at(double theta, double theta_current);
-  // The state x of another discretisation carried over: velocity by P2 interpolation, θ
-  // copied, pressure zero (the next solve recomputes it).
-  Eigen::VectorXd transfer_from(HingedDiscretisation& old, const Eigen::VectorXd& x_old, double theta_old,
+  // Node positions of this mesh moved to q (restores the mesh to q_current after).
+  std::vector<Eigen::Vector2d> positions_at(const Eigen::VectorXd& q, const Eigen::VectorXd& q_current);
+  std::vector<Eigen::Vector2d> positions_at(double theta, double theta_current) {
+    return positions_at(one(theta), one(theta_current));
+  }
+  // The state x of another discretisation carried over: velocity by P2 interpolation, the
+  // coordinates copied, pressure zero (the next solve recomputes it).
+  Eigen::VectorXd transfer_from(HingedDiscretisation& old, const Eigen::VectorXd& x_old, const Eigen::VectorXd& q_old,
                                 TransferReport* report = nullptr);
-  // Min radius ratio of the mesh at θ, 0 if a cell is inverted.
-  double quality_at(double theta);
+  Eigen::VectorXd transfer_from(HingedDiscretisation& old, const Eigen::VectorXd& x_old, double theta_old,
+                                TransferReport* report = nullptr) {
+    return transfer_from(old, x_old, one(theta_old), report);
+  }
+  // Min radius ratio of the mesh at q, 0 if a cell is inverted.
+  double quality_at(const Eigen::VectorXd& q);
+  double quality_at(double theta) { return quality_at(one(theta)); }
 
  private:
+  static Eigen::VectorXd one(double theta) { return Eigen::VectorXd::Constant(1, theta); }
   const HingedSetup& setup_;
-  double theta_ref_;
+  Eigen::VectorXd q_ref_;
   std::unique_ptr<mesh::Mesh> mesh_;
   fem::BlockLayout layout_;
   std::unique_ptr<TaylorHoodSpace> space_;

@@ -70,9 +70,13 @@ Eigen::VectorXd HingedFlow::body_displacement(const Eigen::VectorXd& q) const {
   return g;
 }
 
-void HingedFlow::move_mesh(const Eigen::VectorXd& q) {
+void HingedFlow::place_mesh(const Eigen::VectorXd& q) {
   const Eigen::VectorXd d = motion_.solve(body_displacement(q));
   for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
+}
+
+void HingedFlow::move_mesh(const Eigen::VectorXd& q) {
+  place_mesh(q);
   bdf_mesh_velocity(fluid_, mesh_.nodes, x_now_, x_before_, w_);
   ns_.set_mesh_velocity(&w_);
 }

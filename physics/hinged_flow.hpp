@@ -91,8 +91,11 @@ class HingedFlow {
 
   // The assembled residual and (optionally) Jacobian at x; moves the mesh to x's q.
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
-  // Moves the mesh to the coordinates q and sets the mesh velocity (used by assemble).
+  // Moves the mesh to the coordinates q and sets the mesh velocity (used by assemble); the
+  // node positions of start_step's levels must still exist.
   void move_mesh(const Eigen::VectorXd& q);
+  // Moves the nodes only, between steps (no mesh velocity: the levels may be gone).
+  void place_mesh(const Eigen::VectorXd& q);
   void move_mesh(double theta) { move_mesh(Eigen::VectorXd::Constant(1, theta)); }
   // The bodies' rigid displacements at q from the reference mesh, on the body nodes (the
   // data of the mesh-motion extension).

@@ -320,16 +320,16 @@ TEST(HingedFlow, FullSwingWithRemeshingKeepsTheKinematicsExact) {
   g.leaflet_length = 0.02;
   g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
   physics::HingedSetup setup;
-  setup.mesh_at = [g](double theta) {
+  setup.mesh_at = [g](const Eigen::VectorXd& q) {
     mesh::ValveChannelGeometry gg = g;
-    gg.theta = theta;
+    gg.theta = q[0];
     return mesh::mesh_valve_channel(gg);
   };
   setup.fluid = {1090.0, 0.1};  // viscous, as in the small swing above
   setup.motion.model = mesh::MotionModel::kElasticity;
-  setup.hinge.hinge = mesh::valve_channel_points(g).hinge;
-  setup.hinge.inertia = 3.9e-6;
-  setup.hinge.body_group = "leaflet";
+  setup.hinge().hinge = mesh::valve_channel_points(g).hinge;
+  setup.hinge().inertia = 3.9e-6;
+  setup.hinge().body_group = "leaflet";
   setup.no_slip_groups = {"wall"};
   const double A = 0.6, omega = 2 * M_PI / 0.5, T = 0.5;
   const int steps = 100;
@@ -382,10 +382,10 @@ TEST(HingedFlow, FullSwingWithRemeshingKeepsTheKinematicsExact) {
     const double qdot = body.velocity(x[th]);
     const auto& ref = disc->motion().reference().nodes;
     for (int node : disc->hinged().body_nodes()) {
-      const Vector2d r0 = ref[node] - setup.hinge.hinge;
-      const Vector2d exact = setup.hinge.hinge + Vector2d(c * r0[0] - s * r0[1], s * r0[0] + c * r0[1]);
+      const Vector2d r0 = ref[node] - setup.hinge().hinge;
+      const Vector2d exact = setup.hinge().hinge + Vector2d(c * r0[0] - s * r0[1], s * r0[0] + c * r0[1]);
       position_error = std::max(position_error, (disc->mesh().nodes[node] - exact).norm());
-      const Vector2d lever = disc->mesh().nodes[node] - setup.hinge.hinge;
+      const Vector2d lever = disc->mesh().nodes[node] - setup.hinge().hinge;
       const Vector2d u(x[disc->space().velocity(node, 0)], x[disc->space().velocity(node, 1)]);
       slaving_error = std::max(slaving_error, (u - qdot * Vector2d(-lever[1], lever[0])).norm());
     }

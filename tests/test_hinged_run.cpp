@@ -18,18 +18,18 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
   g.leaflet_length = 0.02;
   g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
   app::HingedRunParameters p;
-  p.setup.mesh_at = [g](double theta) {
+  p.setup.mesh_at = [g](const Eigen::VectorXd& q) {
     mesh::ValveChannelGeometry gg = g;
-    gg.theta = theta;
+    gg.theta = q[0];
     return mesh::mesh_valve_channel(gg);
   };
   // A viscous fluid and a light leaflet keep this short; the TU/e parameters are in the
   // validation run.
   p.setup.fluid = {1090.0, 0.02};
   p.setup.motion.model = mesh::MotionModel::kElasticity;
-  p.setup.hinge.hinge = mesh::valve_channel_points(g).hinge;
-  p.setup.hinge.inertia = 3.9e-6;
-  p.setup.hinge.body_group = "leaflet";
+  p.setup.hinge().hinge = mesh::valve_channel_points(g).hinge;
+  p.setup.hinge().inertia = 3.9e-6;
+  p.setup.hinge().body_group = "leaflet";
   p.setup.no_slip_groups = {"wall"};
   p.inflow = [](double t) { return 0.2 * std::min(1.0, t / 0.05); };
   p.dt = 2.5e-3, p.end = 0.2;
