@@ -42,7 +42,7 @@ std::vector<double> pack(const LoopState& s, const HingedRunResult& r) {
                            double(s.next_profile), double(r.time.size())};
   for (std::size_t k = 0; k < r.time.size(); ++k)
     e.insert(e.end(), {r.time[k], r.theta[k], r.pressure_difference[k], double(r.iterations[k]), r.wss_ventricular_avg[k],
-                       r.wss_aortic_avg[k]});
+                       r.wss_aortic_avg[k], r.flow_in[k], r.orifice_velocity[k], double(r.closed[k])});
   return e;
 }
 
@@ -53,13 +53,14 @@ void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, cons
   r.remeshes = int(e[8]), r.stop_active_steps = int(e[9]), r.impacts = int(e[10]), r.worst_iterations = int(e[11]);
   r.min_quality = e[12], r.fluid_solves = long(e[13]), s.next_profile = std::size_t(e[14]);
   const std::size_t n = std::size_t(e[15]);
-  constexpr std::size_t per_step = 6;
+  constexpr std::size_t per_step = 9;
   if (e.size() != head + per_step * n) throw std::runtime_error(file.string() + ": hinged-run checkpoint is corrupt");
   for (std::size_t k = 0; k < n; ++k) {
     const double* v = &e[head + per_step * k];
     r.time.push_back(v[0]), r.theta.push_back(v[1]), r.pressure_difference.push_back(v[2]);
     r.iterations.push_back(int(v[3]));
     r.wss_ventricular_avg.push_back(v[4]), r.wss_aortic_avg.push_back(v[5]);
+    r.flow_in.push_back(v[6]), r.orifice_velocity.push_back(v[7]), r.closed.push_back(v[8] != 0);
   }
 }
 
@@ -222,6 +223,10 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
                : nullptr;
   };
   auto wss = shear_of(*disc);
+  auto inflow_of = [&p](physics::HingedDiscretisation& d) {
+    return std::make_unique<physics::BoundaryFlowRate>(d.space(), std::vector<std::string>{p.inlet_group});
+  };
+  auto inflow_rate = inflow_of(*disc);
   fem::NewtonReport rep;
   rep.converged = true, rep.residual_norms = {0.0};
   if (!p.restart && p.on_step) p.on_step(HingedStep{0, 0.0, 0.0, xn, *disc, rep, st.now, 0, 0, 0, false, false, false});
@@ -245,6 +250,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       st.mesh_angle = st.now.q;
       inlet_nodes = free_inlet_nodes(*disc);
       wss = shear_of(*disc);
+      inflow_rate = inflow_of(*disc);
       ++res.remeshes;
       remeshed = true;
       const double after = disc->quality_at(st.now.q);
@@ -331,6 +337,12 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
     res.min_quality = std::min(res.min_quality, disc->quality_at(st.now.q));
     const auto pressures = probe_pressures(*disc, x, p.pressure_points);
+    {
+      const mesh::PointLocator locator(disc->mesh());
+      res.orifice_velocity.push_back(physics::velocity_at(disc->space(), x, locator.nearest(p.orifice_point))[0]);
+      res.flow_in.push_back(-inflow_rate->operator()(x));
+      res.closed.push_back(on_stop && st.now.q <= p.lower + 1e-9 * std::max(1.0, std::abs(p.lower)));
+    }
     physics::LeafletShear shear;
     if (wss) {
       const Eigen::Vector2d H = p.setup.hinge().hinge;

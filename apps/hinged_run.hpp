@@ -60,6 +60,8 @@ struct HingedRunParameters {
   fem::NewtonSettings newton{1e-10, 1e-12, 15};
   // Two points [m]: history.csv gets p at each and their difference (first − second).
   std::vector<Eigen::Vector2d> pressure_points;
+  // The result's orifice_velocity series (for the haemodynamic indices): u_x here [m].
+  Eigen::Vector2d orifice_point = Eigen::Vector2d::Zero();
   // A leaflet (hinged body) of this length and thickness [m] from the hinge along
   // (sin θ, −cos θ): history.csv gets the wall shear stress on its ventricular and aortic
   // faces (mean and maximum) in four last columns; 0: none.
@@ -88,6 +90,10 @@ struct HingedRunResult {
   std::vector<int> iterations;                           // Newton iterations per step
   // Face-averaged wall shear stress per step [Pa] (0 without a leaflet_length).
   std::vector<double> wss_ventricular_avg, wss_aortic_avg;
+  // Per step, for the haemodynamic indices: the flow into the inlet [m²/s per metre], u_x at
+  // orifice_point [m/s], and whether the body rests on its lower (closed) stop.
+  std::vector<double> flow_in, orifice_velocity;
+  std::vector<bool> closed;
   // Over the accepted steps (the series above); NaN before the first step.
   double theta_max() const { return theta.empty() ? NAN : *std::max_element(theta.begin(), theta.end()); }
   double theta_min() const { return theta.empty() ? NAN : *std::min_element(theta.begin(), theta.end()); }

@@ -1,11 +1,14 @@
 #include "apps/valve_run.hpp"
 
+#include "apps/valve_indices.hpp"
+
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/flow_fields.hpp"
 #include "apps/hinged_run.hpp"
 #include "apps/io/progress_line.hpp"
 #include "apps/io/summary_json.hpp"
+#include "apps/valve_indices.hpp"
 #include "physics/rigid_joint.hpp"
 
 #include <algorithm>
@@ -184,6 +187,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   p.max_step_cuts = cfg.time.max_step_cuts;
   p.newton = newton_settings(cfg);
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
   p.out = opt.out;
   p.checkpoint_every = cfg.output.checkpoint_every;
   p.restart = opt.restart;
@@ -233,6 +237,12 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   if (!block && !r.wss_aortic_avg.empty()) {
     summary.set("wss_ventricular_avg_max", *std::max_element(r.wss_ventricular_avg.begin(), r.wss_ventricular_avg.end()));
     summary.set("wss_aortic_avg_max", *std::max_element(r.wss_aortic_avg.begin(), r.wss_aortic_avg.end()));
+  }
+  if (cfg.indices.present) {
+    ValveRunSeries vs;
+    vs.time = r.time, vs.flow_in = r.flow_in, vs.pressure_drop = r.pressure_difference;
+    vs.orifice_velocity = r.orifice_velocity, vs.closed = r.closed;
+    report_indices(summary, opt.out, cfg.indices, vs);
   }
   summary.set("pressure_difference_max", cs.dp_max);
   summary.set("pressure_difference_min", cs.dp_min);

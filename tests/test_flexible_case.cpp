@@ -105,3 +105,27 @@ TEST(FlexibleCase, ClosureCaseDrivesTheFlowByPressureAndReportsContactAndIndices
   for (const auto& row : h.rows) EXPECT_GT(row[gap], -1e-9);  // never closer than min_gap
   EXPECT_TRUE(fs::exists(out / "indices.md"));
 }
+
+TEST(FlexibleCase, RigidLeafletRunReportsTheIndicesToo) {
+  // [indices] on a rigid-leaflet case (added by --set): the same summary keys. The stroke
+  // volume is the forward flow's integral, so it lies between the trapezoid of the plug
+  // inflow U(t) h over the steps (the inlet's corner nodes are the walls', u = 0, which
+  // takes a little off) and 90 % of it.
+  const fs::path out = scratch();
+  const Result r = run_case(kCasesDir / "aortic_rigid_ch7_blood.toml", out,
+                            {"mesh.size_scale=3", "time.end=0.0098", "indices.depth=0.02", "indices.orifice_point=[0.1, 0.01]"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Summary s(out);
+  const History h = read_history(out);
+  const int t = h.column("time [s]"), u = h.column("inflow_velocity [m/s]");
+  double sv = 0;  // [m³] over the steps, with the channel height 0.02 m and depth 0.02 m
+  for (std::size_t k = 1; k < h.rows.size(); ++k)
+    sv += 0.5 * (h.rows[k][u] + h.rows[k - 1][u]) * 0.02 * 0.02 * (h.rows[k][t] - h.rows[k - 1][t]);
+  std::printf("[ measured ] stroke volume %.6g ml, plug trapezoid %.6g ml\n", s.number("stroke_volume_ml"), sv * 1e6);
+  EXPECT_LE(s.number("stroke_volume_ml"), sv * 1e6 * (1 + 1e-9));
+  EXPECT_GT(s.number("stroke_volume_ml"), 0.9 * sv * 1e6);
+  EXPECT_GT(s.number("eoa_continuity_cm2"), 0);
+  EXPECT_GT(s.number("eoa_gorlin_cm2"), 0);
+  EXPECT_EQ(s.number("closing_volume_ml"), 0);  // forward flow only so far
+  EXPECT_TRUE(fs::exists(out / "indices.md"));
+}

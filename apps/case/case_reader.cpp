@@ -338,8 +338,8 @@ void read_indices(const Scope& top, CaseConfig& c) {
   if (!is) return;
   const Scope& s = *is;
   s.only({"depth", "orifice_point", "geometric_orifice", "period"});
-  if (!c.beam.present)
-    s.fail("depth", "[indices] are computed by the [beam] leaflet run so far");
+  if (!c.body.present || c.mesh.source != MeshSource::ValveChannel)
+    s.fail("depth", "[indices] need a valve: a [body] on a valve_channel mesh");
   IndicesConfig& k = c.indices;
   k.present = true;
   if (!s.number("depth", k.depth, "m")) s.fail("depth", "required key is missing (the 2D model's depth, m)");
