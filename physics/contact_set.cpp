@@ -53,18 +53,50 @@ void ContactSet::select_candidates(const Eigen::VectorXd& x, double dt) {
       start_points_.back().push_back(p);
       // Only segments the point faces: behind a segment's line (the far face of a thin
       // leaflet, say) the signed distance is negative without any penetration.
-      auto near = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      struct Candidate {
+        Pair pair;
+        Eigen::Vector2d a, b;
+        bool interior;  // p projects inside the segment (else its gap is the distance to an end)
+      };
+      std::vector<Candidate> found;
+      auto consider = [&](const Pair& pr, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
         const double d = point_segment_gap(p, a, b).gap;
-        return d >= 0 && d < s_.search_distance;
+        if (!(d >= 0 && d < s_.search_distance)) return;
+        const double t = (p - a).dot(b - a) / (b - a).squaredNorm();
+        found.push_back({pr, a, b, t >= 0 && t <= 1});
       };
       for (int w = 0; w < int(walls_.size()); ++w)
-        for (int j = 0; j + 1 < int(walls_[w].size()); ++j)
-          if (near(walls_[w][j], walls_[w][j + 1])) pairs_.push_back({s, k, w, -1, j, 0.0});
+        for (int j = 0; j + 1 < int(walls_[w].size()); ++j) consider({s, k, w, -1, j, 0.0}, walls_[w][j], walls_[w][j + 1]);
       for (int b = 0; b < int(surfaces_.size()); ++b) {
         if (b == s) continue;
         const auto& o = outlines[b];
-        for (int j = 0; j < int(o.size()); ++j)
-          if (near(o[j].x, o[(j + 1) % o.size()].x)) pairs_.push_back({s, k, -1, b, j, 0.0});
+        for (int j = 0; j < int(o.size()); ++j) consider({s, k, -1, b, j, 0.0}, o[j].x, o[(j + 1) % o.size()].x);
+      }
+      // A gap to a segment's end is the distance to a vertex, and every segment through that
+      // vertex gives the same one: duplicated rows make the contact problem degenerate
+      // (a Newton step that cycles between equivalent force splits). Keep one per vertex;
+      // none where the point also faces a segment through that vertex from inside (that gap
+      // is the smaller); and between two bodies, the corner–corner distance from the body
+      // of lower index only (the other body's point would give it again).
+      std::vector<Eigen::Vector2d> vertices;
+      for (const Candidate& c : found) {
+        if (c.interior) {
+          pairs_.push_back(c.pair);
+          continue;
+        }
+        if (c.pair.body >= 0 && c.pair.body < s) continue;
+        const double ta = (p - c.a).dot(c.b - c.a), tb = (p - c.b).dot(c.a - c.b);
+        const Eigen::Vector2d v = ta < 0 ? c.a : c.b;
+        (void)tb;
+        const double tol = 1e-12 * std::max(1.0, v.norm());
+        bool covered = false;
+        for (const Candidate& o : found)
+          if (o.interior && ((o.a - v).norm() <= tol || (o.b - v).norm() <= tol)) covered = true;
+        for (const auto& u : vertices)
+          if ((u - v).norm() <= tol) covered = true;
+        if (covered) continue;
+        vertices.push_back(v);
+        pairs_.push_back(c.pair);
       }
     }
   }

@@ -33,14 +33,15 @@ std::vector<SurfacePoint> RigidLeafletSurface::contact_points(const Eigen::Vecto
   const int k = std::max(s_.face_points, 1);
   for (int i = 0; i < k; ++i) {
     const double frac = k == 1 ? 1.0 : s_.root_exclusion + (1.0 - s_.root_exclusion) * i / (k - 1);
-    for (const double n : {0.5 * s_.thickness, -0.5 * s_.thickness}) pts.push_back(at(x, frac * s_.length, n));
+    for (const double n : {0.5 * s_.thickness, -0.5 * s_.thickness})
+      pts.push_back(at(x, s_.start + frac * s_.length, n));
   }
   return pts;
 }
 
 std::vector<SurfacePoint> RigidLeafletSurface::outline(const Eigen::VectorXd& x) const {
-  const double h = 0.5 * s_.thickness, L = s_.length;
-  std::vector<SurfacePoint> poly = {at(x, 0, h), at(x, L, h), at(x, L, -h), at(x, 0, -h)};
+  const double h = 0.5 * s_.thickness, a = s_.start, b = s_.start + s_.length;
+  std::vector<SurfacePoint> poly = {at(x, a, h), at(x, b, h), at(x, b, -h), at(x, a, -h)};
   make_clockwise(poly);
   return poly;
 }

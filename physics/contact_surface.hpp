@@ -29,14 +29,18 @@ class ContactSurface {
   virtual std::vector<SurfacePoint> outline(const Eigen::VectorXd& x) const = 0;
 };
 
-// A rigid flat leaflet on a hinge: length L from the hinge along d(θ) = (sin θ, −cos θ),
-// thickness t about that centre line (θ as in physics/rigid_joint.hpp).
+// A rigid flat leaflet on a hinge: it spans s ∈ [start, start + length] along d(θ) =
+// (sin θ, −cos θ) from the hinge (θ as in physics/rigid_joint.hpp), thickness t about that
+// centre line. A leaflet hinged at its root has start = 0; a bileaflet valve's leaflet,
+// pivoted near its outer edge, has start = −(pivot offset).
 struct RigidLeafletShape {
   Eigen::Vector2d hinge = Eigen::Vector2d::Zero();
   int angle_index = 0;          // θ's index in the unknowns
   double length = 0.01, thickness = 6e-4;
-  // Contact points on each face at `face_points` equal spacings from `root_exclusion` to
-  // the tip (the tip corners included).
+  double start = 0;             // s of the edge nearest the hinge side [m]
+  // Contact points on each face at `face_points` equal spacings from `root_exclusion` of the
+  // length to the far edge (its corners included); with root_exclusion = 0 the near edge's
+  // corners too.
   int face_points = 5;
   double root_exclusion = 0.5;  // fraction of the length without contact points
 };

@@ -16,3 +16,4 @@ valvefsi_test(test_contact SOURCES test_contact.cpp LIBS valvefsi_physics LABELS
 valvefsi_test(test_boundary_pressure SOURCES test_boundary_pressure.cpp LIBS valvefsi_physics LABELS verification)
 target_include_directories(test_boundary_pressure PRIVATE ${PROJECT_SOURCE_DIR})
 valvefsi_test(test_bileaflet_flow SOURCES test_bileaflet_flow.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_bileaflet_contact SOURCES test_bileaflet_contact.cpp LIBS valvefsi_physics LABELS verification)
