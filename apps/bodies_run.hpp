@@ -1,0 +1,61 @@
+#pragma once
+// Time loop of a flow with several rigid leaflets on hinges (the two leaflets of a bileaflet
+// valve), solved monolithically per step: ALE Navier–Stokes + every leaflet's angle + mesh
+// motion in one Newton iteration. Inside it, as inequality constraints: each leaflet's
+// opening stop, and the contact of the leaflets with each other and with the walls and
+// housing (physics/contact_set.hpp), so the valve closes on contact, with the fluid gap
+// g_min kept open. Remeshing when the mesh quality at the predicted next angles would fall
+// below a threshold; step halving on failure.
+//
+// With an output folder it writes as it goes: history.csv (per step: Newton iterations, the
+// inlet's mean velocity, every angle and rate, the contacts, remesh flag, nodes, probe
+// pressures) and remeshes.csv. Restart from a checkpoint is not available for this loop yet.
+
+#include "fem/newton.hpp"
+#include "physics/contact_set.hpp"
+#include "physics/hinged_discretisation.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace valvefsi::app {
+
+struct BodiesRunParameters {
+  physics::HingedSetup setup;        // geometry, fluid, motion, the bodies, walls
+  std::string inlet_group = "inlet";
+  // Velocity at an inlet node x at time t [m/s].
+  std::function<Eigen::Vector2d(const Eigen::Vector2d& x, double t)> inflow;
+  fem::BdfOrder scheme = fem::BdfOrder::Two;
+  double dt = 1e-3, end = 0.01;      // s
+  Eigen::VectorXd initial;           // q at t = 0 [rad], at rest
+  Eigen::VectorXd lower, upper;      // the stops of each q [rad] (±inf: none)
+  // Contact: every body is a flat rigid leaflet of these shapes (hinge, angle index and
+  // start are set by the loop from setup.bodies), against each other and the walls of
+  // contact_group.
+  std::vector<physics::RigidLeafletShape> shapes;
+  physics::ContactSettings contact;
+  std::string contact_group = "wall";
+  double remesh_quality = 0.3;
+  int max_step_cuts = 4;
+  fem::NewtonSettings newton{1e-10, 1e-12, 15};
+  std::vector<Eigen::Vector2d> pressure_points;  // history gets p at each, and p0 − p1
+  std::filesystem::path out;
+  int progress_every = 0;
+};
+
+struct BodiesRunResult {
+  int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, step_cuts = 0, dofs = 0;
+  int contact_active_steps = 0, stop_active_steps = 0;
+  long factorizations = 0;
+  double wall_seconds = 0, min_quality = 1, min_gap = 1e300;  // min_gap: the smallest contact gap − g_min [m]
+  std::vector<double> time;
+  std::vector<Eigen::VectorXd> q;  // per step
+  std::vector<int> contacts;       // active contacts per step
+};
+
+// Throws std::runtime_error naming the step and time if a step fails after all cuts.
+BodiesRunResult run_bodies(const BodiesRunParameters& p);
+
+}  // namespace valvefsi::app

@@ -1,0 +1,70 @@
+// The several-body loop (apps/bodies_run.hpp) on the bileaflet valve: under a backflow the
+// two leaflets close together, the contact set seats them on the housing with the fluid gap
+// g_min kept open, and the run stays without penetration, through remeshes, on a coarse
+// mesh of a short conduit.
+#include "apps/bodies_run.hpp"
+#include "mesh/bileaflet_channel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace valvefsi;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+}
+
+TEST(BodiesRun, BileafletClosesOnContactUnderBackflow) {
+  mesh::BileafletChannelGeometry g;
+  g.upstream_length = g.downstream_length = 0.015;
+  g.h_far = 0.003, g.h_leaflet = 0.0006, g.h_housing = 0.0008;
+  const auto pts = mesh::bileaflet_channel_points(g);
+  app::BodiesRunParameters p;
+  p.setup.mesh_at = [g](const Eigen::VectorXd& q) {
+    mesh::BileafletChannelGeometry at = g;
+    at.phi_upper = q[0], at.phi_lower = std::numbers::pi - q[1];  // θ_lower = π − φ_lower
+    return mesh::mesh_bileaflet_channel(at);
+  };
+  p.setup.fluid = {1050.0, 0.004};
+  p.setup.motion.model = mesh::MotionModel::kElasticity;
+  // Pyrolytic carbon, 2000 kg/m³: m = ρ t c per metre, I about the pivot = m (c²/12 + d²),
+  // d = c/2 − e the pivot to the centre.
+  const double m = 2000 * g.leaflet_thickness * g.leaflet_chord, d = g.leaflet_chord / 2 - g.pivot_offset;
+  const double I = m * (g.leaflet_chord * g.leaflet_chord / 12 + d * d);
+  p.setup.bodies.assign(2, physics::HingeParameters{});
+  p.setup.bodies[0].hinge = pts.pivot_upper, p.setup.bodies[0].body_group = "leaflet_upper";
+  p.setup.bodies[1].hinge = pts.pivot_lower, p.setup.bodies[1].body_group = "leaflet_lower";
+  for (auto& b : p.setup.bodies) b.inertia = I;
+  p.setup.no_slip_groups = {"wall"};
+  p.setup.backflow_groups = {{"outlet", 1.0}};
+  const double R = 0.5 * g.inlet_diameter;
+  p.inflow = [R](const Eigen::Vector2d& x, double t) {  // a parabolic backflow ramped over 5 ms
+    const double ramp = t < 0.005 ? 0.5 * (1 - std::cos(M_PI * t / 0.005)) : 1.0;
+    return Eigen::Vector2d(-0.05 * ramp * (1 - x.y() * x.y() / (R * R)), 0.0);
+  };
+  p.scheme = fem::BdfOrder::One;
+  p.dt = 5e-4, p.end = 0.02;
+  p.initial = Eigen::Vector2d(32 * kDeg, std::numbers::pi - 32 * kDeg);
+  p.lower = Eigen::Vector2d(-INFINITY, std::numbers::pi - 85 * kDeg);
+  p.upper = Eigen::Vector2d(85 * kDeg, INFINITY);
+  p.shapes.assign(2, physics::RigidLeafletShape{});
+  for (auto& s : p.shapes) {
+    s.length = g.leaflet_chord, s.thickness = g.leaflet_thickness, s.start = -g.pivot_offset;
+    s.root_exclusion = 0, s.face_points = 6;
+  }
+  p.contact.min_gap = 5.5e-5;
+  p.newton = {1e-9, 1e-10, 20};
+  const app::BodiesRunResult r = app::run_bodies(p);
+  const double phi_u = r.q.back()[0] / kDeg, phi_l = (std::numbers::pi - r.q.back()[1]) / kDeg;
+  std::printf("bileaflet backflow: %d steps, %d remeshes, contact from %d steps, final phi %.4f / %.4f deg, min gap "
+              "%.2e m, %d Newton iterations (worst %d), %d unknowns, %.1f s\n",
+              r.steps, r.remeshes, r.contact_active_steps, phi_u, phi_l, r.min_gap, r.newton_iterations,
+              r.worst_iterations, r.dofs, r.wall_seconds);
+  EXPECT_GT(r.contact_active_steps, 0);
+  EXPECT_GT(r.min_gap, -1e-9);
+  // Seated on the housing: the geometric angle of test_bileaflet_contact, 25.533332°.
+  EXPECT_NEAR(phi_u, 25.533332, 1e-3);
+  EXPECT_NEAR(phi_l, 25.533332, 1e-3);
+}
