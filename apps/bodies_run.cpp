@@ -174,15 +174,20 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     res.min_gap = std::min(res.min_gap, gap);
     res.contact_active_steps += contacts > 0, res.stop_active_steps += stops > 0;
     res.time.push_back(t), res.q.push_back(q), res.contacts.push_back(contacts);
+    const mesh::PointLocator locator(disc->mesh());
+    std::vector<double> pr;
+    for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
+    const double q_in = -(*inflow_rate)(x);
+    res.flow_in.push_back(q_in);
+    res.pressure_drop.push_back(pr.size() >= 2 ? pr[0] - pr[1] : NAN);
+    res.orifice_velocity.push_back(
+        physics::velocity_at(disc->space(), x, locator.nearest(p.orifice_point))[0]);
     if (history) {
-      const double inflow = -(*inflow_rate)(x) / inflow_rate->length();
+      const double inflow = q_in / inflow_rate->length();
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(), inflow};
       for (int k = 0; k < K; ++k) row.insert(row.end(), {now[k].q, now[k].q * 180 / M_PI, now[k].qdot});
       row.insert(row.end(), {double(contacts), force, gap, double(stops), remeshed ? 1.0 : 0.0,
                              double(disc->mesh().num_nodes())});
-      const mesh::PointLocator locator(disc->mesh());
-      std::vector<double> pr;
-      for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
       row.insert(row.end(), pr.begin(), pr.end());
       if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
       history->row(row);

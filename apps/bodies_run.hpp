@@ -41,6 +41,7 @@ struct BodiesRunParameters {
   int max_step_cuts = 4;
   fem::NewtonSettings newton{1e-10, 1e-12, 15};
   std::vector<Eigen::Vector2d> pressure_points;  // history gets p at each, and p0 − p1
+  Eigen::Vector2d orifice_point = Eigen::Vector2d::Zero();  // the result's orifice_velocity: u_x here [m]
   std::filesystem::path out;
   int progress_every = 0;
 };
@@ -53,6 +54,9 @@ struct BodiesRunResult {
   std::vector<double> time;
   std::vector<Eigen::VectorXd> q;  // per step
   std::vector<int> contacts;       // active contacts per step
+  // Per step, for the haemodynamic indices: the flow into the inlet [m²/s per metre], p0 − p1
+  // [Pa] (NaN without two pressure points), u_x at orifice_point [m/s].
+  std::vector<double> flow_in, pressure_drop, orifice_velocity;
 };
 
 // Throws std::runtime_error naming the step and time if a step fails after all cuts.

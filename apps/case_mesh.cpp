@@ -37,6 +37,12 @@ mesh::BlockChannelGeometry scaled_block_channel(const cases::MeshConfig& m) {
   return g;
 }
 
+mesh::BileafletChannelGeometry scaled_bileaflet_channel(const cases::MeshConfig& m) {
+  auto g = m.bileaflet_channel;
+  g.h_far *= m.size_scale, g.h_leaflet *= m.size_scale, g.h_gap *= m.size_scale, g.h_housing *= m.size_scale;
+  return g;
+}
+
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   const std::string file = config.file.string();
   mesh::Mesh m;
@@ -47,6 +53,8 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
       m = mesh::mesh_valve_channel(scaled_valve_channel(config.mesh));
     else if (config.mesh.source == cases::MeshSource::BlockChannel)
       m = mesh::mesh_block_channel(scaled_block_channel(config.mesh));
+    else if (config.mesh.source == cases::MeshSource::BileafletChannel)
+      m = mesh::mesh_bileaflet_channel(scaled_bileaflet_channel(config.mesh));
     else
       m = mesh::mesh_channel_cylinder(scaled_channel_cylinder(config.mesh));
   } catch (const std::exception& e) {
@@ -69,6 +77,7 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
     }
   }
   if (config.body.present) named.insert(config.body.surface);
+  if (config.mesh.source == cases::MeshSource::BileafletChannel) named.insert("leaflet_lower");
   for (const auto& [name, tag] : m.group_tags)
     if (!named.count(name) && !m.nodes_on(tag).empty())
       throw cases::CaseError(file, "boundary", "mesh boundary '" + name + "' has no [boundary." + name + "] condition");

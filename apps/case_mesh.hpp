@@ -11,6 +11,7 @@ namespace valvefsi::app {
 mesh::ChannelCylinderGeometry scaled_channel_cylinder(const cases::MeshConfig& m);
 mesh::ValveChannelGeometry scaled_valve_channel(const cases::MeshConfig& m);
 mesh::BlockChannelGeometry scaled_block_channel(const cases::MeshConfig& m);
+mesh::BileafletChannelGeometry scaled_bileaflet_channel(const cases::MeshConfig& m);
 
 // Throws cases::CaseError (naming mesh.file or the geometry) if the mesh cannot be made,
 // has inverted cells, or lacks a boundary the case names; and names any mesh boundary

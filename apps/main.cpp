@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 2 bad input (case file, mesh, command line), 3 the run failed.
 
 #include "apps/case/case_config.hpp"
+#include "apps/bileaflet_case.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/flow_run.hpp"
 #include "apps/flexible_case.hpp"
@@ -75,7 +76,11 @@ int main(int argc, char** argv) {
     if (chk->parsed()) return check(case_file, sets);
     if (study->parsed()) return app::run_study(app::read_study(study_file), out_dir, jobs, quiet) == 0 ? 0 : 3;
     const auto config = cases::read_case(case_file, sets);
-    if (config.beam.present)
+    if (restart && config.mesh.source == cases::MeshSource::BileafletChannel)
+      throw cases::CaseError(case_file, "--restart", "the bileaflet valve's run cannot be restarted yet");
+    if (config.mesh.source == cases::MeshSource::BileafletChannel)
+      app::run_bileaflet_case(config, {out_dir, restart, quiet});
+    else if (config.beam.present)
       app::run_flexible_case(config, {out_dir, restart, quiet});
     else if (config.body.present)
       app::run_valve_case(config, {out_dir, restart, quiet});

@@ -10,6 +10,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/flexible_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_indices.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bodies_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bileaflet_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/grid_convergence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp

@@ -2,6 +2,7 @@
 // A case, as read from its TOML file: typed, validated, SI units. Every key and its
 // default is documented in cases/KEYS.md; keep the two in step.
 
+#include "mesh/bileaflet_channel.hpp"
 #include "mesh/block_channel.hpp"
 #include "mesh/channel_cylinder.hpp"
 #include "mesh/mesh_motion.hpp"
@@ -37,7 +38,7 @@ class CaseError : public std::runtime_error {
   std::string file_, key_;
 };
 
-enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel };
+enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel, BileafletChannel };
 
 // Physical groups (boundary names) of the generated channel_cylinder mesh: a case on that mesh
 // must give a [boundary.NAME] for each, and no other.
@@ -62,6 +63,12 @@ inline constexpr std::array<std::string_view, 3> kValveChannelBoundaries = {"inl
 // size (its URDF collision box), centre (joint origin) and so the gap come from [body].
 using BlockChannelParams = mesh::BlockChannelGeometry;
 
+// [mesh.bileaflet_channel]: the planar bileaflet valve (ATS Open Pivot 22 mm, REFERENCE.md §5)
+// in a straight or expanding conduit. The conduit and housing keys are read from the table;
+// the leaflets' chord, thickness, pivot offset, pivots and initial angles come from the two
+// [body] joints. Surfaces "leaflet_upper" and "leaflet_lower" are the bodies'.
+using BileafletChannelParams = mesh::BileafletChannelGeometry;
+
 struct MeshConfig {
   MeshSource source = MeshSource::ChannelCylinder;
   std::filesystem::path file;  // MeshSource::File: absolute, normalised; the TOML value is
@@ -69,6 +76,7 @@ struct MeshConfig {
   ChannelCylinderParams channel_cylinder;
   ValveChannelParams valve_channel;
   BlockChannelParams block_channel;
+  BileafletChannelParams bileaflet_channel;
   int order = 2;               // geometric order of the elements (2 = curved)
   double size_scale = 1.0;     // multiplies every element size of a generated mesh
   bool operator==(const MeshConfig&) const = default;
@@ -167,6 +175,7 @@ struct BodyConfig {
   bool present = false;
   std::filesystem::path urdf;   // absolute, normalised (the TOML value is relative to the case file)
   std::string joint;            // URDF joint name
+  std::vector<std::string> joints;  // bileaflet_channel: the upper and the lower leaflet's joints
   std::string surface = "leaflet";  // mesh boundary group of the body
   // Length of the leaflet as meshed [m], when a case reads the geometry differently from the
   // URDF's collision box (the 22 mm / 22° / 20 mm inconsistency); 0: the box length.

@@ -75,7 +75,7 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
   auto ms = top.sub("mesh");
   if (!ms) return;  // all defaults: the generated channel_cylinder mesh
   const Scope& s = *ms;
-  s.only({"source", "file", "order", "size_scale"}, {"channel_cylinder", "valve_channel", "block_channel"});
+  s.only({"source", "file", "order", "size_scale"}, {"channel_cylinder", "valve_channel", "block_channel", "bileaflet_channel"});
   s.enumeration("source", m.source, kMeshSources);
   if (s.integer("order", m.order) && m.order != 1 && m.order != 2)
     s.fail("order", "must be 1 or 2, got " + std::to_string(m.order));
@@ -84,6 +84,8 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
     s.fail("valve_channel", "only allowed when mesh.source = \"valve_channel\"");
   if (m.source != MeshSource::BlockChannel && s.has("block_channel"))
     s.fail("block_channel", "only allowed when mesh.source = \"block_channel\"");
+  if (m.source != MeshSource::BileafletChannel && s.has("bileaflet_channel"))
+    s.fail("bileaflet_channel", "only allowed when mesh.source = \"bileaflet_channel\"");
   if (m.source != MeshSource::ChannelCylinder && s.has("channel_cylinder"))
     s.fail("channel_cylinder", "only allowed when mesh.source = \"channel_cylinder\"");
 
@@ -110,6 +112,10 @@ void read_mesh(const Scope& top, const std::filesystem::path& case_file, MeshCon
   }
   if (m.source == MeshSource::BlockChannel) {
     if (auto bs = s.sub("block_channel")) read_block_channel(*bs, m.block_channel);
+    return;
+  }
+  if (m.source == MeshSource::BileafletChannel) {
+    if (auto bs = s.sub("bileaflet_channel")) read_bileaflet_channel(*bs, m.bileaflet_channel);
     return;
   }
   auto cs = s.sub("channel_cylinder");
@@ -159,7 +165,8 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
   const Scope& s = *bs;
   if (s.table().empty()) top.fail("boundary", need);
   const bool generated = mesh.source != MeshSource::File;
-  const bool valve = mesh.source == MeshSource::ValveChannel || mesh.source == MeshSource::BlockChannel;
+  const bool valve = mesh.source == MeshSource::ValveChannel || mesh.source == MeshSource::BlockChannel ||
+                     mesh.source == MeshSource::BileafletChannel;
   std::vector<std::string_view> names(kChannelCylinderBoundaries.begin(), kChannelCylinderBoundaries.end());
   if (valve) names.assign(kValveChannelBoundaries.begin(), kValveChannelBoundaries.end());
   const std::string mesh_name(name_of(mesh.source, kMeshSources));
@@ -168,7 +175,7 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
   out.clear();
   for (auto&& [k, node] : s.table()) {
     std::string name(k.str());
-    if (valve && (name == "leaflet" || name == "block"))
+    if (valve && (name == "leaflet" || name == "block" || name == "leaflet_upper" || name == "leaflet_lower"))
       s.fail(name, "is the body's surface ([body]): its velocity is the body's, it takes no [boundary] table");
     if (generated && std::find(names.begin(), names.end(), name) == names.end())
       s.fail(name, "unknown boundary: the " + mesh_name + " mesh has " + listed + did_you_mean(name, names));
@@ -338,8 +345,8 @@ void read_indices(const Scope& top, CaseConfig& c) {
   if (!is) return;
   const Scope& s = *is;
   s.only({"depth", "orifice_point", "geometric_orifice", "period"});
-  if (!c.body.present || c.mesh.source != MeshSource::ValveChannel)
-    s.fail("depth", "[indices] need a valve: a [body] on a valve_channel mesh");
+  if (!c.body.present || (c.mesh.source != MeshSource::ValveChannel && c.mesh.source != MeshSource::BileafletChannel))
+    s.fail("depth", "[indices] need a valve: a [body] on a valve_channel or bileaflet_channel mesh");
   IndicesConfig& k = c.indices;
   k.present = true;
   if (!s.number("depth", k.depth, "m")) s.fail("depth", "required key is missing (the 2D model's depth, m)");
@@ -425,6 +432,8 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_coupling(top, c);
   read_beam(top, c);
   read_contact(top, c);
+  if (c.mesh.source == MeshSource::BileafletChannel && !c.contact.present)
+    throw CaseError(name, "contact", "required: the bileaflet valve closes on contact (a [contact] table with min_gap)");
   read_fluid(top, c.fluid);
   read_boundaries(top, c.mesh, c.boundaries);
   if (c.body.present && !c.beam.present)
@@ -464,6 +473,7 @@ std::string to_toml(const CaseConfig& c) {
   o << "order = " << c.mesh.order << "\n";
   if (c.mesh.source != MeshSource::File) num("size_scale", c.mesh.size_scale);
   if (c.mesh.source == MeshSource::ValveChannel) write_valve_channel(o, c.mesh.valve_channel);
+  if (c.mesh.source == MeshSource::BileafletChannel) write_bileaflet_channel(o, c.mesh.bileaflet_channel);
   if (c.mesh.source == MeshSource::BlockChannel) write_block_channel(o, c.mesh.block_channel);
   if (c.mesh.source == MeshSource::ChannelCylinder) {
     const ChannelCylinderParams& g = c.mesh.channel_cylinder;

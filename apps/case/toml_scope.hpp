@@ -136,7 +136,8 @@ using Names = std::array<std::pair<std::string_view, E>, N>;
 inline constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, MeshSource>>({{"channel_cylinder", MeshSource::ChannelCylinder},
                                             {"file", MeshSource::File},
                                             {"valve_channel", MeshSource::ValveChannel},
-                                            {"block_channel", MeshSource::BlockChannel}});
+                                            {"block_channel", MeshSource::BlockChannel},
+                                            {"bileaflet_channel", MeshSource::BileafletChannel}});
 inline constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
                                                 {"velocity", BoundaryType::Velocity},
                                                 {"do_nothing", BoundaryType::DoNothing},
@@ -256,6 +257,21 @@ class Scope {
       return true;
     }
     fail(key, "expected a string, got " + type_name(n->type()));
+  }
+
+  // ["a", "b", ...]
+  bool strings(std::string_view key, std::vector<std::string>& out) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of strings [\"a\", \"b\"], got " + type_name(n->type()));
+    out.clear();
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const auto* v = a->get(i)->as_string();
+      if (!v) fail(key, "entry " + std::to_string(i) + ": expected a string, got " + type_name(a->get(i)->type()));
+      out.push_back(v->get());
+    }
+    return true;
   }
 
   template <class E, std::size_t N>

@@ -79,15 +79,25 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   auto bs = top.sub("body");
   const bool valve = c.mesh.source == MeshSource::ValveChannel;
   const bool block = c.mesh.source == MeshSource::BlockChannel;
+  const bool bileaflet = c.mesh.source == MeshSource::BileafletChannel;
   if (!bs) {
     if (valve) top.fail("body", "required table [body] is missing: a valve_channel mesh needs the leaflet's URDF");
     if (block) top.fail("body", "required table [body] is missing: a block_channel mesh needs the block's URDF");
+    if (bileaflet) top.fail("body", "required table [body] is missing: a bileaflet_channel mesh needs the leaflets' URDF");
     return;
   }
   const Scope& s = *bs;
-  if (!valve && !block)
-    s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\" or \"block_channel\" (the meshes with a moving body)");
-  s.only({"urdf", "joint", "surface", "geometric_length", "integrator", "alpha", "beta", "gamma"});
+  if (!valve && !block && !bileaflet)
+    s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\", \"block_channel\" or \"bileaflet_channel\" (the "
+                   "meshes with a moving body)");
+  if (bileaflet)
+    s.only({"urdf", "joints"}, {},
+           {{"joint", "a bileaflet valve has two: joints = [\"upper\", \"lower\"]"},
+            {"surface", "the bileaflet_channel mesh's surfaces are \"leaflet_upper\" and \"leaflet_lower\""},
+            {"geometric_length", "only for a valve_channel leaflet"},
+            {"integrator", "the leaflets are integrated with the fluid's time scheme"}});
+  else
+    s.only({"urdf", "joint", "surface", "geometric_length", "integrator", "alpha", "beta", "gamma"});
   BodyConfig& b = c.body;
   b.present = true;
   std::string f;
@@ -99,6 +109,21 @@ void read_body(const Scope& top, const std::filesystem::path& case_file, CaseCon
   std::error_code ec;
   if (!std::filesystem::is_regular_file(b.urdf, ec))
     s.fail("urdf", "URDF file not found: " + b.urdf.string() + " (relative paths are taken from the case file's folder)");
+  if (bileaflet) {
+    if (!s.strings("joints", b.joints) || b.joints.size() != 2)
+      s.fail("joints", "required: the upper and the lower leaflet's joint names, joints = [\"upper\", \"lower\"]");
+    b.surface = "leaflet_upper";
+    physics::RigidJoint up, lo;
+    try {
+      up = physics::read_joint(b.urdf, b.joints[0]);
+      lo = physics::read_joint(b.urdf, b.joints[1]);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      s.fail(what.find("no joint named") != std::string::npos ? "joints" : "urdf", what);
+    }
+    fill_bileaflet_from_joints(s, up, lo, b.urdf, c.mesh.bileaflet_channel);
+    return;
+  }
   if (!s.string("joint", b.joint)) s.fail("joint", "required key is missing (the name of the URDF joint)");
   const std::string surface = block ? "block" : "leaflet";
   b.surface = surface;
@@ -174,6 +199,8 @@ void read_coupling(const Scope& top, CaseConfig& c) {
   if (auto cs = top.sub("coupling")) {
     const Scope& s = *cs;
     if (!c.body.present) s.fail("mode", "[coupling] is only allowed with a moving [body]");
+    if (c.mesh.source == MeshSource::BileafletChannel)
+      s.fail("mode", "the bileaflet valve is solved monolithically only (no [coupling] table)");
     s.only({"mode", "omega", "delta", "relative_drop", "absolute_tolerance", "max_subiterations"});
     s.enumeration("mode", k.mode, kCouplingModes);
     using M = CouplingConfig::Mode;
@@ -232,15 +259,19 @@ void read_contact(const Scope& top, CaseConfig& c) {
   auto cs = top.sub("contact");
   if (!cs) return;
   const Scope& s = *cs;
-  if (!c.beam.present)
-    s.fail("min_gap", "[contact] is for [beam] leaflets; a rigid leaflet stops at its URDF joint limits");
+  const bool bileaflet = c.mesh.source == MeshSource::BileafletChannel;
+  if (!c.beam.present && !bileaflet)
+    s.fail("min_gap", "[contact] is for [beam] leaflets and the bileaflet valve; a rigid leaflet stops at its URDF "
+                      "joint limits");
   s.only({"min_gap", "search_distance", "restitution"});
   ContactConfig& k = c.contact;
   k.present = true;
   if (!s.number("min_gap", k.min_gap, "m")) s.fail("min_gap", "required key is missing (the fluid gap kept open, m)");
   require_positive(s, "min_gap", k.min_gap);
-  if (k.min_gap < c.mesh.valve_channel.min_gap)
-    s.fail("min_gap", "must be at least mesh.valve_channel.min_gap = " + fmt(c.mesh.valve_channel.min_gap) +
+  const double mesh_gap = bileaflet ? c.mesh.bileaflet_channel.min_gap : c.mesh.valve_channel.min_gap;
+  const std::string table = bileaflet ? "bileaflet_channel" : "valve_channel";
+  if (k.min_gap < mesh_gap)
+    s.fail("min_gap", "must be at least mesh." + table + ".min_gap = " + fmt(mesh_gap) +
                           " m (a remesh needs that gap), got " + fmt(k.min_gap));
   positive(s, "search_distance", k.search_distance, "m");
   if (k.search_distance <= 2 * k.min_gap)
@@ -277,10 +308,16 @@ void write_valve_channel(std::ostream& o, const ValveChannelParams& g) {
 
 void write_body_sections(std::ostream& o, const CaseConfig& c) {
   if (!c.body.present) return;
-  o << "\n[body]\nurdf = " << quote(c.body.urdf.string()) << "\njoint = " << quote(c.body.joint)
-    << "\nsurface = " << quote(c.body.surface) << "\n";
+  o << "\n[body]\nurdf = " << quote(c.body.urdf.string()) << "\n";
+  if (!c.body.joints.empty()) {
+    o << "joints = [" << quote(c.body.joints[0]) << ", " << quote(c.body.joints[1]) << "]\n";
+  } else {
+    o << "joint = " << quote(c.body.joint) << "\nsurface = " << quote(c.body.surface) << "\n";
+  }
   if (c.body.geometric_length > 0) num(o, "geometric_length", c.body.geometric_length, "m");
-  if (c.body.integrator == BodyConfig::Integrator::Family) {
+  if (!c.body.joints.empty()) {
+    // the leaflets follow the fluid's time scheme
+  } else if (c.body.integrator == BodyConfig::Integrator::Family) {
     o << "integrator = \"family\"\n";
     num(o, "alpha", c.body.alpha);
     num(o, "beta", c.body.beta);

@@ -44,6 +44,13 @@ void read_beam(const Scope& top, CaseConfig& c);
 void read_contact(const Scope& top, CaseConfig& c);
 
 void write_valve_channel(std::ostream& o, const ValveChannelParams& g);
+
+// [mesh.bileaflet_channel]: the conduit and housing (the leaflets come from [body]).
+void read_bileaflet_channel(const Scope& s, BileafletChannelParams& g);
+void write_bileaflet_channel(std::ostream& o, const BileafletChannelParams& g);
+// The leaflets' geometry and initial angles from the two joints (θ_lower = π − φ_lower).
+void fill_bileaflet_from_joints(const Scope& s, const physics::RigidJoint& upper, const physics::RigidJoint& lower,
+                                const std::filesystem::path& urdf, BileafletChannelParams& g);
 void write_body_sections(std::ostream& o, const CaseConfig& c);
 
 }  // namespace valvefsi::cases::detail

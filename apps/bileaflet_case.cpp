@@ -1,0 +1,121 @@
+#include "apps/bileaflet_case.hpp"
+
+#include "apps/bodies_run.hpp"
+#include "apps/boundary_data.hpp"
+#include "apps/case_mesh.hpp"
+#include "apps/io/summary_json.hpp"
+#include "apps/valve_indices.hpp"
+#include "apps/valve_run.hpp"
+#include "physics/rigid_joint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+namespace valvefsi::app {
+namespace fs = std::filesystem;
+
+void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
+  const std::string file = cfg.file.string();
+  const auto& inlet = case_boundary(cfg, "inlet");
+  if (inlet.type != cases::BoundaryType::Velocity)
+    throw cases::CaseError(file, "boundary.inlet.type", "the bileaflet valve's inlet is a \"velocity\" boundary so far");
+  if (case_boundary(cfg, "outlet").type != cases::BoundaryType::DoNothing)
+    throw cases::CaseError(file, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
+  const mesh::BileafletChannelGeometry geometry = scaled_bileaflet_channel(cfg.mesh);
+  physics::RigidJoint joint[2];
+  for (int k = 0; k < 2; ++k) {
+    try {
+      joint[k] = physics::read_joint(cfg.body.urdf, cfg.body.joints[k]);
+    } catch (const std::exception& e) {
+      throw cases::CaseError(file, "body.urdf", e.what());
+    }
+  }
+  BodiesRunParameters p;
+  // θ_upper = φ_upper, θ_lower = π − φ_lower (physics/rigid_joint.hpp's angle).
+  p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {
+    cases::CaseConfig at = cfg;
+    at.mesh.bileaflet_channel = geometry;
+    at.mesh.bileaflet_channel.phi_upper = q[0], at.mesh.bileaflet_channel.phi_lower = std::numbers::pi - q[1];
+    at.mesh.size_scale = 1.0;  // already scaled
+    return build_case_mesh(at);
+  };
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
+  p.setup.motion = motion_options(cfg);
+  p.setup.bodies.assign(2, physics::HingeParameters{});
+  const char* groups[2] = {"leaflet_upper", "leaflet_lower"};
+  p.initial.resize(2), p.lower.resize(2), p.upper.resize(2);
+  p.shapes.assign(2, physics::RigidLeafletShape{});
+  for (int k = 0; k < 2; ++k) {
+    p.setup.bodies[k].hinge = joint[k].origin;
+    p.setup.bodies[k].inertia = joint[k].inertia;
+    p.setup.bodies[k].body_group = groups[k];
+    p.initial[k] = joint[k].initial;
+    // The opening stop only: closing is on contact (the URDF's other limit is not used).
+    p.lower[k] = k == 0 ? -INFINITY : joint[k].lower;
+    p.upper[k] = k == 0 ? joint[k].upper : INFINITY;
+    auto& s = p.shapes[k];
+    s.length = geometry.leaflet_chord, s.thickness = geometry.leaflet_thickness, s.start = -geometry.pivot_offset;
+    s.root_exclusion = 0, s.face_points = 6;
+  }
+  p.setup.no_slip_groups = {"wall"};
+  if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+    p.setup.backflow_groups = {{"outlet", beta}};
+  p.inflow = [&inlet](const Eigen::Vector2d& x, double t) { return inflow_velocity(inlet, x, t); };
+  p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
+  p.dt = cfg.time.dt, p.end = cfg.time.end;
+  p.contact.min_gap = cfg.contact.min_gap, p.contact.search_distance = cfg.contact.search_distance;
+  p.contact.restitution = cfg.contact.restitution;
+  p.remesh_quality = cfg.mesh_motion.remesh_quality;
+  p.max_step_cuts = cfg.time.max_step_cuts;
+  p.newton = newton_settings(cfg);
+  for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
+  p.out = opt.out;
+  p.progress_every = opt.quiet ? 0 : cfg.output.progress_every;
+
+  fs::create_directories(opt.out);
+  fs::remove(opt.out / "summary.json");
+  std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
+  io::SummaryJson summary;
+  summary.set("case", cfg.name);
+  const BodiesRunResult r = run_or_record_failure(summary, opt.out, [&] { return run_bodies(p); });
+  summary.set("status", "completed");
+  const double deg = 180 / std::numbers::pi;
+  double phi[2][2] = {{INFINITY, -INFINITY}, {INFINITY, -INFINITY}};  // [leaflet][min, max]
+  for (const auto& q : r.q) {
+    const double f[2] = {q[0] * deg, (std::numbers::pi - q[1]) * deg};
+    for (int k = 0; k < 2; ++k) phi[k][0] = std::min(phi[k][0], f[k]), phi[k][1] = std::max(phi[k][1], f[k]);
+  }
+  summary.set("phi_upper_min_deg", phi[0][0]);
+  summary.set("phi_upper_max_deg", phi[0][1]);
+  summary.set("phi_lower_min_deg", phi[1][0]);
+  summary.set("phi_lower_max_deg", phi[1][1]);
+  summary.set("contact_active_steps", r.contact_active_steps);
+  summary.set("stop_active_steps", r.stop_active_steps);
+  summary.set("min_contact_gap_m", r.min_gap);
+  if (cfg.indices.present) {
+    ValveRunSeries vs;
+    vs.time = r.time, vs.flow_in = r.flow_in, vs.pressure_drop = r.pressure_drop, vs.orifice_velocity = r.orifice_velocity;
+    for (int c : r.contacts) vs.closed.push_back(c > 0);
+    report_indices(summary, opt.out, cfg.indices, vs);
+  }
+  summary.set("remeshes", r.remeshes);
+  summary.set("min_mesh_quality", r.min_quality);
+  summary.set("dofs", r.dofs);
+  summary.set("steps", r.steps);
+  summary.set("step_cuts", r.step_cuts);
+  summary.set("newton_iterations", r.newton_iterations);
+  summary.set("worst_newton_iterations", r.worst_iterations);
+  summary.set("factorizations", r.factorizations);
+  summary.set("wall_seconds", r.wall_seconds);
+  summary.write(opt.out / "summary.json");
+  if (!opt.quiet)
+    std::printf("%s: phi upper %.2f–%.2f deg, lower %.2f–%.2f deg, contact in %d steps, %d remeshes, %d steps, %.0f s\n",
+                cfg.name.c_str(), phi[0][0], phi[0][1], phi[1][0], phi[1][1], r.contact_active_steps, r.remeshes,
+                r.steps, r.wall_seconds);
+}
+
+}  // namespace valvefsi::app
