@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,8 @@ struct BodiesRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, step_cuts = 0, dofs = 0;
   int contact_active_steps = 0, stop_active_steps = 0;
   long factorizations = 0;
-  double wall_seconds = 0, min_quality = 1, min_gap = 1e300;  // min_gap: the smallest contact gap − g_min [m]
+  double wall_seconds = 0, min_quality = 1;
+  double min_gap = std::numeric_limits<double>::infinity();  // the smallest contact gap − g_min [m] (inf: none near)
   std::vector<double> time;
   std::vector<Eigen::VectorXd> q;  // per step
   std::vector<int> contacts;       // active contacts per step

@@ -85,9 +85,7 @@ void ContactSet::select_candidates(const Eigen::VectorXd& x, double dt) {
           continue;
         }
         if (c.pair.body >= 0 && c.pair.body < s) continue;
-        const double ta = (p - c.a).dot(c.b - c.a), tb = (p - c.b).dot(c.a - c.b);
-        const Eigen::Vector2d v = ta < 0 ? c.a : c.b;
-        (void)tb;
+        const Eigen::Vector2d v = (p - c.a).dot(c.b - c.a) < 0 ? c.a : c.b;  // the nearer end
         const double tol = 1e-12 * std::max(1.0, v.norm());
         bool covered = false;
         for (const Candidate& o : found)
