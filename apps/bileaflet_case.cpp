@@ -102,15 +102,7 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     for (int c : r.contacts) vs.closed.push_back(c > 0);
     report_indices(summary, opt.out, cfg.indices, vs);
   }
-  summary.set("remeshes", r.remeshes);
-  summary.set("min_mesh_quality", r.min_quality);
-  summary.set("dofs", r.dofs);
-  summary.set("steps", r.steps);
-  summary.set("step_cuts", r.step_cuts);
-  summary.set("newton_iterations", r.newton_iterations);
-  summary.set("worst_newton_iterations", r.worst_iterations);
-  summary.set("factorizations", r.factorizations);
-  summary.set("wall_seconds", r.wall_seconds);
+  set_run_counters(summary, r);
   summary.write(opt.out / "summary.json");
   if (!opt.quiet)
     std::printf("%s: phi upper %.2f–%.2f deg, lower %.2f–%.2f deg, contact in %d steps, %d remeshes, %d steps, %.0f s\n",

@@ -2,9 +2,7 @@
 
 #include "apps/io/csv_history.hpp"
 #include "apps/run_loop_support.hpp"
-#include "mesh/point_locator.hpp"
 #include "physics/contact_walls.hpp"
-#include "physics/flow_functionals.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -174,22 +172,18 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     res.min_gap = std::min(res.min_gap, gap);
     res.contact_active_steps += contacts > 0, res.stop_active_steps += stops > 0;
     res.time.push_back(t), res.q.push_back(q), res.contacts.push_back(contacts);
-    const mesh::PointLocator locator(disc->mesh());
-    std::vector<double> pr;
-    for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
-    const double q_in = -(*inflow_rate)(x);
-    res.flow_in.push_back(q_in);
-    res.pressure_drop.push_back(pr.size() >= 2 ? pr[0] - pr[1] : NAN);
-    res.orifice_velocity.push_back(
-        physics::velocity_at(disc->space(), x, locator.nearest(p.orifice_point))[0]);
+    const ValveProbes probes = sample_valve_probes(disc->space(), x, p.pressure_points, p.orifice_point, *inflow_rate);
+    res.flow_in.push_back(probes.flow_in);
+    res.pressure_drop.push_back(probes.pressure_drop);
+    res.orifice_velocity.push_back(probes.orifice_velocity);
     if (history) {
-      const double inflow = q_in / inflow_rate->length();
+      const double inflow = probes.flow_in / inflow_rate->length();
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(), inflow};
       for (int k = 0; k < K; ++k) row.insert(row.end(), {now[k].q, now[k].q * 180 / M_PI, now[k].qdot});
       row.insert(row.end(), {double(contacts), force, gap, double(stops), remeshed ? 1.0 : 0.0,
                              double(disc->mesh().num_nodes())});
-      row.insert(row.end(), pr.begin(), pr.end());
-      if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
+      row.insert(row.end(), probes.pressures.begin(), probes.pressures.end());
+      if (probes.pressures.size() >= 2) row.push_back(probes.pressure_drop);
       history->row(row);
     }
     if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || t >= p.end - eps)) {

@@ -105,15 +105,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     for (int c : r.contacts) vs.closed.push_back(c > 0);
     report_indices(summary, opt.out, cfg.indices, vs);
   }
-  summary.set("remeshes", r.remeshes);
-  summary.set("min_mesh_quality", r.min_quality);
-  summary.set("dofs", r.dofs);
-  summary.set("steps", r.steps);
-  summary.set("step_cuts", r.step_cuts);
-  summary.set("newton_iterations", r.newton_iterations);
-  summary.set("worst_newton_iterations", r.worst_iterations);
-  summary.set("factorizations", r.factorizations);
-  summary.set("wall_seconds", r.wall_seconds);
+  set_run_counters(summary, r);
   summary.write(opt.out / "summary.json");
   if (!opt.quiet)
     std::printf("%s: %d steps, tip x max %.2f mm, tip y min %.2f mm, %d remeshes, %d Newton iterations (worst %d), %.0f s\n",

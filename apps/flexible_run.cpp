@@ -290,22 +290,19 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     }
     const bool last = t >= p.end - eps;
     // The series of the indices, and the probes.
-    const mesh::PointLocator locator(disc->mesh());
-    std::vector<double> pr;
-    for (const auto& pt : p.pressure_points) pr.push_back(physics::pressure_at(disc->space(), x, locator.nearest(pt)));
-    const double q_in = -(*inflow_rate)(x);
-    res.flow_in.push_back(q_in);
-    res.pressure_drop.push_back(pr.size() >= 2 ? pr[0] - pr[1] : NAN);
-    res.orifice_velocity.push_back(physics::velocity_at(disc->space(), x, locator.nearest(p.orifice_point))[0]);
+    const ValveProbes probes = sample_valve_probes(disc->space(), x, p.pressure_points, p.orifice_point, *inflow_rate);
+    res.flow_in.push_back(probes.flow_in);
+    res.pressure_drop.push_back(probes.pressure_drop);
+    res.orifice_velocity.push_back(probes.orifice_velocity);
     res.contacts.push_back(contacts);
     if (history) {
-      const double inflow = p.inflow ? p.inflow(t) : q_in / inflow_rate->length();
+      const double inflow = p.inflow ? p.inflow(t) : probes.flow_in / inflow_rate->length();
       std::vector<double> row = {double(res.steps), t, dt_prev, double(rep.iterations), rep.residual_norms.back(),
                                  inflow, tip[0], tip[1], th[0], th[N - 1], ls.ventricular.average,
                                  ls.ventricular.maximum, ls.aortic.average, ls.aortic.maximum, remeshed ? 1.0 : 0.0,
                                  double(disc->mesh().num_nodes())};
-      row.insert(row.end(), pr.begin(), pr.end());
-      if (pr.size() >= 2) row.push_back(pr[0] - pr[1]);
+      row.insert(row.end(), probes.pressures.begin(), probes.pressures.end());
+      if (probes.pressures.size() >= 2) row.push_back(probes.pressure_drop);
       if (contact) row.insert(row.end(), {double(contacts), contact_force, contact_gap});
       history->row(row);
     }

@@ -64,17 +64,6 @@ void unpack(const std::vector<double>& e, LoopState& s, HingedRunResult& r, cons
   }
 }
 
-// Pressure at the probes of the (moved) mesh; the probes are far from the body, but the
-// mesh under them moves a little, so they are located on the current positions.
-std::vector<double> probe_pressures(physics::HingedDiscretisation& d, const Eigen::VectorXd& x,
-                                    const std::vector<Eigen::Vector2d>& points) {
-  std::vector<double> p;
-  if (points.empty()) return p;
-  const mesh::PointLocator locator(d.mesh());
-  for (const auto& pt : points) p.push_back(physics::pressure_at(d.space(), x, locator.nearest(pt)));
-  return p;
-}
-
 struct PartitionedStep {
   fem::CouplingReport report;
   std::vector<int> fluid_iterations;  // Newton iterations of each fluid solve
@@ -336,13 +325,11 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     dt = std::min(p.dt, 2 * dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
     res.min_quality = std::min(res.min_quality, disc->quality_at(st.now.q));
-    const auto pressures = probe_pressures(*disc, x, p.pressure_points);
-    {
-      const mesh::PointLocator locator(disc->mesh());
-      res.orifice_velocity.push_back(physics::velocity_at(disc->space(), x, locator.nearest(p.orifice_point))[0]);
-      res.flow_in.push_back(-inflow_rate->operator()(x));
-      res.closed.push_back(on_stop && st.now.q <= p.lower + 1e-9 * std::max(1.0, std::abs(p.lower)));
-    }
+    const ValveProbes probes = sample_valve_probes(disc->space(), x, p.pressure_points, p.orifice_point, *inflow_rate);
+    const auto& pressures = probes.pressures;
+    res.orifice_velocity.push_back(probes.orifice_velocity);
+    res.flow_in.push_back(probes.flow_in);
+    res.closed.push_back(on_stop && st.now.q <= p.lower + 1e-9 * std::max(1.0, std::abs(p.lower)));
     physics::LeafletShear shear;
     if (wss) {
       const Eigen::Vector2d H = p.setup.hinge().hinge;

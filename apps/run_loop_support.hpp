@@ -3,6 +3,10 @@
 
 #include "fem/newton.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/point_locator.hpp"
+#include "physics/flow_functionals.hpp"
+
+#include <cmath>
 
 #include <cstdio>
 #include <set>
@@ -46,6 +50,26 @@ inline void cut_step_or_fail(int step, double t, int cuts, int max_cuts, double&
   dt /= 2;
   ++step_cuts;
   newton.invalidate_factorization();
+}
+
+// What a valve run samples after every step for its history and the haemodynamic indices:
+// the pressure at each probe, p0 − p1 (NaN without two), the flow into the inlet and u_x at
+// the orifice point. The probes are located on the current (moved) mesh.
+struct ValveProbes {
+  std::vector<double> pressures;
+  double pressure_drop = NAN, flow_in = 0, orifice_velocity = 0;
+};
+
+inline ValveProbes sample_valve_probes(const physics::TaylorHoodSpace& space, const Eigen::VectorXd& x,
+                                       const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& orifice,
+                                       const physics::BoundaryFlowRate& inlet) {
+  ValveProbes v;
+  const mesh::PointLocator locator(space.mesh());
+  for (const auto& pt : points) v.pressures.push_back(physics::pressure_at(space, x, locator.nearest(pt)));
+  if (v.pressures.size() >= 2) v.pressure_drop = v.pressures[0] - v.pressures[1];
+  v.flow_in = -inlet(x);  // ∫ u·n is outward
+  v.orifice_velocity = physics::velocity_at(space, x, locator.nearest(orifice))[0];
+  return v;
 }
 
 }  // namespace valvefsi::app

@@ -246,11 +246,6 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   }
   summary.set("pressure_difference_max", cs.dp_max);
   summary.set("pressure_difference_min", cs.dp_min);
-  summary.set("remeshes", r.remeshes);
-  summary.set("min_mesh_quality", r.min_quality);
-  summary.set("dofs", r.dofs);
-  summary.set("steps", r.steps);
-  summary.set("step_cuts", r.step_cuts);
   {
     using M = cases::CouplingConfig::Mode;
     const auto m = cfg.coupling.mode;
@@ -260,12 +255,9 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
                                                              : "monolithic"));
   }
   summary.set("fluid_solves", r.fluid_solves);
-  summary.set("newton_iterations", r.newton_iterations);
-  summary.set("worst_newton_iterations", r.worst_iterations);
-  summary.set("factorizations", r.factorizations);
+  set_run_counters(summary, r);
   summary.set("stop_active_steps", r.stop_active_steps);
   summary.set("impacts", r.impacts);
-  summary.set("wall_seconds", r.wall_seconds);
   summary.write(opt.out / "summary.json");
   if (!opt.quiet && block)
     std::printf("%s: s from %.4g to %.4g m, %d steps, %ld fluid solves, %.0f s\n", cfg.name.c_str(), r.theta_min(),

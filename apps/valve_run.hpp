@@ -31,6 +31,22 @@ physics::RigidJoint read_case_joint(const cases::CaseConfig& c);
 mesh::MeshMotionOptions motion_options(const cases::CaseConfig& c);
 fem::NewtonSettings newton_settings(const cases::CaseConfig& c);
 
+// The counters every moving-body run reports in summary.json: remeshes, min_mesh_quality,
+// dofs, steps, step_cuts, newton_iterations, worst_newton_iterations, factorizations,
+// wall_seconds.
+template <class Result>
+void set_run_counters(io::SummaryJson& s, const Result& r) {
+  s.set("remeshes", r.remeshes);
+  s.set("min_mesh_quality", r.min_quality);
+  s.set("dofs", r.dofs);
+  s.set("steps", r.steps);
+  s.set("step_cuts", r.step_cuts);
+  s.set("newton_iterations", r.newton_iterations);
+  s.set("worst_newton_iterations", r.worst_iterations);
+  s.set("factorizations", r.factorizations);
+  s.set("wall_seconds", r.wall_seconds);
+}
+
 // Runs `loop`; if it throws, writes a "failed" summary.json (status and error) in `out` and
 // throws RunError with the message.
 template <class Loop>
