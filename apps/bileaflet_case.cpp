@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   const std::string file = cfg.file.string();
   const auto& inlet = case_boundary(cfg, "inlet");
-  if (inlet.type != cases::BoundaryType::Velocity)
-    throw cases::CaseError(file, "boundary.inlet.type", "the bileaflet valve's inlet is a \"velocity\" boundary so far");
+  if (inlet.type != cases::BoundaryType::Velocity && inlet.type != cases::BoundaryType::Pressure)
+    throw cases::CaseError(file, "boundary.inlet.type", "the bileaflet valve's inlet is a \"velocity\" or \"pressure\" boundary");
   if (case_boundary(cfg, "outlet").type != cases::BoundaryType::DoNothing)
     throw cases::CaseError(file, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
   const mesh::BileafletChannelGeometry geometry = scaled_bileaflet_channel(cfg.mesh);
@@ -63,7 +63,12 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
     p.setup.backflow_groups = {{"outlet", beta}};
-  p.inflow = [&inlet](const Eigen::Vector2d& x, double t) { return inflow_velocity(inlet, x, t); };
+  if (inlet.type == cases::BoundaryType::Pressure) {
+    p.setup.pressure_groups = {{"inlet", [&inlet](double t) { return boundary_pressure(inlet, t); }}};
+    if (inlet.backflow_stabilisation > 0) p.setup.backflow_groups.push_back({"inlet", inlet.backflow_stabilisation});
+  } else {
+    p.inflow = [&inlet](const Eigen::Vector2d& x, double t) { return inflow_velocity(inlet, x, t); };
+  }
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   p.dt = cfg.time.dt, p.end = cfg.time.end;
   p.contact.min_gap = cfg.contact.min_gap, p.contact.search_distance = cfg.contact.search_distance;

@@ -49,6 +49,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
   xnn = xn;
   auto contact = std::make_unique<LeafletsContact>(p, *disc);
   auto inlet_of = [&](physics::HingedDiscretisation& d) {
+    if (!p.inflow) return std::vector<int>{};  // a pressure inlet
     return free_inlet_nodes(d.mesh(), p.inlet_group, d.hinged().body_nodes(), p.setup.no_slip_groups);
   };
   std::vector<int> inlet = inlet_of(*disc);
@@ -117,6 +118,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
         bc.add(disc->space().velocity(node, 0), u[0]), bc.add(disc->space().velocity(node, 1), u[1]);
       }
       disc->hinged().set_dirichlet(&bc);
+      disc->set_time(t + dt);
       disc->hinged().start_step(tl, ptrs, &Xn, &Xnn);
       x = xn;
       bc.set_values(x);

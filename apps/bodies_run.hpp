@@ -26,7 +26,8 @@ namespace valvefsi::app {
 struct BodiesRunParameters {
   physics::HingedSetup setup;        // geometry, fluid, motion, the bodies, walls
   std::string inlet_group = "inlet";
-  // Velocity at an inlet node x at time t [m/s].
+  // Velocity at an inlet node x at time t [m/s]; empty when the inlet is a pressure boundary
+  // (setup.pressure_groups).
   std::function<Eigen::Vector2d(const Eigen::Vector2d& x, double t)> inflow;
   fem::BdfOrder scheme = fem::BdfOrder::Two;
   double dt = 1e-3, end = 0.01;      // s

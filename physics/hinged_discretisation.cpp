@@ -23,6 +23,10 @@ HingedDiscretisation::HingedDiscretisation(const HingedSetup& setup, const Eigen
                                                                 setup.fluid.density, beta));
     hinged_->add_fluid_term(backflow_.back().get());
   }
+  for (const auto& pg : setup.pressure_groups) {
+    pressure_.push_back(std::make_unique<BoundaryPressure>(*space_, std::vector<std::string>{pg.first}));
+    hinged_->add_fluid_term(pressure_.back().get());
+  }
   const std::set<int> body(hinged_->body_nodes().begin(), hinged_->body_nodes().end());
   for (const auto& g : setup.no_slip_groups)
     for (int node : mesh_->nodes_on(mesh_->tag(g)))
@@ -49,6 +53,10 @@ Eigen::VectorXd HingedDiscretisation::transfer_from(HingedDiscretisation& old, c
 
 double HingedDiscretisation::quality_at(const Eigen::VectorXd& q) {
   return motion_->min_quality_after(motion_->solve(hinged_->body_displacement(q)));
+}
+
+void HingedDiscretisation::set_time(double t) {
+  for (std::size_t k = 0; k < pressure_.size(); ++k) pressure_[k]->set_pressure(setup_.pressure_groups[k].second(t));
 }
 
 }  // namespace valvefsi::physics

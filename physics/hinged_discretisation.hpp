@@ -9,6 +9,7 @@
 
 #include "fem/dirichlet.hpp"
 #include "physics/backflow_stabilisation.hpp"
+#include "physics/boundary_pressure.hpp"
 #include "physics/hinged_flow.hpp"
 #include "physics/solution_transfer.hpp"
 
@@ -27,6 +28,8 @@ struct HingedSetup {
   std::vector<std::string> no_slip_groups;         // fixed walls (body nodes excluded)
   // Open boundaries with a backflow-stabilised (directional do-nothing) condition, and β.
   std::vector<std::pair<std::string, double>> backflow_groups;
+  // Open boundaries with a prescribed pressure p(t) [Pa] (physics/boundary_pressure.hpp).
+  std::vector<std::pair<std::string, std::function<double(double)>>> pressure_groups;
 };
 
 class HingedDiscretisation {
@@ -65,6 +68,8 @@ class HingedDiscretisation {
   // Min radius ratio of the mesh at q, 0 if a cell is inverted.
   double quality_at(const Eigen::VectorXd& q);
   double quality_at(double theta) { return quality_at(one(theta)); }
+  // Sets the prescribed boundary pressures to their values at time t.
+  void set_time(double t);
 
  private:
   static Eigen::VectorXd one(double theta) { return Eigen::VectorXd::Constant(1, theta); }
@@ -77,6 +82,7 @@ class HingedDiscretisation {
   std::unique_ptr<mesh::MeshMotion> motion_;
   std::unique_ptr<HingedFlow> hinged_;
   std::vector<std::unique_ptr<BackflowStabilisation>> backflow_;
+  std::vector<std::unique_ptr<BoundaryPressure>> pressure_;
   fem::DirichletConditions walls_;
   fem::CscMatrix J_;
 };

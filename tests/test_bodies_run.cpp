@@ -1,7 +1,7 @@
-// The several-body loop (apps/bodies_run.hpp) on the bileaflet valve: under a backflow the
-// two leaflets close together, the contact set seats them on the housing with the fluid gap
-// g_min kept open, and the run stays without penetration, through remeshes, on a coarse
-// mesh of a short conduit.
+// The several-body loop (apps/bodies_run.hpp) on the bileaflet valve, on a coarse mesh of a
+// short conduit: under a prescribed backflow, and under a back pressure, the two leaflets
+// close together, the contact set seats them on the housing with the fluid gap g_min kept
+// open, and the run stays without penetration, through remeshes.
 #include "apps/bodies_run.hpp"
 #include "mesh/bileaflet_channel.hpp"
 
@@ -16,7 +16,9 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 }
 
-TEST(BodiesRun, BileafletClosesOnContactUnderBackflow) {
+namespace {
+// The bileaflet valve on a coarse mesh of a short conduit, leaflets at 32° and at rest.
+app::BodiesRunParameters coarse_bileaflet() {
   mesh::BileafletChannelGeometry g;
   g.upstream_length = g.downstream_length = 0.015;
   g.h_far = 0.003, g.h_leaflet = 0.0006, g.h_housing = 0.0008;
@@ -39,11 +41,6 @@ TEST(BodiesRun, BileafletClosesOnContactUnderBackflow) {
   for (auto& b : p.setup.bodies) b.inertia = I;
   p.setup.no_slip_groups = {"wall"};
   p.setup.backflow_groups = {{"outlet", 1.0}};
-  const double R = 0.5 * g.inlet_diameter;
-  p.inflow = [R](const Eigen::Vector2d& x, double t) {  // a parabolic backflow ramped over 5 ms
-    const double ramp = t < 0.005 ? 0.5 * (1 - std::cos(M_PI * t / 0.005)) : 1.0;
-    return Eigen::Vector2d(-0.05 * ramp * (1 - x.y() * x.y() / (R * R)), 0.0);
-  };
   p.scheme = fem::BdfOrder::One;
   p.dt = 5e-4, p.end = 0.02;
   p.initial = Eigen::Vector2d(32 * kDeg, std::numbers::pi - 32 * kDeg);
@@ -56,6 +53,17 @@ TEST(BodiesRun, BileafletClosesOnContactUnderBackflow) {
   }
   p.contact.min_gap = 5.5e-5;
   p.newton = {1e-9, 1e-10, 20};
+  return p;
+}
+}  // namespace
+
+TEST(BodiesRun, BileafletClosesOnContactUnderBackflow) {
+  app::BodiesRunParameters p = coarse_bileaflet();
+  const double R = 0.5 * 0.0219;
+  p.inflow = [R](const Eigen::Vector2d& x, double t) {  // a parabolic backflow ramped over 5 ms
+    const double ramp = t < 0.005 ? 0.5 * (1 - std::cos(M_PI * t / 0.005)) : 1.0;
+    return Eigen::Vector2d(-0.05 * ramp * (1 - x.y() * x.y() / (R * R)), 0.0);
+  };
   const app::BodiesRunResult r = app::run_bodies(p);
   const double phi_u = r.q.back()[0] / kDeg, phi_l = (std::numbers::pi - r.q.back()[1]) / kDeg;
   std::printf("bileaflet backflow: %d steps, %d remeshes, contact from %d steps, final phi %.4f / %.4f deg, min gap "
@@ -67,4 +75,30 @@ TEST(BodiesRun, BileafletClosesOnContactUnderBackflow) {
   // Seated on the housing: the geometric angle of test_bileaflet_contact, 25.533332°.
   EXPECT_NEAR(phi_u, 25.533332, 1e-3);
   EXPECT_NEAR(phi_l, 25.533332, 1e-3);
+}
+
+TEST(BodiesRun, BileafletClosedByABackPressureLeaksThroughItsGaps) {
+  // The inlet a pressure boundary at −150 Pa (ramped over 5 ms) against the outlet's 0: the
+  // back pressure closes the valve, and what then flows is the leakage through the gaps,
+  // a result of the run rather than a prescribed flow.
+  app::BodiesRunParameters p = coarse_bileaflet();
+  p.setup.pressure_groups = {{"inlet", [](double t) { return -150.0 * (t < 0.005 ? 0.5 * (1 - std::cos(M_PI * t / 0.005)) : 1.0); }}};
+  p.setup.backflow_groups.push_back({"inlet", 1.0});
+  const app::BodiesRunResult r = app::run_bodies(p);
+  const double phi_u = r.q.back()[0] / kDeg, phi_l = (std::numbers::pi - r.q.back()[1]) / kDeg;
+  double peak = 0;
+  int closed_at = -1;
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    if (closed_at < 0) peak = std::max(peak, -r.flow_in[k]);
+    if (closed_at < 0 && r.contacts[k] >= 2) closed_at = int(k);
+  }
+  std::printf("back pressure: %d steps, closed (both seated) at step %d, final phi %.4f / %.4f deg, peak backflow "
+              "%.3e m2/s before closure, leakage %.3e m2/s at the end, min gap %.2e m, %.1f s\n",
+              r.steps, closed_at, phi_u, phi_l, peak, -r.flow_in.back(), r.min_gap, r.wall_seconds);
+  ASSERT_GE(closed_at, 0);
+  EXPECT_GT(r.min_gap, -1e-9);
+  EXPECT_NEAR(phi_u, 25.533332, 1e-3);
+  EXPECT_NEAR(phi_l, 25.533332, 1e-3);
+  EXPECT_GT(-r.flow_in.back(), 0);            // it leaks backwards through the gaps
+  EXPECT_LT(-r.flow_in.back(), 0.5 * peak);   // far less than the flow that closed it
 }

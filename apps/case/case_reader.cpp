@@ -436,11 +436,12 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     throw CaseError(name, "contact", "required: the bileaflet valve closes on contact (a [contact] table with min_gap)");
   read_fluid(top, c.fluid);
   read_boundaries(top, c.mesh, c.boundaries);
-  if (c.body.present && !c.beam.present)
+  if (c.body.present && !c.beam.present && c.mesh.source != MeshSource::BileafletChannel)
     for (const auto& b : c.boundaries)
       if (b.type == BoundaryType::Pressure)
         throw CaseError(name, "boundary." + b.name + ".type",
-                        "a pressure boundary is for [beam] leaflets so far; a rigid leaflet's run takes a velocity inlet");
+                        "a pressure boundary is for [beam] leaflets and the bileaflet valve so far; a rigid leaflet's "
+                        "run takes a velocity inlet");
   read_time(top, c.time);
   if (c.body.present && c.time.scheme == TimeScheme::Steady)
     throw CaseError(name, "time.scheme", "a case with a moving [body] needs \"backward_euler\" or \"bdf2\", not \"steady\"");

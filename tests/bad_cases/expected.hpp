@@ -69,7 +69,7 @@ inline constexpr BadCase kBadCases[] = {
     {"valve_contact_rigid.toml", "key 'contact.min_gap'", "[contact] is for [beam] leaflets"},
     {"pressure_aortic_pulse.toml", "key 'boundary.inlet.time_function'", "\"aortic_pulse\" is a velocity waveform"},
     {"pressure_with_peak_velocity.toml", "key 'boundary.inlet.peak_velocity'", "not used on a pressure boundary"},
-    {"pressure_rigid_leaflet.toml", "key 'boundary.inlet.type'", "a pressure boundary is for [beam] leaflets so far"},
+    {"pressure_rigid_leaflet.toml", "key 'boundary.inlet.type'", "a pressure boundary is for [beam] leaflets and the bileaflet valve so far"},
     {"bileaflet_without_contact.toml", "key 'contact'", "required: the bileaflet valve closes on contact"},
     {"bileaflet_one_joint.toml", "key 'body.joints'", "the upper and the lower leaflet's joint names"},
     {"bileaflet_chord_key.toml", "key 'mesh.bileaflet_channel.leaflet_chord'", "comes from the [body] joints' URDF"},
