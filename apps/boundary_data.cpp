@@ -23,6 +23,14 @@ double systolic_pulse(const cases::BoundaryConfig& b, double t) {
   return 0.0;
 }
 
+double mitral_pulse(const cases::BoundaryConfig& b, double t) {
+  double tau = std::fmod(t, b.period);
+  if (tau < 0) tau += b.period;
+  if (tau < b.e_duration) return std::sin(M_PI * tau / b.e_duration);
+  if (tau >= b.a_start && tau < b.a_start + b.a_duration) return b.a_fraction * std::sin(M_PI * (tau - b.a_start) / b.a_duration);
+  return 0.0;
+}
+
 Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t) {
   double shape = 1.0;
   if (b.profile == cases::Profile::Parabolic) {
@@ -40,6 +48,7 @@ double time_factor(const cases::BoundaryConfig& b, double t) {
     case cases::TimeFunction::Ramp: return t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0;
     case cases::TimeFunction::AorticPulse: return aortic_pulse(b, t);
     case cases::TimeFunction::SystolicPulse: return systolic_pulse(b, t);
+    case cases::TimeFunction::MitralPulse: return mitral_pulse(b, t);
   }
   return 1.0;
 }

@@ -12,6 +12,8 @@ namespace valvefsi::app {
 
 // u(t) [m/s] of time_function = "aortic_pulse" (eq. VIII.12 of the thesis).
 double aortic_pulse(const cases::BoundaryConfig& b, double t);
+// f(t) of time_function = "mitral_pulse": the E and A waves (case_config.hpp).
+double mitral_pulse(const cases::BoundaryConfig& b, double t);
 
 // Velocity [m/s] of a "velocity" boundary at x [m], time t [s]:
 // peak_velocity · shape(x) · f(t) · direction.

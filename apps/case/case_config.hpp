@@ -90,7 +90,7 @@ struct FluidConfig {
 
 enum class BoundaryType { NoSlip, Velocity, DoNothing, Pressure };
 enum class Profile { Uniform, Parabolic };           // spatial shape of a velocity inlet
-enum class TimeFunction { Constant, Sine, Ramp, AorticPulse, SystolicPulse };  // temporal modulation of a velocity inlet
+enum class TimeFunction { Constant, Sine, Ramp, AorticPulse, SystolicPulse, MitralPulse };  // temporal modulation of a velocity inlet
 
 // [boundary.NAME]: NAME is a physical group of the mesh.
 struct BoundaryConfig {
@@ -125,6 +125,14 @@ struct BoundaryConfig {
   double systole_duration = 0.3;                   // s
   double backflow_duration = 0.05;                 // s
   double backflow_fraction = 0.1;                  // of peak_velocity
+  // MitralPulse (a documented analytic mitral inflow): with τ = t mod period, the E wave
+  // f = sin(π τ / e_duration) for τ < e_duration, the A wave f = a_fraction sin(π (τ − a_start)
+  // / a_duration) for a_start ≤ τ < a_start + a_duration, 0 in between (diastasis) and after
+  // (the valve closed through systole).
+  double e_duration = 0.2;                         // s
+  double a_start = 0.45;                           // s
+  double a_duration = 0.15;                        // s
+  double a_fraction = 0.6;                         // A-wave peak over E-wave peak
   // DoNothing only: β of the directional do-nothing condition (physics/backflow_stabilisation),
   // 0 = the plain zero-traction outlet.
   double backflow_stabilisation = 0.0;

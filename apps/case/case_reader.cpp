@@ -187,7 +187,8 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     // Validate the spelling of keys before requiring `type`.
     b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
             "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time",
-            "systole_duration", "backflow_duration", "backflow_fraction", "backflow_stabilisation", "pressure"});
+            "systole_duration", "backflow_duration", "backflow_fraction", "backflow_stabilisation", "pressure",
+            "e_duration", "a_start", "a_duration", "a_fraction"});
     if (!b.enumeration("type", bc.type, kBoundaryTypes))
       b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\", \"pressure\")");
     const bool pressure = bc.type == BoundaryType::Pressure;
@@ -202,7 +203,7 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     if (pressure) {
       const std::string why = "not used on a pressure boundary (its traction is -p(t) n)";
       b.only({"type", "pressure", "time_function", "time_scale", "period", "systole_duration", "backflow_duration",
-              "backflow_fraction", "backflow_stabilisation"},
+              "backflow_fraction", "backflow_stabilisation", "e_duration", "a_start", "a_duration", "a_fraction"},
              {},
              {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
               {"profile_to", why}, {"pulse_mean", why}, {"pulse_amplitude", why}, {"start_time", why}});
@@ -217,7 +218,8 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
              {{"profile", why}, {"peak_velocity", why}, {"direction", why}, {"profile_from", why},
               {"profile_to", why}, {"time_function", why}, {"time_scale", why}, {"pulse_mean", why},
               {"pulse_amplitude", why}, {"period", why}, {"start_time", why}, {"systole_duration", why},
-              {"backflow_duration", why}, {"backflow_fraction", why}});
+              {"backflow_duration", why}, {"backflow_fraction", why}, {"e_duration", why}, {"a_start", why},
+              {"a_duration", why}, {"a_fraction", why}});
       out.push_back(bc);
       continue;
     }
@@ -241,9 +243,28 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
       bc.peak_velocity = 1.0;
     } else {
       const bool systolic = bc.time_function == TimeFunction::SystolicPulse;
+      const bool mitral = bc.time_function == TimeFunction::MitralPulse;
       for (std::string_view k : {"pulse_mean", "pulse_amplitude", "start_time"})
         if (b.has(k)) b.fail(k, "only allowed with time_function = \"aortic_pulse\"");
-      if (!systolic && b.has("period")) b.fail("period", "only allowed with time_function = \"aortic_pulse\" or \"systolic_pulse\"");
+      if (!systolic && !mitral && b.has("period"))
+        b.fail("period", "only allowed with time_function = \"aortic_pulse\", \"systolic_pulse\" or \"mitral_pulse\"");
+      for (std::string_view k : {"e_duration", "a_start", "a_duration", "a_fraction"})
+        if (!mitral && b.has(k)) b.fail(k, "only allowed with time_function = \"mitral_pulse\"");
+      if (mitral) {
+        if (b.has("time_scale")) b.fail("time_scale", "not used with time_function = \"mitral_pulse\" (period and durations)");
+        if (!b.number("period", bc.period, "s")) b.fail("period", "required key is missing with time_function = \"mitral_pulse\"");
+        require_positive(b, "period", bc.period);
+        positive(b, "e_duration", bc.e_duration, "s");
+        positive(b, "a_duration", bc.a_duration, "s");
+        if (b.number("a_start", bc.a_start, "s") && bc.a_start < 0) b.fail("a_start", "must be >= 0, got " + fmt(bc.a_start));
+        if (b.number("a_fraction", bc.a_fraction, "") && bc.a_fraction < 0)
+          b.fail("a_fraction", "must be >= 0, got " + fmt(bc.a_fraction));
+        if (bc.a_start < bc.e_duration)
+          b.fail("a_start", "the A wave must start after the E wave ends (e_duration = " + fmt(bc.e_duration) + " s), got " +
+                                fmt(bc.a_start));
+        if (bc.a_start + bc.a_duration > bc.period)
+          b.fail("a_duration", "a_start + a_duration must not exceed the period " + fmt(bc.period));
+      }
       for (std::string_view k : {"systole_duration", "backflow_duration", "backflow_fraction"})
         if (!systolic && b.has(k)) b.fail(k, "only allowed with time_function = \"systolic_pulse\"");
       if (systolic) {
@@ -360,7 +381,8 @@ void read_indices(const Scope& top, CaseConfig& c) {
                     "valve's pressure drop)");
   const auto in = std::find_if(c.boundaries.begin(), c.boundaries.end(), [](const auto& b) { return b.name == "inlet"; });
   const bool periodic = in != c.boundaries.end() && (in->time_function == TimeFunction::AorticPulse ||
-                                                     in->time_function == TimeFunction::SystolicPulse);
+                                                     in->time_function == TimeFunction::SystolicPulse ||
+                                                     in->time_function == TimeFunction::MitralPulse);
   if (k.period == 0 && !periodic)
     s.fail("period", "required key is missing: the inlet's time function has no period");
   if (k.period == 0) k.period = in->period;
@@ -521,6 +543,12 @@ std::string to_toml(const CaseConfig& c) {
       num("systole_duration", b.systole_duration, "s");
       num("backflow_duration", b.backflow_duration, "s");
       num("backflow_fraction", b.backflow_fraction);
+    } else if (b.time_function == TimeFunction::MitralPulse) {
+      num("period", b.period, "s");
+      num("e_duration", b.e_duration, "s");
+      num("a_start", b.a_start, "s");
+      num("a_duration", b.a_duration, "s");
+      num("a_fraction", b.a_fraction);
     } else {
       num("time_scale", b.time_scale, "s");
     }

@@ -148,7 +148,8 @@ inline constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view,
                                                 {"sine", TimeFunction::Sine},
                                                 {"ramp", TimeFunction::Ramp},
                                                 {"aortic_pulse", TimeFunction::AorticPulse},
-                                                {"systolic_pulse", TimeFunction::SystolicPulse}});
+                                                {"systolic_pulse", TimeFunction::SystolicPulse},
+                                                {"mitral_pulse", TimeFunction::MitralPulse}});
 inline constexpr auto kMotionModels = std::to_array<std::pair<std::string_view, mesh::MotionModel>>({{"laplace", mesh::MotionModel::kLaplace},
                                             {"elasticity", mesh::MotionModel::kElasticity}});
 inline constexpr auto kCouplingModes = std::to_array<std::pair<std::string_view, CouplingConfig::Mode>>(

@@ -73,6 +73,7 @@ inline constexpr BadCase kBadCases[] = {
     {"bileaflet_without_contact.toml", "key 'contact'", "required: the bileaflet valve closes on contact"},
     {"bileaflet_one_joint.toml", "key 'body.joints'", "the upper and the lower leaflet's joint names"},
     {"bileaflet_chord_key.toml", "key 'mesh.bileaflet_channel.leaflet_chord'", "comes from the [body] joints' URDF"},
+    {"mitral_a_wave_early.toml", "key 'boundary.inlet.a_start'", "the A wave must start after the E wave ends"},
     {"systolic_pulse_without_period.toml", "key 'boundary.inlet.period'", "required key is missing with time_function = \"systolic_pulse\""},
 };
 

@@ -1,0 +1,46 @@
+// The analytic inflow waveforms of apps/boundary_data.hpp: the mitral E/A pulse (its peaks,
+// diastasis, periodicity and integral) and the systolic pulse's integral, the numbers the
+// bileaflet cases size their stroke volume with.
+#include "apps/boundary_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace valvefsi;
+
+namespace {
+double integral(const cases::BoundaryConfig& b, double period) {
+  const int n = 200000;  // midpoint rule; the waveforms are continuous
+  double s = 0;
+  for (int i = 0; i < n; ++i) s += app::time_factor(b, (i + 0.5) * period / n);
+  return s * period / n;
+}
+}  // namespace
+
+TEST(InflowWaveforms, MitralPulseHasItsEAndAWavesAndIntegral) {
+  cases::BoundaryConfig b;
+  b.time_function = cases::TimeFunction::MitralPulse;
+  b.period = 1.0, b.e_duration = 0.2, b.a_start = 0.45, b.a_duration = 0.15, b.a_fraction = 0.6;
+  EXPECT_NEAR(app::time_factor(b, 0.1), 1.0, 1e-15);    // E peak
+  EXPECT_EQ(app::time_factor(b, 0.3), 0.0);             // diastasis
+  EXPECT_NEAR(app::time_factor(b, 0.525), 0.6, 1e-15);  // A peak
+  EXPECT_EQ(app::time_factor(b, 0.8), 0.0);             // closed through systole
+  EXPECT_NEAR(app::time_factor(b, 2.1), 1.0, 1e-12);    // periodic
+  // ∫ f = (2/π)(e_duration + a_fraction a_duration)
+  EXPECT_NEAR(integral(b, 1.0), 2 / M_PI * (0.2 + 0.6 * 0.15), 1e-9);
+}
+
+TEST(InflowWaveforms, SystolicPulseIntegralSizesTheBileafletStrokeVolume) {
+  // bileaflet_2d_straight: a 0.35 s half sine, 10 % backflow for 50 ms, parabolic peak
+  // 0.936 m/s over 21.9 mm (mean 2/3 of it), depth 21.9 mm: the stroke volume of 4 l/min at
+  // 60 bpm, 66.7 ml, less the backflow.
+  cases::BoundaryConfig b;
+  b.time_function = cases::TimeFunction::SystolicPulse;
+  b.period = 1.0, b.systole_duration = 0.35, b.backflow_duration = 0.05, b.backflow_fraction = 0.1;
+  const double forward = 2 / M_PI * 0.35, back = 2 / M_PI * 0.05 * 0.1;
+  EXPECT_NEAR(integral(b, 1.0), forward - back, 1e-9);
+  const double sv_ml = 0.936 * 2.0 / 3.0 * forward * 0.0219 * 0.0219 * 1e6;
+  std::printf("[ measured ] systolic pulse forward integral %.6f s, stroke volume %.2f ml\n", forward, sv_ml);
+  EXPECT_NEAR(sv_ml, 66.7, 0.1);
+}
