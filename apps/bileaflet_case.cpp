@@ -102,10 +102,7 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   summary.set("stop_active_steps", r.stop_active_steps);
   summary.set("min_contact_gap_m", r.min_gap);
   if (cfg.indices.present) {
-    ValveRunSeries vs;
-    vs.time = r.time, vs.flow_in = r.flow_in, vs.pressure_drop = r.pressure_drop, vs.orifice_velocity = r.orifice_velocity;
-    for (int c : r.contacts) vs.closed.push_back(c > 0);
-    report_indices(summary, opt.out, cfg.indices, vs);
+    report_indices(summary, opt.out, cfg.indices, contact_run_series(r));
   }
   set_run_counters(summary, r);
   summary.write(opt.out / "summary.json");

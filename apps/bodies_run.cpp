@@ -162,10 +162,9 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     was_on_stop = on_stop;
     const Eigen::VectorXd q = coordinates(now);
     disc->hinged().move_mesh(q);
-    contact->set.accept_step(x, c, dt);
     int contacts = 0;
     double force = 0, gap = INFINITY;
-    for (const auto& s : contact->set.states(x, c)) contacts += s.force > 0, force += s.force, gap = std::min(gap, s.gap);
+    for (const auto& s : contact->set.accept_step(x, c, dt)) contacts += s.force > 0, force += s.force, gap = std::min(gap, s.gap);
     xnn = xn, xn = x;
     dt_prev = dt, t += dt, ++res.steps;
     dt = std::min(p.dt, 2 * dt);

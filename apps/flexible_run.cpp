@@ -260,9 +260,8 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     int contacts = 0;
     double contact_force = 0, contact_gap = NAN;
     if (contact) {
-      contact->set.accept_step(x, constraints, dt);
       contact_gap = INFINITY;
-      for (const auto& c : contact->set.states(x, constraints)) {
+      for (const auto& c : contact->set.accept_step(x, constraints, dt)) {
         contacts += c.force > 0, contact_force += c.force;
         contact_gap = std::min(contact_gap, c.gap);
       }

@@ -16,6 +16,15 @@ struct ValveRunSeries {
   std::vector<bool> closed;  // the valve is shut (a contact or the closed stop is active)
 };
 
+// A contact run's series: closed wherever some contact carries a force.
+template <class Result>
+ValveRunSeries contact_run_series(const Result& r) {
+  ValveRunSeries s;
+  s.time = r.time, s.flow_in = r.flow_in, s.pressure_drop = r.pressure_drop, s.orifice_velocity = r.orifice_velocity;
+  for (int c : r.contacts) s.closed.push_back(c > 0);
+  return s;
+}
+
 // The cycle is [t_end − period, t_end] (the whole run when shorter; summary key
 // indices_window_s says which). Closure: the first closed step after the forward flow ends.
 // Writes the summary keys eoa_continuity_cm2, eoa_gorlin_cm2, dp_mean_forward_mmHg,

@@ -2,6 +2,7 @@
 add_library(valvefsi_mesh
   mesh.cpp
   gmsh_session.cpp
+  gmsh_fields.cpp
   msh_reader.cpp
   channel_cylinder.cpp
   valve_channel.cpp

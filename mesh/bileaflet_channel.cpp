@@ -1,5 +1,6 @@
 #include "mesh/bileaflet_channel.hpp"
 
+#include "mesh/gmsh_fields.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/quality.hpp"
 
@@ -466,30 +467,14 @@ Curves build_geometry(const BileafletChannelGeometry& g, const Layout& L) {
         out.housing.push_back(c);
     }
   }
-  const std::pair<int, const char*> names[] = {{kBileafletInlet, "inlet"},
-                                               {kBileafletOutlet, "outlet"},
-                                               {kBileafletWall, "wall"},
-                                               {kBileafletLeafletUpper, "leaflet_upper"},
-                                               {kBileafletLeafletLower, "leaflet_lower"}};
-  for (const auto& [tag, name] : names) {
-    require(!groups[tag].empty(), std::string("no curve for ") + name);
-    gmsh::model::addPhysicalGroup(1, groups[tag], tag);
-    gmsh::model::setPhysicalName(1, tag, name);
-  }
-  gmsh::model::addPhysicalGroup(2, {fluid[0].second}, kBileafletFluid);
-  gmsh::model::setPhysicalName(2, kBileafletFluid, "fluid");
+  add_physical_groups(kWhat,
+                      {{kBileafletInlet, "inlet"},
+                       {kBileafletOutlet, "outlet"},
+                       {kBileafletWall, "wall"},
+                       {kBileafletLeafletUpper, "leaflet_upper"},
+                       {kBileafletLeafletLower, "leaflet_lower"}},
+                      groups, fluid[0].second, kBileafletFluid);
   return out;
-}
-
-int threshold(int in, double size_min, double size_max, double dist_min, double dist_max) {
-  namespace field = gmsh::model::mesh::field;
-  const int thr = field::add("Threshold");
-  field::setNumber(thr, "InField", in);
-  field::setNumber(thr, "SizeMin", size_min);
-  field::setNumber(thr, "SizeMax", size_max);
-  field::setNumber(thr, "DistMin", dist_min);
-  field::setNumber(thr, "DistMax", dist_max);
-  return thr;
 }
 
 // Distance to a set of curves and their end points, the curves sampled at `spacing` (the
@@ -501,15 +486,6 @@ int distance_to_curves(const std::vector<int>& curves, double length, double spa
   field::setNumbers(dist, "PointsList", end_points(curves));
   field::setNumber(dist, "NumPointsPerCurve", std::min(20000.0, std::ceil(length / spacing) + 2));
   return dist;
-}
-
-int distance_to_point(const Vector2d& p) {
-  namespace field = gmsh::model::mesh::field;
-  const int f = field::add("MathEval");
-  char expr[160];
-  std::snprintf(expr, sizeof expr, "Sqrt((x-(%.17g))^2+(y-(%.17g))^2)", p.x(), p.y());
-  field::setString(f, "F", expr);
-  return f;
 }
 
 // Background size: the minimum of
@@ -529,14 +505,14 @@ void set_size_fields(const BileafletChannelGeometry& g, const Curves& c, const B
   std::vector<int> leaflets = c.upper;
   leaflets.insert(leaflets.end(), c.lower.begin(), c.lower.end());
   std::vector<double> list;
-  list.push_back(threshold(distance_to_curves(leaflets, chord, g.h_leaflet / 2), g.h_leaflet, g.h_far, 0, R));
+  list.push_back(threshold_field(distance_to_curves(leaflets, chord, g.h_leaflet / 2), g.h_leaflet, g.h_far, 0, R));
   if (!c.housing.empty())
-    list.push_back(threshold(distance_to_curves(c.housing, g.housing_length, g.h_housing / 2), g.h_housing,
+    list.push_back(threshold_field(distance_to_curves(c.housing, g.housing_length, g.h_housing / 2), g.h_housing,
                              g.h_far, 0, R));
   for (auto which : {BileafletLeaflet::upper, BileafletLeaflet::lower}) {
     const auto q = bileaflet_outline(g, which);
     for (const auto& mid : std::array<Vector2d, 2>{0.5 * (q[0] + q[3]), 0.5 * (q[1] + q[2])})
-      list.push_back(threshold(distance_to_point(mid), g.h_gap, g.h_far, t,
+      list.push_back(threshold_field(distance_to_point_field(mid), g.h_gap, g.h_far, t,
                                t + (g.h_far - g.h_gap) / kGrowth));
   }
   // A gap of width 0 (min_gap = 0) still samples at a finite spacing.

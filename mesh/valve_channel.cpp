@@ -1,5 +1,6 @@
 #include "mesh/valve_channel.hpp"
 
+#include "mesh/gmsh_fields.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
 #include "mesh/quality.hpp"
@@ -306,30 +307,10 @@ Curves build_geometry(const ValveChannelGeometry& g, const Layout& L) {
     }
     groups[tag].push_back(c);
   }
-  const std::pair<int, const char*> names[] = {{kValveInlet, "inlet"},
-                                               {kValveOutlet, "outlet"},
-                                               {kValveWall, "wall"},
-                                               {kValveLeaflet, "leaflet"}};
-  for (const auto& [tag, name] : names) {
-    require(!groups[tag].empty(), std::string("no curve for ") + name);
-    gmsh::model::addPhysicalGroup(1, groups[tag], tag);
-    gmsh::model::setPhysicalName(1, tag, name);
-  }
-  gmsh::model::addPhysicalGroup(2, {fluid[0].second}, kValveFluid);
-  gmsh::model::setPhysicalName(2, kValveFluid, "fluid");
+  add_physical_groups(kWhat, {{kValveInlet, "inlet"}, {kValveOutlet, "outlet"}, {kValveWall, "wall"}, {kValveLeaflet, "leaflet"}},
+                      groups, fluid[0].second, kValveFluid);
   out.leaflet = groups[kValveLeaflet];
   return out;
-}
-
-int threshold(int in, double size_min, double size_max, double dist_min, double dist_max) {
-  namespace field = gmsh::model::mesh::field;
-  const int thr = field::add("Threshold");
-  field::setNumber(thr, "InField", in);
-  field::setNumber(thr, "SizeMin", size_min);
-  field::setNumber(thr, "SizeMax", size_max);
-  field::setNumber(thr, "DistMin", dist_min);
-  field::setNumber(thr, "DistMax", dist_max);
-  return thr;
 }
 
 int distance_to_curves(const std::vector<int>& curves, double length, double size) {
@@ -339,15 +320,6 @@ int distance_to_curves(const std::vector<int>& curves, double length, double siz
   // Sample at about half the target size, so the distance is accurate near the curves.
   field::setNumber(dist, "NumPointsPerCurve", std::ceil(2 * length / size) + 2);
   return dist;
-}
-
-int distance_to_point(const Vector2d& p) {
-  namespace field = gmsh::model::mesh::field;
-  const int f = field::add("MathEval");
-  char expr[160];
-  std::snprintf(expr, sizeof expr, "Sqrt((x-(%.17g))^2+(y-(%.17g))^2)", p.x(), p.y());
-  field::setString(f, "F", expr);
-  return f;
 }
 
 // Background size: the minimum of
@@ -362,20 +334,20 @@ void set_size_fields(const ValveChannelGeometry& g, const Layout& L, const Curve
   namespace field = gmsh::model::mesh::field;
   const double t = g.leaflet_thickness, R = g.refine_distance;
   std::vector<double> list;
-  list.push_back(threshold(distance_to_curves(c.leaflet, g.leaflet_length + t, g.h_leaflet),
+  list.push_back(threshold_field(distance_to_curves(c.leaflet, g.leaflet_length + t, g.h_leaflet),
                            g.h_leaflet, g.h_far, 0, R));
   const double h_gap = std::min(g.h_gap, gap / 3);
   const double r_gap = std::min(gap, 2 * t) + h_gap;
-  list.push_back(threshold(distance_to_point(leaflet_tip(g)), h_gap, g.h_far, r_gap, r_gap + R));
+  list.push_back(threshold_field(distance_to_point_field(leaflet_tip(g)), h_gap, g.h_far, r_gap, r_gap + R));
   const double h_hinge = std::min(g.h_leaflet, t / 16);
-  list.push_back(threshold(distance_to_point(L.pts.hinge), h_hinge, g.h_far, t / 2,
+  list.push_back(threshold_field(distance_to_point_field(L.pts.hinge), h_hinge, g.h_far, t / 2,
                            t / 2 + (g.h_far - h_hinge) / 0.3));
   if (!c.sinus.empty())
-    list.push_back(threshold(distance_to_curves(c.sinus, kPi * g.sinus_radius, g.h_sinus),
+    list.push_back(threshold_field(distance_to_curves(c.sinus, kPi * g.sinus_radius, g.h_sinus),
                              g.h_sinus, g.h_far, 0, R));
   if (!c.fillet.empty()) {
     const double hf = g.h_sinus * g.transition_radius / g.sinus_radius;
-    list.push_back(threshold(distance_to_curves(c.fillet, kPi / 2 * g.transition_radius, hf),
+    list.push_back(threshold_field(distance_to_curves(c.fillet, kPi / 2 * g.transition_radius, hf),
                              hf, g.h_far, 0, R));
   }
   const int min = field::add("Min");

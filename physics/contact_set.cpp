@@ -108,9 +108,11 @@ void ContactSet::select_candidates(const Eigen::VectorXd& x, double dt) {
     }
 }
 
-void ContactSet::accept_step(const Eigen::VectorXd& x, const fem::InequalityConstraints& c, double dt) {
+std::vector<ContactState> ContactSet::accept_step(const Eigen::VectorXd& x, const fem::InequalityConstraints& c,
+                                                 double dt) {
   std::map<std::array<int, 5>, GapHistory> next;
-  for (const ContactState& st : states(x, c)) {
+  std::vector<ContactState> all = states(x, c);
+  for (const ContactState& st : all) {
     const std::array<int, 5> key = {st.surface, st.point, st.wall, st.body, st.segment};
     GapHistory g;
     g.gap = st.gap;
@@ -123,6 +125,7 @@ void ContactSet::accept_step(const Eigen::VectorXd& x, const fem::InequalityCons
     next[key] = g;
   }
   history_ = std::move(next);
+  return all;
 }
 
 void ContactSet::attach(fem::InequalityConstraints& c) const {

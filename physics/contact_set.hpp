@@ -61,8 +61,9 @@ class ContactSet {
   // Chooses the candidate pairs at x (the start of a step of size dt; dt is needed only
   // for restitution).
   void select_candidates(const Eigen::VectorXd& x, double dt = 0);
-  // Records the gaps of the accepted step (for restitution), with its forces from c.
-  void accept_step(const Eigen::VectorXd& x, const fem::InequalityConstraints& c, double dt);
+  // Records the gaps of the accepted step (for restitution), with its forces from c, and
+  // returns the candidates' states (as `states`).
+  std::vector<ContactState> accept_step(const Eigen::VectorXd& x, const fem::InequalityConstraints& c, double dt);
   int candidates() const { return static_cast<int>(pairs_.size()); }
 
   // Appends one row per candidate to c and installs the relinearisation (c must not have
