@@ -8,6 +8,9 @@
 #include <Eigen/QR>
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
 
 namespace valvefsi::fem {
 namespace {
@@ -81,7 +84,74 @@ class ComplementarityNlp : public TNLP {
   int m_;
 };
 
+// The LCP's solution on a given active set A (λ_A = −W_AA⁻¹ ĝ_A, the rest 0), if it is one:
+// λ ≥ 0 and every gap ≥ −tol.
+bool solve_on(const Eigen::MatrixXd& W, const Eigen::VectorXd& g, const std::vector<int>& A, double ltol, double gtol,
+              Eigen::VectorXd& lambda) {
+  const int a = static_cast<int>(A.size()), m = static_cast<int>(g.size());
+  lambda = Eigen::VectorXd::Zero(m);
+  if (a > 0) {
+    Eigen::MatrixXd Waa(a, a);
+    Eigen::VectorXd ga(a);
+    for (int i = 0; i < a; ++i) {
+      ga[i] = g[A[i]];
+      for (int j = 0; j < a; ++j) Waa(i, j) = W(A[i], A[j]);
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(Waa);
+    if (!lu.isInvertible()) return false;
+    const Eigen::VectorXd la = lu.solve(-ga);
+    for (int i = 0; i < a; ++i) {
+      if (!(la[i] >= -ltol)) return false;
+      lambda[A[i]] = std::max(la[i], 0.0);
+    }
+  }
+  return ((g + W * lambda).array() >= -gtol).all();
+}
+
+// When W has a small rank r (many contacts through few freedoms: the points of two rigid
+// leaflets' faces, all moved by two angles), the LCP has a basic solution whose active set
+// has at most r members with W_AA invertible (as a linear program has a basic feasible
+// point). Enumerating those sets finds it where Ipopt struggles with the degenerate problem.
+// False if the rank is too large to enumerate, or no set works.
+bool solve_by_basic_sets(const Eigen::MatrixXd& W, const Eigen::VectorXd& g, double ltol, double gtol,
+                         Eigen::VectorXd& lambda) {
+  const int m = static_cast<int>(g.size());
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(W);
+  cod.setThreshold(1e-10);
+  const int r = static_cast<int>(cod.rank());
+  double sets = 0, term = 1;
+  for (int k = 1; k <= r; ++k) term *= double(m - k + 1) / k, sets += term;
+  if (r > 4 || sets > 2e5) return false;
+  std::vector<int> A;
+  // All subsets of size k of {0..m−1}, smallest sizes first.
+  std::function<bool(int, int)> grow = [&](int from, int k) {
+    if (int(A.size()) == k) return solve_on(W, g, A, ltol, gtol, lambda);
+    for (int i = from; i < m; ++i) {
+      A.push_back(i);
+      if (grow(i + 1, k)) return true;
+      A.pop_back();
+    }
+    return false;
+  };
+  for (int k = 1; k <= r; ++k)
+    if (grow(0, k)) return true;
+  return false;
+}
+
 }  // namespace
+
+LcpResult solve_lcp_by_basic_sets(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
+  LcpResult r;
+  const double gtol = 1e-12 * std::max(1.0, g_hat.cwiseAbs().maxCoeff());
+  const double wmax = W.cwiseAbs().maxCoeff();  // λ's natural scale is |ĝ| / |W|
+  const double ltol = 1e-9 * (wmax > 0 ? g_hat.cwiseAbs().maxCoeff() / wmax : 1.0);
+  if (solve_by_basic_sets(W, g_hat, ltol, gtol, r.lambda)) {
+    r.gap = g_hat + W * r.lambda, r.solved = r.basic_set = true;
+  } else {
+    r.message = "no active set of at most rank(W) contacts solves the contact problem";
+  }
+  return r;
+}
 
 LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
   LcpResult r;
@@ -104,17 +174,20 @@ LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
   }
   const ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   if (IsValid(app->Statistics())) r.ipopt_iterations = app->Statistics()->IterationCount();
-  if (!nlp->ok) {
-    r.message = "Ipopt did not solve the contact problem (status " + std::to_string(int(st)) + ")";
-    return r;
-  }
+  const double gscale = std::max(1.0, g_hat.cwiseAbs().maxCoeff()), gtol = 1e-12 * gscale;
+  auto by_basic_sets = [&](const std::string& why) {
+    LcpResult b = solve_lcp_by_basic_sets(W, g_hat);
+    b.ipopt_iterations = r.ipopt_iterations;
+    if (!b.solved) b.message = why;
+    return b;
+  };
+  if (!nlp->ok) return by_basic_sets("Ipopt did not solve the contact problem (status " + std::to_string(int(st)) + ")");
   // Polish: solve W_AA λ_A = −ĝ_A exactly on an active set A, starting from Ipopt's
   // (contacts with a force above its tolerance, or a closed gap), and pivot one index at a
   // time (drop the most negative force, or add the most violated gap) until λ ≥ 0 and
   // ĝ + Wλ ≥ 0 hold to round-off. Ipopt's own answer meets the gaps only to its constraint
   // tolerance, and a Newton step built on it would leave that much penetration.
   const double scale = std::max(1.0, nlp->lambda.cwiseAbs().maxCoeff());
-  const double gscale = std::max(1.0, g_hat.cwiseAbs().maxCoeff()), gtol = 1e-12 * gscale;
   const Eigen::VectorXd ipopt_gap = g_hat + W * nlp->lambda;
   std::vector<char> in(m, 0);
   for (int i = 0; i < m; ++i) in[i] = nlp->lambda[i] > 1e-9 * scale || ipopt_gap[i] < 1e-9 * scale;
@@ -136,6 +209,17 @@ LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
       for (int i = 0; i < a; ++i) lambda[active[i]] = la[i];
     }
     const Eigen::VectorXd gap = g_hat + W * lambda;
+    // A singular W_AA (more active contacts than the bodies have freedoms: two points of a
+    // leaflet's edge on one housing segment) with gaps it cannot close together has no exact
+    // solution on A, and the least-squares λ leaves some of A open and others penetrated.
+    // Such an A is wrong: drop its most open member and solve again.
+    int open = -1;
+    for (int i = 0; i < m; ++i)
+      if (in[i] && std::abs(gap[i]) > gtol && (open < 0 || gap[i] > gap[open])) open = i;
+    if (open >= 0) {
+      in[open] = 0;
+      continue;
+    }
     int worst = -1;
     double worst_v = 0;
     for (int i = 0; i < m; ++i) {
@@ -151,9 +235,11 @@ LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
       in[worst] = !in[worst];
     }
   }
-  if (!polished) {  // keep Ipopt's answer
+  if (!polished) {  // Ipopt's answer meets the gaps only to its tolerance
     r.lambda = nlp->lambda.cwiseMax(0.0);
     r.gap = g_hat + W * r.lambda;
+    if ((r.gap.array() < -gtol).any())
+      return by_basic_sets("the contact problem is degenerate and its active set was not found");
   }
   r.solved = true;
   return r;

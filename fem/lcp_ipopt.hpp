@@ -7,7 +7,9 @@
 // derivatives) minimises the complementarity product λᵀ(ĝ + Wλ) ≥ 0 over the feasible
 // set, whose minimum 0 is attained exactly at the LCP's solutions. The result is then
 // polished on its active set A (solve W_AA λ_A = −ĝ_A exactly), so active gaps close to
-// round-off rather than to Ipopt's tolerance.
+// round-off rather than to Ipopt's tolerance. Should Ipopt or the polish fail, which happens
+// when W is rank-deficient (more contacts than the freedoms that move them), the active set
+// is found by enumerating the basic ones of at most rank(W) members.
 
 #include <Eigen/Core>
 
@@ -20,9 +22,12 @@ struct LcpResult {
   Eigen::VectorXd lambda;     // contact forces/moments, ≥ 0
   Eigen::VectorXd gap;        // ĝ + W λ, ≥ 0
   int ipopt_iterations = 0;
+  bool basic_set = false;     // found by enumerating small active sets (Ipopt failed on a degenerate W)
   std::string message;        // why not solved
 };
 
 LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat);
+// The fallback alone: the basic active sets of at most rank(W) members (rank ≤ 4).
+LcpResult solve_lcp_by_basic_sets(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat);
 
 }  // namespace valvefsi::fem

@@ -76,6 +76,11 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     if (jacobian_current) {
       if (!refactorize()) return rep;
     }
+    // A step on a held (stale) factorization that makes the residual grow is undone, and
+    // taken again from the same iterate with a fresh Jacobian: the stale one may be far off
+    // (a previous time step's), and judging divergence on its step would cut a good step.
+    const bool stale = !jacobian_current;
+    const Eigen::VectorXd x_before = stale ? x : Eigen::VectorXd(), lambda_before = lambda;
     const Eigen::VectorXd d0 = lu_.solve(F);  // the unconstrained step is −d0
     if (m == 0) {
       x -= d0;
@@ -141,6 +146,17 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     Fr = F;
     reacted(Fr);
     f = Fr.norm();
+    if (stale && !(f <= f_prev)) {
+      x = x_before, lambda = lambda_before;
+      assemble(x, F, &J);
+      relinearise();
+      Fr = F;
+      reacted(Fr);
+      f = Fr.norm();
+      jacobian_current = true;
+      rep.residual_norms.push_back(f);
+      continue;
+    }
     if (settings_.reuse_factorization && f > settings_.reuse_contraction * f_prev && f > target) {
       assemble(x, F, &J);
       jacobian_current = true;

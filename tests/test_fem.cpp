@@ -214,6 +214,50 @@ TEST(Lcp, UnsymmetricPairWithOneContactActive) {
   EXPECT_EQ(open.lambda.norm(), 0.0);
 }
 
+TEST(Lcp, TwoContactsOnOneFreedomCloseTheMoreViolatedOnly) {
+  // Two points of a rigid body's edge on one wall, through one freedom: W = a aᵀ is singular
+  // and the two gaps differ, so both cannot close. Only the more violated one carries a
+  // force: λ = (1/2, 0) and the other gap stays open by the difference, 1e-6.
+  const Eigen::MatrixXd W = Eigen::MatrixXd::Constant(2, 2, 2.0);
+  const auto r = solve_lcp(W, Eigen::Vector2d(-1.0, -1.0 + 1e-6));
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_NEAR(r.lambda[0], 0.5, 1e-12);
+  EXPECT_EQ(r.lambda[1], 0.0);
+  EXPECT_LT(std::abs(r.gap[0]), 1e-14);
+  EXPECT_NEAR(r.gap[1], 1e-6, 1e-14);
+}
+
+TEST(Lcp, ManyContactsThroughTwoFreedoms) {
+  // The points of two rigid leaflets' faces (9 contacts) moved by two angles: W = G Z Gᵀ of
+  // rank 2, Z unsymmetric as the fluid makes it (numbers from a bileaflet closure step).
+  // Whatever the path, the answer must be an exact complementarity solution.
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(9, 2);
+  G.col(0).head(5) << 1.25938e-3, 9.35131e-4, 6.03076e-4, 5.46257e-4, 2.48478e-4;
+  G.col(1).tail(4) << -5.46257e-4, -8.37576e-4, -1.06008e-3, -1.25331e-3;
+  Eigen::Matrix2d Z;
+  Z << 3.98e-3, -1.2e-3, 2.76e-3, 1.45e-3;
+  const Eigen::MatrixXd W = G * Z * G.transpose();
+  Eigen::VectorXd g(9);
+  g << -1.28403e-06, -3.20091e-06, -2.80882e-06, -2.5654e-06, -5.44772e-07, -3.02654e-06, -3.99203e-06,
+      -3.69498e-06, -2.40801e-06;
+  const auto r = solve_lcp(W, g);
+  ASSERT_TRUE(r.solved) << r.message;
+  std::printf("9 contacts, rank 2: %d with a force, %s\n", int((r.lambda.array() > 0).count()),
+              r.basic_set ? "by the basic sets" : "by Ipopt and the polish");
+  EXPECT_GE(r.lambda.minCoeff(), 0.0);
+  const Eigen::VectorXd gap = g + W * r.lambda;
+  EXPECT_GT(gap.minCoeff(), -1e-17);  // m: round-off of micrometre gaps
+  for (int i = 0; i < 9; ++i) EXPECT_LT(std::abs(r.lambda[i] * gap[i]), 1e-15 * r.lambda.maxCoeff()) << i;
+  EXPECT_LE((r.lambda.array() > 0).count(), 2);  // a basic solution: one contact per angle
+  // The fallback for when Ipopt fails on such a degenerate W finds the same step.
+  const auto b = solve_lcp_by_basic_sets(W, g);
+  ASSERT_TRUE(b.solved) << b.message;
+  EXPECT_GE(b.lambda.minCoeff(), 0.0);
+  EXPECT_GT(b.gap.minCoeff(), -1e-17);
+  const Eigen::Vector2d step = Z * G.transpose() * r.lambda, step_b = Z * G.transpose() * b.lambda;
+  EXPECT_LT((step - step_b).norm(), 1e-9 * step.norm());
+}
+
 namespace {
 // F(x) = x³ + x − c with the stop x ≤ 1: g = 1 − x ≥ 0, G = −1, b = −1.
 InequalityConstraints upper_stop() {
