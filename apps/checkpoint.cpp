@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace valvefsi::app {
 namespace {
@@ -64,6 +65,17 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   }
   if (!i) throw std::runtime_error(file.string() + ": checkpoint is truncated");
   return c;
+}
+
+std::filesystem::path checkpoint_mesh_file(const std::filesystem::path& dir, int remeshes) {
+  return dir / ("checkpoint_mesh_" + std::to_string(remeshes) + ".bin");
+}
+
+void write_run_checkpoint(const std::filesystem::path& dir, const Checkpoint& c, int remeshes, bool& mesh_saved,
+                          const std::function<void(const std::filesystem::path&)>& save_mesh) {
+  if (!mesh_saved) save_mesh(checkpoint_mesh_file(dir, remeshes)), mesh_saved = true;
+  write_checkpoint(dir / "checkpoint.bin", c);
+  for (int r = 0; r < remeshes; ++r) std::filesystem::remove(checkpoint_mesh_file(dir, r));
 }
 
 }  // namespace valvefsi::app

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +24,17 @@ struct Checkpoint {
   std::vector<std::pair<double, std::string>> field_files;  // (time, VTU file) written so far
   std::vector<double> extra;  // run-specific state (a hinged run's body, mesh angle, series)
 };
+
+// The mesh a moving-body run uses is saved once per remesh, as dir/checkpoint_mesh_R.bin with
+// R the remeshes so far, so that a checkpoint written later always finds its mesh complete.
+std::filesystem::path checkpoint_mesh_file(const std::filesystem::path& dir, int remeshes);
+
+// A moving-body run's checkpoint: saves the mesh in use first if it is not yet (save_mesh
+// writes it, at its reference positions, to the file it is given; mesh_saved is then set),
+// writes c to dir/checkpoint.bin, and only then removes the older meshes no checkpoint
+// refers to any more.
+void write_run_checkpoint(const std::filesystem::path& dir, const Checkpoint& c, int remeshes, bool& mesh_saved,
+                          const std::function<void(const std::filesystem::path&)>& save_mesh);
 
 // Written atomically (tmp + rename): a run killed while writing keeps the previous one.
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);

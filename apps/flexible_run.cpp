@@ -100,7 +100,6 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
   FlexibleRunResult res;
   const int N = p.setup.beam.segments;
   const fs::path ckfile = p.out.empty() ? fs::path() : p.out / "checkpoint.bin";
-  auto mesh_file = [&p](int remeshes) { return p.out / ("checkpoint_mesh_" + std::to_string(remeshes) + ".bin"); };
   std::size_t next_profile = 0;
   Checkpoint ck;
   Eigen::VectorXd reference = p.initial_angles;  // the angles the mesh in use was made at
@@ -112,7 +111,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     unpack(ck.extra, N, reference, beam_history, res, next_profile, ckfile);
     if (p.field_files) *p.field_files = ck.field_files;
     disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, reference,
-                                                             mesh::read_mesh_snapshot(mesh_file(res.remeshes)));
+                                                             mesh::read_mesh_snapshot(checkpoint_mesh_file(p.out, res.remeshes)));
   } else {
     disc = std::make_unique<physics::FlexibleDiscretisation>(p.setup, p.initial_angles);
   }
@@ -321,14 +320,11 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       c.x = xn, c.x_previous = xnn;
       if (p.field_files) c.field_files = *p.field_files;
       c.extra = pack(reference, disc->beam().history(), res, next_profile);
-      if (!mesh_saved) {  // the mesh in use, at its reference angles, once per remesh
-        disc->flow().move_mesh(reference);
-        mesh::write_mesh_snapshot(mesh_file(res.remeshes), disc->mesh());
+      write_run_checkpoint(p.out, c, res.remeshes, mesh_saved, [&](const fs::path& f) {
+        disc->flow().move_mesh(reference);  // the mesh at its reference angles
+        mesh::write_mesh_snapshot(f, disc->mesh());
         disc->flow().move_mesh(th);
-        mesh_saved = true;
-      }
-      write_checkpoint(ckfile, c);
-      for (int r = res.remeshes - 1; r >= 0 && fs::exists(mesh_file(r)); --r) fs::remove(mesh_file(r));
+      });
     }
     if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
       std::printf("step %d  t = %.4f s  tip (%.2f, %.2f) mm  newton %d  remeshes %d\n", res.steps, t, tip[0] * 1e3,

@@ -122,13 +122,10 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     unpack(ck.extra, st, res, ckfile);
     if (p.field_files) *p.field_files = ck.field_files;
   }
-  // The mesh in use is saved once per remesh (checkpoint_mesh_R.bin, R = remeshes so far), so
-  // the checkpoint, written later, always finds its mesh complete.
-  auto mesh_file = [&p](int remeshes) { return p.out / ("checkpoint_mesh_" + std::to_string(remeshes) + ".bin"); };
   std::unique_ptr<physics::HingedDiscretisation> disc;
   if (p.restart)
     disc = std::make_unique<physics::HingedDiscretisation>(p.setup, st.mesh_angle,
-                                                           mesh::read_mesh_snapshot(mesh_file(res.remeshes)));
+                                                           mesh::read_mesh_snapshot(checkpoint_mesh_file(p.out, res.remeshes)));
   else
     disc = std::make_unique<physics::HingedDiscretisation>(p.setup, st.mesh_angle);
   bool mesh_saved = p.restart;
@@ -375,15 +372,11 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       c.x = xn, c.x_previous = xnn;
       if (p.field_files) c.field_files = *p.field_files;
       c.extra = pack(st, res);
-      if (!mesh_saved) {
+      write_run_checkpoint(p.out, c, res.remeshes, mesh_saved, [&](const fs::path& f) {
         disc->hinged().move_mesh(st.mesh_angle);  // its reference positions
-        mesh::write_mesh_snapshot(mesh_file(res.remeshes), disc->mesh());
+        mesh::write_mesh_snapshot(f, disc->mesh());
         disc->hinged().move_mesh(st.now.q);
-        mesh_saved = true;
-      }
-      write_checkpoint(ckfile, c);
-      // Only now is the previous mesh no longer referenced by any checkpoint.
-      for (int r = res.remeshes - 1; r >= 0 && fs::exists(mesh_file(r)); --r) fs::remove(mesh_file(r));
+      });
     }
     if (p.progress_every > 0 && (res.steps % p.progress_every == 0 || last))
       std::printf("step %d  t = %.4f s  %s = %.2f %s  newton %d  remeshes %d\n", res.steps, t, prismatic ? "s" : "theta",
