@@ -3,6 +3,7 @@
 #include "apps/bodies_run.hpp"
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
+#include "apps/flow_fields.hpp"
 #include "apps/io/summary_json.hpp"
 #include "apps/valve_indices.hpp"
 #include "apps/valve_run.hpp"
@@ -68,6 +69,15 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     if (inlet.backflow_stabilisation > 0) p.setup.backflow_groups.push_back({"inlet", inlet.backflow_stabilisation});
   } else {
     p.inflow = [&inlet](const Eigen::Vector2d& x, double t) { return inflow_velocity(inlet, x, t); };
+    if (inlet.closed_phase.present) {
+      p.setup.pressure_groups = {{"inlet", [&inlet](double t) { return closed_phase_pressure(inlet, t); }}};
+      p.inlet_pressure_phase = [&inlet](double t) { return in_closed_phase(inlet, t); };
+      // The leakage jets reach the inlet as an open boundary, with eddies flowing back in:
+      // stabilised as the outlet is (inactive while the inlet is a velocity inlet: its rows
+      // are Dirichlet then).
+      if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+        p.setup.backflow_groups.push_back({"inlet", beta});
+    }
   }
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   p.dt = cfg.time.dt, p.end = cfg.time.end;
@@ -80,10 +90,18 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
   p.out = opt.out;
   p.progress_every = opt.quiet ? 0 : cfg.output.progress_every;
+  p.checkpoint_every = cfg.output.checkpoint_every;
+  p.restart = opt.restart;
 
   fs::create_directories(opt.out);
   fs::remove(opt.out / "summary.json");
   std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
+  FieldSeries fields(opt.out);  // a restart's files come from the checkpoint
+  p.field_files = &fields.files();
+  p.on_step = [&](const BodiesStep& s) {
+    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0))
+      fields.write(s.step, s.time, s.disc.space(), s.x);
+  };
   io::SummaryJson summary;
   summary.set("case", cfg.name);
   const BodiesRunResult r = run_or_record_failure(summary, opt.out, [&] { return run_bodies(p); });
@@ -102,7 +120,10 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   summary.set("stop_active_steps", r.stop_active_steps);
   summary.set("min_contact_gap_m", r.min_gap);
   if (cfg.indices.present) {
-    report_indices(summary, opt.out, cfg.indices, contact_run_series(r));
+    // The valve is closed when both leaflets are on the housing.
+    ValveRunSeries series = contact_run_series(r);
+    for (std::size_t n = 0; n < r.seated.size(); ++n) series.closed[n] = r.seated[n] == 2;
+    report_indices(summary, opt.out, cfg.indices, series);
   }
   set_run_counters(summary, r);
   summary.write(opt.out / "summary.json");

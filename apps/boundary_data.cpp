@@ -1,5 +1,6 @@
 #include "apps/boundary_data.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -28,6 +29,8 @@ double mitral_pulse(const cases::BoundaryConfig& b, double t) {
   if (tau < 0) tau += b.period;
   if (tau < b.e_duration) return std::sin(M_PI * tau / b.e_duration);
   if (tau >= b.a_start && tau < b.a_start + b.a_duration) return b.a_fraction * std::sin(M_PI * (tau - b.a_start) / b.a_duration);
+  const double after = tau - b.a_start - b.a_duration;  // the closing backflow, if any
+  if (after >= 0 && after < b.backflow_duration) return -b.backflow_fraction * std::sin(M_PI * after / b.backflow_duration);
   return 0.0;
 }
 
@@ -54,6 +57,25 @@ double time_factor(const cases::BoundaryConfig& b, double t) {
 }
 
 double boundary_pressure(const cases::BoundaryConfig& b, double t) { return b.pressure * time_factor(b, t); }
+
+namespace {
+double phase_time(const cases::BoundaryConfig& b, double t) {
+  const double tau = std::fmod(t, b.period);
+  return tau < 0 ? tau + b.period : tau;
+}
+}  // namespace
+
+bool in_closed_phase(const cases::BoundaryConfig& b, double t) {
+  return b.closed_phase.present && phase_time(b, t) >= b.closed_phase.start;
+}
+
+double closed_phase_pressure(const cases::BoundaryConfig& b, double t) {
+  if (!in_closed_phase(b, t)) return 0.0;
+  const auto& c = b.closed_phase;
+  const double since = phase_time(b, t) - c.start, left = b.period - phase_time(b, t);
+  const double s = std::min({since / c.ramp, left / c.ramp, 1.0});
+  return -c.back_pressure * 0.5 * (1 - std::cos(M_PI * s));
+}
 
 void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace& space, double t,
                     fem::DirichletConditions& bc) {

@@ -24,6 +24,11 @@ double time_factor(const cases::BoundaryConfig& b, double t);
 // p(t) = pressure · f(t) [Pa] of a "pressure" boundary.
 double boundary_pressure(const cases::BoundaryConfig& b, double t);
 
+// A velocity inlet's [closed_phase]: whether t lies in it (the inlet is then a pressure
+// boundary), and its pressure there, −back_pressure × the ramps [Pa] (0 outside it).
+bool in_closed_phase(const cases::BoundaryConfig& b, double t);
+double closed_phase_pressure(const cases::BoundaryConfig& b, double t);
+
 // Collects the velocity conditions of all boundaries at time t. A node on two boundaries
 // (a channel corner) takes the no-slip value: no-slip conditions are written last.
 void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace& space, double t,

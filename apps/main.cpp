@@ -76,8 +76,6 @@ int main(int argc, char** argv) {
     if (chk->parsed()) return check(case_file, sets);
     if (study->parsed()) return app::run_study(app::read_study(study_file), out_dir, jobs, quiet) == 0 ? 0 : 3;
     const auto config = cases::read_case(case_file, sets);
-    if (restart && config.mesh.source == cases::MeshSource::BileafletChannel)
-      throw cases::CaseError(case_file, "--restart", "the bileaflet valve's run cannot be restarted yet");
     if (config.mesh.source == cases::MeshSource::BileafletChannel)
       app::run_bileaflet_case(config, {out_dir, restart, quiet});
     else if (config.beam.present)

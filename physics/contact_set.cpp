@@ -160,7 +160,7 @@ std::vector<ContactState> ContactSet::states(const Eigen::VectorXd& x, const fem
     ContactState st;
     st.surface = p.surface, st.point = p.point, st.wall = p.wall, st.body = p.body, st.segment = p.segment;
     st.gap = e.gap + p.bound;  // the geometric gap, without a restitution's departure
-    st.force = c.lambda.size() == c.size() ? c.lambda[first + i] : 0.0;
+    st.force = first >= 0 && c.lambda.size() == c.size() ? c.lambda[first + i] : 0.0;
     st.position = e.position;
     st.normal = e.normal;
     out.push_back(st);

@@ -70,7 +70,8 @@ class ContactSet {
   // one already). c.gap_tolerance becomes settings().gap_tolerance.
   void attach(fem::InequalityConstraints& c) const;
 
-  // The candidates at x with the forces of a solved c (attached before the solve).
+  // The candidates at x with the forces of a solved c (attached before the solve); with an
+  // empty c, the gaps alone (forces 0).
   std::vector<ContactState> states(const Eigen::VectorXd& x, const fem::InequalityConstraints& c) const;
   // True when some contact point moved more than (search_distance − g_min)/2 from where it
   // was at select_candidates: a pair may have been missed, so the step must be cut.

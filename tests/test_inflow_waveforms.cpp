@@ -22,6 +22,7 @@ TEST(InflowWaveforms, MitralPulseHasItsEAndAWavesAndIntegral) {
   cases::BoundaryConfig b;
   b.time_function = cases::TimeFunction::MitralPulse;
   b.period = 1.0, b.e_duration = 0.2, b.a_start = 0.45, b.a_duration = 0.15, b.a_fraction = 0.6;
+  b.backflow_duration = b.backflow_fraction = 0;  // what read_case makes of a mitral pulse without them
   EXPECT_NEAR(app::time_factor(b, 0.1), 1.0, 1e-15);    // E peak
   EXPECT_EQ(app::time_factor(b, 0.3), 0.0);             // diastasis
   EXPECT_NEAR(app::time_factor(b, 0.525), 0.6, 1e-15);  // A peak
@@ -29,6 +30,11 @@ TEST(InflowWaveforms, MitralPulseHasItsEAndAWavesAndIntegral) {
   EXPECT_NEAR(app::time_factor(b, 2.1), 1.0, 1e-12);    // periodic
   // ∫ f = (2/π)(e_duration + a_fraction a_duration)
   EXPECT_NEAR(integral(b, 1.0), 2 / M_PI * (0.2 + 0.6 * 0.15), 1e-9);
+  // With a closing backflow after the A wave (ends at 0.6 s): −10 % for 50 ms.
+  b.backflow_duration = 0.05, b.backflow_fraction = 0.1;
+  EXPECT_NEAR(app::time_factor(b, 0.625), -0.1, 1e-15);
+  EXPECT_EQ(app::time_factor(b, 0.66), 0.0);
+  EXPECT_NEAR(integral(b, 1.0), 2 / M_PI * (0.2 + 0.6 * 0.15 - 0.1 * 0.05), 1e-9);
 }
 
 TEST(InflowWaveforms, SystolicPulseIntegralSizesTheBileafletStrokeVolume) {
@@ -43,4 +49,23 @@ TEST(InflowWaveforms, SystolicPulseIntegralSizesTheBileafletStrokeVolume) {
   const double sv_ml = 0.936 * 2.0 / 3.0 * forward * 0.0219 * 0.0219 * 1e6;
   std::printf("[ measured ] systolic pulse forward integral %.6f s, stroke volume %.2f ml\n", forward, sv_ml);
   EXPECT_NEAR(sv_ml, 66.7, 0.1);
+}
+
+TEST(InflowWaveforms, ClosedPhaseRampsTheBackPressureUpAndDownWithinEachPeriod) {
+  cases::BoundaryConfig b;
+  b.time_function = cases::TimeFunction::SystolicPulse;
+  b.period = 1.0, b.systole_duration = 0.35, b.backflow_duration = 0.05;
+  b.closed_phase = {true, 0.4, 10666.0, 0.05};
+  EXPECT_FALSE(app::in_closed_phase(b, 0.399));
+  EXPECT_EQ(app::closed_phase_pressure(b, 0.399), 0.0);      // a velocity inlet still
+  EXPECT_TRUE(app::in_closed_phase(b, 0.4));
+  EXPECT_NEAR(app::closed_phase_pressure(b, 0.4), 0.0, 1e-9);  // it starts at zero
+  EXPECT_NEAR(app::closed_phase_pressure(b, 0.425), -5333.0, 1e-9);  // half way up the ramp
+  EXPECT_NEAR(app::closed_phase_pressure(b, 0.7), -10666.0, 1e-9);   // the plateau
+  EXPECT_NEAR(app::closed_phase_pressure(b, 0.975), -5333.0, 1e-9);  // half way down
+  EXPECT_NEAR(app::closed_phase_pressure(b, 1.0 - 1e-12), 0.0, 1e-6);  // zero again at the period's end
+  EXPECT_FALSE(app::in_closed_phase(b, 1.1));                  // the next beat's ejection
+  EXPECT_NEAR(app::closed_phase_pressure(b, 2.7), -10666.0, 1e-9);   // periodic
+  b.closed_phase.present = false;
+  EXPECT_FALSE(app::in_closed_phase(b, 0.7));
 }

@@ -92,6 +92,19 @@ enum class BoundaryType { NoSlip, Velocity, DoNothing, Pressure };
 enum class Profile { Uniform, Parabolic };           // spatial shape of a velocity inlet
 enum class TimeFunction { Constant, Sine, Ramp, AorticPulse, SystolicPulse, MitralPulse };  // temporal modulation of a velocity inlet
 
+// [boundary.NAME.closed_phase] of a periodic velocity inlet: from `start` (s into each period)
+// to the period's end the inlet is a pressure boundary instead, at p(t) = −back_pressure × r(t)
+// relative to the outlet, r rising from 0 to 1 over `ramp` after start and falling back to 0
+// over `ramp` before the period's end (raised cosines). The velocity waveform gives the
+// valve's forward flow; a back pressure closes it and its leakage is a result.
+struct ClosedPhaseConfig {
+  bool present = false;
+  double start = 0.0;          // s into each period
+  double back_pressure = 0.0;  // Pa: the outlet's pressure above the inlet's
+  double ramp = 0.02;          // s
+  bool operator==(const ClosedPhaseConfig&) const = default;
+};
+
 // [boundary.NAME]: NAME is a physical group of the mesh.
 struct BoundaryConfig {
   std::string name;
@@ -128,7 +141,9 @@ struct BoundaryConfig {
   // MitralPulse (a documented analytic mitral inflow): with τ = t mod period, the E wave
   // f = sin(π τ / e_duration) for τ < e_duration, the A wave f = a_fraction sin(π (τ − a_start)
   // / a_duration) for a_start ≤ τ < a_start + a_duration, 0 in between (diastasis) and after
-  // (the valve closed through systole).
+  // (the valve closed through systole), but for an optional closing backflow after the A wave
+  // (backflow_duration, backflow_fraction as for SystolicPulse; read_case makes them 0 unless
+  // given).
   double e_duration = 0.2;                         // s
   double a_start = 0.45;                           // s
   double a_duration = 0.15;                        // s
@@ -136,6 +151,7 @@ struct BoundaryConfig {
   // DoNothing only: β of the directional do-nothing condition (physics/backflow_stabilisation),
   // 0 = the plain zero-traction outlet.
   double backflow_stabilisation = 0.0;
+  ClosedPhaseConfig closed_phase;                  // velocity inlets with a periodic waveform
   bool operator==(const BoundaryConfig&) const = default;
 };
 

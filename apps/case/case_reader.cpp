@@ -158,6 +158,27 @@ void read_fluid(const Scope& top, FluidConfig& f) {
   require_positive(s, "viscosity", f.viscosity);
 }
 
+// [boundary.NAME.closed_phase]: the phase must start once the velocity waveform is zero for
+// the rest of the period, so that switching the inlet to a pressure boundary changes nothing
+// at that instant.
+void read_closed_phase(const Scope& s, BoundaryConfig& bc) {
+  s.only({"start", "back_pressure", "ramp"});
+  ClosedPhaseConfig& c = bc.closed_phase;
+  c.present = true;
+  const bool systolic = bc.time_function == TimeFunction::SystolicPulse;
+  if (!systolic && bc.time_function != TimeFunction::MitralPulse)
+    s.fail("start", "a closed phase needs a periodic waveform: time_function = \"systolic_pulse\" or \"mitral_pulse\"");
+  if (!s.number("start", c.start, "s")) s.fail("start", "required key is missing (s into each period)");
+  const double flow_ends =
+      systolic ? bc.systole_duration + bc.backflow_duration : bc.a_start + bc.a_duration + bc.backflow_duration;
+  if (c.start < flow_ends - 1e-12)
+    s.fail("start", "must be >= " + fmt(flow_ends) + " s, where the velocity waveform has ended, got " + fmt(c.start));
+  if (!s.number("back_pressure", c.back_pressure, "Pa")) s.fail("back_pressure", "required key is missing [Pa]");
+  positive(s, "ramp", c.ramp, "s");
+  if (c.start + 2 * c.ramp > bc.period)
+    s.fail("ramp", "start + 2 ramp must not exceed the period " + fmt(bc.period) + " (the pressure rises and falls back)");
+}
+
 void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<BoundaryConfig>& out) {
   auto bs = top.sub("boundary");
   const std::string need = "at least one [boundary.NAME] table is required";
@@ -188,7 +209,8 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     b.only({"type", "profile", "peak_velocity", "direction", "profile_from", "profile_to",
             "time_function", "time_scale", "pulse_mean", "pulse_amplitude", "period", "start_time",
             "systole_duration", "backflow_duration", "backflow_fraction", "backflow_stabilisation", "pressure",
-            "e_duration", "a_start", "a_duration", "a_fraction"});
+            "e_duration", "a_start", "a_duration", "a_fraction"},
+           {"closed_phase"});
     if (!b.enumeration("type", bc.type, kBoundaryTypes))
       b.fail("type", "required key is missing (one of \"no_slip\", \"velocity\", \"do_nothing\", \"pressure\")");
     const bool pressure = bc.type == BoundaryType::Pressure;
@@ -211,6 +233,8 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
     } else if (b.has("pressure")) {
       b.fail("pressure", "only allowed on a pressure boundary (type = \"pressure\")");
     }
+    if (b.has("closed_phase") && bc.type != BoundaryType::Velocity)
+      b.fail("closed_phase", "only allowed on a velocity boundary (the inlet turns into a pressure boundary from its start)");
     if (bc.type != BoundaryType::Velocity && !pressure) {
       const std::string why = "only allowed on a velocity boundary (type = \"velocity\"), this one "
                               "is " + quote(name_of(bc.type, kBoundaryTypes));
@@ -264,9 +288,20 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
                                 fmt(bc.a_start));
         if (bc.a_start + bc.a_duration > bc.period)
           b.fail("a_duration", "a_start + a_duration must not exceed the period " + fmt(bc.period));
+        // An optional closing backflow after the A wave (none by default).
+        bc.backflow_duration = bc.backflow_fraction = 0;
+        if (b.number("backflow_duration", bc.backflow_duration, "s") && bc.backflow_duration < 0)
+          b.fail("backflow_duration", "must be >= 0, got " + fmt(bc.backflow_duration));
+        if (b.number("backflow_fraction", bc.backflow_fraction, "") && bc.backflow_fraction < 0)
+          b.fail("backflow_fraction", "must be >= 0, got " + fmt(bc.backflow_fraction));
+        if (bc.a_start + bc.a_duration + bc.backflow_duration > bc.period)
+          b.fail("backflow_duration", "a_start + a_duration + backflow_duration must not exceed the period " + fmt(bc.period));
       }
-      for (std::string_view k : {"systole_duration", "backflow_duration", "backflow_fraction"})
-        if (!systolic && b.has(k)) b.fail(k, "only allowed with time_function = \"systolic_pulse\"");
+      if (!systolic && !mitral)
+        for (std::string_view k : {"backflow_duration", "backflow_fraction"})
+          if (b.has(k)) b.fail(k, "only allowed with time_function = \"systolic_pulse\" or \"mitral_pulse\"");
+      if (!systolic && b.has("systole_duration"))
+        b.fail("systole_duration", "only allowed with time_function = \"systolic_pulse\"");
       if (systolic) {
         if (b.has("time_scale")) b.fail("time_scale", "not used with time_function = \"systolic_pulse\" (period and durations)");
         if (!b.number("period", bc.period, "s")) b.fail("period", "required key is missing with time_function = \"systolic_pulse\"");
@@ -293,6 +328,7 @@ void read_boundaries(const Scope& top, const MeshConfig& mesh, std::vector<Bound
       b.fail("profile_to", "must differ from profile_from (the parabola vanishes at both), got " +
                                fmt_point(bc.profile_to));
     positive(b, "time_scale", bc.time_scale, "s");
+    if (auto cp = b.sub("closed_phase")) read_closed_phase(*cp, bc);
     out.push_back(bc);
   }
   if (generated)
@@ -464,6 +500,9 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
         throw CaseError(name, "boundary." + b.name + ".type",
                         "a pressure boundary is for [beam] leaflets and the bileaflet valve so far; a rigid leaflet's "
                         "run takes a velocity inlet");
+  for (const auto& b : c.boundaries)
+    if (b.closed_phase.present && c.mesh.source != MeshSource::BileafletChannel)
+      throw CaseError(name, "boundary." + b.name + ".closed_phase", "a closed phase is for the bileaflet valve's inlet so far");
   read_time(top, c.time);
   if (c.body.present && c.time.scheme == TimeScheme::Steady)
     throw CaseError(name, "time.scheme", "a case with a moving [body] needs \"backward_euler\" or \"bdf2\", not \"steady\"");
@@ -549,8 +588,16 @@ std::string to_toml(const CaseConfig& c) {
       num("a_start", b.a_start, "s");
       num("a_duration", b.a_duration, "s");
       num("a_fraction", b.a_fraction);
+      num("backflow_duration", b.backflow_duration, "s");
+      num("backflow_fraction", b.backflow_fraction);
     } else {
       num("time_scale", b.time_scale, "s");
+    }
+    if (const ClosedPhaseConfig& cp = b.closed_phase; cp.present) {
+      o << "\n[boundary." << toml_key(b.name) << ".closed_phase]\n";
+      num("start", cp.start, "s");
+      num("back_pressure", cp.back_pressure, "Pa");
+      num("ramp", cp.ramp, "s");
     }
   }
 
