@@ -241,8 +241,10 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       tl.bdf = fem::bdf_coefficients(p.scheme, dt, dt_prev);
       tl.previous = &xn, tl.before_previous = &xnn;
       contact->set.select_candidates(xn, dt);
-      // A held leaflet sits exactly on its wall: after a remesh the wall's facets, and so the
-      // gap at the held angle, differ by the geometry's discretisation (up to ~1e-8 m).
+      // A held leaflet is put exactly on its wall at every step: the angle it was accepted at,
+      // and after a remesh the wall's new facets, leave its gap off by up to ~1e-8 m, which the
+      // held (constant) rows could not correct. (Doing this only after remeshes fails
+      // test_bodies_run's back-pressure case.)
       for (int k = 0; k < K; ++k)
         if (st.seat_sign[k]) st.seat_angle[k] = seat_on_wall(contact->set, xn, disc->hinged().angle_dof(k), k, st.seat_angle[k]);
       bc = disc->walls();
