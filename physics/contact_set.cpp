@@ -62,7 +62,15 @@ void ContactSet::select_candidates(const Eigen::VectorXd& x, double dt) {
       auto consider = [&](const Pair& pr, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
         const double d = point_segment_gap(p, a, b).gap;
         if (!(d >= 0 && d < s_.search_distance)) return;
-        const double t = (p - a).dot(b - a) / (b - a).squaredNorm();
+        // Beyond the segment's ends the gap is the (unsigned) distance to an end, so d ≥ 0
+        // says nothing about the side. A point behind the line that projects past an end (the
+        // tip of one leaflet beside the far face of the other) would, once its projection
+        // moves inside the segment, jump to the signed distance −d: a phantom penetration
+        // of the leaflet's thickness. Its end is found through the neighbouring segment,
+        // whose line it faces (outside a convex corner a point faces at least one of the two).
+        const Eigen::Vector2d e = b - a, w = p - a;
+        if (e.x() * w.y() - e.y() * w.x() < 0) return;
+        const double t = w.dot(e) / e.squaredNorm();
         found.push_back({pr, a, b, t >= 0 && t <= 1});
       };
       for (int w = 0; w < int(walls_.size()); ++w)

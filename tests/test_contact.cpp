@@ -357,3 +357,38 @@ TEST(Contact, TwoLeafletsMeetAndTheContactCarriesTheAppliedMoment) {
   }
   EXPECT_GT(x[0], 1.0);  // A swung back up
 }
+
+// A point beside a thin leaflet's tip, on the side of its near face, is also within reach of
+// the far face's end. Paired with the far face, its gap is the distance to that end while it
+// projects past it, and the signed distance to the far face's line, −(distance + thickness),
+// once the point moves over the leaflet: a phantom penetration that no step can close (the
+// bileaflet valve's first closure in the expanding conduit stopped on it). Only the faces a
+// point is in front of are paired with it, so the gaps stay the true clearances.
+TEST(Contact, APointBesideALeafletsTipIsNotPairedWithItsFarFace) {
+  const double L = 0.01, clearance = 2e-4;
+  physics::RigidLeafletShape sa, sb;
+  // B lies along +x from the origin (θ = π/2), its faces at y = ±t/2; A hangs down from above
+  // its tip, with A's tip corner a clearance above B's upper face and 0.3 mm beyond its end.
+  sb.hinge = {0, 0}, sb.length = L, sb.thickness = kT, sb.angle_index = 1;
+  sa.hinge = {L + 0.3e-3 + 0.5 * kT, 0.5 * kT + clearance + L}, sa.length = L, sa.thickness = kT, sa.angle_index = 0;
+  physics::RigidLeafletSurface fa(sa), fb(sb);
+  ContactSettings cs;
+  cs.min_gap = 5e-5, cs.search_distance = 2e-3;
+  ContactSet contact(cs);
+  contact.add_surface(&fa), contact.add_surface(&fb);
+  Eigen::VectorXd x(2);
+  x << 0.0, std::numbers::pi / 2;
+  contact.select_candidates(x);
+  ASSERT_GT(contact.candidates(), 0);
+  // Swing A's tip back over B (1.5 mm at the tip): its corner now projects inside both faces.
+  x[0] = -0.15;
+  const auto st = contact.states(x, fem::InequalityConstraints());
+  Eigen::Vector2d corner(0, 1e300);  // A's lowest point, over B now
+  for (const auto& p : fa.contact_points(x))
+    if (p.x.y() < corner.y()) corner = p.x;
+  ASSERT_LT(corner.x(), L - 1e-4);
+  const double lowest_corner = corner.y();
+  for (const auto& s : st) EXPECT_GT(s.gap, 0.0) << "point " << s.point << " of body " << s.surface;
+  // The smallest gap is the corner's clearance over B's upper face.
+  EXPECT_NEAR(min_gap(st), lowest_corner - 0.5 * kT - cs.min_gap, 1e-12);
+}
