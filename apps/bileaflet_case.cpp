@@ -43,7 +43,7 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     at.mesh.size_scale = 1.0;  // already scaled
     return build_case_mesh(at);
   };
-  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   p.setup.motion = motion_options(cfg);
   p.setup.bodies.assign(2, physics::HingeParameters{});
   const char* groups[2] = {"leaflet_upper", "leaflet_lower"};

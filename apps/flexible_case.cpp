@@ -33,7 +33,7 @@ void run_flexible_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     at.mesh.size_scale = 1.0;  // already scaled
     return build_case_mesh(at);
   };
-  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   p.setup.motion = motion_options(cfg);
   auto& b = p.setup.beam;
   b.hinge = joint.origin;

@@ -51,7 +51,7 @@ class FlowRun {
  public:
   FlowRun(const CaseConfig& config, const RunOptions& opt)
       : cfg_(config), opt_(opt), mesh_(build_case_mesh(config)), space_(mesh_, layout_),
-        ns_(space_, {config.fluid.density, config.fluid.viscosity}),
+        ns_(space_, {config.fluid.density, config.fluid.viscosity, config.fluid.supg}),
         newton_({config.newton.rtol, config.newton.atol, config.newton.max_iterations, 1e8,
                 config.newton.reuse_factorization, config.newton.reuse_contraction}) {
     std::vector<std::vector<int>> groups;

@@ -153,7 +153,7 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
       return build_case_mesh(at);
     };
   }
-  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity};
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   p.setup.motion = motion_options(cfg);
   p.setup.hinge().hinge = joint.origin;
   p.setup.hinge().inertia = block ? joint.mass : joint.inertia;

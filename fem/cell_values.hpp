@@ -8,6 +8,8 @@
 
 #include <Eigen/LU>
 
+#include <array>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,8 +24,12 @@ class CellValues {
   static constexpr int np = Cell::num_vertices;
   using Coords = Eigen::Matrix<double, nu, dim>;  // row a = node a
 
-  explicit CellValues(int degree) : rule_(triangle_rule(degree)) {
+  // With second_derivatives, reinit also maps the Laplacians of the shape functions and the
+  // pressure functions' gradients (what a strong residual needs: SUPG).
+  explicit CellValues(int degree, bool second_derivatives = false)
+      : rule_(triangle_rule(degree)), second_(second_derivatives) {
     const int nq = static_cast<int>(rule_.size());
+    if (second_) lap_.resize(nq), grad_psi_.resize(nq);
     ref_n_.resize(nq);
     ref_grad_.resize(nq);
     ref_p_.resize(nq);
@@ -47,6 +53,24 @@ class CellValues {
       grad_[q] = ref_grad_[q] * J.inverse();  // row a = ∇x N_a
       x_[q] = X.transpose() * ref_n_[q];
       jxw_[q] = det * rule_[q].weight;
+      if (second_) {
+        // Isoparametric second derivatives: with K = ∂ξ/∂x, the Hessian of N_a in x is
+        // Kᵀ (H_ξ N_a − Σ_m ∂N_a/∂x_m H_ξ x_m) K, where H_ξ x_m = Σ_b X_bm H_ξ N_b is the
+        // curvature of the map (zero on a straight-sided cell).
+        const Eigen::Matrix<double, dim, dim> K = J.inverse();
+        const auto& H = Cell::hessians();
+        std::array<Eigen::Matrix<double, dim, dim>, dim> Hx;
+        for (int m = 0; m < dim; ++m) {
+          Hx[m].setZero();
+          for (int b = 0; b < nu; ++b) Hx[m] += X(b, m) * H[b];
+        }
+        for (int a = 0; a < nu; ++a) {
+          Eigen::Matrix<double, dim, dim> M = H[a];
+          for (int m = 0; m < dim; ++m) M -= grad_[q](a, m) * Hx[m];
+          lap_[q][a] = (K.transpose() * M * K).trace();
+        }
+        grad_psi_[q] = Cell::vertex_gradients() * K;
+      }
     }
     return true;
   }
@@ -57,6 +81,9 @@ class CellValues {
   const typename Cell::VertexValues& psi(int q) const { return ref_p_[q]; }
   const typename Cell::Point& x(int q) const { return x_[q]; }
   double jxw(int q) const { return jxw_[q]; }
+  // Only with second_derivatives: ΔN_a, and row b = ∇ψ_b of the linear (pressure) functions.
+  const typename Cell::Values& laplacian(int q) const { return lap_[q]; }
+  const typename Cell::VertexGradients& grad_psi(int q) const { return grad_psi_[q]; }
 
  private:
   const std::vector<QuadraturePoint>& rule_;
@@ -66,6 +93,9 @@ class CellValues {
   std::vector<typename Cell::Gradients> grad_;
   std::vector<typename Cell::Point> x_;
   std::vector<double> jxw_;
+  bool second_ = false;
+  std::vector<typename Cell::Values> lap_;
+  std::vector<typename Cell::VertexGradients> grad_psi_;
 };
 
 }  // namespace valvefsi::fem

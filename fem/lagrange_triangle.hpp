@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 namespace valvefsi::fem {
 
 struct P2Triangle {
@@ -38,6 +40,21 @@ struct P2Triangle {
     return g;
   }
 
+  // Second derivatives ∂²N_a/∂ξ_k∂ξ_l, constant on the reference cell: 4 ∇L_i ∇L_iᵀ at a
+  // vertex, 4 (∇L_i ∇L_jᵀ + ∇L_j ∇L_iᵀ) at the middle of edge i–j.
+  static const std::array<Eigen::Matrix2d, num_nodes>& hessians() {
+    static const std::array<Eigen::Matrix2d, num_nodes> h = [] {
+      std::array<Eigen::Matrix2d, num_nodes> r;
+      r[0] << 4, 4, 4, 4;
+      r[1] << 4, 0, 0, 0;
+      r[2] << 0, 0, 0, 4;
+      r[3] << -8, -4, -4, 0;
+      r[4] << 0, 4, 4, 0;
+      r[5] << 0, -4, -4, -8;
+      return r;
+    }();
+    return h;
+  }
   static VertexValues vertex_values(const Point& xi) {
     return VertexValues(1 - xi[0] - xi[1], xi[0], xi[1]);
   }

@@ -2,6 +2,7 @@
 
 #include "fem/cell_values.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,8 +26,9 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
   const bool transient = !levels_.steady;
   const double a0dt = transient ? levels_.bdf.a[0] / levels_.dt : 0.0;
 
-  fem::CellValues<P2Triangle> cv(degree_);
-  Eigen::Matrix<double, nu, 2> X, U, Uhist, W = Eigen::Matrix<double, nu, 2>::Zero();
+  const bool supg = fluid_.streamline_stabilisation && transient && levels_.previous;
+  fem::CellValues<P2Triangle> cv(degree_, supg);
+  Eigen::Matrix<double, nu, 2> X, U, Uhist, Uprev, W = Eigen::Matrix<double, nu, 2>::Zero();
   Eigen::Matrix<double, np, 1> P;
   Eigen::Matrix<double, nd, 1> Fe;
   Eigen::Matrix<double, nd, nd> Ke;
@@ -44,6 +46,7 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
           double h = levels_.bdf.a[1] * (*levels_.previous)[dofs[2 * a + i]];
           if (levels_.bdf.order == 2) h += levels_.bdf.a[2] * (*levels_.before_previous)[dofs[2 * a + i]];
           Uhist(a, i) = h;
+          Uprev(a, i) = (*levels_.previous)[dofs[2 * a + i]];
         }
       }
     }
@@ -54,6 +57,13 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
 
     Fe.setZero();
     if (J) Ke.setZero();
+    // SUPG's element length: half the diameter of the equilateral triangle of this area.
+    double h_supg = 0;
+    if (supg) {
+      double area = 0;
+      for (int q = 0; q < cv.num_points(); ++q) area += cv.jxw(q);
+      h_supg = 0.5 * std::sqrt(4 * area / std::sqrt(3.0));
+    }
     for (int q = 0; q < cv.num_points(); ++q) {
       const auto& N = cv.n(q);
       const auto& G = cv.grad(q);  // row a = ∇N_a
@@ -75,6 +85,19 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
       }
       for (int b = 0; b < np; ++b) Fe[2 * nu + b] -= w * psi[b] * divu;
 
+      // SUPG: weight τ (β · ∇N_a) on the strong residual r.
+      Eigen::Matrix<double, nu, 1> sd;  // τ β · ∇N_a
+      if (supg) {
+        const Eigen::Vector2d beta = (Uprev - W).transpose() * N;
+        const double nu_k = mu / rho, bn = beta.norm(), h2 = h_supg * h_supg;
+        const double tau = 1.0 / std::sqrt(std::pow(2 / levels_.dt, 2) + std::pow(2 * bn / h_supg, 2) +
+                                           9 * std::pow(4 * nu_k / h2, 2));
+        sd = tau * (G * beta);
+        const Eigen::Vector2d r = acc + cv.grad_psi(q).transpose() * P - mu * (U.transpose() * cv.laplacian(q));
+        for (int a = 0; a < nu; ++a)
+          for (int i = 0; i < 2; ++i) Fe[2 * a + i] += w * sd[a] * r[i];
+      }
+
       if (!J) continue;
       const Eigen::Matrix<double, nu, 1> conv = G * uw;  // (u − w) · ∇N_c
       for (int a = 0; a < nu; ++a) {
@@ -95,6 +118,24 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
             Ke(2 * a + i, 2 * nu + b) += v;
             Ke(2 * nu + b, 2 * a + i) += v;
           }
+      }
+      if (supg) {
+        const auto& lap = cv.laplacian(q);
+        const auto& gpsi = cv.grad_psi(q);
+        for (int a = 0; a < nu; ++a) {
+          const double s_a = w * sd[a];
+          for (int cnode = 0; cnode < nu; ++cnode) {
+            // ∂r_i/∂u_c,k = (ρ a0/Δt N_c + ρ (u − w)·∇N_c − μ ΔN_c) δ_ik + ρ (∇u)_ik N_c
+            const double diag = rho * a0dt * N[cnode] + (convection_ ? rho * conv[cnode] : 0.0) - mu * lap[cnode];
+            for (int i = 0; i < 2; ++i) {
+              Ke(2 * a + i, 2 * cnode + i) += s_a * diag;
+              if (convection_)
+                for (int k = 0; k < 2; ++k) Ke(2 * a + i, 2 * cnode + k) += s_a * rho * gu(i, k) * N[cnode];
+            }
+          }
+          for (int b = 0; b < np; ++b)
+            for (int i = 0; i < 2; ++i) Ke(2 * a + i, 2 * nu + b) += s_a * gpsi(b, i);
+        }
       }
     }
     for (int k = 0; k < nd; ++k) F[dofs[k]] += Fe[k];

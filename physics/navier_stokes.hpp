@@ -13,6 +13,18 @@
 // The boundary term of integration by parts is dropped: that is the do-nothing outlet
 // μ ∂u/∂n − p n = 0 wherever no Dirichlet condition replaces the momentum equation.
 // The Jacobian is exact (Newton on the convective term).
+//
+// Streamline-upwind/Petrov–Galerkin (FluidProperties::streamline_stabilisation), for jets
+// the mesh does not resolve (the leak of a closed valve: 4 m/s through a 0.1 mm gap into
+// millimetre cells, a cell Reynolds number of ~10³, where Galerkin convection oscillates
+// and Newton diverges unless Δt is cut to ~0.1 ms). Added to R_u:
+//   Σ_cells ∫ τ (β · ∇v) · r  dΩ,   r = ρ (∂t u + (∇u)(u − w)) + ∇p − μ Δu − f,
+// the strong momentum residual (Δu of the P2 field on the curved cell included), so it
+// vanishes on the exact solution: the method stays consistent and keeps the orders.
+// Taylor–Hood is inf–sup stable, so no pressure term (PSPG) is added. The streamline
+// velocity β = uⁿ − w and τ = ((2/Δt)² + (2|β|/h)² + 9 (4ν/h²)²)^(−1/2), h = d_cell/2
+// for quadratic elements, are taken from the previous time level, so within a step the
+// term is linear in the test function's weight and its Jacobian stays exact.
 // The unreduced momentum residual at a boundary node is the consistent (volume-form)
 // reaction: the force of the fluid on a boundary Γ is F = −Σ_{i∈Γ} R_u,i.
 
@@ -29,6 +41,9 @@ namespace valvefsi::physics {
 struct FluidProperties {
   double density = 1.0;     // kg/m^3
   double viscosity = 1e-3;  // dynamic [Pa s]
+  // SUPG on the momentum equation (see NavierStokes), transient solves only. Off by default:
+  // the verification and validation cases are resolved without it.
+  bool streamline_stabilisation = false;
 };
 
 // The time levels the BDF formula needs; ignored when steady.

@@ -2,6 +2,7 @@
 // UMFPACK (including reuse of the symbolic analysis), BDF formulas, Newton's convergence.
 
 #include "fem/bdf.hpp"
+#include "fem/cell_values.hpp"
 #include "fem/lagrange_triangle.hpp"
 #include "fem/lcp_ipopt.hpp"
 #include "fem/newton.hpp"
@@ -69,6 +70,46 @@ TEST(LagrangeTriangle, KroneckerPartitionOfUnityAndGradients) {
     e[d] = h;
     const Eigen::Matrix<double, 6, 1> fd = (P2Triangle::values(xi + e) - P2Triangle::values(xi - e)) / (2 * h);
     EXPECT_LT((fd - P2Triangle::gradients(xi).col(d)).norm(), 1e-9);
+  }
+}
+
+// The second derivatives SUPG's strong residual needs. On a curved (isoparametric) cell the
+// interpolant of a coordinate is that coordinate exactly, so its Laplacian must vanish: the
+// map's curvature term cancels the shape functions' own second derivatives. On a straight
+// cell x² + y² is interpolated exactly, with Laplacian 4; a linear pressure's gradient is exact.
+TEST(CellValues, LaplaciansAndPressureGradientsOnStraightAndCurvedCells) {
+  using T = valvefsi::fem::P2Triangle;
+  valvefsi::fem::CellValues<T> cv(5, true);
+  Eigen::Matrix<double, 6, 2> X;
+  auto curved = [](const Eigen::Vector2d& xi) {
+    return Eigen::Vector2d(0.3 + xi[0] + 0.15 * xi[1] * xi[1], 0.1 + 0.8 * xi[1] + 0.1 * xi[0] * xi[1] - 0.2 * xi[0] * xi[0]);
+  };
+  for (int a = 0; a < 6; ++a) X.row(a) = curved(T::node(a)).transpose();
+  ASSERT_TRUE(cv.reinit(X));
+  double worst = 0;
+  for (int q = 0; q < cv.num_points(); ++q)
+    for (int m = 0; m < 2; ++m) worst = std::max(worst, std::abs(cv.laplacian(q).dot(X.col(m))));
+  EXPECT_LT(worst, 1e-12) << "the Laplacian of a coordinate on a curved cell";
+  double hess_only = 0;  // without the curvature term it would not vanish
+  for (int m = 0; m < 2; ++m) {
+    Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+    for (int a = 0; a < 6; ++a) H += X(a, m) * T::hessians()[a];
+    hess_only = std::max(hess_only, H.norm());
+  }
+  EXPECT_GT(hess_only, 0.1);
+
+  const Eigen::Matrix2d A{{1.2, 0.3}, {-0.2, 0.9}};
+  for (int a = 0; a < 6; ++a) X.row(a) = (A * T::node(a) + Eigen::Vector2d(0.5, -0.4)).transpose();
+  ASSERT_TRUE(cv.reinit(X));
+  Eigen::Matrix<double, 6, 1> u;
+  Eigen::Vector3d p;
+  for (int a = 0; a < 6; ++a) u[a] = X.row(a).squaredNorm();
+  for (int b = 0; b < 3; ++b) p[b] = 2 * X(b, 0) - 3 * X(b, 1);
+  for (int q = 0; q < cv.num_points(); ++q) {
+    EXPECT_NEAR(cv.laplacian(q).dot(u), 4.0, 1e-12);
+    const Eigen::Vector2d gp = cv.grad_psi(q).transpose() * p;
+    EXPECT_NEAR(gp[0], 2.0, 1e-12);
+    EXPECT_NEAR(gp[1], -3.0, 1e-12);
   }
 }
 

@@ -79,8 +79,10 @@ void expect_orders(const Rates& r, const char* what) {
 
 }  // namespace
 
-TEST(NavierStokes, JacobianMatchesCentralDifferences) {
-  const physics::FluidProperties fluid{1.3, 0.07};
+namespace {
+// max |J − J_fd| / max |J| at a random state on a curved mesh, moving, BDF2.
+double jacobian_error(bool supg) {
+  const physics::FluidProperties fluid{1.3, 0.07, supg};
   testsupport::FlowProblem fp(testsupport::rectangle_mesh(2, 3, 0, 0, 1, 1.5, 0.2), fluid);
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> uni(-1, 1);
@@ -123,8 +125,54 @@ TEST(NavierStokes, JacobianMatchesCentralDifferences) {
       max_entry = std::max(max_entry, std::abs(col[i]));
     }
   }
-  std::printf("Jacobian vs central differences: max |J - J_fd| / max |J| = %.2e\n", max_err / max_entry);
-  EXPECT_LT(max_err / max_entry, 1e-6);
+  std::printf("Jacobian vs central differences%s: max |J - J_fd| / max |J| = %.2e\n", supg ? " (SUPG)" : "",
+              max_err / max_entry);
+  return max_err / max_entry;
+}
+}  // namespace
+
+TEST(NavierStokes, JacobianMatchesCentralDifferences) { EXPECT_LT(jacobian_error(false), 1e-6); }
+
+TEST(NavierStokes, JacobianWithStreamlineStabilisationMatchesCentralDifferences) {
+  EXPECT_LT(jacobian_error(true), 1e-6);
+}
+
+// SUPG weights the strong residual, Δu included: on Poiseuille flow, u = (1 − y², 0),
+// p = −2μx, which the P2/P1 space holds exactly (straight cells), every term of it is
+// zero, so the stabilised residual is zero at the exact solution to round-off. Without the
+// viscous term in r it would be τ (β·∇v) ∇p, about 1e-3 of the Galerkin terms here. At a
+// perturbed state the stabilisation is active (the residuals differ).
+TEST(NavierStokes, StreamlineStabilisationVanishesOnAnExactSolution) {
+  const double mu = 0.05;
+  auto residual = [&](bool supg, double perturbation) {
+    testsupport::FlowProblem fp(testsupport::rectangle_mesh(4, 4, 0, -1, 2, 1), {1.0, mu, supg});
+    const int n = fp.layout.total();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    for (int node = 0; node < fp.mesh.num_nodes(); ++node) {
+      const Vector2d p = fp.mesh.nodes[node];
+      x[fp.space.velocity(node, 0)] = 1 - p[1] * p[1] + perturbation * std::sin(3 * p[0]) * (1 - p[1] * p[1]);
+      if (fp.space.is_vertex(node)) x[fp.space.pressure(node)] = -2 * mu * p[0];
+    }
+    physics::TimeLevels tl;  // a step of a steady flow: ∂t u = 0
+    tl.steady = false, tl.dt = 0.01, tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, 0.01, 0.01);
+    tl.previous = &x, tl.before_previous = &x;
+    fp.ns.set_time_levels(tl);
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
+    fp.ns.add(x, F, nullptr);
+    // Rows of nodes off the boundary (there the integration-by-parts term is dropped).
+    double fmax = 0;
+    for (int node = 0; node < fp.mesh.num_nodes(); ++node) {
+      const Vector2d p = fp.mesh.nodes[node];
+      if (std::abs(p[0]) < 1e-12 || std::abs(p[0] - 2) < 1e-12 || std::abs(std::abs(p[1]) - 1) < 1e-12) continue;
+      for (int i = 0; i < 2; ++i) fmax = std::max(fmax, std::abs(F[fp.space.velocity(node, i)]));
+    }
+    return fmax;
+  };
+  const double exact = residual(true, 0), galerkin = residual(false, 0.1), stabilised = residual(true, 0.1);
+  std::printf("Poiseuille with SUPG: interior residual %.2e (perturbed: Galerkin %.3e, SUPG %.3e)\n", exact, galerkin,
+              stabilised);
+  EXPECT_LT(exact, 1e-13);
+  EXPECT_GT(std::abs(stabilised - galerkin), 1e-3 * galerkin);
 }
 
 TEST(NavierStokes, SteadyStokesConvergenceOrders) { expect_orders(steady_convergence(false), "Stokes"); }
@@ -150,3 +198,14 @@ void expect_time_order(fem::BdfOrder scheme, double min_order, const char* name)
 TEST(NavierStokes, BackwardEulerFirstOrderInTime) { expect_time_order(fem::BdfOrder::One, 0.9, "backward Euler"); }
 
 TEST(NavierStokes, Bdf2SecondOrderInTime) { expect_time_order(fem::BdfOrder::Two, 1.85, "BDF2"); }
+
+// SUPG is consistent, so BDF2 keeps its order with it.
+TEST(NavierStokes, Bdf2WithStreamlineStabilisationSecondOrderInTime) {
+  std::vector<double> err;
+  for (int steps : {40, 80, 160, 320}) err.push_back(testsupport::polynomial_flow_error(fem::BdfOrder::Two, steps, {}, true));
+  for (std::size_t k = 1; k < err.size(); ++k) {
+    const double o = order(err[k - 1], err[k]);
+    std::printf("BDF2 with SUPG: steps %d  |u|L2 %.3e  order %.2f\n", 40 << k, err[k], o);
+    EXPECT_GE(o, 1.85) << "level " << k;
+  }
+}

@@ -85,6 +85,7 @@ struct MeshConfig {
 struct FluidConfig {
   double density = 1.0;      // kg/m^3
   double viscosity = 1e-3;   // dynamic viscosity [Pa s]
+  bool supg = false;         // stabilisation = "supg" (physics/navier_stokes.hpp)
   bool operator==(const FluidConfig&) const = default;
 };
 

@@ -151,11 +151,15 @@ void read_fluid(const Scope& top, FluidConfig& f) {
   auto fs = top.sub("fluid");
   if (!fs) top.fail("fluid", "required table [fluid] is missing (it needs density and viscosity)");
   const Scope& s = *fs;
-  s.only({"density", "viscosity"});
+  s.only({"density", "viscosity", "stabilisation"});
   if (!s.number("density", f.density, "kg/m^3")) s.fail("density", "required key is missing");
   require_positive(s, "density", f.density);
   if (!s.number("viscosity", f.viscosity, "Pa s")) s.fail("viscosity", "required key is missing");
   require_positive(s, "viscosity", f.viscosity);
+  if (std::string st; s.string("stabilisation", st)) {
+    if (st != "none" && st != "supg") s.fail("stabilisation", "must be \"none\" or \"supg\", got " + quote(st));
+    f.supg = st == "supg";
+  }
 }
 
 // [boundary.NAME.closed_phase]: the phase must start once the velocity waveform is zero for
@@ -554,6 +558,7 @@ std::string to_toml(const CaseConfig& c) {
   o << "\n[fluid]\n";
   num("density", c.fluid.density, "kg/m^3");
   num("viscosity", c.fluid.viscosity, "Pa s");
+  if (c.fluid.supg) o << "stabilisation = \"supg\"\n";
 
   for (const BoundaryConfig& b : c.boundaries) {
     o << "\n[boundary." << toml_key(b.name) << "]\n";

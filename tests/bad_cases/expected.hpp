@@ -18,6 +18,7 @@ inline constexpr BadCase kBadCases[] = {
     {"unknown_table.toml", "key 'solver'", "unknown table [solver]"},
     {"misspelt_key.toml", "key 'fluid.viscosty'", "unknown key (did you mean 'viscosity'?)"},
     {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be > 0, got -0.001"},
+    {"unknown_stabilisation.toml", "key 'fluid.stabilisation'", "must be \"none\" or \"supg\", got \"streamline\""},
     {"zero_density.toml", "key 'fluid.density'", "must be > 0, got 0"},
     {"string_for_number.toml", "key 'boundary.inlet.peak_velocity'",
      "expected a number, got a string \"fast\""},

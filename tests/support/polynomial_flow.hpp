@@ -42,11 +42,11 @@ struct PolynomialFlow {
 using NodeMotion = std::function<Eigen::Vector2d(int node, double t)>;
 
 // ||u − u_h||_L2 at T = 1 after `steps` steps of `scheme` (the first step backward Euler)
-// on rectangle_mesh(3, 3), fixed or moved by `motion`. On a moving mesh the mesh velocity
+// on rectangle_mesh(3, 3), fixed or moved by `motion`, with or without SUPG. On a moving mesh the mesh velocity
 // is the same BDF formula applied to the node positions.
-inline double polynomial_flow_error(fem::BdfOrder scheme, int steps, const NodeMotion& motion = {}) {
+inline double polynomial_flow_error(fem::BdfOrder scheme, int steps, const NodeMotion& motion = {}, bool supg = false) {
   using P = PolynomialFlow;
-  const physics::FluidProperties fluid{1.0, 0.1};
+  const physics::FluidProperties fluid{1.0, 0.1, supg};
   const double T = 1.0, dt = T / steps;
   FlowProblem fp(rectangle_mesh(3, 3), fluid);
   fp.ns.set_body_force([&](const Eigen::Vector2d& x, double t) -> Eigen::Vector2d { return P::force(fluid, x, t); });
