@@ -22,9 +22,10 @@
 // the strong momentum residual (Δu of the P2 field on the curved cell included), so it
 // vanishes on the exact solution: the method stays consistent and keeps the orders.
 // Taylor–Hood is inf–sup stable, so no pressure term (PSPG) is added. The streamline
-// velocity β = uⁿ − w and τ = ((2/Δt)² + (2|β|/h)² + 9 (4ν/h²)²)^(−1/2), h = d_cell/2
-// for quadratic elements, are taken from the previous time level, so within a step the
-// term is linear in the test function's weight and its Jacobian stays exact.
+// velocity β = uⁿ − w and τ = ((2/Δt)² + (2|β|/h)² + 9 (4ν/h²)²)^(−1/2) are taken from the
+// previous time level, so within a step the weight is fixed and the Jacobian stays exact;
+// h is half the side of the equilateral triangle of the cell's area (half, for quadratic
+// elements).
 // The unreduced momentum residual at a boundary node is the consistent (volume-form)
 // reaction: the force of the fluid on a boundary Γ is F = −Σ_{i∈Γ} R_u,i.
 
