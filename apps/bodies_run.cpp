@@ -233,6 +233,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     std::vector<double> held_reaction(K, 0.0);  // a held leaflet's contact force [N/m]
     bool cut_this_step = false;
     std::vector<int> stop_body;  // the body of each stop row
+    double step_quality = 0;     // the mesh's quality at the converged angles
     for (int cuts = 0;; ++cuts) {
       std::vector<const physics::BodyTimeIntegrator*> ptrs;
       for (int k = 0; k < K; ++k) integrators[k].start_step(dt, dt_prev, now[k], before[k]), ptrs.push_back(&integrators[k]);
@@ -294,6 +295,17 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       }
       if (rep.converged && contact->set.moved_beyond_search(x))
         rep.converged = false, rep.reason = "contact: a leaflet point moved more than (search_distance - min_gap)/2";
+      // The assembly checks det J at the quadrature points only; a curved cell can fold at a
+      // corner between them (a leaflet swinging further in one step than the prediction the
+      // remesh check used). Such a step is cut: the shorter one stays on a valid mesh, and the
+      // next step's prediction then asks for the remesh.
+      if (rep.converged) {
+        Eigen::VectorXd q_step(K);
+        for (int k = 0; k < K; ++k) q_step[k] = x[disc->hinged().angle_dof(k)];
+        step_quality = disc->quality_at(q_step);
+        if (!(step_quality > 0))
+          rep.converged = false, rep.reason = "the mesh at the step's angles has a cell with det J <= 0 at a corner or mid-edge node";
+      }
       res.newton_iterations += rep.iterations;
       cut_this_step = cuts > 0;
       // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
@@ -365,7 +377,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     since_cut = cut_this_step ? 0 : since_cut + 1;
     if (since_cut >= 8) dt = std::min(p.dt, 2 * dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
-    res.min_quality = std::min(res.min_quality, disc->quality_at(q));
+    res.min_quality = std::min(res.min_quality, step_quality);
     res.min_gap = std::min(res.min_gap, gap);
     res.contact_active_steps += contacts > 0, res.stop_active_steps += stops > 0;
     res.time.push_back(t), res.q.push_back(q), res.contacts.push_back(contacts), res.seated.push_back(seated);
