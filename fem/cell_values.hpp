@@ -46,6 +46,14 @@ class CellValues {
   // Maps to the cell with node coordinates X. Returns false if det J ≤ 0 at some point
   // (an inverted or degenerate cell); the caller decides how to report it.
   bool reinit(const Coords& X) {
+    // The map's curvature H_ξ x_m = Σ_b X_bm H_ξ N_b: the reference Hessians are constant, so
+    // it is one per cell (zero on a straight-sided cell).
+    std::array<Eigen::Matrix<double, dim, dim>, dim> Hx;
+    if (second_)
+      for (int m = 0; m < dim; ++m) {
+        Hx[m].setZero();
+        for (int b = 0; b < nu; ++b) Hx[m] += X(b, m) * Cell::hessians()[b];
+      }
     for (int q = 0; q < num_points(); ++q) {
       const Eigen::Matrix<double, dim, dim> J = X.transpose() * ref_grad_[q];  // ∂x/∂ξ
       const double det = J.determinant();
@@ -55,15 +63,9 @@ class CellValues {
       jxw_[q] = det * rule_[q].weight;
       if (second_) {
         // Isoparametric second derivatives: with K = ∂ξ/∂x, the Hessian of N_a in x is
-        // Kᵀ (H_ξ N_a − Σ_m ∂N_a/∂x_m H_ξ x_m) K, where H_ξ x_m = Σ_b X_bm H_ξ N_b is the
-        // curvature of the map (zero on a straight-sided cell).
+        // Kᵀ (H_ξ N_a − Σ_m ∂N_a/∂x_m H_ξ x_m) K.
         const Eigen::Matrix<double, dim, dim> K = J.inverse();
         const auto& H = Cell::hessians();
-        std::array<Eigen::Matrix<double, dim, dim>, dim> Hx;
-        for (int m = 0; m < dim; ++m) {
-          Hx[m].setZero();
-          for (int b = 0; b < nu; ++b) Hx[m] += X(b, m) * H[b];
-        }
         for (int a = 0; a < nu; ++a) {
           Eigen::Matrix<double, dim, dim> M = H[a];
           for (int m = 0; m < dim; ++m) M -= grad_[q](a, m) * Hx[m];

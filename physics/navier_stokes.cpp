@@ -57,7 +57,7 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
 
     Fe.setZero();
     if (J) Ke.setZero();
-    // SUPG's element length: half the diameter of the equilateral triangle of this area.
+    // SUPG's element length: half the side of the equilateral triangle of this area.
     double h_supg = 0;
     if (supg) {
       double area = 0;
@@ -122,13 +122,14 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
       if (supg) {
         const auto& lap = cv.laplacian(q);
         const auto& gpsi = cv.grad_psi(q);
+        // ∂r_i/∂u_c,k = (ρ a0/Δt N_c + ρ (u − w)·∇N_c − μ ΔN_c) δ_ik + ρ (∇u)_ik N_c
+        Eigen::Matrix<double, nu, 1> diag = rho * a0dt * N - mu * lap;
+        if (convection_) diag += rho * conv;
         for (int a = 0; a < nu; ++a) {
           const double s_a = w * sd[a];
           for (int cnode = 0; cnode < nu; ++cnode) {
-            // ∂r_i/∂u_c,k = (ρ a0/Δt N_c + ρ (u − w)·∇N_c − μ ΔN_c) δ_ik + ρ (∇u)_ik N_c
-            const double diag = rho * a0dt * N[cnode] + (convection_ ? rho * conv[cnode] : 0.0) - mu * lap[cnode];
             for (int i = 0; i < 2; ++i) {
-              Ke(2 * a + i, 2 * cnode + i) += s_a * diag;
+              Ke(2 * a + i, 2 * cnode + i) += s_a * diag[cnode];
               if (convection_)
                 for (int k = 0; k < 2; ++k) Ke(2 * a + i, 2 * cnode + k) += s_a * rho * gu(i, k) * N[cnode];
             }
