@@ -295,17 +295,9 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       }
       if (rep.converged && contact->set.moved_beyond_search(x))
         rep.converged = false, rep.reason = "contact: a leaflet point moved more than (search_distance - min_gap)/2";
-      // The assembly checks det J at the quadrature points only; a curved cell can fold at a
-      // corner between them (a leaflet swinging further in one step than the prediction the
-      // remesh check used). Such a step is cut: the shorter one stays on a valid mesh, and the
-      // next step's prediction then asks for the remesh.
-      if (rep.converged) {
-        Eigen::VectorXd q_step(K);
-        for (int k = 0; k < K; ++k) q_step[k] = x[disc->hinged().angle_dof(k)];
-        step_quality = disc->quality_at(q_step);
-        if (!(step_quality > 0))
-          rep.converged = false, rep.reason = "the mesh at the step's angles has a cell with det J <= 0 at a corner or mid-edge node";
-      }
+      Eigen::VectorXd q_step(K);
+      for (int k = 0; k < K; ++k) q_step[k] = x[disc->hinged().angle_dof(k)];
+      step_quality = fail_step_on_folded_mesh(*disc, q_step, rep);
       res.newton_iterations += rep.iterations;
       cut_this_step = cuts > 0;
       // A held leaflet's reaction, the residual of its moment balance: the wall can only push.

@@ -220,6 +220,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     }
     const auto Xn = disc->positions_at(th_n, th_n), Xnn = disc->positions_at(angles(xnn), th_n);
     fem::DirichletConditions bc;
+    double step_quality = 0;  // the mesh's quality at the accepted shape
     for (int cuts = 0;; ++cuts) {
       disc->beam().start_step(p.scheme, dt, dt_prev);
       physics::TimeLevels tl;
@@ -249,6 +250,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       }
       if (rep.converged && contact && contact->set.moved_beyond_search(x))
         rep.converged = false, rep.reason = "contact: a leaflet point moved more than (search_distance - min_gap)/2";
+      step_quality = fail_step_on_folded_mesh(*disc, angles(x), rep);
       res.newton_iterations += rep.iterations;
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
@@ -272,7 +274,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     dt = std::min(p.dt, 2 * dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
     const Eigen::VectorXd th = angles(x);
-    res.min_quality = std::min(res.min_quality, disc->quality_at(th));
+    res.min_quality = std::min(res.min_quality, step_quality);
     const Eigen::Vector2d tip = disc->beam().joints(th).back();
     res.time.push_back(t), res.tip_x.push_back(tip[0]), res.tip_y.push_back(tip[1]);
     res.iterations.push_back(rep.iterations);

@@ -253,6 +253,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     const auto Xn = disc->positions_at(st.now.q, st.now.q), Xnn = disc->positions_at(st.before.q, st.now.q);
     fem::DirichletConditions bc;
     PartitionedStep coupled;  // partitioned modes
+    double step_quality = 0;  // the mesh's quality at the accepted angle
     for (int cuts = 0;; ++cuts) {
       body.start_step(dt, dt_prev, st.now, st.before);
       physics::TimeLevels tl;
@@ -290,6 +291,9 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
         }
         ++res.fluid_solves;
       }
+      // A partitioned mode accepts the angle its last θ̈ gives: check that one.
+      step_quality = fail_step_on_folded_mesh(
+          *disc, partitioned ? body.position_from_acceleration(coupled.report.qddot) : x[th], rep);
       res.newton_iterations += rep.iterations;
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
@@ -321,7 +325,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
     st.was_on_stop = on_stop;
     dt = std::min(p.dt, 2 * dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
-    res.min_quality = std::min(res.min_quality, disc->quality_at(st.now.q));
+    res.min_quality = std::min(res.min_quality, step_quality);
     const ValveProbes probes = sample_valve_probes(disc->space(), x, p.pressure_points, p.orifice_point, *inflow_rate);
     const auto& pressures = probes.pressures;
     res.orifice_velocity.push_back(probes.orifice_velocity);

@@ -1,5 +1,5 @@
 #pragma once
-// Pieces the moving-body time loops (hinged_run, flexible_run) share.
+// Pieces the moving-body time loops (hinged_run, flexible_run, bodies_run) share.
 
 #include "fem/newton.hpp"
 #include "mesh/mesh.hpp"
@@ -50,6 +50,20 @@ inline void cut_step_or_fail(int step, double t, int cuts, int max_cuts, double&
   dt /= 2;
   ++step_cuts;
   newton.invalidate_factorization();
+}
+
+// The assembly checks det J at the quadrature points only; a curved cell can fold at a corner
+// or mid-edge node between them (a body moving further in one step than the prediction the
+// remesh check used). A converged step whose coordinates q leave such a cell is failed, so
+// that it is cut: the shorter step stays on a valid mesh, and the next step's prediction then
+// asks for the remesh. Returns the mesh's strict quality at q (NaN for a step that had failed).
+template <class Discretisation, class Coordinates>
+double fail_step_on_folded_mesh(Discretisation& disc, const Coordinates& q, fem::NewtonReport& rep) {
+  if (!rep.converged) return NAN;
+  const double quality = disc.quality_at(q);
+  if (!(quality > 0))
+    rep.converged = false, rep.reason = "the mesh at the step's solution has a cell with det J <= 0 at a corner or mid-edge node";
+  return quality;
 }
 
 // What a valve run samples after every step for its history and the haemodynamic indices:

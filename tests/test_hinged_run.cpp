@@ -4,6 +4,7 @@
 
 #include "apps/hinged_run.hpp"
 #include "mesh/valve_channel.hpp"
+#include "physics/hinged_discretisation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -69,4 +70,62 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
   std::printf("at rest on the stop: fluid moment %.10e, stop moment %.10e N m/m\n", v[10], v[11]);
   EXPECT_GT(v[10], 0.0);
   EXPECT_NEAR(-v[11], v[10], 1e-6 * std::abs(v[10]));
+}
+
+// A step that converges but leaves a curved cell folded at a corner or mid-edge node (where
+// the quadrature-point checks of the assembly do not look) is cut, never accepted. With
+// remeshing switched off, the leaflet opening far beyond what its mesh allows must stop the
+// run at the fold: every accepted angle has a valid mesh, and the error says why.
+TEST(HingedRun, AStepThatFoldsACellIsCutNotAccepted) {
+  mesh::ValveChannelGeometry g;
+  g.leaflet_length = 0.02;
+  g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
+  app::HingedRunParameters p;
+  p.setup.mesh_at = [g](const Eigen::VectorXd& q) {
+    mesh::ValveChannelGeometry gg = g;
+    gg.theta = q[0];
+    return mesh::mesh_valve_channel(gg);
+  };
+  p.setup.fluid = {1090.0, 0.02};
+  p.setup.motion.model = mesh::MotionModel::kElasticity;
+  p.setup.hinge().hinge = mesh::valve_channel_points(g).hinge;
+  p.setup.hinge().inertia = 3.9e-6;
+  p.setup.hinge().body_group = "leaflet";
+  p.setup.no_slip_groups = {"wall"};
+  p.inflow = [](double t) { return 0.2 * std::min(1.0, t / 0.05); };
+  p.dt = 2.5e-3, p.end = 0.2;
+  p.initial_angle = g.theta, p.lower = g.theta, p.upper = 1.5;
+  p.remesh_quality = -1;  // never remesh
+  p.out = std::filesystem::path(VALVEFSI_BINARY_DIR) / "test_scratch" / "HingedRun.folds";
+  std::string error;
+  try {
+    app::run_hinged(p);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  std::printf("without remeshing: %s\n", error.c_str());
+  EXPECT_NE(error.find("det J <= 0 at a corner or mid-edge node"), std::string::npos) << error;
+  // The angles the history accepted, on the mesh the run kept (it never remeshed).
+  std::ifstream h(p.out / "history.csv");
+  std::string line;
+  std::getline(h, line);
+  std::vector<double> theta;
+  for (; std::getline(h, line);) {  // column 6: theta [rad]
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; c <= 6; ++c) std::getline(ss, cell, ',');
+    theta.push_back(std::stod(cell));
+  }
+  ASSERT_GT(theta.size(), 5u);
+  physics::HingedDiscretisation disc(p.setup, p.initial_angle);
+  // The fold angle, by bisection between the last accepted angle and the stop.
+  const double last = theta.back();
+  const double last_quality = disc.quality_at(last);
+  double lo = last, hi = p.upper;
+  ASSERT_LE(disc.quality_at(hi), 0.0);
+  for (int i = 0; i < 40; ++i) (disc.quality_at(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  std::printf("%zu steps accepted, the last at %.6f rad with quality %.3e; the mesh folds at %.6f rad\n", theta.size(),
+              last, last_quality, lo);
+  for (double q : theta) EXPECT_GT(disc.quality_at(q), 0.0) << q;
+  EXPECT_LT(last, lo);
 }
