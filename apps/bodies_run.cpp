@@ -194,6 +194,8 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     cols.insert(cols.end(), {"contacts", "contact_force [N/m]", "contact_gap_min [m]", "stops", "seated", "remeshed", "nodes"});
     for (std::size_t k = 0; k < p.pressure_points.size(); ++k) cols.push_back("pressure_" + std::to_string(k) + " [Pa]");
     if (p.pressure_points.size() >= 2) cols.push_back("pressure_difference [Pa]");
+    // What the indices are computed from, so a stopped run's can be recomputed from the file.
+    cols.insert(cols.end(), {"flow_in [m2/s]", "orifice_velocity [m/s]"});
     const auto mode = p.restart ? io::CsvHistory::Mode::append : io::CsvHistory::Mode::truncate;
     if (p.restart) io::truncate_history(p.out / "history.csv", step0), io::truncate_history(p.out / "remeshes.csv", step0);
     history = std::make_unique<io::CsvHistory>(p.out, cols, mode);
@@ -385,6 +387,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
                              double(disc->mesh().num_nodes())});
       row.insert(row.end(), probes.pressures.begin(), probes.pressures.end());
       if (probes.pressures.size() >= 2) row.push_back(probes.pressure_drop);
+      row.insert(row.end(), {probes.flow_in, probes.orifice_velocity});
       history->row(row);
     }
     const bool last = t >= p.end - eps;

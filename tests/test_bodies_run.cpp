@@ -5,6 +5,7 @@
 // into a pressure boundary, and a restart from a checkpoint.
 #include "apps/bodies_run.hpp"
 #include "mesh/bileaflet_channel.hpp"
+#include "tests/support/run_valvefsi.hpp"
 
 #include <gtest/gtest.h>
 
@@ -156,6 +157,21 @@ TEST(BodiesRun, InletTurnsIntoAPressureBoundaryAndARestartRepeatsTheStraightRun)
   int rows = 0;
   for (std::string line; std::getline(h, line);) rows += !line.empty() && line[0] != '#' && std::isdigit(line[0]);
   EXPECT_EQ(rows, straight.steps);
+  // Its flow and orifice velocity are the run's series (what the indices use), also across the restart.
+  const testsupport::History hist = testsupport::read_history(base / "stopped");
+  ASSERT_EQ(hist.rows.size(), straight.time.size());
+  const int q_col = hist.column("flow_in [m2/s]"), u_col = hist.column("orifice_velocity [m/s]");
+  auto scale = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double a : v) m = std::max(m, std::abs(a));
+    return m;
+  };
+  const double q_scale = scale(straight.flow_in), u_scale = scale(straight.orifice_velocity);
+  ASSERT_GT(u_scale, 0);
+  for (std::size_t n = 0; n < straight.time.size(); ++n) {
+    EXPECT_NEAR(hist.rows[n][q_col], straight.flow_in[n], 1e-9 * q_scale) << "step " << n + 1;
+    EXPECT_NEAR(hist.rows[n][u_col], straight.orifice_velocity[n], 1e-9 * u_scale) << "step " << n + 1;
+  }
 }
 
 TEST(BodiesRun, SeatedLeafletsAreLetGoWhenThePressureReverses) {
