@@ -5,6 +5,7 @@
 #include "apps/hinged_run.hpp"
 #include "mesh/valve_channel.hpp"
 #include "physics/hinged_discretisation.hpp"
+#include "tests/support/run_valvefsi.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,11 @@
 
 using namespace valvefsi;
 
-TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
+namespace {
+// A free leaflet in a coarse valve channel, opened by an inflow ramped to 0.2 m/s over 50 ms.
+// A viscous fluid and a light leaflet keep this short; the TU/e parameters are in the
+// validation run.
+app::HingedRunParameters free_leaflet(double upper, const std::string& scratch) {
   mesh::ValveChannelGeometry g;
   g.leaflet_length = 0.02;
   g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
@@ -24,8 +29,6 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
     gg.theta = q[0];
     return mesh::mesh_valve_channel(gg);
   };
-  // A viscous fluid and a light leaflet keep this short; the TU/e parameters are in the
-  // validation run.
   p.setup.fluid = {1090.0, 0.02};
   p.setup.motion.model = mesh::MotionModel::kElasticity;
   p.setup.hinge().hinge = mesh::valve_channel_points(g).hinge;
@@ -34,8 +37,14 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
   p.setup.no_slip_groups = {"wall"};
   p.inflow = [](double t) { return 0.2 * std::min(1.0, t / 0.05); };
   p.dt = 2.5e-3, p.end = 0.2;
-  p.initial_angle = g.theta, p.lower = g.theta, p.upper = 1.0;
-  p.out = std::filesystem::path(VALVEFSI_BINARY_DIR) / "test_scratch" / "HingedRun.opens";
+  p.initial_angle = g.theta, p.lower = g.theta, p.upper = upper;
+  p.out = std::filesystem::path(VALVEFSI_BINARY_DIR) / "test_scratch" / scratch;
+  return p;
+}
+}  // namespace
+
+TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
+  const app::HingedRunParameters p = free_leaflet(1.0, "HingedRun.opens");
   const auto r = app::run_hinged(p);
   std::printf("free leaflet: %d steps, theta max %.6f rad at t = %.4f s (stop %.3f), %d remeshes, %d steps on a stop, "
               "worst %d Newton iterations, %ld factorizations, %.1f s\n",
@@ -77,26 +86,8 @@ TEST(HingedRun, FreeLeafletOpensOntoItsUpperStop) {
 // remeshing switched off, the leaflet opening far beyond what its mesh allows must stop the
 // run at the fold: every accepted angle has a valid mesh, and the error says why.
 TEST(HingedRun, AStepThatFoldsACellIsCutNotAccepted) {
-  mesh::ValveChannelGeometry g;
-  g.leaflet_length = 0.02;
-  g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
-  app::HingedRunParameters p;
-  p.setup.mesh_at = [g](const Eigen::VectorXd& q) {
-    mesh::ValveChannelGeometry gg = g;
-    gg.theta = q[0];
-    return mesh::mesh_valve_channel(gg);
-  };
-  p.setup.fluid = {1090.0, 0.02};
-  p.setup.motion.model = mesh::MotionModel::kElasticity;
-  p.setup.hinge().hinge = mesh::valve_channel_points(g).hinge;
-  p.setup.hinge().inertia = 3.9e-6;
-  p.setup.hinge().body_group = "leaflet";
-  p.setup.no_slip_groups = {"wall"};
-  p.inflow = [](double t) { return 0.2 * std::min(1.0, t / 0.05); };
-  p.dt = 2.5e-3, p.end = 0.2;
-  p.initial_angle = g.theta, p.lower = g.theta, p.upper = 1.5;
+  app::HingedRunParameters p = free_leaflet(1.5, "HingedRun.folds");
   p.remesh_quality = -1;  // never remesh
-  p.out = std::filesystem::path(VALVEFSI_BINARY_DIR) / "test_scratch" / "HingedRun.folds";
   std::string error;
   try {
     app::run_hinged(p);
@@ -106,16 +97,9 @@ TEST(HingedRun, AStepThatFoldsACellIsCutNotAccepted) {
   std::printf("without remeshing: %s\n", error.c_str());
   EXPECT_NE(error.find("det J <= 0 at a corner or mid-edge node"), std::string::npos) << error;
   // The angles the history accepted, on the mesh the run kept (it never remeshed).
-  std::ifstream h(p.out / "history.csv");
-  std::string line;
-  std::getline(h, line);
+  const testsupport::History h = testsupport::read_history(p.out);
   std::vector<double> theta;
-  for (; std::getline(h, line);) {  // column 6: theta [rad]
-    std::stringstream ss(line);
-    std::string cell;
-    for (int c = 0; c <= 6; ++c) std::getline(ss, cell, ',');
-    theta.push_back(std::stod(cell));
-  }
+  for (const auto& row : h.rows) theta.push_back(row[h.column("theta [rad]")]);
   ASSERT_GT(theta.size(), 5u);
   physics::HingedDiscretisation disc(p.setup, p.initial_angle);
   // The fold angle, by bisection between the last accepted angle and the stop.
