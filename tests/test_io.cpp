@@ -227,7 +227,16 @@ TEST(Csv, AppendModeKeepsTheFileAndChecksTheHeader) {
     io::CsvHistory csv(dir, {"step", "time [ms]"}, io::CsvHistory::Mode::append);
     FAIL() << "header mismatch accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find((dir / "history.csv").string()), std::string::npos)
+    const std::string m = e.what();
+    EXPECT_NE(m.find((dir / "history.csv").string()), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line
+    EXPECT_NE(m.find("column 2 is 'time [s]' there and 'time [ms]' here"), std::string::npos) << m;
+  }
+  try {  // a version that writes one more column
+    io::CsvHistory csv(dir, {"step", "time [s]", "flow_in [m2/s]"}, io::CsvHistory::Mode::append);
+    FAIL() << "header mismatch accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("column 3 is none there and 'flow_in [m2/s]' here"), std::string::npos)
         << e.what();
   }
   // The failed open left the file alone.

@@ -2,6 +2,7 @@
 
 #include "apps/io/number_format.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace valvefsi::io {
@@ -28,10 +29,25 @@ CsvHistory::CsvHistory(const std::filesystem::path& dir, std::vector<std::string
     std::string first;
     if (in && std::getline(in, first)) {
       if (!first.empty() && first.back() == '\r') first.pop_back();
-      if (first != header())
-        throw std::runtime_error("history file '" + path_.string() +
-                                 "': existing header\n  " + first +
-                                 "\ndoes not match the expected\n  " + header());
+      if (first != header()) {
+        // One line: the first column that differs (a run of another case, or of a version
+        // that wrote other columns).
+        std::vector<std::string> had;
+        std::stringstream ss(first);
+        for (std::string c; std::getline(ss, c, ',');) had.push_back(c);
+        std::size_t k = 0;
+        while (k < had.size() && k < columns_.size() && had[k] == csv_field(columns_[k])) ++k;
+        const auto name = [](const std::vector<std::string>& v, std::size_t i) {
+          return i < v.size() ? "'" + v[i] + "'" : std::string("none");
+        };
+        std::vector<std::string> want;
+        for (const auto& c : columns_) want.push_back(csv_field(c));
+        throw std::runtime_error("history file '" + path_.string() + "': its header does not match this run's " +
+                                 std::to_string(columns_.size()) + " columns (the file has " +
+                                 std::to_string(had.size()) + "; column " + std::to_string(k + 1) + " is " +
+                                 name(had, k) + " there and " + name(want, k) +
+                                 " here); restart it with the version and case that wrote it, or use a new --out");
+      }
       write_header = false;
     }
   }
