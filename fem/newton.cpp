@@ -74,6 +74,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       return rep;
     }
     if (jacobian_current) {
+      if (m > 0 && constraints->curvature && lambda.cwiseAbs().maxCoeff() > 0) {
+        constraints->lambda = lambda;
+        constraints->curvature(x, *constraints, [&J](int r, int c, double v) { J.add(r, c, -v); });
+      }
       if (!refactorize()) return rep;
     }
     // A step on a held (stale) factorization that makes the residual grow is undone, and

@@ -41,6 +41,52 @@ ContactSet::Evaluated ContactSet::evaluate(const Pair& p, const std::vector<std:
   return e;
 }
 
+void ContactSet::add_curvature(const Pair& p, double lambda, const std::vector<std::pair<int, double>>& row,
+                               const std::vector<std::vector<SurfacePoint>>& points,
+                               const std::vector<std::vector<SurfacePoint>>& outlines,
+                               const std::function<void(int, int, double)>& add) const {
+  const SurfacePoint& P = points[p.surface][p.point];
+  SurfacePoint A, B;
+  if (p.wall >= 0) {
+    A.x = walls_[p.wall][p.segment];
+    B.x = walls_[p.wall][p.segment + 1];
+  } else {
+    const auto& o = outlines[p.body];
+    A = o[p.segment];
+    B = o[(p.segment + 1) % o.size()];
+  }
+  auto in_row = [&row](int k) {
+    for (const auto& [c, v] : row)
+      if (c == k) return true;
+    return false;
+  };
+  const PointSegmentGap g = point_segment_gap(P.x, A.x, B.x);
+  // Every body point moves by rotations: each unknown it depends on turns one vector of it
+  // (a leaflet about its hinge, a beam segment about its joint), so ∂²x/∂q_k² = R₉₀ ∂x/∂q_k
+  // and the mixed second derivatives vanish (physics/contact_surface.hpp).
+  auto rotational = [&](const SurfacePoint& X, const Eigen::Vector2d& dg) {
+    for (const auto& [k, v] : X.d)
+      if (in_row(k)) add(k, k, lambda * dg.dot(Eigen::Vector2d(-v.y(), v.x())));
+  };
+  rotational(P, g.d_point), rotational(A, g.d_a), rotational(B, g.d_b);
+  // Beyond the segment's ends the gap is the distance to an end v, curved in the point:
+  // ∇²_p |p − v| = (I − n nᵀ) / |p − v|. (Inside, the distance to the line is linear in p;
+  // the terms in a moving segment's ends are left out.)
+  const Eigen::Vector2d e = B.x - A.x;
+  const double t = (P.x - A.x).dot(e) / e.squaredNorm();
+  if (t < 0 || t > 1) {
+    const Eigen::Vector2d v = t < 0 ? A.x : B.x;
+    const double r = (P.x - v).norm();
+    if (r > 0) {
+      const Eigen::Vector2d n = (P.x - v) / r;
+      const Eigen::Matrix2d M = (Eigen::Matrix2d::Identity() - n * n.transpose()) / r;
+      for (const auto& [k, vk] : P.d)
+        for (const auto& [l, vl] : P.d)
+          if (in_row(k) && in_row(l)) add(k, l, lambda * vk.dot(M * vl));
+    }
+  }
+}
+
 void ContactSet::select_candidates(const Eigen::VectorXd& x, double dt) {
   std::vector<std::vector<SurfacePoint>> points, outlines;
   gather(x, points, outlines);
@@ -153,6 +199,13 @@ void ContactSet::attach(fem::InequalityConstraints& c) const {
       cc.rows[first + i] = std::move(e.row);
       cc.b[first + i] = gx - e.gap;  // so that G x − b = g(x)
     }
+  };
+  c.curvature = [this, first](const Eigen::VectorXd& x, const fem::InequalityConstraints& cc,
+                              const std::function<void(int, int, double)>& add) {
+    std::vector<std::vector<SurfacePoint>> points, outlines;
+    gather(x, points, outlines);
+    for (int i = 0; i < int(pairs_.size()); ++i)
+      if (const double l = cc.lambda[first + i]; l > 0) add_curvature(pairs_[i], l, cc.rows[first + i], points, outlines, add);
   };
   // The rows stay empty until the solver's first relinearisation, at its first iterate.
 }

@@ -8,7 +8,9 @@
 // fluid gap kept open so the mesh stays valid; the contact is "closed" at g = 0. The rows
 // go into fem::InequalityConstraints beside the opening stops, and the Newton solver
 // relinearises them at every iterate (fem/newton.hpp), so at convergence the gaps, the
-// complementarity and the balance F = Gᵀλ hold exactly, not to a penalty's tolerance.
+// complementarity and the balance F = Gᵀλ hold exactly, not to a penalty's tolerance. The
+// gaps' curvature under the forces, λ ∇²g, goes into the Newton matrix too (`attach`), so
+// that the convergence stays quadratic under the large forces of an impact.
 //
 // The candidate pairs are chosen once per step, from the positions at its start: a point
 // within `search_distance` of a segment it faces (on the segment's fluid side). A pair left out cannot close within a
@@ -21,6 +23,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -97,6 +100,12 @@ class ContactSet {
   };
   Evaluated evaluate(const Pair& p, const std::vector<std::vector<SurfacePoint>>& points,
                      const std::vector<std::vector<SurfacePoint>>& outlines) const;
+  // λ ∇²g of one pair, through add (see fem::InequalityConstraints::curvature), restricted to
+  // the unknowns of its row `row` (a caller may have taken some out, a held leaflet's angle).
+  void add_curvature(const Pair& p, double lambda, const std::vector<std::pair<int, double>>& row,
+                     const std::vector<std::vector<SurfacePoint>>& points,
+                     const std::vector<std::vector<SurfacePoint>>& outlines,
+                     const std::function<void(int, int, double)>& add) const;
   void gather(const Eigen::VectorXd& x, std::vector<std::vector<SurfacePoint>>& points,
               std::vector<std::vector<SurfacePoint>>& outlines) const;
 

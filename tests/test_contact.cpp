@@ -243,6 +243,48 @@ struct PressedBeam {
 };
 }  // namespace
 
+// The constraints' curvature Σ λ_i ∇²g_i that Newton subtracts from its matrix (an SQP step):
+// the derivative of the reactions G(x)ᵀλ at fixed λ, against central differences, for a bent
+// beam over two walls, with pairs inside a segment and beyond a segment's end.
+TEST(Contact, CurvatureIsTheDerivativeOfTheReactionsAtFixedForces) {
+  const double h = 0.5 * kT;
+  PressedBeam b(-h - 3e-4);
+  b.contact.add_wall({{-0.001, -h - 1.5e-4}, {0.0045, -h - 1.5e-4}});  // a step: the points beyond x = 4.5 mm pair with its end
+  const int n = b.layout.total();
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x[i] = std::numbers::pi / 2 + 0.02 * std::sin(1.3 * i);  // bent
+  b.contact.select_candidates(x);
+  fem::InequalityConstraints c;
+  b.contact.attach(c);
+  ASSERT_GT(c.size(), 10);
+  c.lambda = Eigen::VectorXd::LinSpaced(c.size(), 1.0, 3.0);
+  auto reactions = [&](const Eigen::VectorXd& y) {
+    c.relinearise(y, c);
+    Eigen::VectorXd R = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < c.size(); ++i)
+      for (const auto& [k, v] : c.rows[i]) R[k] += v * c.lambda[i];
+    return R;
+  };
+  c.relinearise(x, c);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  c.curvature(x, c, [&H](int r, int col, double v) { H(r, col) += v; });
+  Eigen::MatrixXd D(n, n);
+  const double eps = 1e-7;
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[k] += eps, xm[k] -= eps;
+    D.col(k) = (reactions(xp) - reactions(xm)) / (2 * eps);
+  }
+  int ends = 0;
+  for (const auto& st : b.contact.states(x, c)) ends += st.position.x() > 0.0045 && st.wall == 1;
+  const double err = (H - D).cwiseAbs().maxCoeff() / D.cwiseAbs().maxCoeff();
+  std::printf("curvature: %d pairs (%d beyond a wall's end), |H - FD| / |FD| = %.2e, |FD| = %.3e\n", c.size(), ends,
+              err, D.cwiseAbs().maxCoeff());
+  EXPECT_GT(ends, 0);
+  EXPECT_GT(D.cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT(err, 1e-6);
+}
+
 TEST(Contact, BeamPressedOntoAWallCarriesTheDeterminateJointReactions) {
   const double h = 0.5 * kT, g_min = 1e-4, q = 50.0;
   PressedBeam b(-h - g_min);  // the lower face at exactly g_min from the wall
