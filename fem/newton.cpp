@@ -37,6 +37,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
   const double f0 = Fr.norm();
   rep.residual_norms.push_back(f0);
   const double target = std::max(settings_.atol, settings_.rtol * f0);
+  std::vector<char> active(m, 0);  // λ_i > 0 at the last iterate
+  bool settled = false;            // and at the one before
   double f = f0;
   auto refactorize = [&]() -> bool {
     try {
@@ -74,7 +76,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       return rep;
     }
     if (jacobian_current) {
-      if (m > 0 && constraints->curvature && lambda.cwiseAbs().maxCoeff() > 0) {
+      // Only once the active set has settled (the same at the last two iterates): with a set
+      // still changing, the last reactions are the wrong ones to curve the matrix with.
+      if (m > 0 && constraints->curvature && settled && lambda.cwiseAbs().maxCoeff() > 0) {
         constraints->lambda = lambda;
         constraints->curvature(x, *constraints, [&J](int r, int c, double v) { J.add(r, c, -v); });
       }
@@ -138,6 +142,12 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       }
       lambda.setZero();
       for (std::size_t j = 0; j < S.size(); ++j) lambda[S[j]] = lambda_s[j];
+      settled = true;
+      for (int i = 0; i < m; ++i) {
+        const char now = lambda[i] > 0;
+        settled = settled && now == active[i];
+        active[i] = now;
+      }
       x += -d0 + dx;
     }
     ++rep.iterations;
