@@ -16,18 +16,21 @@ void ContactSet::gather(const Eigen::VectorXd& x, std::vector<std::vector<Surfac
   }
 }
 
+std::pair<SurfacePoint, SurfacePoint> ContactSet::segment_of(const Pair& p,
+                                                          const std::vector<std::vector<SurfacePoint>>& outlines) const {
+  if (p.wall >= 0) {  // fixed: no derivatives
+    SurfacePoint A, B;
+    A.x = walls_[p.wall][p.segment], B.x = walls_[p.wall][p.segment + 1];
+    return {A, B};
+  }
+  const auto& o = outlines[p.body];
+  return {o[p.segment], o[(p.segment + 1) % o.size()]};
+}
+
 ContactSet::Evaluated ContactSet::evaluate(const Pair& p, const std::vector<std::vector<SurfacePoint>>& points,
                                            const std::vector<std::vector<SurfacePoint>>& outlines) const {
   const SurfacePoint& P = points[p.surface][p.point];
-  SurfacePoint A, B;  // the segment's ends (fixed for a wall: no derivatives)
-  if (p.wall >= 0) {
-    A.x = walls_[p.wall][p.segment];
-    B.x = walls_[p.wall][p.segment + 1];
-  } else {
-    const auto& o = outlines[p.body];
-    A = o[p.segment];
-    B = o[(p.segment + 1) % o.size()];
-  }
+  const auto [A, B] = segment_of(p, outlines);
   const PointSegmentGap g = point_segment_gap(P.x, A.x, B.x);
   std::map<int, double> row;
   for (const auto& [k, v] : P.d) row[k] += g.d_point.dot(v);
@@ -46,15 +49,7 @@ void ContactSet::add_curvature(const Pair& p, double lambda, const std::vector<s
                                const std::vector<std::vector<SurfacePoint>>& outlines,
                                const std::function<void(int, int, double)>& add) const {
   const SurfacePoint& P = points[p.surface][p.point];
-  SurfacePoint A, B;
-  if (p.wall >= 0) {
-    A.x = walls_[p.wall][p.segment];
-    B.x = walls_[p.wall][p.segment + 1];
-  } else {
-    const auto& o = outlines[p.body];
-    A = o[p.segment];
-    B = o[(p.segment + 1) % o.size()];
-  }
+  const auto [A, B] = segment_of(p, outlines);
   auto in_row = [&row](int k) {
     for (const auto& [c, v] : row)
       if (c == k) return true;

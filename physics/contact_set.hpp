@@ -25,6 +25,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace valvefsi::physics {
@@ -98,6 +99,9 @@ class ContactSet {
     std::vector<std::pair<int, double>> row;
     Eigen::Vector2d position, normal;
   };
+  // The obstacle segment's ends of pair p.
+  std::pair<SurfacePoint, SurfacePoint> segment_of(const Pair& p,
+                                                   const std::vector<std::vector<SurfacePoint>>& outlines) const;
   Evaluated evaluate(const Pair& p, const std::vector<std::vector<SurfacePoint>>& points,
                      const std::vector<std::vector<SurfacePoint>>& outlines) const;
   // λ ∇²g of one pair, through add (see fem::InequalityConstraints::curvature), restricted to
