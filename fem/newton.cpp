@@ -78,10 +78,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     if (jacobian_current) {
       // Only once the active set has settled (the same at the last two iterates): with a set
       // still changing, the last reactions are the wrong ones to curve the matrix with.
-      if (m > 0 && constraints->curvature && settled && lambda.cwiseAbs().maxCoeff() > 0) {
-        constraints->lambda = lambda;
-        constraints->curvature(x, *constraints, [&J](int r, int c, double v) { J.add(r, c, -v); });
-      }
+      if (m > 0 && constraints->curvature && settled)
+        constraints->curvature(x, *constraints, lambda, [&J](int r, int c, double v) { J.add(r, c, -v); });
       if (!refactorize()) return rep;
     }
     // A step on a held (stale) factorization that makes the residual grow is undone, and
@@ -89,6 +87,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     // (a previous time step's), and judging divergence on its step would cut a good step.
     const bool stale = !jacobian_current;
     const Eigen::VectorXd x_before = stale ? x : Eigen::VectorXd(), lambda_before = lambda;
+    const std::vector<char> active_before = active;
+    const bool settled_before = settled;
     const Eigen::VectorXd d0 = lu_.solve(F);  // the unconstrained step is −d0
     if (m == 0) {
       x -= d0;
@@ -142,7 +142,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       }
       lambda.setZero();
       for (std::size_t j = 0; j < S.size(); ++j) lambda[S[j]] = lambda_s[j];
-      settled = true;
+      settled = lambda.maxCoeff() > 0;  // something is pressed, by the same set as before
       for (int i = 0; i < m; ++i) {
         const char now = lambda[i] > 0;
         settled = settled && now == active[i];
@@ -161,7 +161,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     reacted(Fr);
     f = Fr.norm();
     if (stale && !(f <= f_prev)) {
-      x = x_before, lambda = lambda_before;
+      x = x_before, lambda = lambda_before, active = active_before, settled = settled_before;
       assemble(x, F, &J);
       relinearise();
       Fr = F;

@@ -52,12 +52,13 @@ struct InequalityConstraints {
   Eigen::VectorXd lambda;  // out: the reactions at the solution
   std::function<void(const Eigen::VectorXd& x, InequalityConstraints& c)> relinearise;
   // Optional, with relinearise: adds Σ_i λ_i ∇²g_i(x), the curvature of nonlinear gaps under
-  // the reactions λ = c.lambda of the last iterate, through add(row, col, value). Newton
+  // the reactions λ of the last iterate (c.rows relinearised at x), through add(row, col,
+  // value). Newton
   // subtracts it from a fresh Jacobian (the derivative of F − G(x)ᵀλ) once the active set
   // is the same at two iterates in a row, so that a gap curved in the unknowns (a point on
   // a rotating leaflet) under a large force, at an impact say, keeps Newton's quadratic
   // convergence: a sequential-quadratic-programming step.
-  std::function<void(const Eigen::VectorXd& x, const InequalityConstraints& c,
+  std::function<void(const Eigen::VectorXd& x, const InequalityConstraints& c, const Eigen::VectorXd& lambda,
                      const std::function<void(int, int, double)>& add)>
       curvature;
   // Largest violation accepted at convergence, in the constraints' units (m for gaps). The

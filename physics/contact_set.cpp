@@ -196,11 +196,11 @@ void ContactSet::attach(fem::InequalityConstraints& c) const {
     }
   };
   c.curvature = [this, first](const Eigen::VectorXd& x, const fem::InequalityConstraints& cc,
-                              const std::function<void(int, int, double)>& add) {
+                              const Eigen::VectorXd& lambda, const std::function<void(int, int, double)>& add) {
     std::vector<std::vector<SurfacePoint>> points, outlines;
     gather(x, points, outlines);
     for (int i = 0; i < int(pairs_.size()); ++i)
-      if (const double l = cc.lambda[first + i]; l > 0) add_curvature(pairs_[i], l, cc.rows[first + i], points, outlines, add);
+      if (const double l = lambda[first + i]; l > 0) add_curvature(pairs_[i], l, cc.rows[first + i], points, outlines, add);
   };
   // The rows stay empty until the solver's first relinearisation, at its first iterate.
 }

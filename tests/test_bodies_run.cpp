@@ -162,9 +162,7 @@ TEST(BodiesRun, InletTurnsIntoAPressureBoundaryAndARestartRepeatsTheStraightRun)
   ASSERT_EQ(hist.rows.size(), straight.time.size());
   const int q_col = hist.column("flow_in [m2/s]"), u_col = hist.column("orifice_velocity [m/s]");
   auto scale = [](const std::vector<double>& v) {
-    double m = 0;
-    for (double a : v) m = std::max(m, std::abs(a));
-    return m;
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())).lpNorm<Eigen::Infinity>();
   };
   const double q_scale = scale(straight.flow_in), u_scale = scale(straight.orifice_velocity);
   ASSERT_GT(u_scale, 0);

@@ -257,17 +257,17 @@ TEST(Contact, CurvatureIsTheDerivativeOfTheReactionsAtFixedForces) {
   fem::InequalityConstraints c;
   b.contact.attach(c);
   ASSERT_GT(c.size(), 10);
-  c.lambda = Eigen::VectorXd::LinSpaced(c.size(), 1.0, 3.0);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(c.size(), 1.0, 3.0);
   auto reactions = [&](const Eigen::VectorXd& y) {
     c.relinearise(y, c);
     Eigen::VectorXd R = Eigen::VectorXd::Zero(n);
     for (int i = 0; i < c.size(); ++i)
-      for (const auto& [k, v] : c.rows[i]) R[k] += v * c.lambda[i];
+      for (const auto& [k, v] : c.rows[i]) R[k] += v * lambda[i];
     return R;
   };
   c.relinearise(x, c);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  c.curvature(x, c, [&H](int r, int col, double v) { H(r, col) += v; });
+  c.curvature(x, c, lambda, [&H](int r, int col, double v) { H(r, col) += v; });
   Eigen::MatrixXd D(n, n);
   const double eps = 1e-7;
   for (int k = 0; k < n; ++k) {

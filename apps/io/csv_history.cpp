@@ -35,13 +35,13 @@ CsvHistory::CsvHistory(const std::filesystem::path& dir, std::vector<std::string
         std::vector<std::string> had;
         std::stringstream ss(first);
         for (std::string c; std::getline(ss, c, ',');) had.push_back(c);
+        std::vector<std::string> want;
+        for (const auto& c : columns_) want.push_back(csv_field(c));
         std::size_t k = 0;
-        while (k < had.size() && k < columns_.size() && had[k] == csv_field(columns_[k])) ++k;
+        while (k < had.size() && k < want.size() && had[k] == want[k]) ++k;
         const auto name = [](const std::vector<std::string>& v, std::size_t i) {
           return i < v.size() ? "'" + v[i] + "'" : std::string("none");
         };
-        std::vector<std::string> want;
-        for (const auto& c : columns_) want.push_back(csv_field(c));
         throw std::runtime_error("history file '" + path_.string() + "': its header does not match this run's " +
                                  std::to_string(columns_.size()) + " columns (the file has " +
                                  std::to_string(had.size()) + "; column " + std::to_string(k + 1) + " is " +
