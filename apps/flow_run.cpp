@@ -53,7 +53,7 @@ class FlowRun {
       : cfg_(config), opt_(opt), mesh_(build_case_mesh(config)), space_(mesh_, layout_),
         ns_(space_, {config.fluid.density, config.fluid.viscosity, config.fluid.supg}),
         newton_({config.newton.rtol, config.newton.atol, config.newton.max_iterations, 1e8,
-                config.newton.reuse_factorization, config.newton.reuse_contraction}) {
+                config.newton.reuse_factorization, config.newton.reuse_contraction, config.newton.max_backtracks}) {
     std::vector<std::vector<int>> groups;
     ns_.add_couplings(groups);
     for (const auto& b : config.boundaries)

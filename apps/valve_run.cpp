@@ -63,7 +63,7 @@ mesh::MeshMotionOptions motion_options(const CaseConfig& c) {
 
 fem::NewtonSettings newton_settings(const CaseConfig& c) {
   return {c.newton.rtol, c.newton.atol, c.newton.max_iterations, 1e8, c.newton.reuse_factorization,
-          c.newton.reuse_contraction};
+          c.newton.reuse_contraction, c.newton.max_backtracks};
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <Eigen/QR>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,7 +36,9 @@ class ComplementarityNlp : public TNLP {
   }
   bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
     // Start from the diagonal estimate λ_i = max(0, −ĝ_i / W_ii); Ipopt pushes it inside.
-    for (Index i = 0; i < n; ++i) x[i] = std::max(0.0, -g_[i] / std::max(W_(i, i), 1e-300));
+    // A W_ii ≤ 0 gives no estimate (dividing by a floor would start Ipopt at 1e290 and
+    // overflow its objective): start that force at 0.
+    for (Index i = 0; i < n; ++i) x[i] = W_(i, i) > 0 ? std::max(0.0, -g_[i] / W_(i, i)) : 0.0;
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -181,7 +184,20 @@ LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
     if (!b.solved) b.message = why;
     return b;
   };
-  if (!nlp->ok) return by_basic_sets("Ipopt did not solve the contact problem (status " + std::to_string(int(st)) + ")");
+  if (!nlp->ok) {
+    // A contact whose own compliance is not positive is closed further by its own force:
+    // the linearised coupled system is unstable there, and no force can open it.
+    for (int i = 0; i < m; ++i)
+      if (g_hat[i] < 0 && !(W(i, i) > 0)) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "contact %d is not opened by its own force (W_ii = %.3e <= 0, gap %.3e m): the linearised "
+                      "step is unstable at this iterate",
+                      i, W(i, i), g_hat[i]);
+        return by_basic_sets(buf);
+      }
+    return by_basic_sets("Ipopt did not solve the contact problem (status " + std::to_string(int(st)) + ")");
+  }
   // Polish: solve W_AA λ_A = −ĝ_A exactly on an active set A, starting from Ipopt's
   // (contacts with a force above its tolerance, or a closed gap), and pivot one index at a
   // time (drop the most negative force, or add the most violated gap) until λ ≥ 0 and

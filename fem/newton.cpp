@@ -86,7 +86,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     // taken again from the same iterate with a fresh Jacobian: the stale one may be far off
     // (a previous time step's), and judging divergence on its step would cut a good step.
     const bool stale = !jacobian_current;
-    const Eigen::VectorXd x_before = stale ? x : Eigen::VectorXd(), lambda_before = lambda;
+    const bool may_backtrack = !stale && settings_.max_backtracks > 0;
+    const Eigen::VectorXd x_before = stale || may_backtrack ? x : Eigen::VectorXd(), lambda_before = lambda;
     const std::vector<char> active_before = active;
     const bool settled_before = settled;
     const Eigen::VectorXd d0 = lu_.solve(F);  // the unconstrained step is −d0
@@ -170,6 +171,31 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       jacobian_current = true;
       rep.residual_norms.push_back(f);
       continue;
+    }
+    if (may_backtrack && !(f < f_prev)) {
+      // Halve the step (and move λ as far towards the LCP's reactions) while ||F|| does not
+      // drop below its value before the step; keep the best point tried.
+      const Eigen::VectorXd step = x - x_before, lambda_step = lambda - lambda_before;
+      double best_f = std::isfinite(f) ? f : INFINITY, best_alpha = 1, alpha = 1;
+      for (int k = 0; k < settings_.max_backtracks && !(best_f < f_prev); ++k) {
+        alpha *= 0.5;
+        x = x_before + alpha * step, lambda = lambda_before + alpha * lambda_step;
+        assemble(x, F, nullptr);
+        relinearise();
+        Fr = F;
+        reacted(Fr);
+        ++rep.backtracks;
+        if (Fr.norm() < best_f) best_f = Fr.norm(), best_alpha = alpha;
+      }
+      if (best_alpha != alpha || jacobian_current) {  // at the best point, with J if full Newton wants it
+        x = x_before + best_alpha * step, lambda = lambda_before + best_alpha * lambda_step;
+        jacobian_current = !settings_.reuse_factorization;
+        assemble(x, F, jacobian_current ? &J : nullptr);
+        relinearise();
+        Fr = F;
+        reacted(Fr);
+      }
+      f = Fr.norm();
     }
     if (settings_.reuse_factorization && f > settings_.reuse_contraction * f_prev && f > target) {
       assemble(x, F, &J);

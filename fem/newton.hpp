@@ -26,12 +26,19 @@ struct NewtonSettings {
   // Modified Newton: keep the factorization while ||F_k+1|| <= reuse_contraction ||F_k||.
   bool reuse_factorization = false;
   double reuse_contraction = 0.2;
+  // Backtracking: a step on a fresh Jacobian that does not reduce ||F|| is halved, up to
+  // this many times, and the halving with the smallest ||F|| is kept (0: full steps only).
+  // The Jacobian is exact, so such a step means the iterate is outside Newton's region of
+  // quadratic convergence, where a full step can throw a near-singular mode (a leakage jet
+  // in a closed valve's gap) far out and diverge; the converged solution is unchanged.
+  int max_backtracks = 0;
 };
 
 struct NewtonReport {
   bool converged = false;
   int iterations = 0;                 // Jacobian solves
   std::vector<double> residual_norms; // ||F|| before each iteration and after the last
+  int backtracks = 0;                 // step halvings taken (NewtonSettings::max_backtracks)
   std::string reason;                 // why it stopped, when not converged
 };
 

@@ -278,6 +278,9 @@ TEST(Overrides, ValuesAreValidatedLikeFileValues) {
   EXPECT_NE(m.find("expected a number in SI units (Pa s)"), std::string::npos) << m;
   m = error_of(f, {"time.scheme=bdf3"});
   EXPECT_NE(m.find("unknown value \"bdf3\""), std::string::npos) << m;
+  m = error_of(f, {"newton.max_backtracks=-1"});
+  EXPECT_NE(m.find("key 'newton.max_backtracks': must be in [0, 20], got -1"), std::string::npos) << m;
+  EXPECT_EQ(read_case(f, {"newton.max_backtracks=4"}).newton.max_backtracks, 4);
 }
 
 TEST(Overrides, UnknownKeyIsRejected) {

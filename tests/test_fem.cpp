@@ -233,6 +233,32 @@ TEST(Newton, ReportsDivergenceInsteadOfThrowing) {
   EXPECT_FALSE(rep.reason.empty());
 }
 
+TEST(Newton, BacktrackingConvergesWhereFullStepsDiverge) {
+  // The same atan(x) from x0 = 3: halving the steps that do not reduce |F| brings the
+  // iterate into the basin, after which full steps converge quadratically to 0.
+  auto atanf = [](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+    F.resize(1);
+    F[0] = std::atan(x[0]);
+    if (J) {
+      J->set_zero();
+      J->add(0, 0, 1 / (1 + x[0] * x[0]));
+    }
+  };
+  CscMatrix J = CscMatrix::from_couplings(1, {});
+  NewtonSettings s{1e-12, 1e-12, 20};
+  s.max_backtracks = 4;
+  NewtonSolver newton(s);
+  Eigen::VectorXd x(1);
+  x[0] = 3;
+  const auto rep = newton.solve(x, J, atanf);
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  EXPECT_LT(std::abs(x[0]), 1e-12);
+  EXPECT_GE(rep.backtracks, 2);  // 3 → −9.49 and 3 → −3.25 do not reduce |atan|; 3 → −0.12 does
+  EXPECT_LE(rep.iterations, 8);
+  for (std::size_t k = 1; k < rep.residual_norms.size(); ++k)
+    EXPECT_LT(rep.residual_norms[k], rep.residual_norms[k - 1]);  // monotone, unlike full steps
+}
+
 TEST(Lcp, SingleContactClosesExactly) {
   const auto r = solve_lcp(Eigen::MatrixXd::Constant(1, 1, 2.0), Eigen::VectorXd::Constant(1, -1.0));
   ASSERT_TRUE(r.solved) << r.message;
@@ -253,6 +279,27 @@ TEST(Lcp, UnsymmetricPairWithOneContactActive) {
   EXPECT_GT(r.ipopt_iterations, 0);  // Ipopt did the work
   const auto open = solve_lcp(W, Eigen::Vector2d(0.1, 0.2));  // nothing in contact
   EXPECT_EQ(open.lambda.norm(), 0.0);
+}
+
+TEST(Lcp, ANonPositiveComplianceIsNamedAndDoesNotOverflowIpopt) {
+  // Contact 2 has W_22 < 0, but contact 1's force opens it through W_21: λ = (1, 0), gaps
+  // (0, 1.5). Ipopt used to start λ_2 at −ĝ_2 / 1e-300, overflow, and leave the problem to
+  // the enumeration of basic sets; now it solves it itself.
+  Eigen::MatrixXd W(2, 2);
+  W << 1, 0, 2, -1;
+  const auto r = solve_lcp(W, Eigen::Vector2d(-1, -0.5));
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_FALSE(r.basic_set);
+  EXPECT_NEAR(r.lambda[0], 1.0, 1e-12);
+  EXPECT_EQ(r.lambda[1], 0.0);
+  EXPECT_NEAR(r.gap[1], 1.5, 1e-12);
+  // The bileaflet run's case (t = 2.8857 s): two points of one leaflet through one freedom
+  // whose coupled compliance is negative. No force opens them; the message says so.
+  Eigen::MatrixXd N(2, 2);
+  N << -2.776e-15, -4.791e-15, -4.791e-15, -8.267e-15;
+  const auto bad = solve_lcp(N, Eigen::Vector2d(-2.67e-7, -1.79e-8));
+  EXPECT_FALSE(bad.solved);
+  EXPECT_NE(bad.message.find("not opened by its own force"), std::string::npos) << bad.message;
 }
 
 TEST(Lcp, TwoContactsOnOneFreedomCloseTheMoreViolatedOnly) {

@@ -175,6 +175,8 @@ struct NewtonConfig {
   // it does not. The converged solution is the same (the test is on the residual).
   bool reuse_factorization = false;
   double reuse_contraction = 0.2;
+  // Halvings of a fresh-Jacobian step that does not reduce ||F|| (fem/newton.hpp); 0 = none.
+  int max_backtracks = 0;
   bool operator==(const NewtonConfig&) const = default;
 };
 

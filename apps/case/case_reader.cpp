@@ -360,7 +360,7 @@ void read_newton(const Scope& top, NewtonConfig& n) {
   auto ns = top.sub("newton");
   if (!ns) return;
   const Scope& s = *ns;
-  s.only({"rtol", "atol", "max_iterations", "reuse_factorization", "reuse_contraction"});
+  s.only({"rtol", "atol", "max_iterations", "reuse_factorization", "reuse_contraction", "max_backtracks"});
   positive(s, "rtol", n.rtol, "");
   if (n.rtol >= 1) s.fail("rtol", "must be < 1, got " + fmt(n.rtol));
   positive(s, "atol", n.atol, "");
@@ -370,6 +370,8 @@ void read_newton(const Scope& top, NewtonConfig& n) {
   if (s.number("reuse_contraction", n.reuse_contraction, "") &&
       !(n.reuse_contraction > 0 && n.reuse_contraction < 1))
     s.fail("reuse_contraction", "must be in (0, 1), got " + fmt(n.reuse_contraction));
+  if (s.integer("max_backtracks", n.max_backtracks) && !(n.max_backtracks >= 0 && n.max_backtracks <= 20))
+    s.fail("max_backtracks", "must be in [0, 20], got " + std::to_string(n.max_backtracks));
 }
 
 void read_forces(const Scope& top, const CaseConfig& c, ForcesConfig& f) {
@@ -617,6 +619,7 @@ std::string to_toml(const CaseConfig& c) {
   o << "max_iterations = " << c.newton.max_iterations << "\n";
   o << "reuse_factorization = " << (c.newton.reuse_factorization ? "true" : "false") << "\n";
   o << "reuse_contraction = " << fmt(c.newton.reuse_contraction) << "\n";
+  o << "max_backtracks = " << c.newton.max_backtracks << "\n";
 
   o << "\n[forces]\nboundary = " << quote(c.forces.boundary) << "\n";
   num("reference_velocity", c.forces.reference_velocity, "m/s");
