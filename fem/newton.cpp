@@ -39,7 +39,23 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
   const double target = std::max(settings_.atol, settings_.rtol * f0);
   std::vector<char> active(m, 0);  // λ_i > 0 at the last iterate
   bool settled = false;            // and at the one before
+  // The factorization held includes the gaps' curvature; and whether, in this solve, that
+  // curvature has made a contact subproblem unsolvable (it is then left out).
+  bool curved = false, curvature_failed = false;
   double f = f0;
+  // W_ii > 0 for every contact with a force at the last iterate, on the held factorization.
+  auto compliances_positive = [&]() {
+    for (int i = 0; i < m; ++i) {
+      if (!active[i]) continue;
+      Eigen::VectorXd gi = Eigen::VectorXd::Zero(x.size());
+      for (const auto& [c, v] : constraints->rows[i]) gi[c] = v;
+      const Eigen::VectorXd y = lu_.solve(gi);
+      double w = 0;
+      for (const auto& [c, v] : constraints->rows[i]) w += v * y[c];
+      if (!(w > 0)) return false;
+    }
+    return true;
+  };
   auto refactorize = [&]() -> bool {
     try {
       lu_.factorize(J);
@@ -78,9 +94,21 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     if (jacobian_current) {
       // Only once the active set has settled (the same at the last two iterates): with a set
       // still changing, the last reactions are the wrong ones to curve the matrix with.
-      if (m > 0 && constraints->curvature && settled)
-        constraints->curvature(x, *constraints, lambda, [&J](int r, int c, double v) { J.add(r, c, -v); });
+      curved = m > 0 && constraints->curvature && settled && !curvature_failed;
+      if (curved) constraints->curvature(x, *constraints, lambda, [&J](int r, int c, double v) { J.add(r, c, -v); });
       if (!refactorize()) return rep;
+      // The curvature under large reactions can make the matrix indefinite along a pressed
+      // contact's normal (its compliance W_ii = G_i J⁻¹ G_iᵀ ≤ 0). The complementarity
+      // problem then picks the wrong one of its solutions (or has none): an active contact
+      // whose own force would close it. Such a step is no SQP step; drop the curvature for
+      // the rest of this solve. (Where the constrained equilibrium is stable, the matrix
+      // stays positive along the contact's tangents, which the plain step also respects.)
+      if (curved && !compliances_positive()) {
+        curvature_failed = true, curved = false;
+        ++rep.fresh_retries;
+        assemble(x, F, &J);
+        if (!refactorize()) return rep;
+      }
     }
     // A step on a held (stale) factorization that makes the residual grow is undone, and
     // taken again from the same iterate with a fresh Jacobian: the stale one may be far off
@@ -110,6 +138,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
         for (const auto& [c, val] : constraints->rows[i]) w += val * v[c];
         return w;
       };
+      bool retry_fresh = false;
       std::vector<Eigen::VectorXd> C;  // J⁻¹ G_jᵀ for j in S, in S's order
       Eigen::VectorXd dx = Eigen::VectorXd::Zero(x.size()), lambda_s;
       while (!S.empty()) {
@@ -126,6 +155,19 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
           for (int j = 0; j < s; ++j) W(i, j) = row_dot(S[i], C[j]);
         }
         const LcpResult lcp = solve_lcp(W, gs);
+        if (!lcp.solved && (stale || curved)) {
+          // The matrix, not the iterate, may be at fault: a held factorization from another
+          // iterate, or the curvature Σλ∇²g under reactions large enough to make a contact's
+          // compliance W_ii negative (a compressed offset point on a beam). Solve this
+          // iteration again with a fresh Jacobian without the curvature.
+          curvature_failed = curvature_failed || curved;
+          assemble(x, F, &J);
+          relinearise();
+          jacobian_current = true;
+          ++rep.fresh_retries;
+          retry_fresh = true;
+          break;
+        }
         if (!lcp.solved) {
           rep.reason = "constraint subproblem: " + lcp.message;
           factorized_pattern_ = 0;
@@ -141,6 +183,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
           if (!in[i] && g_hat[i] + row_dot(i, dx) < -tol) S.push_back(i);
         if (S.size() == before) break;
       }
+      if (retry_fresh) continue;
       lambda.setZero();
       for (std::size_t j = 0; j < S.size(); ++j) lambda[S[j]] = lambda_s[j];
       settled = lambda.maxCoeff() > 0;  // something is pressed, by the same set as before

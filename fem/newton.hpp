@@ -39,6 +39,7 @@ struct NewtonReport {
   int iterations = 0;                 // Jacobian solves
   std::vector<double> residual_norms; // ||F|| before each iteration and after the last
   int backtracks = 0;                 // step halvings taken (NewtonSettings::max_backtracks)
+  int fresh_retries = 0;              // iterations redone on a fresh Jacobian without the gaps' curvature
   std::string reason;                 // why it stopped, when not converged
 };
 

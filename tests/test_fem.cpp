@@ -377,6 +377,41 @@ TEST(ConstrainedNewton, RestsOnTheStopWithTheBalancingReaction) {
   EXPECT_NEAR(stop.lambda[0], 3.0, 1e-12);  // F(1) + λ = 0 → λ = −(1 + 1 − 5)
 }
 
+TEST(ConstrainedNewton, CurvatureThatMakesTheContactUnsolvableIsLeftOut) {
+  // F = x − 10 pushes x onto the curved gap g = 1 − x + 0.2 x² ≥ 0 (root 1.3820, λ = 19.28).
+  // Once the active set has settled, Newton would subtract λ g'' = 7.7 from J = 1: the matrix
+  // turns negative, so does the contact's compliance W = g'² / J, and the complementarity
+  // problem then takes λ = 0 and a step away from the wall (with the curvature always on,
+  // the residual cycles 10 → 3.6 → 1.9 → 10.5 … and never converges). The plain Jacobian is
+  // kept instead, and Newton on the active gap converges to the same point.
+  const double c = 0.2;
+  auto gap = [c](double x) { return 1 - x + c * x * x; };
+  InequalityConstraints g;
+  g.rows = {{{0, 0.0}}};
+  g.b = Eigen::VectorXd::Zero(1);
+  g.relinearise = [&](const Eigen::VectorXd& x, InequalityConstraints& cc) {
+    const double slope = -1 + 2 * c * x[0];
+    cc.rows[0][0].second = slope, cc.b[0] = slope * x[0] - gap(x[0]);
+  };
+  g.curvature = [c](const Eigen::VectorXd&, const InequalityConstraints&, const Eigen::VectorXd& lambda,
+                    const std::function<void(int, int, double)>& add) { add(0, 0, lambda[0] * 2 * c); };
+  g.gap_tolerance = 1e-12;
+  auto push = [](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+    F.resize(1);
+    F[0] = x[0] - 10;
+    if (J) J->set_zero(), J->add(0, 0, 1.0);
+  };
+  CscMatrix J = CscMatrix::from_couplings(1, {});
+  NewtonSolver newton({1e-13, 1e-13, 30});
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+  const auto rep = newton.solve(x, J, push, &g);
+  ASSERT_TRUE(rep.converged) << rep.reason;
+  const double root = (1 - std::sqrt(1 - 4 * c)) / (2 * c);
+  EXPECT_NEAR(x[0], root, 1e-12);
+  EXPECT_NEAR(g.lambda[0], (root - 10) / (-1 + 2 * c * root), 1e-9);
+  EXPECT_GE(rep.fresh_retries, 1);
+}
+
 TEST(ConstrainedNewton, LeavesTheStopWhenTheLoadReverses) {
   CscMatrix J = CscMatrix::from_couplings(1, {});
   NewtonSolver newton({1e-14, 1e-14, 20});
