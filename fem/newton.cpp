@@ -10,7 +10,7 @@ namespace valvefsi::fem {
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble,
                                  InequalityConstraints* constraints) {
   NewtonReport rep;
-  Eigen::VectorXd F(x.size());
+  Eigen::VectorXd F(x.size()), Fr;  // F, and F − Gᵀλ
   const int m = constraints ? constraints->size() : 0;
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
   auto relinearise = [&]() {
@@ -27,14 +27,18 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     for (int i = 0; i < m; ++i)
       for (const auto& [c, v] : constraints->rows[i]) R[c] -= v * lambda[i];
   };
+  // F (and J when asked) at x, the constraints relinearised there, and ||F − Gᵀλ||.
+  auto evaluate = [&](bool with_jacobian) {
+    assemble(x, F, with_jacobian ? &J : nullptr);
+    relinearise();
+    Fr = F;
+    reacted(Fr);
+    return Fr.norm();
+  };
   const bool reuse = settings_.reuse_factorization && factorized_pattern_ == J.pattern_id();
   // With a held factorization only the residual is needed; otherwise the Jacobian too.
   bool jacobian_current = !reuse;
-  assemble(x, F, jacobian_current ? &J : nullptr);
-  relinearise();
-  Eigen::VectorXd Fr = F;
-  reacted(Fr);
-  const double f0 = Fr.norm();
+  const double f0 = evaluate(jacobian_current);
   rep.residual_norms.push_back(f0);
   const double target = std::max(settings_.atol, settings_.rtol * f0);
   std::vector<char> active(m, 0);  // λ_i > 0 at the last iterate
@@ -161,8 +165,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
           // compliance W_ii negative (a compressed offset point on a beam). Solve this
           // iteration again with a fresh Jacobian without the curvature.
           curvature_failed = curvature_failed || curved;
-          assemble(x, F, &J);
-          relinearise();
+          evaluate(true);
           jacobian_current = true;
           ++rep.fresh_retries;
           retry_fresh = true;
@@ -199,18 +202,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
     // Full Newton: the Jacobian comes with the residual. Modified Newton: the residual
     // alone, and a fresh Jacobian only when the held factorization stops contracting.
     jacobian_current = !settings_.reuse_factorization;
-    assemble(x, F, jacobian_current ? &J : nullptr);
-    relinearise();
-    Fr = F;
-    reacted(Fr);
-    f = Fr.norm();
+    f = evaluate(jacobian_current);
     if (stale && !(f <= f_prev)) {
       x = x_before, lambda = lambda_before, active = active_before, settled = settled_before;
-      assemble(x, F, &J);
-      relinearise();
-      Fr = F;
-      reacted(Fr);
-      f = Fr.norm();
+      f = evaluate(true);
       jacobian_current = true;
       rep.residual_norms.push_back(f);
       continue;
@@ -223,22 +218,15 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       for (int k = 0; k < settings_.max_backtracks && !(best_f < f_prev); ++k) {
         alpha *= 0.5;
         x = x_before + alpha * step, lambda = lambda_before + alpha * lambda_step;
-        assemble(x, F, nullptr);
-        relinearise();
-        Fr = F;
-        reacted(Fr);
+        const double fa = evaluate(false);
         ++rep.backtracks;
-        if (Fr.norm() < best_f) best_f = Fr.norm(), best_alpha = alpha;
-      }
-      if (best_alpha != alpha || jacobian_current) {  // at the best point, with J if full Newton wants it
-        x = x_before + best_alpha * step, lambda = lambda_before + best_alpha * lambda_step;
-        jacobian_current = !settings_.reuse_factorization;
-        assemble(x, F, jacobian_current ? &J : nullptr);
-        relinearise();
-        Fr = F;
-        reacted(Fr);
+        if (fa < best_f) best_f = fa, best_alpha = alpha;
       }
       f = Fr.norm();
+      if (best_alpha != alpha || jacobian_current) {  // at the best point, with J if full Newton wants it
+        x = x_before + best_alpha * step, lambda = lambda_before + best_alpha * lambda_step;
+        f = evaluate(jacobian_current);
+      }
     }
     if (settings_.reuse_factorization && f > settings_.reuse_contraction * f_prev && f > target) {
       assemble(x, F, &J);

@@ -214,21 +214,25 @@ TEST(Newton, ReusedFactorizationReachesTheSameRootWithFewerFactorizations) {
   EXPECT_LT(reuse.lu_statistics().factorizations, full.lu_statistics().factorizations);
 }
 
+namespace {
+// F(x) = atan(x): Newton's full steps diverge from |x0| > 1.39.
+void atan_residual(const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+  F.resize(1);
+  F[0] = std::atan(x[0]);
+  if (J) {
+    J->set_zero();
+    J->add(0, 0, 1 / (1 + x[0] * x[0]));
+  }
+}
+}  // namespace
+
 TEST(Newton, ReportsDivergenceInsteadOfThrowing) {
   // F(x) = atan(x) from x0 = 3: the Newton iteration diverges.
-  auto atanf = [](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
-    F.resize(1);
-    F[0] = std::atan(x[0]);
-    if (J) {
-      J->set_zero();
-      J->add(0, 0, 1 / (1 + x[0] * x[0]));
-    }
-  };
   CscMatrix J = CscMatrix::from_couplings(1, {});
   NewtonSolver newton({1e-12, 1e-12, 10});
   Eigen::VectorXd x(1);
   x[0] = 3;
-  const auto rep = newton.solve(x, J, atanf);
+  const auto rep = newton.solve(x, J, atan_residual);
   EXPECT_FALSE(rep.converged);
   EXPECT_FALSE(rep.reason.empty());
 }
@@ -236,21 +240,13 @@ TEST(Newton, ReportsDivergenceInsteadOfThrowing) {
 TEST(Newton, BacktrackingConvergesWhereFullStepsDiverge) {
   // The same atan(x) from x0 = 3: halving the steps that do not reduce |F| brings the
   // iterate into the basin, after which full steps converge quadratically to 0.
-  auto atanf = [](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
-    F.resize(1);
-    F[0] = std::atan(x[0]);
-    if (J) {
-      J->set_zero();
-      J->add(0, 0, 1 / (1 + x[0] * x[0]));
-    }
-  };
   CscMatrix J = CscMatrix::from_couplings(1, {});
   NewtonSettings s{1e-12, 1e-12, 20};
   s.max_backtracks = 4;
   NewtonSolver newton(s);
   Eigen::VectorXd x(1);
   x[0] = 3;
-  const auto rep = newton.solve(x, J, atanf);
+  const auto rep = newton.solve(x, J, atan_residual);
   ASSERT_TRUE(rep.converged) << rep.reason;
   EXPECT_LT(std::abs(x[0]), 1e-12);
   EXPECT_GE(rep.backtracks, 2);  // 3 → −9.49 and 3 → −3.25 do not reduce |atan|; 3 → −0.12 does
