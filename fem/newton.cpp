@@ -47,18 +47,27 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
   // curvature has made a contact subproblem unsolvable (it is then left out).
   bool curved = false, curvature_failed = false;
   double f = f0;
+  // G_i · v, and J⁻¹ G_iᵀ on the held factorization.
+  auto row_dot = [&](int i, const Eigen::VectorXd& v) {
+    double w = 0;
+    for (const auto& [c, val] : constraints->rows[i]) w += val * v[c];
+    return w;
+  };
+  auto solve_row = [&](int i) {
+    Eigen::VectorXd gi = Eigen::VectorXd::Zero(x.size());
+    for (const auto& [c, v] : constraints->rows[i]) gi[c] = v;
+    return Eigen::VectorXd(lu_.solve(gi));
+  };
   // W_ii > 0 for every contact with a force at the last iterate, on the held factorization.
   auto compliances_positive = [&]() {
-    for (int i = 0; i < m; ++i) {
-      if (!active[i]) continue;
-      Eigen::VectorXd gi = Eigen::VectorXd::Zero(x.size());
-      for (const auto& [c, v] : constraints->rows[i]) gi[c] = v;
-      const Eigen::VectorXd y = lu_.solve(gi);
-      double w = 0;
-      for (const auto& [c, v] : constraints->rows[i]) w += v * y[c];
-      if (!(w > 0)) return false;
-    }
+    for (int i = 0; i < m; ++i)
+      if (active[i] && !(row_dot(i, solve_row(i)) > 0)) return false;
     return true;
+  };
+  // Takes the curvature added at this iterate out of J again (x, λ and the rows unchanged).
+  auto uncurve = [&]() {
+    constraints->curvature(x, *constraints, lambda, [&J](int r, int c, double v) { J.add(r, c, v); });
+    curved = false;
   };
   auto refactorize = [&]() -> bool {
     try {
@@ -108,9 +117,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       // the rest of this solve. (Where the constrained equilibrium is stable, the matrix
       // stays positive along the contact's tangents, which the plain step also respects.)
       if (curved && !compliances_positive()) {
-        curvature_failed = true, curved = false;
+        curvature_failed = true;
         ++rep.fresh_retries;
-        assemble(x, F, &J);
+        uncurve();
         if (!refactorize()) return rep;
       }
     }
@@ -137,20 +146,11 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
       std::vector<int> S;
       for (int j = 0; j < m; ++j)
         if (g_hat[j] < -tol) S.push_back(j);
-      auto row_dot = [&](int i, const Eigen::VectorXd& v) {
-        double w = 0;
-        for (const auto& [c, val] : constraints->rows[i]) w += val * v[c];
-        return w;
-      };
       bool retry_fresh = false;
       std::vector<Eigen::VectorXd> C;  // J⁻¹ G_jᵀ for j in S, in S's order
       Eigen::VectorXd dx = Eigen::VectorXd::Zero(x.size()), lambda_s;
       while (!S.empty()) {
-        for (std::size_t k = C.size(); k < S.size(); ++k) {
-          Eigen::VectorXd gj = Eigen::VectorXd::Zero(x.size());
-          for (const auto& [c, v] : constraints->rows[S[k]]) gj[c] = v;
-          C.push_back(lu_.solve(gj));
-        }
+        for (std::size_t k = C.size(); k < S.size(); ++k) C.push_back(solve_row(S[k]));
         const int s = static_cast<int>(S.size());
         Eigen::MatrixXd W(s, s);
         Eigen::VectorXd gs(s);
@@ -163,9 +163,11 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const Assembl
           // The matrix, not the iterate, may be at fault: a held factorization from another
           // iterate, or the curvature Σλ∇²g under reactions large enough to make a contact's
           // compliance W_ii negative (a compressed offset point on a beam). Solve this
-          // iteration again with a fresh Jacobian without the curvature.
+          // iteration again on x's own Jacobian without the curvature: assembled afresh for
+          // a held factorization, the curvature taken out of a curved one.
           curvature_failed = curvature_failed || curved;
-          evaluate(true);
+          if (stale) evaluate(true);
+          else uncurve();
           jacobian_current = true;
           ++rep.fresh_retries;
           retry_fresh = true;
