@@ -15,21 +15,11 @@ void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, 
   physics::ValveSeries v;
   v.depth = cfg.depth;
   v.geometric_orifice_area = cfg.geometric_orifice;
-  std::vector<bool> closed;
   for (std::size_t k = 0; k < s.time.size(); ++k) {
     if (s.time[k] < t0 - 1e-12) continue;
     v.time.push_back(s.time[k]), v.flow.push_back(s.flow_in[k]), v.pressure_drop.push_back(s.pressure_drop[k]);
-    v.orifice_velocity.push_back(s.orifice_velocity[k]), closed.push_back(s.closed[k]);
+    v.orifice_velocity.push_back(s.orifice_velocity[k]), v.closed.push_back(s.closed.at(k));
   }
-  // The forward flow's end, then the first closed step after it.
-  std::size_t k = 0;
-  while (k < v.flow.size() && !(v.flow[k] > 0)) ++k;
-  while (k < v.flow.size() && v.flow[k] > 0) ++k;
-  for (; k < v.flow.size(); ++k)
-    if (closed[k]) {
-      v.closure_time = v.time[k];
-      break;
-    }
   physics::HaemodynamicIndices h;
   try {
     h = physics::haemodynamic_indices(v);
@@ -49,7 +39,8 @@ void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, 
   summary.set("leakage_volume_ml", h.leakage_volume_ml);
   summary.set("regurgitation_percent", h.regurgitation_percent);
   if (cfg.geometric_orifice > 0) summary.set("performance_index", h.performance_index);
-  summary.set("closure_time_s", v.closure_time);
+  summary.set("closure_time_s", h.closure_s);
+  summary.set("end_forward_flow_s", h.end_forward_s);
   summary.set("indices_depth_m", cfg.depth);
   summary.set("indices_window_s", std::string(std::to_string(v.time.front()) + " to " + std::to_string(v.time.back())));
 
@@ -73,7 +64,8 @@ void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, 
   row("EOA (continuity)", h.eoa_continuity_cm2, "cm²");
   row("EOA (Gorlin)", h.eoa_gorlin_cm2, "cm²");
   if (cfg.geometric_orifice > 0) row("performance index", h.performance_index, "");
-  row("closure time", v.closure_time, "s (−1: never closed)");
+  row("end of forward flow", h.end_forward_s, "s");
+  row("closure time", h.closure_s, "s (−1: never closed)");
   row("closing volume", h.closing_volume_ml, "ml");
   row("leakage volume", h.leakage_volume_ml, "ml");
   row("regurgitation", h.regurgitation_percent, "%");

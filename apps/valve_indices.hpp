@@ -26,11 +26,13 @@ ValveRunSeries contact_run_series(const Result& r) {
 }
 
 // The cycle is [t_end − period, t_end] (the whole run when shorter; summary key
-// indices_window_s says which). Closure: the first closed step after the forward flow ends.
+// indices_window_s says which). The end of forward flow and closure as in
+// physics/haemodynamic_indices.hpp (the largest volume passed; the first closed step after).
 // Writes the summary keys eoa_continuity_cm2, eoa_gorlin_cm2, dp_mean_forward_mmHg,
 // dp_max_mmHg, doppler_max_mmHg, doppler_mean_forward_mmHg, vti_cm, stroke_volume_ml,
 // closing_volume_ml, leakage_volume_ml, regurgitation_percent, performance_index (with a
-// geometric orifice), closure_time_s, indices_depth_m, indices_window_s; and OUT/indices.md.
+// geometric orifice), end_forward_flow_s, closure_time_s, indices_depth_m, indices_window_s;
+// and OUT/indices.md.
 void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, const cases::IndicesConfig& cfg,
                     const ValveRunSeries& s);
 

@@ -37,9 +37,10 @@ double integral(const std::vector<double>& t, const std::vector<double>& f, cons
 
 HaemodynamicIndices haemodynamic_indices(const ValveSeries& s) {
   const std::size_t n = s.time.size();
-  if (n < 2 || s.flow.size() != n || s.pressure_drop.size() != n || s.orifice_velocity.size() != n)
-    throw std::invalid_argument("haemodynamic_indices: time, flow, pressure_drop and orifice_velocity need the same "
-                                "number (>= 2) of samples");
+  if (n < 2 || s.flow.size() != n || s.pressure_drop.size() != n || s.orifice_velocity.size() != n ||
+      (!s.closed.empty() && s.closed.size() != n))
+    throw std::invalid_argument("haemodynamic_indices: time, flow, pressure_drop, orifice_velocity (and closed) need "
+                                "the same number (>= 2) of samples");
   const auto& t = s.time;
   const double a = t.front(), b = t.back();
   const std::vector<double> one(n, 1.0);
@@ -60,16 +61,30 @@ HaemodynamicIndices haemodynamic_indices(const ValveSeries& s) {
   r.eoa_gorlin_cm2 = r.dp_mean_forward_mmHg > 0 ? q_mean_ml_s / (51.6 * std::sqrt(r.dp_mean_forward_mmHg)) : 0;
   if (s.geometric_orifice_area > 0)
     r.performance_index = r.eoa_continuity_cm2 / (s.geometric_orifice_area * s.depth * 1e4);
-  // Backflow volumes: −∫ Q dt where Q < 0, before and after closure (after the forward flow).
+  // The end of forward flow: the largest volume passed, at a sample or at a zero crossing
+  // of Q inside an interval (where Q turns from forward to back).
+  double volume = 0, best = 0, t_end_forward = a;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double q0 = s.flow[k], q1 = s.flow[k + 1], dt = t[k + 1] - t[k];
+    if (q0 > 0 && q1 < 0) {
+      const double tc = dt * q0 / (q0 - q1);
+      if (volume + 0.5 * q0 * tc > best) best = volume + 0.5 * q0 * tc, t_end_forward = t[k] + tc;
+    }
+    volume += 0.5 * (q0 + q1) * dt;
+    if (volume > best) best = volume, t_end_forward = t[k + 1];
+  }
+  double t_close = -1;
+  if (!s.closed.empty()) {
+    for (std::size_t k = 0; k < n && t_close < 0; ++k)
+      if (s.closed[k] && t[k] >= t_end_forward) t_close = t[k];
+  } else if (s.closure_time >= 0) {
+    t_close = std::clamp(s.closure_time, t_end_forward, b);
+  }
+  r.end_forward_s = t_end_forward, r.closure_s = t_close;
+  if (t_close < 0) t_close = b;
   std::vector<double> back(n);
   for (std::size_t k = 0; k < n; ++k) back[k] = -s.flow[k];
-  double t_end_forward = a;  // the last forward-flow instant
-  for (std::size_t k = 0; k < n; ++k)
-    if (s.flow[k] > 0) t_end_forward = k + 1 < n && s.flow[k + 1] <= 0
-                                           ? t[k] + (t[k + 1] - t[k]) * s.flow[k] / (s.flow[k] - s.flow[k + 1])
-                                           : t[k];
-  const double t_close = s.closure_time >= 0 ? std::clamp(s.closure_time, t_end_forward, b) : b;
-  r.closing_volume_ml = 1e6 * s.depth * integral(t, back, back, true, t_end_forward, t_close);
+  r.closing_volume_ml = 1e6 * s.depth * integral(t, back, one, false, t_end_forward, t_close);
   r.leakage_volume_ml = 1e6 * s.depth * integral(t, back, back, true, t_close, b);
   const double reg = r.closing_volume_ml + r.leakage_volume_ml;
   r.regurgitation_percent = 100 * reg / (reg + r.stroke_volume_ml);

@@ -177,7 +177,8 @@ TEST(ShippedCases, MissingCaseFile) {
 TEST(RoundTrip, ShippedCasesReadBackEqual) {
   for (const char* name : {"cylinder_2d1", "cylinder_2d2", "cylinder_2d3", "tue_validation",
                            "tue_validation_long_leaflet", "aortic_rigid_ch7_blood", "gap_block",
-                           "flexible_leaflet_ch11", "flexible_leaflet_closure", "flexible_leaflet_back_pressure"}) {
+                           "flexible_leaflet_ch11", "flexible_leaflet_closure", "flexible_leaflet_back_pressure",
+                           "bileaflet_2d_straight", "bileaflet_2d_expanding"}) {
     SCOPED_TRACE(name);
     CaseConfig c = read_case(kCases / (std::string(name) + ".toml"));
     CaseConfig back = round_trip(c, std::string("rt_") + name);

@@ -53,10 +53,52 @@ TEST(HaemodynamicIndices, AnalyticCycleGivesTheClosedForms) {
   EXPECT_NEAR(r.regurgitation_percent, 100 * (vclose + vleak) / (vclose + vleak + sv), 1e-3);
 }
 
+// The expanding bileaflet run's cycle 3 (session 9): its closing backflow ended with Q = +7e-6
+// m²/s for one sample where the inlet switched to a pressure boundary, and "the last instant
+// with Q > 0" put the end of forward flow there, which dropped the backflow before it from
+// the closing volume (0.21 ml instead of about 1.3). Here the analytic cycle's backflow gets
+// a forward flicker in its middle and another just before closure; the end of forward flow
+// must stay at Ts and the closing volume must be the net backflow, and closure found from
+// per-sample flags must be the same as closure given as a time.
+TEST(HaemodynamicIndices, AForwardFlickerDoesNotMoveTheEndOfForwardFlow) {
+  const double Ts = 0.3, Tb = 0.05, Q0 = 2e-3, qb = 4e-4, ql = 2e-5, depth = 0.02, dt = 5e-5;
+  const double flicker = 1e-5;  // m²/s, over one sample each
+  const int k_mid = int((Ts + 0.5 * Tb) / dt + 0.5), k_late = int((Ts + Tb) / dt + 0.5) - 2;
+  ValveSeries s, flagged;
+  s.depth = flagged.depth = depth;
+  s.closure_time = Ts + Tb;
+  for (int k = 0; k <= 20000; ++k) {
+    const double t = k * dt;
+    double q = t < Ts ? Q0 * std::sin(M_PI * t / Ts) : t < Ts + Tb ? -qb * std::sin(M_PI * (t - Ts) / Tb) : -ql;
+    if (k == k_mid || k == k_late) q = flicker;
+    for (auto* v : {&s, &flagged})
+      v->time.push_back(t), v->flow.push_back(q), v->pressure_drop.push_back(t < Ts ? 1000.0 : 0.0),
+          v->orifice_velocity.push_back(t < Ts ? 1.0 : 0.0);
+    flagged.closed.push_back(t >= Ts + Tb - 1e-12 || (t > 0.05 && t < 0.06));  // and a false flag in forward flow
+  }
+  const auto r = haemodynamic_indices(s), rf = haemodynamic_indices(flagged);
+  // The flickers replace two samples of the backflow: the net backflow, trapezoidal.
+  double vclose = 0;
+  for (std::size_t k = 0; k + 1 < s.time.size(); ++k)
+    if (s.time[k] >= Ts - 1e-12 && s.time[k + 1] <= Ts + Tb + 1e-12) vclose -= 0.5 * (s.flow[k] + s.flow[k + 1]) * dt;
+  vclose *= 1e6 * depth;
+  std::printf("[ measured ] end of forward flow %.6f s, closure %.6f / %.6f s, closing volume %.6f ml (net backflow "
+              "%.6f, without the flickers %.6f)\n",
+              r.end_forward_s, r.closure_s, rf.closure_s, r.closing_volume_ml, vclose, depth * qb * 2 * Tb / M_PI * 1e6);
+  EXPECT_NEAR(r.end_forward_s, Ts, 1e-9);
+  EXPECT_NEAR(r.closing_volume_ml, vclose, 1e-9 * vclose);
+  EXPECT_GT(r.closing_volume_ml, 0.9 * depth * qb * 2 * Tb / M_PI * 1e6);
+  EXPECT_NEAR(rf.closure_s, Ts + Tb, 1e-9);
+  EXPECT_NEAR(rf.closing_volume_ml, r.closing_volume_ml, 1e-12);
+  EXPECT_NEAR(rf.leakage_volume_ml, r.leakage_volume_ml, 1e-12);
+}
+
 TEST(HaemodynamicIndices, BadSeriesAreRejected) {
   ValveSeries s;
   s.time = {0, 1}, s.flow = {-1, -1}, s.pressure_drop = {0, 0}, s.orifice_velocity = {0, 0};
   EXPECT_THROW(haemodynamic_indices(s), std::invalid_argument);  // no forward flow
   s.flow = {1};
   EXPECT_THROW(haemodynamic_indices(s), std::invalid_argument);  // lengths differ
+  s.flow = {1, -1}, s.closed = {true};
+  EXPECT_THROW(haemodynamic_indices(s), std::invalid_argument);  // closed flags of another length
 }

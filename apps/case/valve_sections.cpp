@@ -199,10 +199,11 @@ void read_coupling(const Scope& top, CaseConfig& c) {
   if (auto cs = top.sub("coupling")) {
     const Scope& s = *cs;
     if (!c.body.present) s.fail("mode", "[coupling] is only allowed with a moving [body]");
-    if (c.mesh.source == MeshSource::BileafletChannel)
-      s.fail("mode", "the bileaflet valve is solved monolithically only (no [coupling] table)");
     s.only({"mode", "omega", "delta", "relative_drop", "absolute_tolerance", "max_subiterations"});
     s.enumeration("mode", k.mode, kCouplingModes);
+    // "monolithic" is accepted: the case.toml a run writes says so, and must read back.
+    if (c.mesh.source == MeshSource::BileafletChannel && k.mode != CouplingConfig::Mode::Monolithic)
+      s.fail("mode", "the bileaflet valve is solved monolithically only");
     using M = CouplingConfig::Mode;
     auto only_with = [&](std::string_view key, std::initializer_list<M> modes) {
       if (!s.has(key)) return;

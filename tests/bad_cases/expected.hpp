@@ -74,6 +74,7 @@ inline constexpr BadCase kBadCases[] = {
     {"bileaflet_without_contact.toml", "key 'contact'", "required: the bileaflet valve closes on contact"},
     {"bileaflet_one_joint.toml", "key 'body.joints'", "the upper and the lower leaflet's joint names"},
     {"bileaflet_chord_key.toml", "key 'mesh.bileaflet_channel.leaflet_chord'", "comes from the [body] joints' URDF"},
+    {"bileaflet_partitioned.toml", "key 'coupling.mode'", "the bileaflet valve is solved monolithically only"},
     {"mitral_a_wave_early.toml", "key 'boundary.inlet.a_start'", "the A wave must start after the E wave ends"},
     {"closed_phase_early.toml", "key 'boundary.inlet.closed_phase.start'", "where the velocity waveform has ended"},
     {"closed_phase_unknown_key.toml", "key 'boundary.inlet.closed_phase.back_presure'", "did you mean"},
