@@ -106,6 +106,7 @@ TEST(Contact, RigidLeafletDrivenOntoAWallStopsAndReleases) {
   double worst = 1e300, theta_hit = 0;
   int hit = -1, steps_after_reversal = 0;
   bool released = false;
+  double force_at_rest = 0;
   for (int n = 0; n < 400; ++n) {
     if (n == 250) body.set_load({0, -load.force, load.point, 0});  // reverse the force
     body.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
@@ -120,6 +121,7 @@ TEST(Contact, RigidLeafletDrivenOntoAWallStopsAndReleases) {
     const double lambda = total_force(st);
     if (hit < 0 && lambda > 0) hit = n, theta_hit = x[0];
     if (n == 249) {  // at rest on the wall for ~100 steps
+      force_at_rest = lambda;
       EXPECT_NEAR(lambda, F, 1e-6 * F);  // the contact carries the force that pushes
       EXPECT_NEAR(x[0], theta_hit, 1e-12);
       EXPECT_LT(std::abs(body.state().qdot), 1e-9);  // inelastic: no bounce
@@ -134,8 +136,9 @@ TEST(Contact, RigidLeafletDrivenOntoAWallStopsAndReleases) {
   EXPECT_LT(hit, 200);
   EXPECT_GT(worst, -1e-9);  // no penetration of g_min beyond 1e-9 m, at any step
   EXPECT_TRUE(released) << "still at " << x[0] << " rad";
-  std::printf("rigid onto wall: hit at step %d (theta %.6f rad), min gap %.3e m, released after %d steps\n", hit,
-              theta_hit, worst, steps_after_reversal);
+  std::printf("rigid onto wall: hit at step %d (theta %.6f rad), min gap %.3e m, force at rest %.12e N/m (load "
+              "%.3e, relative error %.2e), released after %d steps\n",
+              hit, theta_hit, worst, force_at_rest, F, std::abs(force_at_rest - F) / F, steps_after_reversal);
 }
 
 // The same leaflet with a coefficient of restitution e = 0.5: the step after the impact leaves
