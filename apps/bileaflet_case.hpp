@@ -6,7 +6,8 @@
 // summary.json: phi_upper_max_deg, phi_lower_max_deg, phi_upper_min_deg, phi_lower_min_deg
 // (the angles from the valve plane over the run), contact_active_steps, stop_active_steps,
 // min_contact_gap_m, remeshes, min_mesh_quality, dofs, steps, step_cuts, newton_iterations,
-// worst_newton_iterations, factorizations, wall_seconds, and the indices' keys.
+// worst_newton_iterations, newton_backtracks, newton_fresh_retries, factorizations,
+// wall_seconds, and the indices' keys.
 
 #include "apps/case/case_config.hpp"
 #include "apps/flow_run.hpp"

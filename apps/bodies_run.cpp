@@ -162,6 +162,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
     since_cut = ck.successes_since_cut;
     res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
+    res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
     disc->hinged().move_mesh(coordinates(now));
   } else {
@@ -301,6 +302,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       for (int k = 0; k < K; ++k) q_step[k] = x[disc->hinged().angle_dof(k)];
       step_quality = fail_step_on_folded_mesh(*disc, q_step, rep);
       res.newton_iterations += rep.iterations;
+      res.newton_backtracks += rep.backtracks, res.fresh_retries += rep.fresh_retries;
       cut_this_step = cuts > 0;
       // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
       // Pulled, it is released and the step solved again with its contact as a constraint.
@@ -398,6 +400,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       ckp.successes_since_cut = since_cut;
       ckp.mesh_fingerprint = fingerprint;
       ckp.newton_iterations = res.newton_iterations, ckp.step_cuts = res.step_cuts;
+      ckp.newton_backtracks = res.newton_backtracks, ckp.fresh_retries = res.fresh_retries;
       ckp.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       ckp.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       ckp.x = xn, ckp.x_previous = xnn;

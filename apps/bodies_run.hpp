@@ -83,6 +83,7 @@ struct BodiesRunParameters {
 
 struct BodiesRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, step_cuts = 0, dofs = 0;
+  int newton_backtracks = 0, fresh_retries = 0;  // NewtonReport's, summed over the run
   int contact_active_steps = 0, stop_active_steps = 0;
   int seats = 0, seat_releases = 0;  // leaflets held on a wall, and let go when the wall would pull
   long factorizations = 0;

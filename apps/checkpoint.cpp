@@ -9,7 +9,9 @@
 
 namespace valvefsi::app {
 namespace {
-constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '2'};
+// Version 03 appends the backtracking counters; a version-02 file reads with them 0.
+constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '3'};
+constexpr char kMagic02[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '2'};
 
 using binary_io::get;
 using binary_io::get_array;
@@ -32,6 +34,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
     put(o, nf);
     for (const auto& [t, name] : c.field_files) put(o, t), put_array(o, name);
     put_array(o, c.extra);
+    put(o, c.newton_backtracks), put(o, c.fresh_retries);
     if (!o) throw std::runtime_error(tmp.string() + ": writing the checkpoint failed");
   }
   std::filesystem::rename(tmp, file);
@@ -42,7 +45,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   if (!i) throw std::runtime_error(file.string() + ": no checkpoint to restart from");
   char magic[8];
   i.read(magic, sizeof magic);
-  if (!i || !std::equal(magic, magic + 8, kMagic)) throw std::runtime_error(file.string() + ": not a ValveFSI checkpoint");
+  const bool v03 = i && std::equal(magic, magic + 8, kMagic);
+  if (!v03 && !(i && std::equal(magic, magic + 8, kMagic02)))
+    throw std::runtime_error(file.string() + ": not a ValveFSI checkpoint");
   Checkpoint c;
   try {
     get(i, c.step), get(i, c.time), get(i, c.dt), get(i, c.dt_previous), get(i, c.successes_since_cut);
@@ -60,6 +65,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       c.field_files.emplace_back(t, name);
     }
     get_array(i, c.extra);
+    if (v03) get(i, c.newton_backtracks), get(i, c.fresh_retries);
   } catch (const std::exception&) {
     throw std::runtime_error(file.string() + ": checkpoint is corrupt");
   }

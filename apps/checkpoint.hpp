@@ -19,6 +19,7 @@ struct Checkpoint {
   int successes_since_cut = 0;
   double mesh_fingerprint = 0;
   long newton_iterations = 0, factorizations = 0, step_cuts = 0;
+  long newton_backtracks = 0, fresh_retries = 0;  // NewtonReport's, summed (0 from a version-02 file)
   double wall_seconds = 0;
   Eigen::VectorXd x, x_previous;
   std::vector<std::pair<double, std::string>> field_files;  // (time, VTU file) written so far

@@ -8,7 +8,7 @@
 // wss_ventricular_avg_max, wss_aortic_avg_max (the largest face-averaged wall shear stress of
 // any step [Pa]), wss_ventricular_max, wss_aortic_max (the largest local value), remeshes,
 // min_mesh_quality, dofs, steps, step_cuts, newton_iterations, worst_newton_iterations,
-// factorizations, wall_seconds.
+// newton_backtracks, newton_fresh_retries, factorizations, wall_seconds.
 
 #include "apps/case/case_config.hpp"
 #include "apps/flow_run.hpp"

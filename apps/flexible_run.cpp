@@ -128,6 +128,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
     res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
+    res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
     disc->beam().set_history(beam_history);
     disc->flow().move_mesh(angles(xn));
@@ -252,6 +253,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
         rep.converged = false, rep.reason = "contact: a leaflet point moved more than (search_distance - min_gap)/2";
       step_quality = fail_step_on_folded_mesh(*disc, angles(x), rep);
       res.newton_iterations += rep.iterations;
+      res.newton_backtracks += rep.backtracks, res.fresh_retries += rep.fresh_retries;
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
                        res.step_cuts);
@@ -317,6 +319,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
       c.mesh_fingerprint = fingerprint;
       c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
+      c.newton_backtracks = res.newton_backtracks, c.fresh_retries = res.fresh_retries;
       c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       c.x = xn, c.x_previous = xnn;

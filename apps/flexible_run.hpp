@@ -68,6 +68,7 @@ struct FlexibleRunParameters {
 
 struct FlexibleRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, step_cuts = 0, dofs = 0;
+  int newton_backtracks = 0, fresh_retries = 0;  // NewtonReport's, summed over the run
   long factorizations = 0;
   double wall_seconds = 0, min_quality = 1;
   std::vector<double> time, tip_x, tip_y;  // per accepted step

@@ -86,13 +86,13 @@ PartitionedStep solve_partitioned_step(const HingedRunParameters& p, const physi
   }
   fem::NewtonReport last;
   last.residual_norms = {0.0};
-  int total = 0;
+  int total = 0, backtracks = 0, retries = 0;  // summed over the fluid solves
   auto force = [&](double qddot) {
     const auto s = body.state_from_acceleration(qddot);
     disc.hinged().prescribe_motion(s.q, s.qdot);
     x[th] = s.q;
     last = newton.solve(x, disc.matrix(), assemble);
-    total += last.iterations;
+    total += last.iterations, backtracks += last.backtracks, retries += last.fresh_retries;
     out.fluid_iterations.push_back(last.iterations);
     if (!last.converged) throw std::runtime_error("the fluid solve did not converge: " + last.reason);
     return disc.hinged().fluid_moment(x);
@@ -100,7 +100,7 @@ PartitionedStep solve_partitioned_step(const HingedRunParameters& p, const physi
   out.report = fem::solve_partitioned(p.coupling, p.setup.hinge().inertia, predictor, force, lo, hi);
   disc.hinged().release_motion();
   rep = last;
-  rep.iterations = total;
+  rep.iterations = total, rep.backtracks = backtracks, rep.fresh_retries = retries;
   rep.converged = out.report.converged;
   if (!rep.converged) rep.reason = "partitioned coupling: " + out.report.reason;
   return out;
@@ -140,6 +140,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
     res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
+    res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
     disc->hinged().move_mesh(st.now.q);
   } else {
@@ -295,6 +296,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       step_quality = fail_step_on_folded_mesh(
           *disc, partitioned ? body.position_from_acceleration(coupled.report.qddot) : x[th], rep);
       res.newton_iterations += rep.iterations;
+      res.newton_backtracks += rep.backtracks, res.fresh_retries += rep.fresh_retries;
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
                        res.step_cuts);
@@ -371,6 +373,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
       c.mesh_fingerprint = fingerprint;
       c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
+      c.newton_backtracks = res.newton_backtracks, c.fresh_retries = res.fresh_retries;
       c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       c.x = xn, c.x_previous = xnn;

@@ -80,6 +80,7 @@ struct HingedRunParameters {
 
 struct HingedRunResult {
   int steps = 0, remeshes = 0, newton_iterations = 0, worst_iterations = 0, stop_active_steps = 0, step_cuts = 0;
+  int newton_backtracks = 0, fresh_retries = 0;  // NewtonReport's, summed over the run
   int impacts = 0;  // arrivals on a stop
   long fluid_solves = 0;  // Newton solves: one per monolithic step, one per subiteration partitioned
   int dofs = 0;     // unknowns of the last mesh

@@ -32,8 +32,8 @@ mesh::MeshMotionOptions motion_options(const cases::CaseConfig& c);
 fem::NewtonSettings newton_settings(const cases::CaseConfig& c);
 
 // The counters every moving-body run reports in summary.json: remeshes, min_mesh_quality,
-// dofs, steps, step_cuts, newton_iterations, worst_newton_iterations, factorizations,
-// wall_seconds.
+// dofs, steps, step_cuts, newton_iterations, worst_newton_iterations, newton_backtracks,
+// newton_fresh_retries, factorizations, wall_seconds.
 template <class Result>
 void set_run_counters(io::SummaryJson& s, const Result& r) {
   s.set("remeshes", r.remeshes);
@@ -43,6 +43,8 @@ void set_run_counters(io::SummaryJson& s, const Result& r) {
   s.set("step_cuts", r.step_cuts);
   s.set("newton_iterations", r.newton_iterations);
   s.set("worst_newton_iterations", r.worst_iterations);
+  s.set("newton_backtracks", r.newton_backtracks);     // step halvings (newton.max_backtracks)
+  s.set("newton_fresh_retries", r.fresh_retries);      // iterations redone on a fresh plain Jacobian
   s.set("factorizations", r.factorizations);
   s.set("wall_seconds", r.wall_seconds);
 }

@@ -4,4 +4,5 @@ valvefsi_test(test_study SOURCES test_study.cpp LIBS valvefsi_app LABELS verific
 target_include_directories(test_study PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_study valvefsi)
 valvefsi_test(test_bodies_run SOURCES test_bodies_run.cpp LIBS valvefsi_app LABELS verification)
+valvefsi_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS valvefsi_app LABELS unit)
 valvefsi_test(test_inflow_waveforms SOURCES test_inflow_waveforms.cpp LIBS valvefsi_app LABELS unit)

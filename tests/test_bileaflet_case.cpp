@@ -23,7 +23,7 @@ TEST(BileafletCase, StraightCaseRunsAndBothLeafletsOpenAlike) {
   EXPECT_GT(s.number("stroke_volume_ml"), 0);
   for (const char* key : {"eoa_continuity_cm2", "eoa_gorlin_cm2", "dp_mean_forward_mmHg", "dp_max_mmHg",
                           "closing_volume_ml", "leakage_volume_ml", "regurgitation_percent", "dofs", "newton_iterations",
-                          "factorizations", "wall_seconds"})
+                          "newton_backtracks", "newton_fresh_retries", "factorizations", "wall_seconds"})
     EXPECT_TRUE(std::isfinite(s.number(key))) << key;
   const History h = read_history(out);
   ASSERT_EQ(h.rows.size(), 5u);
