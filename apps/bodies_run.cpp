@@ -4,6 +4,7 @@
 #include "apps/io/csv_history.hpp"
 #include "apps/io/progress_line.hpp"
 #include "apps/run_loop_support.hpp"
+#include "apps/step_regrowth.hpp"
 #include "mesh/mesh_snapshot.hpp"
 #include "physics/contact_walls.hpp"
 
@@ -154,13 +155,14 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
   Eigen::VectorXd xn, xnn, x;
   double t = 0, dt = p.dt, dt_prev = 0, wall_prior = 0;
   long factorizations_prior = 0;
-  int step0 = 0, since_cut = 1000;  // successful steps since the last cut
+  int step0 = 0;
+  StepRegrowth regrowth;
   if (p.restart) {
     if (ck.x.size() != disc->size() ||
         std::abs(ck.mesh_fingerprint - fingerprint) > 1e-9 * std::abs(ck.mesh_fingerprint))
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
-    since_cut = ck.successes_since_cut;
+    regrowth = {ck.successes_since_cut, ck.regrow_wait, ck.regrown != 0};
     res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
     res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
@@ -368,10 +370,9 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     }
     xnn = xn, xn = x;
     dt_prev = dt, t += dt, ++res.steps;
-    // After a cut, the step grows back (doubling) only once a few steps have succeeded at
-    // its size: a cut that came from the flow (a closing valve's jets) lasts a while.
-    since_cut = cut_this_step ? 0 : since_cut + 1;
-    if (since_cut >= 8) dt = std::min(p.dt, 2 * dt);
+    // After a cut, the step grows back (doubling) only once some steps have succeeded at its
+    // size: a cut that came from the flow (a closing valve's jets) lasts a while.
+    regrowth.after_step(cut_this_step, dt, p.dt);
     res.worst_iterations = std::max(res.worst_iterations, rep.iterations);
     res.min_quality = std::min(res.min_quality, step_quality);
     res.min_gap = std::min(res.min_gap, gap);
@@ -397,7 +398,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
       Checkpoint ckp;
       ckp.step = res.steps, ckp.time = t, ckp.dt = dt, ckp.dt_previous = dt_prev;
-      ckp.successes_since_cut = since_cut;
+      ckp.successes_since_cut = regrowth.since_cut, ckp.regrow_wait = regrowth.wait, ckp.regrown = regrowth.regrown;
       ckp.mesh_fingerprint = fingerprint;
       ckp.newton_iterations = res.newton_iterations, ckp.step_cuts = res.step_cuts;
       ckp.newton_backtracks = res.newton_backtracks, ckp.fresh_retries = res.fresh_retries;

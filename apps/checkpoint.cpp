@@ -9,7 +9,8 @@
 
 namespace valvefsi::app {
 namespace {
-// Version 03 appends the backtracking counters; a version-02 file reads with them 0.
+// Version 03 appends the backtracking counters and the step control's regrowth state; a
+// version-02 file reads with their defaults.
 constexpr char kMagic[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '3'};
 constexpr char kMagic02[8] = {'V', 'F', 'S', 'I', 'C', 'K', '0', '2'};
 
@@ -34,7 +35,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
     put(o, nf);
     for (const auto& [t, name] : c.field_files) put(o, t), put_array(o, name);
     put_array(o, c.extra);
-    put(o, c.newton_backtracks), put(o, c.fresh_retries);
+    put(o, c.newton_backtracks), put(o, c.fresh_retries), put(o, c.regrow_wait), put(o, c.regrown);
     if (!o) throw std::runtime_error(tmp.string() + ": writing the checkpoint failed");
   }
   std::filesystem::rename(tmp, file);
@@ -65,7 +66,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       c.field_files.emplace_back(t, name);
     }
     get_array(i, c.extra);
-    if (v03) get(i, c.newton_backtracks), get(i, c.fresh_retries);
+    if (v03) get(i, c.newton_backtracks), get(i, c.fresh_retries), get(i, c.regrow_wait), get(i, c.regrown);
   } catch (const std::exception&) {
     throw std::runtime_error(file.string() + ": checkpoint is corrupt");
   }

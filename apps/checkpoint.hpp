@@ -20,6 +20,8 @@ struct Checkpoint {
   double mesh_fingerprint = 0;
   long newton_iterations = 0, factorizations = 0, step_cuts = 0;
   long newton_backtracks = 0, fresh_retries = 0;  // NewtonReport's, summed (0 from a version-02 file)
+  // apps/step_regrowth.hpp's state beside successes_since_cut (8 and 0 from version 02).
+  int regrow_wait = 8, regrown = 0;
   double wall_seconds = 0;
   Eigen::VectorXd x, x_previous;
   std::vector<std::pair<double, std::string>> field_files;  // (time, VTU file) written so far

@@ -1,14 +1,17 @@
-// The restart checkpoint (apps/checkpoint.hpp): what is written reads back bit for bit, a
-// file of the previous version (02, without the backtracking counters) still reads, and a
-// damaged file is named.
+// The restart checkpoint (apps/checkpoint.hpp) and the step control it restores: what is
+// written reads back bit for bit, a file of the previous version (02, without the
+// backtracking counters and the regrowth state) still reads, and a damaged file is named.
 #include "apps/checkpoint.hpp"
+#include "apps/step_regrowth.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using valvefsi::app::Checkpoint;
@@ -20,7 +23,7 @@ Checkpoint sample() {
   Checkpoint c;
   c.step = 3208, c.time = 3.0, c.dt = 2.5e-4, c.dt_previous = 5e-4, c.successes_since_cut = 7;
   c.mesh_fingerprint = 0.123456789, c.newton_iterations = 23847, c.factorizations = 3448, c.step_cuts = 45;
-  c.wall_seconds = 3644.5, c.newton_backtracks = 812, c.fresh_retries = 19;
+  c.wall_seconds = 3644.5, c.newton_backtracks = 812, c.fresh_retries = 19, c.regrow_wait = 64, c.regrown = 1;
   c.x = Eigen::VectorXd::LinSpaced(5, -1, 1), c.x_previous = Eigen::VectorXd::Constant(5, 0.5);
   c.field_files = {{0.0, "fields_000000.vtu"}, {3.0, "fields_003208.vtu"}};
   c.extra = {1.0, 2.0, 3.0};
@@ -45,14 +48,17 @@ TEST(Checkpoint, ReadsBackWhatWasWrittenAndAVersion02File) {
   EXPECT_EQ(r.step_cuts, c.step_cuts);
   EXPECT_EQ(r.newton_backtracks, 812);
   EXPECT_EQ(r.fresh_retries, 19);
+  EXPECT_EQ(r.regrow_wait, 64);
+  EXPECT_EQ(r.regrown, 1);
   EXPECT_EQ(r.x, c.x);
   EXPECT_EQ(r.x_previous, c.x_previous);
   EXPECT_EQ(r.field_files, c.field_files);
   EXPECT_EQ(r.extra, c.extra);
 
-  // Version 02: the same bytes without the two trailing counters, and its own magic.
+  // Version 02: the same bytes without the trailer (two counters, the regrowth state), and
+  // its own magic.
   std::string old = bytes(dir / "now.bin");
-  old.resize(old.size() - 2 * sizeof(long));
+  old.resize(old.size() - 2 * sizeof(long) - 2 * sizeof(int));
   old[7] = '2';
   std::ofstream(dir / "v02.bin", std::ios::binary) << old;
   const Checkpoint r2 = read_checkpoint(dir / "v02.bin");
@@ -60,6 +66,8 @@ TEST(Checkpoint, ReadsBackWhatWasWrittenAndAVersion02File) {
   EXPECT_EQ(r2.extra, c.extra);
   EXPECT_EQ(r2.newton_backtracks, 0);
   EXPECT_EQ(r2.fresh_retries, 0);
+  EXPECT_EQ(r2.regrow_wait, 8);
+  EXPECT_EQ(r2.regrown, 0);
 
   // A version-03 file that lost its tail is truncated, not read with made-up counters.
   std::string cut = bytes(dir / "now.bin");
@@ -72,4 +80,38 @@ TEST(Checkpoint, ReadsBackWhatWasWrittenAndAVersion02File) {
     EXPECT_NE(std::string(e.what()).find("cut.bin: checkpoint is"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+// The step control after cuts (apps/step_regrowth.hpp), on the closed phase's pattern: a size
+// that keeps failing is tried again after 8, 16, 32, … successes instead of every 8, and the
+// wait resets once the doubled size succeeds.
+TEST(StepRegrowth, ASizeThatFailsAgainIsTriedLessOften) {
+  valvefsi::app::StepRegrowth g;
+  const double dt_max = 1e-3;
+  double dt = 2.5e-4;
+  g.after_step(true, dt, dt_max);  // a step cut to 0.25 ms
+  // 0.5 ms never converges here: count how many steps the first 400 take to try it again.
+  std::vector<int> tries;
+  for (int n = 1; n <= 400; ++n) {
+    const bool cut = dt > 2.5e-4;  // a step tried at 0.5 ms is cut back to 0.25
+    if (cut) tries.push_back(n), dt = 2.5e-4;
+    g.after_step(cut, dt, dt_max);
+  }
+  ASSERT_GE(tries.size(), 4u);
+  std::printf("[ measured ] 0.5 ms tried at steps");
+  for (int t : tries) std::printf(" %d", t);
+  std::printf(" (%zu tries in 400 steps; every 9th before)\n", tries.size());
+  EXPECT_EQ(tries[0], 9);                  // after 8 successes
+  EXPECT_EQ(tries[1] - tries[0], 17);      // 16
+  EXPECT_EQ(tries[2] - tries[1], 33);      // 32
+  EXPECT_EQ(tries[3] - tries[2], 65);      // 64
+  EXPECT_LE(tries.size(), 6u);
+  // Once 0.5 ms succeeds, the wait resets: the step keeps doubling to dt_max.
+  dt = 5e-4, g.regrown = true;
+  g.after_step(false, dt, dt_max);
+  EXPECT_EQ(g.wait, 8);
+  EXPECT_DOUBLE_EQ(dt, 1e-3);  // since_cut ≥ 8 already: doubled again at once, as before
+  g.after_step(false, dt, dt_max);
+  EXPECT_DOUBLE_EQ(dt, dt_max);
+  EXPECT_FALSE(g.regrown);
 }
