@@ -163,8 +163,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
     regrowth = {ck.successes_since_cut, ck.regrow_wait, ck.regrown != 0};
-    res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
-    res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
+    restore_counters(ck, res), step0 = ck.step;
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
     disc->hinged().move_mesh(coordinates(now));
   } else {
@@ -303,8 +302,7 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
       Eigen::VectorXd q_step(K);
       for (int k = 0; k < K; ++k) q_step[k] = x[disc->hinged().angle_dof(k)];
       step_quality = fail_step_on_folded_mesh(*disc, q_step, rep);
-      res.newton_iterations += rep.iterations;
-      res.newton_backtracks += rep.backtracks, res.fresh_retries += rep.fresh_retries;
+      count_newton_solve(res, rep);
       cut_this_step = cuts > 0;
       // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
       // Pulled, it is released and the step solved again with its contact as a constraint.
@@ -397,11 +395,10 @@ BodiesRunResult run_bodies(const BodiesRunParameters& p) {
     if (p.on_step) p.on_step(BodiesStep{res.steps, t, dt_prev, x, *disc, remeshed, last});
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
       Checkpoint ckp;
-      ckp.step = res.steps, ckp.time = t, ckp.dt = dt, ckp.dt_previous = dt_prev;
+      ckp.time = t, ckp.dt = dt, ckp.dt_previous = dt_prev;
       ckp.successes_since_cut = regrowth.since_cut, ckp.regrow_wait = regrowth.wait, ckp.regrown = regrowth.regrown;
       ckp.mesh_fingerprint = fingerprint;
-      ckp.newton_iterations = res.newton_iterations, ckp.step_cuts = res.step_cuts;
-      ckp.newton_backtracks = res.newton_backtracks, ckp.fresh_retries = res.fresh_retries;
+      save_counters(res, ckp);
       ckp.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       ckp.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       ckp.x = xn, ckp.x_previous = xnn;

@@ -127,8 +127,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
         std::abs(ck.mesh_fingerprint - fingerprint) > 1e-9 * std::abs(ck.mesh_fingerprint))
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
-    res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
-    res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
+    restore_counters(ck, res), step0 = ck.step;
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
     disc->beam().set_history(beam_history);
     disc->flow().move_mesh(angles(xn));
@@ -252,8 +251,7 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
       if (rep.converged && contact && contact->set.moved_beyond_search(x))
         rep.converged = false, rep.reason = "contact: a leaflet point moved more than (search_distance - min_gap)/2";
       step_quality = fail_step_on_folded_mesh(*disc, angles(x), rep);
-      res.newton_iterations += rep.iterations;
-      res.newton_backtracks += rep.backtracks, res.fresh_retries += rep.fresh_retries;
+      count_newton_solve(res, rep);
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
                        res.step_cuts);
@@ -316,10 +314,9 @@ FlexibleRunResult run_flexible(const FlexibleRunParameters& p) {
     if (p.on_step) p.on_step(FlexibleStep{res.steps, t, dt_prev, x, *disc, rep, remeshed, last});
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
       Checkpoint c;
-      c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
+      c.time = t, c.dt = dt, c.dt_previous = dt_prev;
       c.mesh_fingerprint = fingerprint;
-      c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
-      c.newton_backtracks = res.newton_backtracks, c.fresh_retries = res.fresh_retries;
+      save_counters(res, c);
       c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       c.x = xn, c.x_previous = xnn;

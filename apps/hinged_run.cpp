@@ -139,8 +139,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
                                            1e-9 * std::abs(ck.mesh_fingerprint))
       throw std::runtime_error(ckfile.string() + ": checkpoint was written for another mesh or case");
     xn = ck.x, xnn = ck.x_previous, t = ck.time, dt = ck.dt, dt_prev = ck.dt_previous;
-    res.steps = step0 = ck.step, res.newton_iterations = int(ck.newton_iterations), res.step_cuts = int(ck.step_cuts);
-    res.newton_backtracks = int(ck.newton_backtracks), res.fresh_retries = int(ck.fresh_retries);
+    restore_counters(ck, res), step0 = ck.step;
     factorizations_prior = ck.factorizations, wall_prior = ck.wall_seconds;
     disc->hinged().move_mesh(st.now.q);
   } else {
@@ -295,8 +294,7 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       // A partitioned mode accepts the angle its last θ̈ gives: check that one.
       step_quality = fail_step_on_folded_mesh(
           *disc, partitioned ? body.position_from_acceleration(coupled.report.qddot) : x[th], rep);
-      res.newton_iterations += rep.iterations;
-      res.newton_backtracks += rep.backtracks, res.fresh_retries += rep.fresh_retries;
+      count_newton_solve(res, rep);
       if (rep.converged) break;
       cut_step_or_fail(res.steps + 1, t, cuts, p.max_step_cuts, dt, rep.reason, p.progress_every > 0, newton,
                        res.step_cuts);
@@ -370,10 +368,9 @@ HingedRunResult run_hinged(const HingedRunParameters& p) {
       p.on_step(HingedStep{res.steps, t, dt_prev, x, *disc, rep, st.now, moment, stop_moment, dp, on_stop, remeshed, last});
     if (!ckfile.empty() && p.checkpoint_every > 0 && (res.steps % p.checkpoint_every == 0 || last)) {
       Checkpoint c;
-      c.step = res.steps, c.time = t, c.dt = dt, c.dt_previous = dt_prev;
+      c.time = t, c.dt = dt, c.dt_previous = dt_prev;
       c.mesh_fingerprint = fingerprint;
-      c.newton_iterations = res.newton_iterations, c.step_cuts = res.step_cuts;
-      c.newton_backtracks = res.newton_backtracks, c.fresh_retries = res.fresh_retries;
+      save_counters(res, c);
       c.factorizations = factorizations_prior + newton.lu_statistics().factorizations;
       c.wall_seconds = wall_prior + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       c.x = xn, c.x_previous = xnn;

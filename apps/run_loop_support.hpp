@@ -1,6 +1,7 @@
 #pragma once
 // Pieces the moving-body time loops (hinged_run, flexible_run, bodies_run) share.
 
+#include "apps/checkpoint.hpp"
 #include "fem/newton.hpp"
 #include "mesh/mesh.hpp"
 #include "mesh/point_locator.hpp"
@@ -15,6 +16,23 @@
 #include <vector>
 
 namespace valvefsi::app {
+
+// The Newton counters of a run's result (steps, newton_iterations, step_cuts,
+// newton_backtracks, fresh_retries): one solve's report added, and their copy in a checkpoint.
+template <class Result>
+void count_newton_solve(Result& r, const fem::NewtonReport& rep) {
+  r.newton_iterations += rep.iterations, r.newton_backtracks += rep.backtracks, r.fresh_retries += rep.fresh_retries;
+}
+template <class Result>
+void save_counters(const Result& r, Checkpoint& c) {
+  c.step = r.steps, c.newton_iterations = r.newton_iterations, c.step_cuts = r.step_cuts;
+  c.newton_backtracks = r.newton_backtracks, c.fresh_retries = r.fresh_retries;
+}
+template <class Result>
+void restore_counters(const Checkpoint& c, Result& r) {
+  r.steps = c.step, r.newton_iterations = int(c.newton_iterations), r.step_cuts = int(c.step_cuts);
+  r.newton_backtracks = int(c.newton_backtracks), r.fresh_retries = int(c.fresh_retries);
+}
 
 // A cheap checksum of the node positions: a checkpoint records the mesh it was written on.
 inline double mesh_fingerprint(const mesh::Mesh& m) {

@@ -74,12 +74,8 @@ HaemodynamicIndices haemodynamic_indices(const ValveSeries& s) {
     if (volume > best) best = volume, t_end_forward = t[k + 1];
   }
   double t_close = -1;
-  if (!s.closed.empty()) {
-    for (std::size_t k = 0; k < n && t_close < 0; ++k)
-      if (s.closed[k] && t[k] >= t_end_forward) t_close = t[k];
-  } else if (s.closure_time >= 0) {
-    t_close = std::clamp(s.closure_time, t_end_forward, b);
-  }
+  for (std::size_t k = 0; k < s.closed.size() && t_close < 0; ++k)
+    if (s.closed[k] && t[k] >= t_end_forward) t_close = t[k];
   r.end_forward_s = t_end_forward, r.closure_s = t_close;
   if (t_close < 0) t_close = b;
   std::vector<double> back(n);

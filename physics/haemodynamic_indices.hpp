@@ -29,8 +29,7 @@ struct ValveSeries {
   std::vector<double> flow;          // Q through the valve [m³/s, or m²/s in 2D (× depth)]
   std::vector<double> pressure_drop; // upstream − downstream [Pa]
   std::vector<double> orifice_velocity;  // [m/s], for VTI and the Doppler gradient
-  double closure_time = -1;          // when the valve closed after forward flow [s]; < 0: never
-  std::vector<bool> closed;          // optional, per sample: the valve is shut (then closure_time is not read)
+  std::vector<bool> closed;          // per sample: the valve is shut (empty: never)
   double depth = 1.0;                // m (2D: the model's depth; 3D: 1)
   double geometric_orifice_area = 0; // GOA [m², or m in 2D (× depth)]; 0: no PI
 };
@@ -45,7 +44,7 @@ struct HaemodynamicIndices {
   double closure_s = -1;             // closure [s]; −1: not closed after the forward flow
 };
 
-// Throws std::invalid_argument for series of different lengths (`closed`, when given,
+// Throws std::invalid_argument for series of different lengths (a non-empty `closed`
 // included), fewer than 2 samples, or no forward flow.
 HaemodynamicIndices haemodynamic_indices(const ValveSeries& s);
 

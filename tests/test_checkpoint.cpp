@@ -29,9 +29,20 @@ Checkpoint sample() {
   c.extra = {1.0, 2.0, 3.0};
   return c;
 }
-std::string bytes(const fs::path& f) {
-  std::ifstream i(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(i), std::istreambuf_iterator<char>()};
+// Writes `to` as `from` without its last `drop` bytes, its version digit set to `version`.
+void rewrite(const fs::path& from, const fs::path& to, std::size_t drop, char version) {
+  std::ifstream i(from, std::ios::binary);
+  std::string b{std::istreambuf_iterator<char>(i), std::istreambuf_iterator<char>()};
+  b.erase(b.size() - drop);
+  b[7] = version;
+  std::ofstream(to, std::ios::binary) << b;
+}
+// The version-03 trailer: backtracks, fresh retries, the regrowth's wait and flag.
+void expect_trailer(const Checkpoint& r, long backtracks, long retries, int wait, int regrown) {
+  EXPECT_EQ(r.newton_backtracks, backtracks);
+  EXPECT_EQ(r.fresh_retries, retries);
+  EXPECT_EQ(r.regrow_wait, wait);
+  EXPECT_EQ(r.regrown, regrown);
 }
 }  // namespace
 
@@ -46,10 +57,7 @@ TEST(Checkpoint, ReadsBackWhatWasWrittenAndAVersion02File) {
   EXPECT_EQ(r.dt_previous, c.dt_previous);
   EXPECT_EQ(r.newton_iterations, c.newton_iterations);
   EXPECT_EQ(r.step_cuts, c.step_cuts);
-  EXPECT_EQ(r.newton_backtracks, 812);
-  EXPECT_EQ(r.fresh_retries, 19);
-  EXPECT_EQ(r.regrow_wait, 64);
-  EXPECT_EQ(r.regrown, 1);
+  expect_trailer(r, 812, 19, 64, 1);
   EXPECT_EQ(r.x, c.x);
   EXPECT_EQ(r.x_previous, c.x_previous);
   EXPECT_EQ(r.field_files, c.field_files);
@@ -57,22 +65,14 @@ TEST(Checkpoint, ReadsBackWhatWasWrittenAndAVersion02File) {
 
   // Version 02: the same bytes without the trailer (two counters, the regrowth state), and
   // its own magic.
-  std::string old = bytes(dir / "now.bin");
-  old.resize(old.size() - 2 * sizeof(long) - 2 * sizeof(int));
-  old[7] = '2';
-  std::ofstream(dir / "v02.bin", std::ios::binary) << old;
+  rewrite(dir / "now.bin", dir / "v02.bin", 2 * sizeof(long) + 2 * sizeof(int), '2');
   const Checkpoint r2 = read_checkpoint(dir / "v02.bin");
   EXPECT_EQ(r2.step, c.step);
   EXPECT_EQ(r2.extra, c.extra);
-  EXPECT_EQ(r2.newton_backtracks, 0);
-  EXPECT_EQ(r2.fresh_retries, 0);
-  EXPECT_EQ(r2.regrow_wait, 8);
-  EXPECT_EQ(r2.regrown, 0);
+  expect_trailer(r2, 0, 0, 8, 0);
 
   // A version-03 file that lost its tail is truncated, not read with made-up counters.
-  std::string cut = bytes(dir / "now.bin");
-  cut.resize(cut.size() - 4);
-  std::ofstream(dir / "cut.bin", std::ios::binary) << cut;
+  rewrite(dir / "now.bin", dir / "cut.bin", 4, '3');
   try {
     read_checkpoint(dir / "cut.bin");
     ADD_FAILURE() << "a truncated checkpoint was read";

@@ -14,7 +14,7 @@ using valvefsi::physics::ValveSeries;
 TEST(HaemodynamicIndices, AnalyticCycleGivesTheClosedForms) {
   const double Ts = 0.3, Tb = 0.05, Q0 = 2e-3, qb = 4e-4, ql = 2e-5, P0 = 1000, V0 = 1.2, depth = 0.02, goa = 0.02;
   ValveSeries s;
-  s.depth = depth, s.geometric_orifice_area = goa, s.closure_time = Ts + Tb;
+  s.depth = depth, s.geometric_orifice_area = goa;
   for (int k = 0; k <= 20000; ++k) {
     const double t = k * 5e-5;
     double q, dp = 0, v = 0;
@@ -26,6 +26,7 @@ TEST(HaemodynamicIndices, AnalyticCycleGivesTheClosedForms) {
       q = -ql;
     }
     s.time.push_back(t), s.flow.push_back(q), s.pressure_drop.push_back(dp), s.orifice_velocity.push_back(v);
+    s.closed.push_back(t >= Ts + Tb - 1e-12);
   }
   const auto r = haemodynamic_indices(s);
   const double mmHg = 133.322;
@@ -58,15 +59,14 @@ TEST(HaemodynamicIndices, AnalyticCycleGivesTheClosedForms) {
 // with Q > 0" put the end of forward flow there, which dropped the backflow before it from
 // the closing volume (0.21 ml instead of about 1.3). Here the analytic cycle's backflow gets
 // a forward flicker in its middle and another just before closure; the end of forward flow
-// must stay at Ts and the closing volume must be the net backflow, and closure found from
-// per-sample flags must be the same as closure given as a time.
+// must stay at Ts and the closing volume must be the net backflow. A closed flag during the
+// forward flow (a second series) must not count as closure.
 TEST(HaemodynamicIndices, AForwardFlickerDoesNotMoveTheEndOfForwardFlow) {
   const double Ts = 0.3, Tb = 0.05, Q0 = 2e-3, qb = 4e-4, ql = 2e-5, depth = 0.02, dt = 5e-5;
   const double flicker = 1e-5;  // m²/s, over one sample each
   const int k_mid = int((Ts + 0.5 * Tb) / dt + 0.5), k_late = int((Ts + Tb) / dt + 0.5) - 2;
   ValveSeries s, flagged;
   s.depth = flagged.depth = depth;
-  s.closure_time = Ts + Tb;
   for (int k = 0; k <= 20000; ++k) {
     const double t = k * dt;
     double q = t < Ts ? Q0 * std::sin(M_PI * t / Ts) : t < Ts + Tb ? -qb * std::sin(M_PI * (t - Ts) / Tb) : -ql;
@@ -74,7 +74,8 @@ TEST(HaemodynamicIndices, AForwardFlickerDoesNotMoveTheEndOfForwardFlow) {
     for (auto* v : {&s, &flagged})
       v->time.push_back(t), v->flow.push_back(q), v->pressure_drop.push_back(t < Ts ? 1000.0 : 0.0),
           v->orifice_velocity.push_back(t < Ts ? 1.0 : 0.0);
-    flagged.closed.push_back(t >= Ts + Tb - 1e-12 || (t > 0.05 && t < 0.06));  // and a false flag in forward flow
+    s.closed.push_back(t >= Ts + Tb - 1e-12);
+    flagged.closed.push_back(s.closed.back() || (t > 0.05 && t < 0.06));
   }
   const auto r = haemodynamic_indices(s), rf = haemodynamic_indices(flagged);
   // The flickers replace two samples of the backflow: the net backflow, trapezoidal.
@@ -88,6 +89,7 @@ TEST(HaemodynamicIndices, AForwardFlickerDoesNotMoveTheEndOfForwardFlow) {
   EXPECT_NEAR(r.end_forward_s, Ts, 1e-9);
   EXPECT_NEAR(r.closing_volume_ml, vclose, 1e-9 * vclose);
   EXPECT_GT(r.closing_volume_ml, 0.9 * depth * qb * 2 * Tb / M_PI * 1e6);
+  EXPECT_NEAR(r.closure_s, Ts + Tb, 1e-9);
   EXPECT_NEAR(rf.closure_s, Ts + Tb, 1e-9);
   EXPECT_NEAR(rf.closing_volume_ml, r.closing_volume_ml, 1e-12);
   EXPECT_NEAR(rf.leakage_volume_ml, r.leakage_volume_ml, 1e-12);
