@@ -309,8 +309,8 @@ TEST(Contact, BeamPressedOntoAWallCarriesTheDeterminateJointReactions) {
   EXPECT_LT(worst, 1e-6);
   EXPECT_NEAR(sum + 0.5 * q * dl, q * 0.015, 1e-6 * q * 0.015);  // the hinge takes q Δl / 2
   EXPECT_GT(min_gap(st), -1e-9);
-  std::printf("beam on wall: %d contacts, worst reaction error %.2e, sum %.6e N/m (load %.6e)\n", active, worst,
-              sum, q * 0.015);
+  std::printf("beam on wall: %d contacts, worst reaction error %.2e, sum %.6e N/m (load %.6e), min gap %.3e m\n",
+              active, worst, sum, q * 0.015, min_gap(st));
 }
 
 TEST(Contact, BeamBentOntoALowerWallLiesAlongItAndLiftsOffWhenTheLoadReverses) {
@@ -360,6 +360,7 @@ TEST(Contact, TwoLeafletsMeetAndTheContactCarriesTheAppliedMoment) {
   Eigen::VectorXd x(2);
   x << 1.2, stopB;
   int hit = -1;
+  double worst = INFINITY;  // the smallest gap of any step
   for (int n = 0; n < 400; ++n) {
     if (n == 300) A.set_load({-MA, {0, 0}, {0, 0}, 0});
     A.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
@@ -373,6 +374,7 @@ TEST(Contact, TwoLeafletsMeetAndTheContactCarriesTheAppliedMoment) {
     ASSERT_TRUE(rep.converged) << "step " << n << ": " << rep.reason;
     const auto st = contact.states(x, c);
     ASSERT_GT(min_gap(st), -1e-9) << "step " << n;
+    worst = std::min(worst, min_gap(st));
     const double lambda = total_force(st);
     if (hit < 0 && lambda > 0) hit = n;
     if (n == 299) {
@@ -401,6 +403,7 @@ TEST(Contact, TwoLeafletsMeetAndTheContactCarriesTheAppliedMoment) {
     A.accept_step(x), B.accept_step(x);
   }
   EXPECT_GT(x[0], 1.0);  // A swung back up
+  std::printf("two leaflets: smallest gap - g_min over the run %.3e m\n", worst);
 }
 
 // A point beside a thin leaflet's tip, on the side of its near face, is also within reach of
