@@ -48,6 +48,7 @@ target_link_libraries(urdfdom_iface INTERFACE ${urdfdom_LIBRARIES})
 add_subdirectory(fem)
 add_subdirectory(mesh)
 add_subdirectory(physics)
+add_subdirectory(solver)
 add_subdirectory(apps)
 
 enable_testing()

@@ -1,30 +1,42 @@
 #include "apps/bileaflet_case.hpp"
 
-#include "apps/bodies_run.hpp"
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
-#include "apps/flow_fields.hpp"
-#include "apps/io/summary_json.hpp"
+#include "apps/valve_case.hpp"
 #include "apps/valve_indices.hpp"
-#include "apps/valve_run.hpp"
 #include "physics/rigid_joint.hpp"
+#include "solver/rigid_bodies_problem.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 
 namespace valvefsi::app {
-namespace fs = std::filesystem;
+namespace {
 
-void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
-  const std::string file = cfg.file.string();
+// The inlet: a velocity inlet (turning into a pressure boundary in a closed phase), or a
+// pressure boundary.
+void set_inlet(const cases::CaseConfig& cfg, solver::RigidBodiesSetup& p) {
   const auto& inlet = case_boundary(cfg, "inlet");
-  if (inlet.type != cases::BoundaryType::Velocity && inlet.type != cases::BoundaryType::Pressure)
-    throw cases::CaseError(file, "boundary.inlet.type", "the bileaflet valve's inlet is a \"velocity\" or \"pressure\" boundary");
-  if (case_boundary(cfg, "outlet").type != cases::BoundaryType::DoNothing)
-    throw cases::CaseError(file, "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
+  if (inlet.type == cases::BoundaryType::Pressure) {
+    p.setup.pressure_groups = {{"inlet", [&inlet](double t) { return boundary_pressure(inlet, t); }}};
+    if (inlet.backflow_stabilisation > 0) p.setup.backflow_groups.push_back({"inlet", inlet.backflow_stabilisation});
+    return;
+  }
+  p.inflow = [&inlet](const Eigen::Vector2d& x, double t) { return inflow_velocity(inlet, x, t); };
+  if (!inlet.closed_phase.present) return;
+  p.setup.pressure_groups = {{"inlet", [&inlet](double t) { return closed_phase_pressure(inlet, t); }}};
+  p.inlet_pressure_phase = [&inlet](double t) { return in_closed_phase(inlet, t); };
+  // The leakage jets reach the inlet as an open boundary, with eddies flowing back in:
+  // stabilised as the outlet is (inactive while the inlet is a velocity inlet: its rows are
+  // Dirichlet then).
+  if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+    p.setup.backflow_groups.push_back({"inlet", beta});
+}
+
+solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
+  const std::string file = cfg.file.string();
   const mesh::BileafletChannelGeometry geometry = scaled_bileaflet_channel(cfg.mesh);
   physics::RigidJoint joint[2];
   for (int k = 0; k < 2; ++k) {
@@ -34,7 +46,7 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
       throw cases::CaseError(file, "body.urdf", e.what());
     }
   }
-  BodiesRunParameters p;
+  solver::RigidBodiesSetup p;
   // θ_upper = φ_upper, θ_lower = π − φ_lower (physics/rigid_joint.hpp's angle).
   p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {
     cases::CaseConfig at = cfg;
@@ -48,7 +60,8 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
   p.setup.bodies.assign(2, physics::HingeParameters{});
   const char* groups[2] = {"leaflet_upper", "leaflet_lower"};
   p.initial.resize(2), p.lower.resize(2), p.upper.resize(2);
-  p.shapes.assign(2, physics::RigidLeafletShape{});
+  p.contact.emplace();
+  p.contact->shapes.assign(2, physics::RigidLeafletShape{});
   for (int k = 0; k < 2; ++k) {
     p.setup.bodies[k].hinge = joint[k].origin;
     p.setup.bodies[k].inertia = joint[k].inertia;
@@ -57,80 +70,66 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
     // The opening stop only: closing is on contact (the URDF's other limit is not used).
     p.lower[k] = k == 0 ? -INFINITY : joint[k].lower;
     p.upper[k] = k == 0 ? joint[k].upper : INFINITY;
-    auto& s = p.shapes[k];
+    auto& s = p.contact->shapes[k];
     s.length = geometry.leaflet_chord, s.thickness = geometry.leaflet_thickness, s.start = -geometry.pivot_offset;
     s.root_exclusion = 0, s.face_points = 6;
   }
   p.setup.no_slip_groups = {"wall"};
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
     p.setup.backflow_groups = {{"outlet", beta}};
-  if (inlet.type == cases::BoundaryType::Pressure) {
-    p.setup.pressure_groups = {{"inlet", [&inlet](double t) { return boundary_pressure(inlet, t); }}};
-    if (inlet.backflow_stabilisation > 0) p.setup.backflow_groups.push_back({"inlet", inlet.backflow_stabilisation});
-  } else {
-    p.inflow = [&inlet](const Eigen::Vector2d& x, double t) { return inflow_velocity(inlet, x, t); };
-    if (inlet.closed_phase.present) {
-      p.setup.pressure_groups = {{"inlet", [&inlet](double t) { return closed_phase_pressure(inlet, t); }}};
-      p.inlet_pressure_phase = [&inlet](double t) { return in_closed_phase(inlet, t); };
-      // The leakage jets reach the inlet as an open boundary, with eddies flowing back in:
-      // stabilised as the outlet is (inactive while the inlet is a velocity inlet: its rows
-      // are Dirichlet then).
-      if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
-        p.setup.backflow_groups.push_back({"inlet", beta});
-    }
-  }
+  set_inlet(cfg, p);
   p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
-  p.dt = cfg.time.dt, p.end = cfg.time.end;
-  p.contact.min_gap = cfg.contact.min_gap, p.contact.search_distance = cfg.contact.search_distance;
-  p.contact.restitution = cfg.contact.restitution;
+  p.contact->settings.min_gap = cfg.contact.min_gap, p.contact->settings.search_distance = cfg.contact.search_distance;
+  p.contact->settings.restitution = cfg.contact.restitution;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
-  p.max_step_cuts = cfg.time.max_step_cuts;
-  p.newton = newton_settings(cfg);
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
   if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
-  p.out = opt.out;
-  p.progress_every = opt.quiet ? 0 : cfg.output.progress_every;
-  p.checkpoint_every = cfg.output.checkpoint_every;
-  p.restart = opt.restart;
+  p.end_time = cfg.time.end;
+  return p;
+}
 
-  fs::create_directories(opt.out);
-  fs::remove(opt.out / "summary.json");
-  std::ofstream(opt.out / "case.toml") << cases::to_toml(cfg);
-  FieldSeries fields(opt.out);  // a restart's files come from the checkpoint
-  p.field_files = &fields.files();
-  p.on_step = [&](const BodiesStep& s) {
-    if (s.step == 0 || s.last || (cfg.output.fields_every > 0 && s.step % cfg.output.fields_every == 0))
-      fields.write(s.step, s.time, s.disc.space(), s.x);
-  };
-  io::SummaryJson summary;
-  summary.set("case", cfg.name);
-  const BodiesRunResult r = run_or_record_failure(summary, opt.out, [&] { return run_bodies(p); });
-  summary.set("status", "completed");
+void summarise_bileaflet(const cases::CaseConfig& cfg, const RunOptions& opt, io::SummaryJson& summary,
+                         const SeriesRecorder& r, const solver::RunStatistics& st) {
   const double deg = 180 / std::numbers::pi;
+  const std::vector<double> q0 = r.column("q0 [rad]"), q1 = r.column("q1 [rad]");
   double phi[2][2] = {{INFINITY, -INFINITY}, {INFINITY, -INFINITY}};  // [leaflet][min, max]
-  for (const auto& q : r.q) {
-    const double f[2] = {q[0] * deg, (std::numbers::pi - q[1]) * deg};
+  for (std::size_t n = 0; n < q0.size(); ++n) {
+    const double f[2] = {q0[n] * deg, (std::numbers::pi - q1[n]) * deg};
     for (int k = 0; k < 2; ++k) phi[k][0] = std::min(phi[k][0], f[k]), phi[k][1] = std::max(phi[k][1], f[k]);
   }
   summary.set("phi_upper_min_deg", phi[0][0]);
   summary.set("phi_upper_max_deg", phi[0][1]);
   summary.set("phi_lower_min_deg", phi[1][0]);
   summary.set("phi_lower_max_deg", phi[1][1]);
-  summary.set("contact_active_steps", r.contact_active_steps);
-  summary.set("stop_active_steps", r.stop_active_steps);
-  summary.set("min_contact_gap_m", r.min_gap);
   if (cfg.indices.present) {
     // The valve is closed when both leaflets are on the housing.
-    ValveRunSeries series = contact_run_series(r);
-    for (std::size_t n = 0; n < r.seated.size(); ++n) series.closed[n] = r.seated[n] == 2;
-    report_indices(summary, opt.out, cfg.indices, series);
+    std::vector<bool> closed;
+    for (double s : r.column("seated")) closed.push_back(s == 2);
+    report_indices(summary, opt.out, cfg.indices, valve_run_series(r, closed));
   }
-  set_run_counters(summary, r);
-  summary.write(opt.out / "summary.json");
-  if (!opt.quiet)
-    std::printf("%s: phi upper %.2f–%.2f deg, lower %.2f–%.2f deg, contact in %d steps, %d remeshes, %d steps, %.0f s\n",
-                cfg.name.c_str(), phi[0][0], phi[0][1], phi[1][0], phi[1][1], r.contact_active_steps, r.remeshes,
-                r.steps, r.wall_seconds);
+  if (!opt.quiet) {
+    const auto active = r.column("contacts");
+    const long contact_steps = std::count_if(active.begin(), active.end(), [](double c) { return c > 0; });
+    std::printf("%s: phi upper %.2f–%.2f deg, lower %.2f–%.2f deg, contact in %ld steps, %d remeshes, %d steps, %.0f s\n",
+                cfg.name.c_str(), phi[0][0], phi[0][1], phi[1][0], phi[1][1], contact_steps, st.remeshes, st.steps,
+                st.wall_seconds);
+  }
+}
+
+}  // namespace
+
+void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
+  const auto& inlet = case_boundary(cfg, "inlet");
+  if (inlet.type != cases::BoundaryType::Velocity && inlet.type != cases::BoundaryType::Pressure)
+    throw cases::CaseError(cfg.file.string(), "boundary.inlet.type",
+                           "the bileaflet valve's inlet is a \"velocity\" or \"pressure\" boundary");
+  if (case_boundary(cfg, "outlet").type != cases::BoundaryType::DoNothing)
+    throw cases::CaseError(cfg.file.string(), "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
+  solver::RigidBodiesProblem problem(bileaflet_setup(cfg));
+  run_problem(problem, stepper_settings(cfg, opt, solver::Predictor::Previous), cfg, opt,
+              [&](io::SummaryJson& s, const SeriesRecorder& r, const solver::RunStatistics& st) {
+                summarise_bileaflet(cfg, opt, s, r, st);
+              });
 }
 
 }  // namespace valvefsi::app

@@ -1,6 +1,6 @@
 #pragma once
 // Runs a bileaflet-valve case — mesh.source = "bileaflet_channel" with the two leaflets'
-// joints in [body] (apps/bodies_run.hpp) — and writes its output folder: summary.json,
+// joints in [body] (solver/rigid_bodies_problem.hpp) — and writes its output folder: summary.json,
 // history.csv, remeshes.csv, case.toml, indices.md with [indices].
 //
 // summary.json: phi_upper_max_deg, phi_lower_max_deg, phi_upper_min_deg, phi_lower_min_deg
@@ -10,7 +10,7 @@
 // wall_seconds, and the indices' keys.
 
 #include "apps/case/case_config.hpp"
-#include "apps/flow_run.hpp"
+#include "apps/run_case.hpp"
 
 namespace valvefsi::app {
 

@@ -11,7 +11,7 @@
 // newton_backtracks, newton_fresh_retries, factorizations, wall_seconds.
 
 #include "apps/case/case_config.hpp"
-#include "apps/flow_run.hpp"
+#include "apps/run_case.hpp"
 
 namespace valvefsi::app {
 

@@ -30,6 +30,7 @@ class FieldSeries {
   explicit FieldSeries(std::filesystem::path dir);
   ~FieldSeries();
   std::vector<std::pair<double, std::string>>& files() { return files_; }
+  const std::vector<std::pair<double, std::string>>& files() const { return files_; }
   void write(int step, double time, const physics::TaylorHoodSpace& space, const Eigen::VectorXd& x);
 
  private:

@@ -1,12 +1,14 @@
 // valvefsi: the one program. `run` solves a case, `check` validates it without solving.
-// Exit codes: 0 success, 2 bad input (case file, mesh, command line), 3 the run failed.
+// Exit codes: 0 success, 2 bad input (case file, mesh, command line), 3 the run failed (a
+// step after all its cuts, a restart without a usable checkpoint, a file that cannot be
+// written), 4 an internal error (a broken invariant: a bug to report).
 
 #include "apps/case/case_config.hpp"
 #include "apps/bileaflet_case.hpp"
 #include "apps/case_mesh.hpp"
-#include "apps/flow_run.hpp"
+#include "apps/flow_case.hpp"
 #include "apps/flexible_case.hpp"
-#include "apps/valve_run.hpp"
+#include "apps/valve_case.hpp"
 #include "apps/study/study.hpp"
 #include "fem/block_layout.hpp"
 #include "physics/taylor_hood_space.hpp"
@@ -88,11 +90,11 @@ int main(int argc, char** argv) {
   } catch (const cases::CaseError& e) {
     std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());
     return 2;
-  } catch (const app::RunError& e) {
-    std::fprintf(stderr, "valvefsi: run failed: %s\n", one_line(e.what()).c_str());
-    return 3;
+  } catch (const std::logic_error& e) {
+    std::fprintf(stderr, "valvefsi: internal error: %s\n", one_line(e.what()).c_str());
+    return 4;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "valvefsi: run failed: %s\n", one_line(e.what()).c_str());
     return 3;
   }
 }

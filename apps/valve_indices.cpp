@@ -8,6 +8,13 @@
 
 namespace valvefsi::app {
 
+ValveRunSeries valve_run_series(const SeriesRecorder& r, std::vector<bool> closed) {
+  ValveRunSeries s;
+  s.time = r.column("time"), s.flow_in = r.column("flow_in [m2/s]"), s.pressure_drop = r.column("pressure_drop");
+  s.orifice_velocity = r.column("orifice_velocity [m/s]"), s.closed = std::move(closed);
+  return s;
+}
+
 void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, const cases::IndicesConfig& cfg,
                     const ValveRunSeries& s) {
   if (s.time.size() < 2) return;

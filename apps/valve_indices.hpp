@@ -4,6 +4,7 @@
 
 #include "apps/case/case_config.hpp"
 #include "apps/io/summary_json.hpp"
+#include "apps/output/series_recorder.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -16,14 +17,9 @@ struct ValveRunSeries {
   std::vector<bool> closed;  // the valve is shut (a contact or the closed stop is active)
 };
 
-// A contact run's series: closed wherever some contact carries a force.
-template <class Result>
-ValveRunSeries contact_run_series(const Result& r) {
-  ValveRunSeries s;
-  s.time = r.time, s.flow_in = r.flow_in, s.pressure_drop = r.pressure_drop, s.orifice_velocity = r.orifice_velocity;
-  for (int c : r.contacts) s.closed.push_back(c > 0);
-  return s;
-}
+// A run's series from its recorder: time, "flow_in [m2/s]", "pressure_drop" (NaN without
+// two pressure points) and "orifice_velocity [m/s]", with the valve shut where `closed` says.
+ValveRunSeries valve_run_series(const SeriesRecorder& r, std::vector<bool> closed);
 
 // The cycle is [t_end − period, t_end] (the whole run when shorter; summary key
 // indices_window_s says which). The end of forward flow and closure as in

@@ -1,17 +1,18 @@
 add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/case_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/boundary_data.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_fields.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/flow_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/flow_case.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output/csv_observers.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output/field_observer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output/progress_observer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output/series_recorder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shedding_statistics.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/hinged_run.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/flexible_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flexible_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_indices.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bodies_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bileaflet_case.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/valve_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/valve_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/grid_convergence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp
@@ -20,7 +21,7 @@ add_library(valvefsi_app
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp PROPERTIES
   COMPILE_DEFINITIONS VALVEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(valvefsi_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_physics PRIVATE valvefsi_warnings)
+target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_solver PRIVATE valvefsi_warnings)
 
 add_executable(valvefsi ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(valvefsi PRIVATE valvefsi_app CLI11::CLI11 valvefsi_warnings)

@@ -40,6 +40,7 @@ struct NewtonReport {
   std::vector<double> residual_norms; // ||F|| before each iteration and after the last
   int backtracks = 0;                 // step halvings taken (NewtonSettings::max_backtracks)
   int fresh_retries = 0;              // iterations redone on a fresh Jacobian without the gaps' curvature
+  int solves = 1;                     // Newton solves this report sums up (a partitioned step's fluid solves)
   std::string reason;                 // why it stopped, when not converged
 };
 

@@ -1,5 +1,7 @@
 #include "fem/umfpack_lu.hpp"
 
+#include "fem/solve_failure.hpp"
+
 #include <umfpack.h>
 
 #include <chrono>
@@ -54,7 +56,7 @@ void UmfpackLu::factorize(const CscMatrix& A) {
     const int s = umfpack_di_symbolic(n, n, A.colptr().data(), A.rowind().data(), A.values().data(),
                                       &symbolic_, control_, info);
     stats_.strategy_used = static_cast<int>(info[UMFPACK_STRATEGY_USED]);
-    if (s != UMFPACK_OK) throw std::runtime_error("UMFPACK symbolic analysis failed: " + status_text(s));
+    if (s != UMFPACK_OK) throw SolveFailure("UMFPACK symbolic analysis failed: " + status_text(s));
     pattern_id_ = A.pattern_id();
     ++stats_.symbolic_analyses;
     stats_.symbolic_seconds += seconds_since(t0);
@@ -70,7 +72,7 @@ void UmfpackLu::factorize(const CscMatrix& A) {
   ++stats_.factorizations;
   if (s != UMFPACK_OK) {
     free_numeric();
-    throw std::runtime_error("UMFPACK factorization failed: " + status_text(s));
+    throw SolveFailure("UMFPACK factorization failed: " + status_text(s));
   }
   matrix_ = &A;
 }
@@ -84,7 +86,7 @@ Eigen::VectorXd UmfpackLu::solve(const Eigen::VectorXd& b) {
                                  nullptr);
   stats_.solve_seconds += seconds_since(t0);
   ++stats_.solves;
-  if (s != UMFPACK_OK) throw std::runtime_error("UMFPACK solve failed: " + status_text(s));
+  if (s != UMFPACK_OK) throw SolveFailure("UMFPACK solve failed: " + status_text(s));
   return x;
 }
 

@@ -16,29 +16,20 @@ using binary_io::put;
 using binary_io::put_array;
 }  // namespace
 
-void write_mesh_snapshot(const std::filesystem::path& file, const Mesh& m) {
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw std::runtime_error(tmp.string() + ": cannot write the mesh snapshot");
-    o.write(kMagic, sizeof kMagic);
-    put_array(o, m.nodes);
-    put_array(o, m.cells);
-    put_array(o, m.facets);
-    put_array(o, m.facet_group);
-    put(o, std::int64_t(m.group_tags.size()));
-    for (const auto& [name, tag] : m.group_tags) put_array(o, name), put(o, tag);
-    if (!o) throw std::runtime_error(tmp.string() + ": writing the mesh snapshot failed");
-  }
-  std::filesystem::rename(tmp, file);
+void write_mesh(std::ostream& o, const Mesh& m) {
+  o.write(kMagic, sizeof kMagic);
+  put_array(o, m.nodes);
+  put_array(o, m.cells);
+  put_array(o, m.facets);
+  put_array(o, m.facet_group);
+  put(o, std::int64_t(m.group_tags.size()));
+  for (const auto& [name, tag] : m.group_tags) put_array(o, name), put(o, tag);
 }
 
-Mesh read_mesh_snapshot(const std::filesystem::path& file) {
-  std::ifstream i(file, std::ios::binary);
-  if (!i) throw std::runtime_error(file.string() + ": mesh snapshot not found");
+Mesh read_mesh(std::istream& i, const std::string& what) {
   char magic[8];
   i.read(magic, sizeof magic);
-  if (!i || !std::equal(magic, magic + 8, kMagic)) throw std::runtime_error(file.string() + ": not a ValveFSI mesh snapshot");
+  if (!i || !std::equal(magic, magic + 8, kMagic)) throw std::runtime_error(what + ": not a ValveFSI mesh snapshot");
   Mesh m;
   try {
     get_array(i, m.nodes);
@@ -56,14 +47,31 @@ Mesh read_mesh_snapshot(const std::filesystem::path& file) {
       m.group_tags[name] = tag;
     }
   } catch (const std::exception&) {
-    throw std::runtime_error(file.string() + ": mesh snapshot is corrupt");
+    throw std::runtime_error(what + ": mesh snapshot is corrupt");
   }
-  if (!i) throw std::runtime_error(file.string() + ": mesh snapshot is truncated");
-  if (m.facet_group.size() != m.facets.size()) throw std::runtime_error(file.string() + ": mesh snapshot is corrupt");
+  if (!i) throw std::runtime_error(what + ": mesh snapshot is truncated");
+  if (m.facet_group.size() != m.facets.size()) throw std::runtime_error(what + ": mesh snapshot is corrupt");
   for (const auto& c : m.cells)
     for (int n : c)
-      if (n < 0 || n >= m.num_nodes()) throw std::runtime_error(file.string() + ": mesh snapshot is corrupt");
+      if (n < 0 || n >= m.num_nodes()) throw std::runtime_error(what + ": mesh snapshot is corrupt");
   return m;
+}
+
+void write_mesh_snapshot(const std::filesystem::path& file, const Mesh& m) {
+  const auto tmp = std::filesystem::path(file.string() + ".tmp");
+  {
+    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+    if (!o) throw std::runtime_error(tmp.string() + ": cannot write the mesh snapshot");
+    write_mesh(o, m);
+    if (!o) throw std::runtime_error(tmp.string() + ": writing the mesh snapshot failed");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+Mesh read_mesh_snapshot(const std::filesystem::path& file) {
+  std::ifstream i(file, std::ios::binary);
+  if (!i) throw std::runtime_error(file.string() + ": mesh snapshot not found");
+  return read_mesh(i, file.string());
 }
 
 }  // namespace valvefsi::mesh

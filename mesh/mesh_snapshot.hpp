@@ -7,8 +7,16 @@
 #include "mesh/mesh.hpp"
 
 #include <filesystem>
+#include <istream>
+#include <ostream>
+#include <string>
 
 namespace valvefsi::mesh {
+
+// The mesh as bytes on a stream, and read back (`what` names the source in errors:
+// std::runtime_error if it is truncated or not a mesh).
+void write_mesh(std::ostream& out, const Mesh& mesh);
+Mesh read_mesh(std::istream& in, const std::string& what);
 
 // Written atomically (tmp + rename). Throws std::runtime_error naming the file on failure.
 void write_mesh_snapshot(const std::filesystem::path& file, const Mesh& mesh);

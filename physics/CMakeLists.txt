@@ -24,6 +24,10 @@ add_library(valvefsi_physics
   contact_set.cpp
   contact_walls.cpp
   rigid_hinge_body.cpp
+  rigid_body_set.cpp
+  leaflet_seats.cpp
+  valve_probes.cpp
+  partitioned_coupling.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)

@@ -39,6 +39,8 @@ class FlexibleDiscretisation {
   const TaylorHoodSpace& space() const { return *space_; }
   FlexibleLeafletFlow& flow() { return *flow_; }
   BeamSegmentLeaflet& beam() { return *beam_; }
+  const BeamSegmentLeaflet& beam() const { return *beam_; }
+  const mesh::MeshMotion& motion() const { return *motion_; }
   fem::CscMatrix& matrix() { return J_; }
   const fem::DirichletConditions& walls() const { return walls_; }
   int size() const { return layout_.total(); }

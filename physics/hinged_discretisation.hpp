@@ -45,6 +45,7 @@ class HingedDiscretisation {
   const TaylorHoodSpace& space() const { return *space_; }
   HingedFlow& hinged() { return *hinged_; }
   mesh::MeshMotion& motion() { return *motion_; }
+  const mesh::MeshMotion& motion() const { return *motion_; }
   fem::BlockLayout& layout() { return layout_; }
   fem::CscMatrix& matrix() { return J_; }
   fem::DirichletConditions& walls() { return walls_; }

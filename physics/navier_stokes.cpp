@@ -1,6 +1,7 @@
 #include "physics/navier_stokes.hpp"
 
 #include "fem/cell_values.hpp"
+#include "fem/solve_failure.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -52,7 +53,7 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
     }
     for (int b = 0; b < np; ++b) P[b] = x[dofs[2 * nu + b]];
     if (!cv.reinit(X))
-      throw std::runtime_error("Navier–Stokes assembly: cell " + std::to_string(c) +
+      throw fem::SolveFailure("Navier–Stokes assembly: cell " + std::to_string(c) +
                                " is inverted or degenerate (det J <= 0)");
 
     Fe.setZero();

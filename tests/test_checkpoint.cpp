@@ -1,8 +1,9 @@
-// The restart checkpoint (apps/checkpoint.hpp) and the step control it restores: what is
-// written reads back bit for bit, a file of the previous version (02, without the
-// backtracking counters and the regrowth state) still reads, and a damaged file is named.
-#include "apps/checkpoint.hpp"
-#include "apps/step_regrowth.hpp"
+// The restart checkpoint of named, versioned sections (solver/checkpoint.hpp) and the step
+// control it restores (solver/step_control.hpp): what is written reads back bit for bit; a
+// file of the earlier positional layout, a damaged section, a missing section or one of
+// another version are each refused with one line that names the file and what is wrong.
+#include "solver/checkpoint.hpp"
+#include "solver/step_control.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,104 +15,152 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-using valvefsi::app::Checkpoint;
-using valvefsi::app::read_checkpoint;
-using valvefsi::app::write_checkpoint;
+using valvefsi::solver::CheckpointError;
+using valvefsi::solver::CheckpointReader;
+using valvefsi::solver::CheckpointWriter;
 
 namespace {
-Checkpoint sample() {
-  Checkpoint c;
-  c.step = 3208, c.time = 3.0, c.dt = 2.5e-4, c.dt_previous = 5e-4, c.successes_since_cut = 7;
-  c.mesh_fingerprint = 0.123456789, c.newton_iterations = 23847, c.factorizations = 3448, c.step_cuts = 45;
-  c.wall_seconds = 3644.5, c.newton_backtracks = 812, c.fresh_retries = 19, c.regrow_wait = 64, c.regrown = 1;
-  c.x = Eigen::VectorXd::LinSpaced(5, -1, 1), c.x_previous = Eigen::VectorXd::Constant(5, 0.5);
-  c.field_files = {{0.0, "fields_000000.vtu"}, {3.0, "fields_003208.vtu"}};
-  c.extra = {1.0, 2.0, 3.0};
-  return c;
+std::string bytes_of(const fs::path& f) {
+  std::ifstream i(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(i), std::istreambuf_iterator<char>()};
 }
-// Writes `to` as `from` without its last `drop` bytes, its version digit set to `version`.
-void rewrite(const fs::path& from, const fs::path& to, std::size_t drop, char version) {
-  std::ifstream i(from, std::ios::binary);
-  std::string b{std::istreambuf_iterator<char>(i), std::istreambuf_iterator<char>()};
-  b.erase(b.size() - drop);
-  b[7] = version;
-  std::ofstream(to, std::ios::binary) << b;
-}
-// The version-03 trailer: backtracks, fresh retries, the regrowth's wait and flag.
-void expect_trailer(const Checkpoint& r, long backtracks, long retries, int wait, int regrown) {
-  EXPECT_EQ(r.newton_backtracks, backtracks);
-  EXPECT_EQ(r.fresh_retries, retries);
-  EXPECT_EQ(r.regrow_wait, wait);
-  EXPECT_EQ(r.regrown, regrown);
+void write_bytes(const fs::path& f, const std::string& b) { std::ofstream(f, std::ios::binary) << b; }
+// The message of the CheckpointError reading `f` (or of reading section `name` version `v`).
+std::string refusal(const fs::path& f, const std::string& name = "", int v = 1) {
+  try {
+    const CheckpointReader r(f);
+    if (!name.empty()) r.section(name, v);
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  return "";
 }
 }  // namespace
 
-TEST(Checkpoint, ReadsBackWhatWasWrittenAndAVersion02File) {
+TEST(Checkpoint, SectionsReadBackBitForBit) {
   const fs::path dir = fs::temp_directory_path() / "valvefsi_checkpoint_test";
   fs::create_directories(dir);
-  const Checkpoint c = sample();
-  write_checkpoint(dir / "now.bin", c);
-  const Checkpoint r = read_checkpoint(dir / "now.bin");
-  EXPECT_EQ(r.step, c.step);
-  EXPECT_EQ(r.time, c.time);
-  EXPECT_EQ(r.dt_previous, c.dt_previous);
-  EXPECT_EQ(r.newton_iterations, c.newton_iterations);
-  EXPECT_EQ(r.step_cuts, c.step_cuts);
-  expect_trailer(r, 812, 19, 64, 1);
-  EXPECT_EQ(r.x, c.x);
-  EXPECT_EQ(r.x_previous, c.x_previous);
-  EXPECT_EQ(r.field_files, c.field_files);
-  EXPECT_EQ(r.extra, c.extra);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(5, -1, 1) / 3.0;
+  const std::vector<Eigen::VectorXd> rows = {x, 2 * x};
+  CheckpointWriter w;
+  w.section("time", 1).put(3208).put(3.0).put(2.5e-4);
+  w.section("levels", 2).put(x).put(Eigen::VectorXd::Constant(5, 0.5));
+  w.section("fields", 1).put(std::int64_t(1)).put(0.1).put(std::string("fields_000001.vtu"));
+  w.section("series", 1).put(rows).put(std::vector<double>{1.5, -2.5}).put(true);
+  w.write(dir / "checkpoint.bin");
 
-  // Version 02: the same bytes without the trailer (two counters, the regrowth state), and
-  // its own magic.
-  rewrite(dir / "now.bin", dir / "v02.bin", 2 * sizeof(long) + 2 * sizeof(int), '2');
-  const Checkpoint r2 = read_checkpoint(dir / "v02.bin");
-  EXPECT_EQ(r2.step, c.step);
-  EXPECT_EQ(r2.extra, c.extra);
-  expect_trailer(r2, 0, 0, 8, 0);
-
-  // A version-03 file that lost its tail is truncated, not read with made-up counters.
-  rewrite(dir / "now.bin", dir / "cut.bin", 4, '3');
-  try {
-    read_checkpoint(dir / "cut.bin");
-    ADD_FAILURE() << "a truncated checkpoint was read";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cut.bin: checkpoint is"), std::string::npos) << e.what();
-  }
+  const CheckpointReader r(dir / "checkpoint.bin");
+  auto t = r.section("time", 1);
+  EXPECT_EQ(t.integer(), 3208);
+  EXPECT_EQ(t.real(), 3.0);
+  EXPECT_EQ(t.real(), 2.5e-4);
+  t.finish();
+  auto l = r.section("levels", 2);
+  EXPECT_EQ(l.vector(), x);
+  EXPECT_EQ(l.vector(), Eigen::VectorXd::Constant(5, 0.5));
+  auto f = r.section("fields", 1);
+  EXPECT_EQ(f.integer(), 1);
+  EXPECT_EQ(f.real(), 0.1);
+  EXPECT_EQ(f.text(), "fields_000001.vtu");
+  auto s = r.section("series", 1);
+  EXPECT_EQ(s.rows(), rows);
+  EXPECT_EQ(s.reals(), (std::vector<double>{1.5, -2.5}));
+  EXPECT_TRUE(s.flag());
+  s.finish();
+  EXPECT_TRUE(r.has("levels"));
+  EXPECT_FALSE(r.has("beam"));
   fs::remove_all(dir);
 }
 
-// The step control after cuts (apps/step_regrowth.hpp), on the closed phase's pattern: a size
-// that keeps failing is tried again after 8, 16, 32, … successes instead of every 8, and the
-// wait resets once the doubled size succeeds.
-TEST(StepRegrowth, ASizeThatFailsAgainIsTriedLessOften) {
-  valvefsi::app::StepRegrowth g;
+TEST(Checkpoint, DamagedOldOrMismatchedFilesAreRefusedNamingWhatIsWrong) {
+  const fs::path dir = fs::temp_directory_path() / "valvefsi_checkpoint_refusals";
+  fs::create_directories(dir);
+  CheckpointWriter w;
+  w.section("time", 1).put(12).put(0.24);
+  w.section("levels", 1).put(Eigen::VectorXd::LinSpaced(100, 0, 1));
+  w.write(dir / "good.bin");
+  const std::string good = bytes_of(dir / "good.bin");
+  EXPECT_EQ(refusal(dir / "good.bin", "levels"), "");
+
+  std::string b = good;
+  b[200] ^= 0x40;  // a bit flipped inside the levels
+  write_bytes(dir / "flipped.bin", b);
+  b = good.substr(0, good.size() - 20);
+  write_bytes(dir / "cut.bin", b);
+  b = good;
+  b[6] = '0', b[7] = '3';  // the layout before the sections
+  write_bytes(dir / "v03.bin", b);
+  write_bytes(dir / "text.bin", "time = 0.24\n");
+  struct Case {
+    std::string file, section;
+    int version;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"flipped.bin", "", 1, "flipped.bin: checkpoint section 'levels' is corrupt (checksum)"},
+      {"cut.bin", "", 1, "cut.bin: checkpoint is truncated"},
+      {"v03.bin", "", 1, "v03.bin: a version-03 checkpoint, from before the one time stepper"},
+      {"text.bin", "", 1, "text.bin: not a ValveFSI checkpoint"},
+      {"missing.bin", "", 1, "missing.bin: no checkpoint to restart from"},
+      {"good.bin", "beam", 1, "good.bin: checkpoint has no section 'beam'"},
+      {"good.bin", "levels", 2, "good.bin: checkpoint section 'levels' is version 1, this version reads 2"},
+  };
+  for (const auto& c : cases) {
+    const std::string m = refusal(dir / c.file, c.section, c.version);
+    std::printf("[ measured ] %s: %s\n", c.file.c_str(), m.c_str());
+    EXPECT_NE(m.find(c.expected), std::string::npos) << c.file << ": " << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  // A section read past its end, or not read to its end, is corrupt too.
+  const CheckpointReader r(dir / "good.bin");
+  auto t = r.section("time", 1);
+  t.integer(), t.real();
+  EXPECT_THROW(t.real(), CheckpointError);
+  auto l = r.section("levels", 1);
+  l.integer();
+  EXPECT_THROW(l.finish(), CheckpointError);
+  fs::remove_all(dir);
+}
+
+// The step control after cuts, on the closed phase's pattern: a size that keeps failing is
+// tried again after 8, 16, 32, … successes instead of every 8, and the wait resets once the
+// doubled size succeeds.
+TEST(StepControl, ASizeThatFailsAgainIsTriedLessOften) {
   const double dt_max = 1e-3;
-  double dt = 2.5e-4;
-  g.after_step(true, dt, dt_max);  // a step cut to 0.25 ms
+  valvefsi::solver::StepControl g(dt_max, 4);
+  double dt = dt_max;
+  for (int k = 0; k < 2; ++k) ASSERT_TRUE(g.cut(k, dt));  // a step cut to 0.25 ms
+  EXPECT_DOUBLE_EQ(dt, 2.5e-4);
+  g.accepted(dt, true);
   // 0.5 ms never converges here: count how many steps the first 400 take to try it again.
   std::vector<int> tries;
   for (int n = 1; n <= 400; ++n) {
+    dt = g.step_size(0, 1);
     const bool cut = dt > 2.5e-4;  // a step tried at 0.5 ms is cut back to 0.25
-    if (cut) tries.push_back(n), dt = 2.5e-4;
-    g.after_step(cut, dt, dt_max);
+    if (cut) tries.push_back(n), g.cut(0, dt);
+    g.accepted(dt, cut);
   }
   ASSERT_GE(tries.size(), 4u);
   std::printf("[ measured ] 0.5 ms tried at steps");
   for (int t : tries) std::printf(" %d", t);
   std::printf(" (%zu tries in 400 steps; every 9th before)\n", tries.size());
-  EXPECT_EQ(tries[0], 9);                  // after 8 successes
-  EXPECT_EQ(tries[1] - tries[0], 17);      // 16
-  EXPECT_EQ(tries[2] - tries[1], 33);      // 32
-  EXPECT_EQ(tries[3] - tries[2], 65);      // 64
+  EXPECT_EQ(tries[0], 9);              // after 8 successes
+  EXPECT_EQ(tries[1] - tries[0], 17);  // 16
+  EXPECT_EQ(tries[2] - tries[1], 33);  // 32
+  EXPECT_EQ(tries[3] - tries[2], 65);  // 64
   EXPECT_LE(tries.size(), 6u);
   // Once 0.5 ms succeeds, the wait resets: the step keeps doubling to dt_max.
-  dt = 5e-4, g.regrown = true;
-  g.after_step(false, dt, dt_max);
-  EXPECT_EQ(g.wait, 8);
-  EXPECT_DOUBLE_EQ(dt, 1e-3);  // since_cut ≥ 8 already: doubled again at once, as before
-  g.after_step(false, dt, dt_max);
-  EXPECT_DOUBLE_EQ(dt, dt_max);
-  EXPECT_FALSE(g.regrown);
+  while (g.step_size(0, 1) < 5e-4) g.accepted(g.step_size(0, 1), false);
+  g.accepted(g.step_size(0, 1), false);  // the doubled size succeeds
+  EXPECT_EQ(g.state().wait, 8);
+  EXPECT_DOUBLE_EQ(g.step_size(0, 1), 1e-3);  // since the cut ≥ 8 already: doubled again at once
+  g.accepted(1e-3, false);
+  EXPECT_DOUBLE_EQ(g.step_size(0, 1), dt_max);
+  EXPECT_FALSE(g.state().regrown);
+  // Five cuts in a row are refused after the fourth.
+  dt = 1e-3;
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(g.cut(k, dt));
+  EXPECT_FALSE(g.cut(4, dt));
+  EXPECT_EQ(g.step_size(0.9995, 1.0), 1.0 - 0.9995);  // the last step ends on the end time
+  EXPECT_EQ(g.step_size(1.0 - 1e-3 * (1 + 1e-12), 1.0), 1e-3);  // to round-off on the end: not clipped
 }

@@ -1,9 +1,11 @@
-// The flexible-leaflet time loop (apps/flexible_run): a 5-segment leaflet in the coarse
-// valve channel pushed by a ramped inflow, with and without a remesh at every step (the
-// leaflet meshed in its deformed shape each time): the tip's path must not depend on the
-// remeshing beyond the solution transfer's error, and Newton must converge throughout.
-#include "apps/flexible_run.hpp"
+// The flexible leaflet through the one time stepper (solver/flexible_leaflet_problem.hpp): a
+// 5-segment leaflet in the coarse valve channel pushed by a ramped inflow, with and without a
+// remesh at every step (the leaflet meshed in its deformed shape each time): the tip's path
+// must not depend on the remeshing beyond the solution transfer's error, and Newton must
+// converge throughout.
 #include "mesh/valve_channel.hpp"
+#include "solver/flexible_leaflet_problem.hpp"
+#include "tests/support/stepper_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +14,8 @@
 using namespace valvefsi;
 
 namespace {
-app::FlexibleRunParameters parameters(double remesh_quality) {
-  app::FlexibleRunParameters p;
+solver::FlexibleLeafletSetup parameters(double remesh_quality) {
+  solver::FlexibleLeafletSetup p;
   mesh::ValveChannelGeometry g;
   g.leaflet_length = 0.015, g.leaflet_thickness = 6e-4, g.theta = 0.384;
   g.h_far = 0.003, g.h_leaflet = 0.001, g.h_gap = 0.0008, g.h_sinus = 0.002;
@@ -32,29 +34,35 @@ app::FlexibleRunParameters parameters(double remesh_quality) {
   p.setup.no_slip_groups = {"wall"};
   p.inflow = [](double t) { return 0.1 * std::min(1.0, t / 0.02); };
   p.initial_angles = Eigen::VectorXd::Constant(5, g.theta);
-  p.dt = 1e-3, p.end = 0.012;
   p.remesh_quality = remesh_quality;
   return p;
+}
+
+testsupport::SteppedRun run(double remesh_quality) {
+  solver::FlexibleLeafletProblem problem(parameters(remesh_quality));
+  return testsupport::run_steps(problem, testsupport::stepper_settings(1e-3, 0.012));
 }
 }  // namespace
 
 TEST(FlexibleRun, TipPathDoesNotDependOnRemeshing) {
-  const auto plain = app::run_flexible(parameters(0.0));
-  const auto remeshed = app::run_flexible(parameters(0.999));  // a new mesh before every step
-  ASSERT_EQ(plain.steps, 12);
-  ASSERT_EQ(remeshed.steps, 12);
-  EXPECT_EQ(plain.remeshes, 0);
-  EXPECT_EQ(remeshed.remeshes, 12);
+  const auto plain = run(0.0);
+  const auto remeshed = run(0.999);  // a new mesh before every step
+  ASSERT_EQ(plain.stats.steps, 12);
+  ASSERT_EQ(remeshed.stats.steps, 12);
+  EXPECT_EQ(plain.stats.remeshes, 0);
+  EXPECT_EQ(remeshed.stats.remeshes, 12);
+  const auto px = plain.column("tip_x [m]"), py = plain.column("tip_y [m]");
+  const auto rx = remeshed.column("tip_x [m]"), ry = remeshed.column("tip_y [m]");
   double moved = 0, diff = 0;
   for (int k = 0; k < 12; ++k) {
-    moved = std::max(moved, std::hypot(plain.tip_x[k] - plain.tip_x[0], plain.tip_y[k] - plain.tip_y[0]));
-    diff = std::max(diff, std::hypot(plain.tip_x[k] - remeshed.tip_x[k], plain.tip_y[k] - remeshed.tip_y[k]));
+    moved = std::max(moved, std::hypot(px[k] - px[0], py[k] - py[0]));
+    diff = std::max(diff, std::hypot(px[k] - rx[k], py[k] - ry[k]));
   }
   std::printf("[ measured ] tip moved %.3e m in 12 ms; remeshing every step changes its path by %.3e m (%.2f %%); "
               "Newton %d / %d iterations (worst %d / %d)\n",
-              moved, diff, 100 * diff / moved, plain.newton_iterations, remeshed.newton_iterations,
-              plain.worst_iterations, remeshed.worst_iterations);
+              moved, diff, 100 * diff / moved, int(plain.stats.newton_iterations), int(remeshed.stats.newton_iterations),
+              plain.stats.worst_newton_iterations, remeshed.stats.worst_newton_iterations);
   EXPECT_GT(moved, 1e-5);
   EXPECT_LT(diff, 0.05 * moved);
-  EXPECT_LE(plain.worst_iterations, 6);
+  EXPECT_LE(plain.stats.worst_newton_iterations, 6);
 }

@@ -4,14 +4,14 @@
 // relaxed subiterations converge iff ω < 2/(1 + αK); the implicit (dF/dẍ) update converges
 // in one step after the two solves that measure the derivative.
 
-#include "fem/partitioned_coupling.hpp"
+#include "physics/partitioned_coupling.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-using namespace valvefsi::fem;
+using namespace valvefsi::physics;
 
 namespace {
 constexpr double kMass = 2.0, kAlpha = 1.0, kC = 3.0;

@@ -227,7 +227,7 @@ struct MeshMotionConfig {
 
 // [coupling]: how the body and the fluid are coupled in each step. Monolithic is ValveFSI's
 // own (one Newton system); the others are the thesis's partitioned modes (ch. VII.2.5,
-// fem/partitioned_coupling.hpp), kept to compare with.
+// physics/partitioned_coupling.hpp), kept to compare with.
 struct CouplingConfig {
   enum class Mode { Monolithic, Explicit, Relaxed, Derivative };
   Mode mode = Mode::Monolithic;

@@ -1,11 +1,11 @@
-#include "fem/partitioned_coupling.hpp"
+#include "physics/partitioned_coupling.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-namespace valvefsi::fem {
+namespace valvefsi::physics {
 
 CouplingReport solve_partitioned(const PartitionedCouplingSettings& s, double mass, double predictor,
                                  const std::function<double(double)>& force, double lower, double upper) {
@@ -81,4 +81,4 @@ CouplingReport solve_partitioned(const PartitionedCouplingSettings& s, double ma
   return rep;
 }
 
-}  // namespace valvefsi::fem
+}  // namespace valvefsi::physics

@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-namespace valvefsi::fem {
+namespace valvefsi::physics {
 
 enum class CouplingMode { Monolithic, Explicit, Relaxed, Derivative };
 
@@ -67,4 +67,4 @@ CouplingReport solve_partitioned(const PartitionedCouplingSettings& s, double ma
                                  double lower = -std::numeric_limits<double>::infinity(),
                                  double upper = std::numeric_limits<double>::infinity());
 
-}  // namespace valvefsi::fem
+}  // namespace valvefsi::physics

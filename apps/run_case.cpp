@@ -1,0 +1,89 @@
+#include "apps/run_case.hpp"
+
+#include "apps/output/csv_observers.hpp"
+#include "apps/output/field_observer.hpp"
+#include "apps/output/progress_observer.hpp"
+
+#include <fstream>
+
+namespace valvefsi::app {
+namespace fs = std::filesystem;
+
+fem::NewtonSettings newton_settings(const cases::CaseConfig& c) {
+  return {c.newton.rtol, c.newton.atol, c.newton.max_iterations, 1e8, c.newton.reuse_factorization,
+          c.newton.reuse_contraction, c.newton.max_backtracks};
+}
+
+solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOptions& opt, solver::Predictor predictor) {
+  solver::StepperSettings s;
+  s.steady = c.time.scheme == cases::TimeScheme::Steady;
+  s.order = c.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
+  s.dt = c.time.dt, s.end = c.time.end, s.max_step_cuts = c.time.max_step_cuts;
+  s.newton = newton_settings(c);
+  s.predictor = predictor;
+  s.checkpoint_every = c.output.checkpoint_every;
+  s.checkpoint = opt.out / "checkpoint.bin";
+  return s;
+}
+
+namespace {
+void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver::RunStatistics& r) {
+  s.set("dofs", p.matrix().size());
+  s.set("cells", p.space().mesh().num_cells());
+  s.set("steps", r.steps);
+  s.set("end_time", r.end_time);
+  s.set("step_cuts", r.step_cuts);
+  if (p.can_remesh()) s.set("remeshes", r.remeshes);
+  for (const auto& v : p.counters()) {
+    if (v.integer) s.set(v.name, static_cast<long>(v.value));
+    else s.set(v.name, v.value);
+  }
+  s.set("newton_iterations", r.newton_iterations);
+  s.set("worst_newton_iterations", r.worst_newton_iterations);
+  s.set("newton_backtracks", r.newton_backtracks);      // step halvings (newton.max_backtracks)
+  s.set("newton_fresh_retries", r.newton_fresh_retries);  // iterations redone on a fresh plain Jacobian
+  s.set("fluid_solves", r.newton_solves);
+  s.set("factorizations", r.factorizations);
+  s.set("wall_seconds", r.wall_seconds);
+  s.set("assembly_seconds", r.assembly_seconds);
+  s.set("factorization_seconds", r.lu.factor_seconds);
+  s.set("solve_seconds", r.lu.solve_seconds);
+  s.set("lu_nonzeros", r.lu.lu_nonzeros);
+  s.set("lu_flops", r.lu.flops);
+  s.set("umfpack_strategy", r.lu.strategy_used);
+}
+}  // namespace
+
+void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
+                 const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise) {
+  fs::create_directories(options.out);
+  fs::remove(options.out / "summary.json");
+  std::ofstream(options.out / "case.toml") << cases::to_toml(config);
+  solver::TimeStepper stepper(problem, settings);
+  CsvObservers csv(options.out);
+  FieldObserver fields(options.out, config.output.fields_every);
+  ProgressObserver progress(config.output.progress_every);
+  SeriesRecorder series;
+  stepper.add_observer(csv);
+  stepper.add_observer(fields);
+  stepper.add_observer(series);
+  if (!options.quiet) stepper.add_observer(progress);
+  io::SummaryJson summary;
+  summary.set("case", config.name);
+  try {
+    stepper.run(options.restart);
+  } catch (const std::exception& e) {
+    summary.set("status", "failed");
+    summary.set("error", std::string(e.what()));
+    set_counters(summary, problem, stepper.statistics());
+    summary.write(options.out / "summary.json");
+    throw;
+  }
+  summary.set("status", "completed");
+  const solver::RunStatistics statistics = stepper.statistics();
+  set_counters(summary, problem, statistics);
+  summarise(summary, series, statistics);
+  summary.write(options.out / "summary.json");
+}
+
+}  // namespace valvefsi::app

@@ -1,0 +1,252 @@
+#include "solver/rigid_bodies_problem.hpp"
+
+#include "solver/rigid_bodies_parts.hpp"
+
+#include "mesh/mesh_snapshot.hpp"
+#include "physics/contact_walls.hpp"
+#include "physics/valve_probes.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace valvefsi::solver {
+namespace {
+
+std::vector<physics::BodyTimeIntegrator> integrators(const RigidBodiesSetup& s) {
+  const int K = int(s.setup.bodies.size());
+  const bool partitioned = s.coupling.mode != physics::CouplingMode::Monolithic;
+  if (partitioned && K != 1) throw std::invalid_argument("RigidBodiesProblem: partitioned coupling of one body only");
+  if (s.body_family && K != 1) throw std::invalid_argument("RigidBodiesProblem: the (α, β, γ) integrator for one body only");
+  return std::vector<physics::BodyTimeIntegrator>(
+      K, s.body_family ? physics::BodyTimeIntegrator::newmark(*s.body_family, partitioned)
+                       : physics::BodyTimeIntegrator::bdf(s.scheme));
+}
+
+}  // namespace
+
+RigidBodiesProblem::RigidBodiesProblem(RigidBodiesSetup setup)
+    : s_(std::move(setup)), bodies_(integrators(s_), s_.initial, s_.lower, s_.upper),
+      seats_(int(s_.setup.bodies.size())), mesh_q_(s_.initial) {
+  if (s_.contact && int(s_.contact->shapes.size()) != bodies_.size())
+    throw std::invalid_argument("RigidBodiesProblem: one contact shape per body");
+  disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_);
+  build_mesh_parts();
+  int tables = 0;
+  if (one_body() && s_.leaflet_length > 0 && !s_.wss_profile_times.empty()) profile_table_ = tables++;
+  if (partitioned()) coupling_table_ = tables++;
+}
+
+RigidBodiesProblem::~RigidBodiesProblem() = default;
+
+void RigidBodiesProblem::build_mesh_parts() {
+  parts_ = std::make_unique<MeshParts>();
+  if (s_.inflow)
+    parts_->inlet = physics::free_inlet_nodes(disc_->mesh(), s_.inlet_group, disc_->hinged().body_nodes(),
+                                              s_.setup.no_slip_groups);
+  parts_->inflow_rate = std::make_unique<physics::BoundaryFlowRate>(disc_->space(), std::vector<std::string>{s_.inlet_group});
+  if (s_.leaflet_length > 0)
+    parts_->shear = std::make_unique<physics::WallShearStress>(disc_->space(), s_.setup.hinge().body_group,
+                                                               s_.setup.fluid.viscosity);
+  if (s_.contact) parts_->contact = std::make_unique<LeafletsContact>(*s_.contact, s_, *disc_);
+}
+
+Eigen::VectorXd RigidBodiesProblem::initial_state() {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(disc_->size());  // the fluid at rest, the bodies at rest
+  for (int k = 0; k < bodies_.size(); ++k) x[dof(k)] = s_.initial[k];
+  return x;
+}
+
+bool RigidBodiesProblem::needs_remesh(const TimeState& ts, const SolutionLevels&) {
+  remeshed_ = false;
+  quality_before_ = disc_->quality_at(bodies_.predicted(ts.dt));
+  return quality_before_ < s_.remesh_quality;
+}
+
+RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
+  RemeshReport r;
+  r.quality_before = quality_before_;
+  r.nodes_before = disc_->mesh().num_nodes();
+  const Eigen::VectorXd q_now = bodies_.coordinates(), q_before = bodies_.previous_coordinates();
+  auto fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_now);
+  Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now, q_now);
+  Eigen::VectorXd before = fresh->transfer_from(*disc_, levels.before, q_before);
+  disc_ = std::move(fresh), levels.now = std::move(now), levels.before = std::move(before);
+  mesh_q_ = q_now;
+  build_mesh_parts();
+  positions_ready_ = false, remeshed_ = true, ++remeshes_;
+  r.quality_after = disc_->quality_at(q_now);
+  r.nodes_after = disc_->mesh().num_nodes();
+  if (one_body()) r.coordinates = {q_now[0]};
+  return r;
+}
+
+std::vector<std::string> RigidBodiesProblem::remesh_columns() const {
+  return one_body() ? std::vector<std::string>{"theta [rad]"} : std::vector<std::string>{};
+}
+
+bool RigidBodiesProblem::start_step(const TimeState& ts, const SolutionLevels& levels) {
+  ts_ = ts;
+  if (!positions_ready_) {
+    const Eigen::VectorXd q_now = bodies_.coordinates(), q_before = bodies_.previous_coordinates();
+    x_now_ = disc_->positions_at(q_now, q_now), x_before_ = disc_->positions_at(q_before, q_now);
+    positions_ready_ = true;
+  }
+  bodies_.start_step(ts.dt, ts.dt_previous);
+  physics::TimeLevels tl;
+  tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
+  tl.previous = &levels.now, tl.before_previous = &levels.before;
+  const auto dof_of = [this](int k) { return dof(k); };
+  if (parts_->contact) {
+    parts_->contact->set.select_candidates(levels.now, ts.dt);
+    seats_.settle(parts_->contact->set, levels.now, dof_of);
+  }
+  bc_ = disc_->walls();
+  // Switching the inlet's kind replaces its rows of the matrix.
+  const bool phase = s_.inlet_pressure_phase && s_.inlet_pressure_phase(ts.next_time());
+  const bool switched = phase != pressure_phase_;
+  pressure_phase_ = phase;
+  if (!phase && s_.inflow)
+    for (int node : parts_->inlet) {
+      const Eigen::Vector2d u = s_.inflow(disc_->mesh().nodes[node], ts.next_time());
+      bc_.add(disc_->space().velocity(node, 0), u[0]), bc_.add(disc_->space().velocity(node, 1), u[1]);
+    }
+  free_bc_ = bc_;  // without the held angles: for their reactions
+  held_dofs_ = seats_.hold(bc_, dof_of);
+  disc_->hinged().set_dirichlet(&bc_);
+  disc_->set_time(ts.next_time());
+  std::vector<const physics::BodyTimeIntegrator*> integrators;
+  for (int k = 0; k < bodies_.size(); ++k) integrators.push_back(&bodies_.integrator(k));
+  disc_->hinged().start_step(tl, integrators, &x_now_, &x_before_);
+  c_ = fem::InequalityConstraints();
+  stop_body_.clear();
+  bodies_.add_stops(dof_of, c_, stop_body_);
+  if (parts_->contact) {
+    parts_->contact->set.attach(c_);
+    physics::LeafletSeats::strip(held_dofs_, c_);
+  }
+  held_reaction_.assign(bodies_.size(), 0.0);
+  return switched;
+}
+
+void RigidBodiesProblem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
+  disc_->hinged().assemble(x, F, J);
+}
+
+fem::NewtonReport RigidBodiesProblem::solve(fem::NewtonSolver& newton, Eigen::VectorXd& x) {
+  if (partitioned()) return solve_partitioned(newton, x);
+  return TransientProblem::solve(newton, x);
+}
+
+StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonReport& report) {
+  StepCheck c{report.converged ? Verdict::Accept : Verdict::Cut, report.reason};
+  if (c.verdict == Verdict::Accept && parts_->contact && parts_->contact->set.moved_beyond_search(x))
+    c = {Verdict::Cut, "contact: a leaflet point moved more than (search_distance - min_gap)/2"};
+  // The assembly checks det J at the quadrature points only; a curved cell can fold at a
+  // corner or mid-edge node between them (a body moving further in one step than the
+  // prediction the remesh check used). Such a step is cut: the shorter step stays on a valid
+  // mesh, and the next step's prediction then asks for the remesh.
+  step_quality_ = NAN;
+  if (c.verdict == Verdict::Accept) {
+    Eigen::VectorXd q = disc_->hinged().coordinates(x);
+    if (partitioned()) q[0] = bodies_.integrator(0).position_from_acceleration(coupled_.qddot);
+    step_quality_ = disc_->quality_at(q);
+    if (!(step_quality_ > 0))
+      c = {Verdict::Cut, "the mesh at the step's solution has a cell with det J <= 0 at a corner or mid-edge node"};
+  }
+  if (c.verdict == Verdict::Accept && !held_dofs_.empty()) {
+    // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
+    Eigen::VectorXd F(x.size());
+    disc_->hinged().set_dirichlet(&free_bc_);
+    disc_->hinged().assemble(x, F, nullptr);
+    disc_->hinged().set_dirichlet(&bc_);
+    if (seats_.release_pulled(F, [this](int k) { return dof(k); }, held_reaction_)) return {Verdict::Redo, ""};
+  }
+  return c;
+}
+
+bool RigidBodiesProblem::accept(Eigen::VectorXd& x) {
+  const int K = bodies_.size();
+  std::vector<char> on_stop(K, 0);
+  std::vector<physics::BodyState> next(K);
+  stops_ = 0;
+  if (partitioned()) {
+    next[0] = bodies_.integrator(0).state_from_acceleration(coupled_.qddot);
+    stop_moment_ = coupled_.stop_force, on_stop[0] = coupled_.on_lower || coupled_.on_upper;
+    stops_ = on_stop[0];
+    x[dof(0)] = next[0].q;  // the explicit mode accepts F/I after its solve: the angle follows it
+  } else {
+    for (std::size_t i = 0; i < stop_body_.size(); ++i)
+      if (c_.lambda[int(i)] > 0) on_stop[stop_body_[i]] = 1, ++stops_;
+    for (int k = 0; k < K; ++k) next[k] = bodies_.integrator(k).state(x[dof(k)]);
+    stop_moment_ = one_body() && c_.lambda.size() == 2 ? c_.lambda[0] - c_.lambda[1] : 0.0;
+  }
+  on_stop_ = stops_ > 0;
+  const bool impact = bodies_.accept(next, on_stop);
+  disc_->hinged().move_mesh(bodies_.coordinates());
+  if (one_body()) moment_ = disc_->hinged().fluid_moment(x);
+  stop_active_steps_ += on_stop_;
+  closed_ = one_body() && on_stop[0] && bodies_.now(0).q <= s_.lower[0] + 1e-9 * std::max(1.0, std::abs(s_.lower[0]));
+  accept_contacts(x);
+  min_quality_ = std::min(min_quality_, step_quality_);
+  positions_ready_ = false;
+  return impact;
+}
+
+void RigidBodiesProblem::accept_contacts(const Eigen::VectorXd& x) {
+  contacts_ = 0, force_ = 0, gap_ = INFINITY, seated_ = 0;
+  if (!parts_->contact) return;
+  auto& set = parts_->contact->set;
+  const int first_contact = c_.size() - set.candidates();
+  const auto states = set.accept_step(x, c_, ts_.dt);
+  for (const auto& s : states) contacts_ += s.force > 0, force_ += s.force, gap_ = std::min(gap_, s.gap);
+  // A leaflet pressed on a wall is held there from the next step on.
+  seats_.seat(states, c_, first_contact, [this](int k) { return dof(k); }, bodies_);
+  std::vector<char> on_wall(bodies_.size(), 0);
+  for (const auto& s : states)
+    if (s.force > 0 && s.wall >= 0) on_wall[s.surface] = 1;
+  for (int k = 0; k < bodies_.size(); ++k) {
+    if (held_reaction_[k] > 0) ++contacts_, force_ += held_reaction_[k];
+    seated_ += on_wall[k] || seats_.held(k);
+  }
+  min_gap_ = std::min(min_gap_, gap_);
+  contact_active_steps_ += contacts_ > 0;
+}
+
+void RigidBodiesProblem::save(CheckpointWriter& w) const {
+  auto& s = w.section("rigid_bodies", 1);
+  s.put(mesh_q_).put(bodies_.state()).put(seats_.state()).put(pressure_phase_);
+  s.put(stop_active_steps_).put(contact_active_steps_).put(remeshes_).put(min_quality_).put(min_gap_);
+  s.put(std::int64_t(next_profile_));
+  mesh::write_mesh(w.section("mesh", 1).stream(), disc_->motion().reference());
+}
+
+void RigidBodiesProblem::load(const CheckpointReader& r) {
+  auto s = r.section("rigid_bodies", 1);
+  mesh_q_ = s.vector();
+  const std::vector<double> bodies = s.reals(), seats = s.reals();
+  pressure_phase_ = s.flag();
+  stop_active_steps_ = int(s.integer()), contact_active_steps_ = int(s.integer()), remeshes_ = int(s.integer());
+  min_quality_ = s.real(), min_gap_ = s.real();
+  next_profile_ = std::size_t(s.integer());
+  s.finish();
+  try {
+    bodies_.set_state(bodies), seats_.set_state(seats);
+  } catch (const std::invalid_argument& e) {
+    s.corrupt(e.what());
+  }
+  if (mesh_q_.size() != bodies_.size()) s.corrupt("another number of bodies");
+  auto m = r.section("mesh", 1);
+  mesh::Mesh mesh;
+  try {
+    mesh = mesh::read_mesh(m.stream(), r.file().string() + ": checkpoint section 'mesh'");
+  } catch (const std::runtime_error& e) {
+    throw CheckpointError(e.what());
+  }
+  m.finish();
+  disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_, std::move(mesh));
+  build_mesh_parts();
+  disc_->hinged().place_mesh(bodies_.coordinates());
+  positions_ready_ = false;
+}
+
+}  // namespace valvefsi::solver

@@ -1,0 +1,68 @@
+#pragma once
+// The one step-size policy of every run (solver::TimeStepper applies it; nothing else
+// changes Δt):
+//
+//  - a step whose solve fails is cut: taken again from the same state with half the step,
+//    at most `max_cuts` times in a row, after which the run fails (solver::StepFailure);
+//  - after a cut the step grows back by doubling, up to the case's Δt, once `wait` steps
+//    have succeeded at its size (8). If the first step at a doubled size has to be cut again,
+//    the wait doubles (up to 256): a closing valve's leak jets can keep Newton's region of
+//    convergence below a step size for a whole closed phase, and trying that size every
+//    8 steps cost one failed 20-iteration solve per 9 steps there. A doubled step that
+//    succeeds resets the wait;
+//  - the last step ends on the end time: the proposal is clipped to it, unless it already
+//    ends there to round-off (1e-9 Δt), so a run continued from a shorter run's last
+//    checkpoint keeps the uninterrupted run's times. The clip does not change the proposal
+//    kept for the next step.
+
+#include <algorithm>
+#include <cmath>
+
+namespace valvefsi::solver {
+
+class StepControl {
+ public:
+  static constexpr int kWait = 8, kMaxWait = 256;
+
+  StepControl(double dt, int max_cuts) : dt_max_(dt), proposal_(dt), max_cuts_(max_cuts) {}
+
+  // The size of the step from t towards `end`.
+  double step_size(double t, double end) const {
+    return std::abs((end - t) - proposal_) > 1e-9 * proposal_ ? std::min(proposal_, end - t) : proposal_;
+  }
+  // After the attempt with step dt failed: the smaller step to try, or false when the step
+  // has been cut max_cuts times already.
+  bool cut(int cuts_so_far, double& dt) const {
+    if (cuts_so_far >= max_cuts_) return false;
+    dt /= 2;
+    return true;
+  }
+  // After a step of size dt was accepted (`was_cut`: it needed a cut).
+  void accepted(double dt, bool was_cut) {
+    if (was_cut) proposal_ = dt;
+    since_cut_ = was_cut ? 0 : since_cut_ + 1;
+    if (regrown_) wait_ = was_cut ? std::min(2 * wait_, kMaxWait) : kWait;
+    regrown_ = false;
+    if (since_cut_ >= wait_ && proposal_ < dt_max_) proposal_ = std::min(dt_max_, 2 * proposal_), regrown_ = true;
+  }
+
+  int max_cuts() const { return max_cuts_; }
+  double proposal() const { return proposal_; }
+  // The state a checkpoint keeps.
+  struct State {
+    double proposal;
+    int since_cut, wait;
+    bool regrown;
+  };
+  State state() const { return {proposal_, since_cut_, wait_, regrown_}; }
+  void set_state(const State& s) { proposal_ = s.proposal, since_cut_ = s.since_cut, wait_ = s.wait, regrown_ = s.regrown; }
+
+ private:
+  double dt_max_, proposal_;
+  int max_cuts_;
+  int since_cut_ = 1000;  // steps accepted since the last cut
+  int wait_ = kWait;      // successes needed before the step doubles
+  bool regrown_ = false;  // the step just taken was the first at a doubled size
+};
+
+}  // namespace valvefsi::solver

@@ -1,0 +1,236 @@
+#include "solver/time_stepper.hpp"
+
+#include "fem/solve_failure.hpp"
+#include "solver/failures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace valvefsi::solver {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+// Version 1 of the stepper's sections.
+constexpr int kTimeVersion = 1, kLevelsVersion = 1, kCountersVersion = 1;
+}  // namespace
+
+TimeStepper::TimeStepper(TransientProblem& problem, StepperSettings settings)
+    : problem_(problem), s_(std::move(settings)), newton_(s_.newton), control_(s_.dt, s_.max_step_cuts) {
+  ts_.order = s_.order;
+  ts_.dt = s_.dt;
+}
+
+RunStatistics TimeStepper::statistics() const {
+  RunStatistics r = stats_;
+  r.end_time = ts_.time;
+  r.lu = newton_.lu_statistics();
+  r.factorizations = factorizations_prior_ + r.lu.factorizations;
+  r.wall_seconds = wall_prior_ + seconds_since(start_);
+  return r;
+}
+
+RunStart TimeStepper::run_start(bool restart) const {
+  RunStart r;
+  r.restart = restart, r.step = ts_.step, r.time = ts_.time, r.end = s_.end, r.steady = s_.steady;
+  r.columns = problem_.columns();
+  r.history_columns = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm"};
+  for (const auto& c : r.columns)
+    if (c.written) r.history_columns.push_back(c.name);
+  r.tables = problem_.tables();
+  r.remeshes = problem_.can_remesh();
+  r.remesh_columns = problem_.remesh_columns();
+  return r;
+}
+
+void TimeStepper::fail(const std::string& reason) const {
+  char msg[160];
+  std::snprintf(msg, sizeof msg, "step %d at t = %f s: Newton failed after %d step cuts (dt = %f s): ", ts_.step + 1,
+                ts_.time, control_.max_cuts(), ts_.dt);
+  throw StepFailure(msg + reason);
+}
+
+void TimeStepper::run(bool restart) {
+  if (s_.steady) return run_steady();
+  begin(restart);
+  const double eps = 1e-12 * s_.end;
+  while (ts_.time < s_.end - eps) take_step();
+}
+
+void TimeStepper::run_steady() {
+  for (auto* o : observers_) o->started(run_start(false));
+  ts_ = TimeState{};
+  ts_.order = s_.order, ts_.steady = true;
+  levels_.now = levels_.before = problem_.initial_state();
+  problem_.start_step(ts_, levels_);
+  Eigen::VectorXd x = levels_.now;
+  problem_.constrain(x);
+  fem::NewtonReport rep;
+  const StepCheck check = attempt(x, rep);
+  if (check.verdict != Verdict::Accept) throw StepFailure("steady solve: Newton failed: " + check.reason);
+  problem_.accept(x);
+  const std::vector<double> values = problem_.observe(x);
+  ts_.step = 1;
+  stats_.steps = 1;
+  const StepRecord r{1, 0.0, 0.0, rep, values, x, problem_, false, true, true, problem_.progress_note(values)};
+  for (auto* o : observers_) o->observed(r);
+  flush_tables();
+}
+
+void TimeStepper::begin(bool restart) {
+  std::optional<CheckpointReader> checkpoint;
+  if (restart) {
+    checkpoint.emplace(s_.checkpoint);
+    restore(*checkpoint);
+  } else {
+    levels_.now = levels_.before = problem_.initial_state();
+  }
+  const RunStart start = run_start(restart);
+  for (auto* o : observers_) o->started(start);
+  if (checkpoint)
+    for (auto* o : observers_) o->load(*checkpoint);
+  if (!restart) {
+    fem::NewtonReport none;
+    none.converged = true, none.residual_norms = {0.0};
+    const std::vector<double> no_values;
+    const StepRecord r{0, 0.0, 0.0, none, no_values, levels_.now, problem_, false, false, false, ""};
+    for (auto* o : observers_) o->observed(r);
+  }
+  flush_tables();
+}
+
+bool TimeStepper::remesh_if_needed() {
+  if (!problem_.can_remesh() || !problem_.needs_remesh(ts_, levels_)) return false;
+  const RemeshReport report = problem_.remesh(levels_);
+  newton_.invalidate_factorization();  // a new mesh, a new pattern
+  ++stats_.remeshes;
+  for (auto* o : observers_) o->remeshed(ts_.step + 1, ts_.time, report);
+  return true;
+}
+
+StepCheck TimeStepper::attempt(Eigen::VectorXd& x, fem::NewtonReport& rep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& lu = newton_.lu_statistics();
+  const double lu0 = lu.factor_seconds + lu.solve_seconds;
+  try {
+    rep = problem_.solve(newton_, x);
+  } catch (const fem::SolveFailure& e) {  // an inverted cell at an iterate, a failed factorization
+    rep = fem::NewtonReport{};
+    rep.converged = false, rep.reason = e.what(), rep.residual_norms = {NAN};
+    newton_.invalidate_factorization();
+  }
+  stats_.assembly_seconds += seconds_since(t0) - (lu.factor_seconds + lu.solve_seconds - lu0);
+  stats_.newton_iterations += rep.iterations, stats_.newton_backtracks += rep.backtracks;
+  stats_.newton_fresh_retries += rep.fresh_retries, stats_.newton_solves += rep.solves;
+  const StepCheck check = problem_.check(x, rep);
+  flush_tables();  // rows of every attempt, a failed one's too (a partitioned step's subiterations)
+  return check;
+}
+
+void TimeStepper::flush_tables() {
+  const auto rows = problem_.take_table_rows();
+  if (!rows.empty())
+    for (auto* o : observers_) o->table_rows(rows);
+}
+
+void TimeStepper::take_step() {
+  ts_.dt = control_.step_size(ts_.time, s_.end);
+  const bool remeshed = remesh_if_needed();
+  Eigen::VectorXd x;
+  fem::NewtonReport rep;
+  for (int cuts = 0;;) {
+    if (problem_.start_step(ts_, levels_)) newton_.invalidate_factorization();
+    if (ts_.dt != factorized_dt_) newton_.invalidate_factorization(), factorized_dt_ = ts_.dt;
+    x = levels_.now;
+    if (s_.predictor == Predictor::Linear && ts_.dt_previous > 0)
+      x += (ts_.dt / ts_.dt_previous) * (levels_.now - levels_.before);
+    problem_.constrain(x);
+    const StepCheck check = attempt(x, rep);
+    if (check.verdict == Verdict::Accept) {
+      accept(x, rep, remeshed, cuts > 0);
+      return;
+    }
+    if (check.verdict == Verdict::Redo) {
+      newton_.invalidate_factorization();
+      continue;
+    }
+    if (!control_.cut(cuts, ts_.dt)) fail(check.reason);
+    ++cuts, ++stats_.step_cuts;
+    newton_.invalidate_factorization();
+    for (auto* o : observers_) o->cut(ts_.step + 1, ts_.time, check.reason, ts_.dt);
+  }
+}
+
+
+void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool remeshed, bool was_cut) {
+  const bool restart_history = problem_.accept(x);
+  // Observed before the levels roll: a force from the unreduced residual needs the step's
+  // own time levels x^n, x^{n-1}.
+  const std::vector<double> values = problem_.observe(x);
+  const double dt = ts_.dt;
+  levels_.before = std::move(levels_.now);
+  levels_.now = x;
+  ts_.time += dt;
+  ts_.dt_previous = restart_history ? 0.0 : dt;
+  ++ts_.step;
+  stats_.steps = ts_.step;
+  stats_.worst_newton_iterations = std::max(stats_.worst_newton_iterations, rep.iterations);
+  control_.accepted(dt, was_cut);
+  const bool last = ts_.time >= s_.end - 1e-12 * s_.end;
+  const StepRecord r{ts_.step, ts_.time, dt, rep, values, x, problem_, remeshed, last, false,
+                     problem_.progress_note(values)};
+  for (auto* o : observers_) o->observed(r);
+  flush_tables();
+  if (s_.checkpoint_every > 0 && (ts_.step % s_.checkpoint_every == 0 || last)) write_checkpoint();
+}
+
+void TimeStepper::write_checkpoint() const {
+  CheckpointWriter w;
+  w.section("time", kTimeVersion).put(ts_.step).put(ts_.time).put(ts_.dt_previous);
+  const StepControl::State c = control_.state();
+  w.section("step_control", kTimeVersion).put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown);
+  w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before);
+  const RunStatistics st = statistics();
+  w.section("counters", kCountersVersion)
+      .put(st.step_cuts)
+      .put(st.remeshes)
+      .put(st.worst_newton_iterations)
+      .put(std::int64_t(st.newton_iterations))
+      .put(std::int64_t(st.newton_backtracks))
+      .put(std::int64_t(st.newton_fresh_retries))
+      .put(std::int64_t(st.newton_solves))
+      .put(std::int64_t(st.factorizations))
+      .put(st.wall_seconds)
+      .put(st.assembly_seconds);
+  problem_.save(w);
+  for (const auto* o : observers_) o->save(w);
+  w.write(s_.checkpoint);
+}
+
+void TimeStepper::restore(const CheckpointReader& r) {
+  auto t = r.section("time", kTimeVersion);
+  ts_.step = int(t.integer()), ts_.time = t.real(), ts_.dt_previous = t.real();
+  t.finish();
+  auto c = r.section("step_control", kTimeVersion);
+  StepControl::State cs;
+  cs.proposal = c.real(), cs.since_cut = int(c.integer()), cs.wait = int(c.integer()), cs.regrown = c.flag();
+  c.finish();
+  control_.set_state(cs);
+  auto l = r.section("levels", kLevelsVersion);
+  levels_.now = l.vector(), levels_.before = l.vector();
+  l.finish();
+  auto n = r.section("counters", kCountersVersion);
+  stats_.step_cuts = int(n.integer()), stats_.remeshes = int(n.integer()), stats_.worst_newton_iterations = int(n.integer());
+  stats_.newton_iterations = n.integer(), stats_.newton_backtracks = n.integer();
+  stats_.newton_fresh_retries = n.integer(), stats_.newton_solves = n.integer();
+  factorizations_prior_ = n.integer(), wall_prior_ = n.real(), stats_.assembly_seconds = n.real();
+  n.finish();
+  stats_.steps = ts_.step;
+  problem_.load(r);
+  if (levels_.now.size() != problem_.matrix().size() || levels_.before.size() != levels_.now.size())
+    throw CheckpointError(r.file().string() + ": checkpoint was written for another mesh or case");
+}
+
+}  // namespace valvefsi::solver

@@ -1,0 +1,95 @@
+#pragma once
+// The one time loop of every run (flow, rigid bodies, flexible leaflet). It owns time and
+// the step size (solver::TimeState, solver::StepControl), the two solution levels, the
+// Newton solver and its initial guess, the held factorization's lifetime, checkpoints and
+// restart, and calls its observers for all output. The problem (solver::TransientProblem)
+// owns the physics.
+//
+// Policy, in one place:
+//  - step size: solver/step_control.hpp (cut on failure, regrow after successes, clip to the
+//    end time);
+//  - initial guess: the last level (Predictor::Previous), or the linear extrapolation of the
+//    last two (Predictor::Linear), which starts Newton O(Δt²) from the solution instead of
+//    O(Δt); then the problem's prescribed values;
+//  - the held factorization (modified Newton) is dropped when Δt changes (a cut, a regrowth,
+//    the clip to the end), at a remesh (a new pattern), and when the problem reports that its
+//    operator changed; a change of BDF order at the same Δt (the first BDF2 step, a restarted
+//    history after an impact) keeps it, since Newton's contraction test refactorizes when
+//    the held matrix stops contracting;
+//  - a checkpoint every `checkpoint_every` steps and after the last, with every part's
+//    sections; a restart reads them back and continues as the uninterrupted run would.
+
+#include "fem/newton.hpp"
+#include "solver/observer.hpp"
+#include "solver/step_control.hpp"
+#include "solver/transient_problem.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <vector>
+
+namespace valvefsi::solver {
+
+enum class Predictor { Previous, Linear };
+
+struct StepperSettings {
+  bool steady = false;  // one nonlinear solve, no time
+  fem::BdfOrder order = fem::BdfOrder::Two;
+  double dt = 0, end = 0;  // s
+  int max_step_cuts = 4;
+  fem::NewtonSettings newton;
+  Predictor predictor = Predictor::Previous;
+  int checkpoint_every = 0;            // steps; 0: none
+  std::filesystem::path checkpoint;    // the file (needed for checkpoints and restarts)
+};
+
+// The counters of a run (those of the steps before a restart included).
+struct RunStatistics {
+  int steps = 0, step_cuts = 0, remeshes = 0, worst_newton_iterations = 0;
+  long newton_iterations = 0, newton_backtracks = 0, newton_fresh_retries = 0, newton_solves = 0;
+  long factorizations = 0;
+  double end_time = 0, wall_seconds = 0, assembly_seconds = 0;
+  fem::LuStatistics lu;  // of this process's factorizations
+};
+
+class TimeStepper {
+ public:
+  TimeStepper(TransientProblem& problem, StepperSettings settings);
+  // Not owned; called in the order added.
+  void add_observer(StepObserver& o) { observers_.push_back(&o); }
+  // Runs to the end time (or the one steady solve). Throws StepFailure when a step fails
+  // after all its cuts, CheckpointError when a restart cannot read its checkpoint.
+  void run(bool restart);
+  // So far (also after run threw).
+  RunStatistics statistics() const;
+
+ private:
+  void run_steady();
+  void begin(bool restart);
+  // The stepper's and the problem's sections (the observers read theirs once started).
+  void restore(const CheckpointReader& r);
+  void take_step();
+  bool remesh_if_needed();
+  // One attempt at the step ts_ from the levels: start, guess, solve, check.
+  StepCheck attempt(Eigen::VectorXd& x, fem::NewtonReport& rep);
+  void accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool remeshed, bool was_cut);
+  void write_checkpoint() const;
+  void flush_tables();
+  RunStart run_start(bool restart) const;
+  [[noreturn]] void fail(const std::string& reason) const;
+
+  TransientProblem& problem_;
+  StepperSettings s_;
+  std::vector<StepObserver*> observers_;
+  fem::NewtonSolver newton_;
+  StepControl control_;
+  TimeState ts_;
+  SolutionLevels levels_;
+  RunStatistics stats_;  // counters, from the checkpoint a restart read on
+  long factorizations_prior_ = 0;
+  double wall_prior_ = 0;
+  double factorized_dt_ = -1;  // Δt of the operator the held factorization is of
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace valvefsi::solver
