@@ -87,8 +87,10 @@ using AssembleFn = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd&
 class NewtonSolver {
  public:
   explicit NewtonSolver(NewtonSettings settings) : settings_(settings) {}
-  // Iterates from x (updated in place). Never throws for non-convergence: the report says
-  // so and the caller (a time stepper) decides whether to cut the step or give up.
+  // Iterates from x (updated in place). Never throws for non-convergence, nor for a
+  // fem::SolveFailure of the assembly or the factorization (an element inverted at an
+  // iterate): the report says so and the caller (a time stepper) decides whether to cut the
+  // step or give up.
   NewtonReport solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble,
                      InequalityConstraints* constraints = nullptr);
 

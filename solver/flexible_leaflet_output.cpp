@@ -69,8 +69,10 @@ void FlexibleLeafletProblem::shape_row(int step, double t, const Eigen::VectorXd
 
 std::vector<TableSpec> FlexibleLeafletProblem::tables() const {
   std::vector<std::string> shape = {"step", "time [s]"};
-  for (int i = 0; i <= disc_->beam().segments(); ++i)
-    shape.push_back("x" + std::to_string(i) + " [m]"), shape.push_back("y" + std::to_string(i) + " [m]");
+  for (int i = 0; i <= disc_->beam().segments(); ++i) {
+    const std::string k = std::to_string(i) + " [m]";
+    shape.push_back(std::string("x") + k), shape.push_back(std::string("y") + k);
+  }
   std::vector<TableSpec> t = {{"shape.csv", shape}};
   if (!s_.wss_profile_times.empty())
     t.push_back({"wss_profiles.csv", {"step", "time [s]", "face (-1 ventricular, 1 aortic)", "s [m]", "wss [Pa]"}});
