@@ -78,7 +78,6 @@ solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
     p.setup.backflow_groups = {{"outlet", beta}};
   set_inlet(cfg, p);
-  p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   p.contact->settings.min_gap = cfg.contact.min_gap, p.contact->settings.search_distance = cfg.contact.search_distance;
   p.contact->settings.restitution = cfg.contact.restitution;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;

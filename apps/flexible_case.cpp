@@ -47,7 +47,6 @@ solver::FlexibleLeafletSetup flexible_setup(const cases::CaseConfig& cfg, const 
   } else {
     p.inflow = [&inlet](double t) { return inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0]; };
   }
-  p.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   p.initial_angles = Eigen::VectorXd::Constant(N, joint.initial);
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);

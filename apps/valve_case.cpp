@@ -169,7 +169,6 @@ solver::RigidBodiesSetup valve_setup(const CaseConfig& cfg, const physics::Rigid
   s.inflow = [&inlet](const Eigen::Vector2d&, double t) {
     return Eigen::Vector2d(inflow_velocity(inlet, Eigen::Vector2d::Zero(), t)[0], 0.0);
   };
-  s.scheme = cfg.time.scheme == cases::TimeScheme::BDF2 ? fem::BdfOrder::Two : fem::BdfOrder::One;
   if (cfg.body.integrator == cases::BodyConfig::Integrator::Family) {
     s.body_family = physics::NewmarkFamily{cfg.body.alpha, cfg.body.beta, cfg.body.gamma};
     h.surface_velocity_from_mesh = true;  // the fluid sees (xⁿ⁺¹ − xⁿ)/Δt, as in the thesis

@@ -65,10 +65,10 @@ void BeamSegmentLeaflet::set_history(const BeamHistory& h) {
   xc_n_ = h.centre_n, xc_nn_ = h.centre_nn, xcd_n_ = h.velocity_n, xcd_nn_ = h.velocity_nn;
 }
 
-void BeamSegmentLeaflet::start_step(fem::BdfOrder order, double dt, double dt_previous) {
+void BeamSegmentLeaflet::start_step(double dt, const fem::BdfCoefficients& bdf) {
   dynamic_ = true;
   dt_ = dt;
-  bdf_ = fem::bdf_coefficients(order, dt, dt_previous);
+  bdf_ = bdf;
 }
 
 void BeamSegmentLeaflet::accept_step(const Eigen::VectorXd& x) {

@@ -81,10 +81,11 @@ class BeamSegmentLeaflet : public fem::ResidualModel {
   Eigen::Vector2d point(const Eigen::VectorXd& theta, int i, double s, double n) const;
   Eigen::Vector2d dpoint(const Eigen::VectorXd& theta, int i, double s, double n, int j) const;
 
-  // Static (no inertia) until start_step is called; then BDF of the given order with the
-  // state saved by accept_step (initially: at rest at `theta0`).
+  // Static (no inertia) until start_step is called; then BDF with the step's coefficients
+  // (solver::TimeState::bdf()) and the state saved by accept_step (initially: at rest at
+  // `theta0`).
   void set_state(const Eigen::VectorXd& theta0);
-  void start_step(fem::BdfOrder order, double dt, double dt_previous);
+  void start_step(double dt, const fem::BdfCoefficients& bdf);
   // Rolls the history: the step's angles become level n.
   void accept_step(const Eigen::VectorXd& x);
   BeamHistory history() const { return {th_n_, th_nn_, thd_n_, thd_nn_, xc_n_, xc_nn_, xcd_n_, xcd_nn_}; }

@@ -8,12 +8,12 @@ BodyTimeIntegrator BodyTimeIntegrator::newmark(NewmarkFamily f, bool allow_expli
   if (f.alpha == 0 && !allow_explicit)
     throw std::invalid_argument("body integrator: alpha = 0 (explicit) has no implicit form; "
                                 "use a partitioned coupling mode for it");
-  return BodyTimeIntegrator(Scheme::Newmark, fem::BdfOrder::One, f);
+  return BodyTimeIntegrator(Scheme::Newmark, f);
 }
 
-void BodyTimeIntegrator::start_step(double dt, double dt_previous, const BodyState& now, const BodyState& before) {
+void BodyTimeIntegrator::start_step(double dt, const fem::BdfCoefficients& c, const BodyState& now,
+                                    const BodyState& before) {
   if (scheme_ == Scheme::Bdf) {
-    const auto c = fem::bdf_coefficients(order_, dt, dt_previous);
     // q̇ = (a0 q + a1 q^n + a2 q^{n-1}) / Δt
     v1_ = c.a[0] / dt;
     v0_ = (c.a[1] * now.q + c.a[2] * before.q) / dt;

@@ -33,16 +33,17 @@ class BodyTimeIntegrator {
  public:
   enum class Scheme { Bdf, Newmark };
 
-  // BDF of the given order; the first step of BDF2 (no q^{n-1}) is BDF1.
-  static BodyTimeIntegrator bdf(fem::BdfOrder order) { return BodyTimeIntegrator(Scheme::Bdf, order, {}); }
+  // BDF, with the step's coefficients (solver::TimeState::bdf(): BDF1, or BDF2 from the second
+  // step on), the same formula as the fluid's.
+  static BodyTimeIntegrator bdf() { return BodyTimeIntegrator(Scheme::Bdf, {}); }
   // Throws std::invalid_argument for α = 0 (the explicit family has no q̈(q) formula:
   // it is a partitioned scheme, not an implicit one) unless `allow_explicit`: a partitioned
   // coupling drives the body by q̈ (the *_from_acceleration formulas), which exist for α = 0.
   static BodyTimeIntegrator newmark(NewmarkFamily f, bool allow_explicit = false);
 
-  // Prepares a step of size dt from the levels n (now) and n−1 (before; ignored by BDF1
-  // and by the Newmark family); dt_previous ≤ 0 means there is no level n−1.
-  void start_step(double dt, double dt_previous, const BodyState& now, const BodyState& before);
+  // Prepares a step of size dt from the levels n (now) and n−1 (before; ignored by BDF1 and
+  // by the Newmark family), with the step's BDF coefficients (ignored by the Newmark family).
+  void start_step(double dt, const fem::BdfCoefficients& bdf, const BodyState& now, const BodyState& before);
 
   double velocity(double q) const { return v0_ + v1_ * q; }      // q̇^{n+1}
   double acceleration(double q) const { return a0_ + a1_ * q; }  // q̈^{n+1}
@@ -62,9 +63,8 @@ class BodyTimeIntegrator {
   BodyState state(double q) const { return {q, velocity(q), acceleration(q)}; }
 
  private:
-  BodyTimeIntegrator(Scheme s, fem::BdfOrder o, NewmarkFamily f) : scheme_(s), order_(o), family_(f) {}
+  BodyTimeIntegrator(Scheme s, NewmarkFamily f) : scheme_(s), family_(f) {}
   Scheme scheme_;
-  fem::BdfOrder order_;
   NewmarkFamily family_;
   double v0_ = 0, v1_ = 0, a0_ = 0, a1_ = 0;  // q̇ = v0 + v1 q, q̈ = a0 + a1 q
   double q0_ = 0, qa_ = 0, w0_ = 0, wa_ = 0;  // q = q0 + qa q̈, q̇ = w0 + wa q̈

@@ -35,8 +35,8 @@ Eigen::VectorXd RigidBodySet::predicted(double dt) const {
   return q;
 }
 
-void RigidBodySet::start_step(double dt, double dt_previous) {
-  for (int k = 0; k < size(); ++k) integrators_[k].start_step(dt, dt_previous, now_[k], before_[k]);
+void RigidBodySet::start_step(double dt, const fem::BdfCoefficients& bdf) {
+  for (int k = 0; k < size(); ++k) integrators_[k].start_step(dt, bdf, now_[k], before_[k]);
 }
 
 void RigidBodySet::add_stops(const std::function<int(int)>& dof, fem::InequalityConstraints& c,

@@ -36,8 +36,9 @@ class RigidBodySet {
   // q^n + Δt q̇^n, kept within the stops: where a step of dt would take the bodies.
   Eigen::VectorXd predicted(double dt) const;
 
-  // Starts every body's integrator for a step of dt from the levels n, n−1.
-  void start_step(double dt, double dt_previous);
+  // Starts every body's integrator for a step of dt from the levels n, n−1, with the step's
+  // BDF coefficients.
+  void start_step(double dt, const fem::BdfCoefficients& bdf);
   const BodyTimeIntegrator& integrator(int k) const { return integrators_[k]; }
 
   // Appends the stops, q_k − lower_k ≥ 0 and upper_k − q_k ≥ 0 for the finite limits, as rows

@@ -18,10 +18,10 @@ Eigen::Vector2d RigidHingeBody::load_point(double theta) const {
   return p_.hinge + Eigen::Vector2d(std::cos(a) * r.x() - std::sin(a) * r.y(), std::sin(a) * r.x() + std::cos(a) * r.y());
 }
 
-void RigidHingeBody::start_step(BodyTimeIntegrator integrator, double dt, double dt_previous) {
+void RigidHingeBody::start_step(BodyTimeIntegrator integrator, double dt, const fem::BdfCoefficients& bdf) {
   dynamic_ = true;
   integrator_ = integrator;
-  integrator_.start_step(dt, dt_previous, now_, before_);
+  integrator_.start_step(dt, bdf, now_, before_);
 }
 
 void RigidHingeBody::accept_step(const Eigen::VectorXd& x) {

@@ -37,7 +37,7 @@ class RigidHingeBody : public fem::ResidualModel {
   Eigen::Vector2d load_point(double theta) const;
 
   // Dynamic from here on: a step of dt with the body's state at level n (and n−1).
-  void start_step(BodyTimeIntegrator integrator, double dt, double dt_previous);
+  void start_step(BodyTimeIntegrator integrator, double dt, const fem::BdfCoefficients& bdf);
   void set_state(double theta) { now_ = before_ = {theta, 0, 0}; }
   void accept_step(const Eigen::VectorXd& x);
   const BodyState& state() const { return now_; }
@@ -50,7 +50,7 @@ class RigidHingeBody : public fem::ResidualModel {
   int offset_;
   RigidHingeLoad load_;
   bool dynamic_ = false;
-  BodyTimeIntegrator integrator_ = BodyTimeIntegrator::bdf(fem::BdfOrder::One);
+  BodyTimeIntegrator integrator_ = BodyTimeIntegrator::bdf();
   BodyState now_, before_;
 };
 

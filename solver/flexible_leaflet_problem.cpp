@@ -68,7 +68,7 @@ bool FlexibleLeafletProblem::start_step(const TimeState& ts, const SolutionLevel
     x_now_ = disc_->positions_at(th_n, th_n), x_before_ = disc_->positions_at(angles(levels.before), th_n);
     positions_ready_ = true;
   }
-  disc_->beam().start_step(s_.scheme, ts.dt, ts.dt_previous);
+  disc_->beam().start_step(ts.dt, ts.bdf());
   physics::TimeLevels tl;
   tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
   tl.previous = &levels.now, tl.before_previous = &levels.before;

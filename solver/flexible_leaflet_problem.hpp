@@ -28,7 +28,6 @@ struct FlexibleLeafletSetup {
   std::string inlet_group = "inlet";
   // Plug inflow along +x [m/s] at time t; empty for a pressure inlet (setup.pressure_groups).
   std::function<double(double t)> inflow;
-  fem::BdfOrder scheme = fem::BdfOrder::Two;  // the beam's BDF (the run's scheme)
   Eigen::VectorXd initial_angles;             // the leaflet at rest at t = 0
   double remesh_quality = 0.3;
   std::vector<Eigen::Vector2d> pressure_points;

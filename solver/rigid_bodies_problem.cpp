@@ -19,7 +19,7 @@ std::vector<physics::BodyTimeIntegrator> integrators(const RigidBodiesSetup& s) 
   if (s.body_family && K != 1) throw std::invalid_argument("RigidBodiesProblem: the (α, β, γ) integrator for one body only");
   return std::vector<physics::BodyTimeIntegrator>(
       K, s.body_family ? physics::BodyTimeIntegrator::newmark(*s.body_family, partitioned)
-                       : physics::BodyTimeIntegrator::bdf(s.scheme));
+                       : physics::BodyTimeIntegrator::bdf());
 }
 
 }  // namespace
@@ -91,7 +91,7 @@ bool RigidBodiesProblem::start_step(const TimeState& ts, const SolutionLevels& l
     x_now_ = disc_->positions_at(q_now, q_now), x_before_ = disc_->positions_at(q_before, q_now);
     positions_ready_ = true;
   }
-  bodies_.start_step(ts.dt, ts.dt_previous);
+  bodies_.start_step(ts.dt, ts.bdf());
   physics::TimeLevels tl;
   tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
   tl.previous = &levels.now, tl.before_previous = &levels.before;

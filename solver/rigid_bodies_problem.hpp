@@ -40,7 +40,6 @@ struct RigidBodiesSetup {
   std::function<Eigen::Vector2d(const Eigen::Vector2d& x, double t)> inflow;
   // With an inflow and a pressure group on the inlet: a pressure boundary while this holds.
   std::function<bool(double t)> inlet_pressure_phase;
-  fem::BdfOrder scheme = fem::BdfOrder::Two;       // the bodies' BDF (the run's scheme)
   std::optional<physics::NewmarkFamily> body_family;  // the thesis's (α, β, γ) integrator instead
   physics::PartitionedCouplingSettings coupling{physics::CouplingMode::Monolithic};  // one body only
   Eigen::VectorXd initial, lower, upper;  // per body: q at t = 0 (at rest) and the stops (±inf: none)

@@ -119,7 +119,7 @@ TEST(BeamSegmentLeaflet, Bdf2FreeVibrationHasTheFirstPeriod) {
   double t = 0, prev = beam.joints(x).back()[0], dt_prev = 0;
   std::vector<double> crossings;
   for (int n = 0; n < 500; ++n) {
-    beam.start_step(fem::BdfOrder::Two, dt, dt_prev);
+    beam.start_step(dt, fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt_prev));
     const auto s = solve(beam, layout, x);
     ASSERT_TRUE(s.report.converged);
     x = s.x;
@@ -150,9 +150,9 @@ TEST(BeamSegmentLeaflet, JacobianMatchesCentralDifferences) {
   x1 = x0 + Eigen::VectorXd::LinSpaced(N, 0.01, 0.03);
   x = x1 + Eigen::VectorXd::LinSpaced(N, -0.02, 0.02);
   beam.set_state(x0);
-  beam.start_step(fem::BdfOrder::One, 1e-3, 0);
+  beam.start_step(1e-3, fem::bdf_coefficients(fem::BdfOrder::One, 1e-3, 0));
   beam.accept_step(x1);
-  beam.start_step(fem::BdfOrder::Two, 1e-3, 1e-3);
+  beam.start_step(1e-3, fem::bdf_coefficients(fem::BdfOrder::Two, 1e-3, 1e-3));
   std::vector<std::vector<int>> g;
   beam.add_couplings(g);
   auto J = fem::CscMatrix::from_couplings(N, g);

@@ -63,8 +63,8 @@ TEST(BileafletContact, LeafletsSeatOnTheHousingAtTheGeometricAngle) {
   double worst = 1e300;
   int first = -1;
   for (int n = 0; n < 500; ++n) {
-    up.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
-    lo.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
+    up.start_step(physics::BodyTimeIntegrator::bdf(), dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, dt));
+    lo.start_step(physics::BodyTimeIntegrator::bdf(), dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, dt));
     contact.select_candidates(x, dt);
     c = fem::InequalityConstraints();
     contact.attach(c);

@@ -76,9 +76,10 @@ TEST(BileafletFlow, TwoBodyJacobianMatchesCentralDifferences) {
   tl.steady = false, tl.dt = 1e-3;
   tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, 1e-3, 1e-3);
   tl.previous = &xn, tl.before_previous = &xnn;
-  auto ia = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two), ib = ia;
-  ia.start_step(1e-3, 1e-3, {xn[a], 2.0, 10.0}, {xnn[a], 1.5, 8.0});
-  ib.start_step(1e-3, 1e-3, {xn[b], -1.0, -4.0}, {xnn[b], -0.5, -3.0});
+  auto ia = physics::BodyTimeIntegrator::bdf(), ib = ia;
+  const auto bdf2 = fem::bdf_coefficients(fem::BdfOrder::Two, 1e-3, 1e-3);
+  ia.start_step(1e-3, bdf2, {xn[a], 2.0, 10.0}, {xnn[a], 1.5, 8.0});
+  ib.start_step(1e-3, bdf2, {xn[b], -1.0, -4.0}, {xnn[b], -0.5, -3.0});
   T.flow->start_step(tl, {&ia, &ib}, &Xn, &Xnn);
 
   fem::CscMatrix J = T.flow->make_matrix();

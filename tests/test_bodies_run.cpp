@@ -54,7 +54,6 @@ Bileaflet coarse_bileaflet() {
   for (auto& body : p.setup.bodies) body.inertia = I;
   p.setup.no_slip_groups = {"wall"};
   p.setup.backflow_groups = {{"outlet", 1.0}};
-  p.scheme = fem::BdfOrder::One;
   p.initial = Eigen::Vector2d(32 * kDeg, std::numbers::pi - 32 * kDeg);
   p.lower = Eigen::Vector2d(-INFINITY, std::numbers::pi - 85 * kDeg);
   p.upper = Eigen::Vector2d(85 * kDeg, INFINITY);

@@ -109,7 +109,7 @@ TEST(Contact, RigidLeafletDrivenOntoAWallStopsAndReleases) {
   double force_at_rest = 0;
   for (int n = 0; n < 400; ++n) {
     if (n == 250) body.set_load({0, -load.force, load.point, 0});  // reverse the force
-    body.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
+    body.start_step(physics::BodyTimeIntegrator::bdf(), dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, dt));
     contact.select_candidates(x);
     fem::InequalityConstraints c;
     contact.attach(c);
@@ -165,7 +165,7 @@ TEST(Contact, RestitutionReversesHalfTheApproachSpeed) {
   int impacts = 0;
   double last_force = 0;
   for (int n = 0; n < 700; ++n) {
-    body.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
+    body.start_step(physics::BodyTimeIntegrator::bdf(), dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, dt));
     contact.select_candidates(x, dt);
     fem::InequalityConstraints c;
     contact.attach(c);
@@ -363,8 +363,8 @@ TEST(Contact, TwoLeafletsMeetAndTheContactCarriesTheAppliedMoment) {
   double worst = INFINITY;  // the smallest gap of any step
   for (int n = 0; n < 400; ++n) {
     if (n == 300) A.set_load({-MA, {0, 0}, {0, 0}, 0});
-    A.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
-    B.start_step(physics::BodyTimeIntegrator::bdf(fem::BdfOrder::One), dt, dt);
+    A.start_step(physics::BodyTimeIntegrator::bdf(), dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, dt));
+    B.start_step(physics::BodyTimeIntegrator::bdf(), dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, dt));
     contact.select_candidates(x);
     fem::InequalityConstraints c;
     c.rows = {{{B.offset(), -1.0}}};  // the stop: stopB − θ_B ≥ 0

@@ -76,9 +76,9 @@ TEST(FlexibleLeafletFlow, CoupledJacobianMatchesCentralDifferences) {
   }
   const double dt = 1e-3;
   C.beam->set_state(C.beam->angles(xnn));
-  C.beam->start_step(fem::BdfOrder::One, dt, 0);
+  C.beam->start_step(dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, 0));
   C.beam->accept_step(xn);
-  C.beam->start_step(fem::BdfOrder::Two, dt, dt);
+  C.beam->start_step(dt, fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt));
   const auto Xn = C.positions_at(C.beam->angles(xn)), Xnn = C.positions_at(C.beam->angles(xnn));
   physics::TimeLevels tl;
   tl.steady = false, tl.dt = dt, tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt);
@@ -129,7 +129,7 @@ TEST(FlexibleLeafletFlow, NewtonConvergesQuadraticallyAndTheLeafletBendsDownstre
   fem::NewtonSolver newton({1e-10, 1e-14, 12});
   const double dt = 1e-3;
   for (int k = 1; k <= 4; ++k) {
-    C.beam->start_step(fem::BdfOrder::One, dt, 0);
+    C.beam->start_step(dt, fem::bdf_coefficients(fem::BdfOrder::One, dt, 0));
     physics::TimeLevels tl;
     tl.steady = false, tl.dt = dt, tl.time = k * dt, tl.bdf = fem::bdf_coefficients(fem::BdfOrder::One, dt, 0);
     tl.previous = &xn, tl.before_previous = &xnn;

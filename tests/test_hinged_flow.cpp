@@ -76,8 +76,8 @@ TEST(HingedFlow, CoupledJacobianMatchesCentralDifferences) {
   tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, 0.01, 0.01);
   tl.previous = &xn;
   tl.before_previous = &xnn;
-  auto body = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two);
-  body.start_step(0.01, 0.01, {xn[th], 2.0, 10.0}, {xnn[th], 1.5, 8.0});
+  auto body = physics::BodyTimeIntegrator::bdf();
+  body.start_step(0.01, fem::bdf_coefficients(fem::BdfOrder::Two, 0.01, 0.01), {xn[th], 2.0, 10.0}, {xnn[th], 1.5, 8.0});
   P.hinged->start_step(tl, &body, &Xn, &Xnn);
 
   fem::CscMatrix J = P.hinged->make_matrix();
@@ -128,13 +128,13 @@ TEST(HingedFlow, NewtonConvergesQuadraticallyOnReleasedBodySteps) {
   xnn = xn;
   std::vector<Vector2d> Xn = P.positions_at(0.0), Xnn = Xn;
   physics::BodyState now, before;
-  auto body = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two);
+  auto body = physics::BodyTimeIntegrator::bdf();
   fem::CscMatrix J = P.hinged->make_matrix();
   fem::NewtonSolver newton({1e-10, 1e-14, 12});
   int worst = 0;
   for (int k = 1; k <= 6; ++k) {
     const double dtp = k == 1 ? 0.0 : dt;
-    body.start_step(dt, dtp, now, before);
+    body.start_step(dt, fem::bdf_coefficients(fem::BdfOrder::Two, dt, dtp), now, before);
     physics::TimeLevels tl;
     tl.steady = false;
     tl.dt = dt;
@@ -209,7 +209,7 @@ SwingResult prescribed_swing(int steps) {
   std::vector<Vector2d> Xn = mesh.nodes, Xnn = Xn;
   physics::BodyState now{g.theta, theta_dot(0), 0}, before = now;
   // θ at t = −Δt for the first BDF2 step: start exact, as the fluid does from rest.
-  auto body = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two);
+  auto body = physics::BodyTimeIntegrator::bdf();
   fem::CscMatrix J = hinged.make_matrix();
   fem::NewtonSolver newton({1e-10, 1e-14, 12});
   SwingResult r;
@@ -218,7 +218,7 @@ SwingResult prescribed_swing(int steps) {
   Xnn = mesh.nodes;
   for (int k = 1; k <= steps; ++k) {
     const double t = k * dt;
-    body.start_step(dt, dt, now, before);
+    body.start_step(dt, fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt), now, before);
     physics::TimeLevels tl;
     tl.steady = false, tl.dt = dt, tl.time = t;
     tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt);
@@ -341,7 +341,7 @@ TEST(HingedFlow, FullSwingWithRemeshingKeepsTheKinematicsExact) {
   Eigen::VectorXd xn = Eigen::VectorXd::Zero(disc->size()), xnn = xn, x;
   xn[disc->hinged().angle_dof()] = theta(0), xnn[disc->hinged().angle_dof()] = theta(-dt);
   physics::BodyState now{theta(0), 0, 0}, before{theta(-dt), theta_dot(-dt), 0};
-  auto body = physics::BodyTimeIntegrator::bdf(fem::BdfOrder::Two);
+  auto body = physics::BodyTimeIntegrator::bdf();
   fem::NewtonSolver newton({1e-10, 1e-14, 12});
   int remeshes = 0, worst_its = 0;
   double position_error = 0, slaving_error = 0, velocity_error = 0, min_quality = 1;
@@ -362,7 +362,7 @@ TEST(HingedFlow, FullSwingWithRemeshingKeepsTheKinematicsExact) {
     min_quality = std::min(min_quality, disc->quality_at(theta(t)));
     const int th = disc->hinged().angle_dof();
     const auto Xn = disc->positions_at(now.q, now.q), Xnn = disc->positions_at(before.q, now.q);
-    body.start_step(dt, dt, now, before);
+    body.start_step(dt, fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt), now, before);
     physics::TimeLevels tl;
     tl.steady = false, tl.dt = dt, tl.time = t;
     tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, dt, dt);
