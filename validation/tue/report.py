@@ -127,9 +127,16 @@ lines = [
     f"t_max − experiment: {s['t_theta_max'] - EXPERIMENT[0]:+.3f} s; t_max − thesis: {s['t_theta_max'] - THESIS[0]:+.3f} s.",
     "",
     f"Run: {s['steps']} steps, {s['remeshes']} remeshes (lowest accepted mesh quality {s['min_mesh_quality']:.3f}), "
-    f"{s['dofs']} unknowns on the last mesh, {s['newton_iterations']} Newton iterations, {s['factorizations']} "
-    f"factorizations, {s['stop_active_steps']} steps on a stop, {s['wall_seconds']:.0f} s wall.",
+    f"{s['dofs']} unknowns on the last mesh, {s['newton_iterations']} Newton iterations "
+    f"({s['newton_iterations'] / s['steps']:.2f} per step, at most {s['worst_newton_iterations']}), {s['factorizations']} "
+    f"factorizations ({s['factorizations'] / s['steps']:.3f} per step), {s['step_cuts']} step cuts, "
+    f"{s['stop_active_steps']} steps on a stop, {s['impacts']} impacts on a stop, {s['wall_seconds']:.0f} s wall.",
 ]
+# Remeshes per cycle, from the run's remeshes.csv (step, time, ...).
+if (primary / "remeshes.csv").exists():
+    rt = [float(r["time [s]"]) for r in csv.DictReader(open(primary / "remeshes.csv"))]
+    per = [sum(1 for x in rt if k * T + 1e-9 < x <= (k + 1) * T + 1e-9) for k in range(cycles)]
+    lines += ["", "Remeshes per cycle: " + ", ".join(str(n) for n in per) + "."]
 # Δp(inlet − outlet) over the third cycle: the thesis says it is zero at t' = 0.88 and 2.11 s
 # and spans about ±60 Pa in its plots (the closing impact excepted).
 t, dp = h["time_s"], h["pressure_difference_Pa"]
