@@ -6,6 +6,8 @@ add_library(valvefsi_fem
   umfpack_lu.cpp
   newton.cpp
   lcp_ipopt.cpp
+  slaved_rows.cpp
+  differenced_columns.cpp
 )
 target_include_directories(valvefsi_fem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen PRIVATE UMFPACK::UMFPACK PkgConfig::IPOPT valvefsi_warnings)

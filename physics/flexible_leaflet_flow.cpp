@@ -1,5 +1,7 @@
 #include "physics/flexible_leaflet_flow.hpp"
 
+#include "fem/differenced_columns.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <set>
@@ -82,68 +84,47 @@ void FlexibleLeafletFlow::move_mesh(const Eigen::VectorXd& theta) {
   ns_.set_mesh_velocity(&w_);
 }
 
-void FlexibleLeafletFlow::coupled_terms(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
-  const int o = beam_.offset();
+void FlexibleLeafletFlow::configure(const Eigen::VectorXd& x) {
   const Eigen::VectorXd theta = beam_.angles(x);
-  F.setZero(x.size());
-  if (J) J->set_zero();
-  ns_.add(x, F, J);  // unreduced: the body nodes' rows hold the reactions
-  for (const auto* t : extra_) t->add(x, F, J);
-  // Beam rows: Σ_k ∂x_k/∂θ_j · R_k (the fluid force's virtual work, with the sign of a residual).
-  for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
-    const auto& a = attach_[k];
-    const int rx = space_.velocity(body_nodes_[k], 0), ry = space_.velocity(body_nodes_[k], 1);
-    for (int j = 0; j <= a.segment; ++j) {
-      const Eigen::Vector2d d = beam_.dpoint(theta, a.segment, a.s, a.n, j);
-      F[o + j] += d[0] * F[rx] + d[1] * F[ry];
-      if (J) {
-        J->for_each_in_row(rx, [&](int c, double v) { J->add(o + j, c, d[0] * v); });
-        J->for_each_in_row(ry, [&](int c, double v) { J->add(o + j, c, d[1] * v); });
-      }
-    }
-  }
-  // Slaved surface velocity.
+  move_mesh(theta);
   const Eigen::VectorXd rates = beam_.angle_rates(theta);
+  slaved_.clear();
   for (std::size_t k = 0; k < body_nodes_.size(); ++k) {
     const auto& a = attach_[k];
     const int node = body_nodes_[k];
+    std::vector<std::pair<int, fem::SlavedRows::Weights>> masters;
+    for (int j = 0; j <= a.segment; ++j) masters.emplace_back(beam_.offset() + j, beam_.dpoint(theta, a.segment, a.s, a.n, j));
     Eigen::Vector2d ub = Eigen::Vector2d::Zero();
     if (p_.surface_velocity_from_mesh)
       ub = w_.segment<2>(2 * node);
     else
-      for (int j = 0; j <= a.segment; ++j) ub += rates[j] * beam_.dpoint(theta, a.segment, a.s, a.n, j);
-    for (int i = 0; i < 2; ++i) {
-      const int r = space_.velocity(node, i);
-      F[r] = x[r] - ub[i];
-      if (J) J->set_identity_row(r);
-    }
+      for (int j = 0; j <= a.segment; ++j) ub += rates[j] * masters[j].second;
+    slaved_.add({space_.velocity(node, 0), space_.velocity(node, 1)}, ub, std::move(masters));
   }
+}
+
+void FlexibleLeafletFlow::coupled_terms(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
+  F.setZero(x.size());
+  if (J) J->set_zero();
+  ns_.add(x, F, J);  // unreduced: the body nodes' rows hold the reactions
+  for (const auto* t : extra_) t->add(x, F, J);
+  slaved_.apply(x, F, J);
   if (bc_) bc_->apply(x, F, J);
 }
 
 void FlexibleLeafletFlow::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
-  const int o = beam_.offset(), N = beam_.segments();
-  std::vector<Eigen::VectorXd> columns;
+  const auto configured = [this](const Eigen::VectorXd& v, Eigen::VectorXd& R, fem::CscMatrix* Jv) {
+    configure(v);
+    coupled_terms(v, R, Jv);
+  };
   if (J) {
-    const double h = p_.angle_step;
-    for (int j = 0; j < N; ++j) {
-      Eigen::VectorXd xp = x, xm = x, Fp, Fm;
-      xp[o + j] += h, xm[o + j] -= h;
-      move_mesh(beam_.angles(xp));
-      coupled_terms(xp, Fp, nullptr);
-      move_mesh(beam_.angles(xm));
-      coupled_terms(xm, Fm, nullptr);
-      columns.push_back((Fp - Fm) / (2 * h));
-    }
+    std::vector<int> columns;
+    for (int j = 0; j < beam_.segments(); ++j) columns.push_back(beam_.offset() + j);
+    fem::assemble_with_differenced_columns(x, F, *J, columns, std::vector<double>(columns.size(), p_.angle_step),
+                                           configured);
+  } else {
+    configured(x, F, nullptr);
   }
-  move_mesh(beam_.angles(x));
-  coupled_terms(x, F, J);
-  if (J)
-    for (int j = 0; j < N; ++j) {
-      auto vals = J->column_values(o + j);
-      const auto rows = J->column_rows(o + j);
-      for (std::size_t e = 0; e < vals.size(); ++e) vals[e] = columns[j][rows[e]];
-    }
   beam_.add(x, F, J);  // springs, inertia, loads: exact
 }
 

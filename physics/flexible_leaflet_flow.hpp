@@ -11,20 +11,25 @@
 // BeamSegmentLeaflet::point). So the surface moves with the segments; the mesh follows by
 // the elastic extension of x(θ) − X.
 //
-// Equations:
-//  - fluid momentum and continuity at every free node, on the moved mesh;
-//  - leaflet surface: u_k = Σ_j ∂x_k/∂θ_j θ̇_j (the beam's BDF rates), or the mesh velocity
-//    with surface_velocity_from_mesh; these rows replace the fluid momentum rows there;
-//  - beam: r_j(θ) + Σ_k ∂x_k/∂θ_j · R_k = 0, r_j the beam's own residual (springs,
-//    inertia, loads) and −R_k the fluid's consistent (unreduced residual) force at node k:
-//    the full traction, pressure and viscous, as the virtual work along δθ_j.
+// The system is a sum of residual models and constraints, on the mesh configured to the
+// iterate's angles (configure(): the mesh moved and its velocity set, the state update):
+//  - the fluid: NavierStokes on the moved mesh, and the boundary terms (add_fluid_term);
+//  - the leaflet surface slaved to the beam (fem::SlavedRows): u_k = Σ_j ∂x_k/∂θ_j θ̇_j (the
+//    beam's BDF rates), or the mesh velocity with surface_velocity_from_mesh; the fluid's
+//    momentum residual R_k there is condensed into the beam's rows with the weights
+//    ∂x_k/∂θ_j, so beam row j reads r_j(θ) + Σ_k ∂x_k/∂θ_j · R_k = 0, −R_k the fluid's
+//    consistent force at node k (pressure and viscous) as the virtual work along δθ_j;
+//  - the other boundaries' conditions (set_dirichlet);
+//  - the beam's own residual r_j (BeamSegmentLeaflet: springs, inertia, loads).
 // Jacobian: exact in the (u, p) columns and in the beam's own terms; the θ columns of the
 // fluid-dependent terms (shape derivative through the mesh motion and mesh velocity, the
 // slaving, the fluid force's levers) by central differences of the residual, one column per
-// angle (2N assemblies and mesh-extension solves per Jacobian).
+// angle (fem::assemble_with_differenced_columns: 2N assemblies and mesh-extension solves per
+// Jacobian), the beam's terms added after, exactly.
 
 #include "fem/bdf.hpp"
 #include "fem/dirichlet.hpp"
+#include "fem/slaved_rows.hpp"
 #include "mesh/mesh_motion.hpp"
 #include "physics/beam_segment_leaflet.hpp"
 #include "physics/navier_stokes.hpp"
@@ -72,8 +77,12 @@ class FlexibleLeafletFlow {
     int segment;
     double s, n;
   };
-  // Residual without the beam's own terms (so its exact Jacobian is not differenced).
-  void coupled_terms(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
+  // The state update of an iterate: the mesh at x's angles with its velocity, and the
+  // surface rows slaved at that configuration.
+  void configure(const Eigen::VectorXd& x);
+  // Residual without the beam's own terms (so its exact Jacobian is not differenced), on the
+  // configured mesh.
+  void coupled_terms(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const;
 
   mesh::Mesh& mesh_;
   const TaylorHoodSpace& space_;
@@ -90,6 +99,7 @@ class FlexibleLeafletFlow {
   const std::vector<Eigen::Vector2d>* x_before_ = nullptr;
   Eigen::VectorXd w_;
   std::vector<const fem::ResidualModel*> extra_;
+  fem::SlavedRows slaved_;
 };
 
 }  // namespace valvefsi::physics

@@ -1,5 +1,7 @@
 #include "physics/hinged_flow.hpp"
 
+#include "fem/differenced_columns.hpp"
+
 #include <algorithm>
 #include <set>
 #include <stdexcept>
@@ -22,6 +24,11 @@ HingedFlow::HingedFlow(mesh::Mesh& mesh, const TaylorHoodSpace& space, NavierSto
   std::sort(all_body_nodes_.begin(), all_body_nodes_.end());
   if (std::adjacent_find(all_body_nodes_.begin(), all_body_nodes_.end()) != all_body_nodes_.end())
     throw std::invalid_argument("HingedFlow: two bodies share a surface node");
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    RigidHingeBodyParameters b;
+    b.hinge = p_[k].hinge, b.inertia = p_[k].inertia;
+    body_models_.push_back(std::make_unique<RigidHingeBody>(b, theta_ + int(k)));
+  }
 }
 
 fem::CscMatrix HingedFlow::make_matrix() const {
@@ -48,6 +55,7 @@ void HingedFlow::start_step(const TimeLevels& fluid, std::vector<const BodyTimeI
   if (int(bodies.size()) != this->bodies()) throw std::invalid_argument("HingedFlow::start_step: one integrator per body");
   fluid_ = fluid;
   body_ = std::move(bodies);
+  for (std::size_t k = 0; k < body_.size(); ++k) body_models_[k]->follow(body_[k]);
   x_now_ = x_now;
   x_before_ = x_before;
   ns_.set_time_levels(fluid_);
@@ -81,84 +89,54 @@ void HingedFlow::move_mesh(const Eigen::VectorXd& q) {
   ns_.set_mesh_velocity(&w_);
 }
 
-void HingedFlow::assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
+void HingedFlow::configure(const Eigen::VectorXd& x) {
+  move_mesh(coordinates(x));
+  // The surface velocity u_i = q̇ ∂x_i/∂q (or the mesh velocity w_i), its residual to the
+  // body's row with the weight ∂x_i/∂q.
+  slaved_.clear();
+  for (int k = 0; k < bodies(); ++k) {
+    const double q = x[theta_ + k];
+    const double qdot = prescribed_ ? thetadot_given_ : body_[k] ? body_[k]->velocity(q) : 0.0;
+    for (int node : body_nodes_[k]) {
+      const Eigen::Vector2d d = direction(k, node);
+      const Eigen::Vector2d ub =
+          p_[k].surface_velocity_from_mesh ? Eigen::Vector2d(w_.segment<2>(2 * node)) : Eigen::Vector2d(qdot * d);
+      slaved_.add({space_.velocity(node, 0), space_.velocity(node, 1)}, ub, {{theta_ + k, d}});
+    }
+  }
+}
+
+void HingedFlow::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
   F.setZero(x.size());
   if (J) J->set_zero();
   ns_.add(x, F, J);  // unreduced: the rows of the body nodes hold the reactions
   for (const auto* t : extra_) t->add(x, F, J);
-  for (int k = 0; k < bodies(); ++k) {
-    const int row = theta_ + k;
-    const double q = x[row];
-    // Body equation I q̈ + Σ d_i · R_i = 0 with d_i = ∂x_i/∂q (M = −Σ d_i · R_i: for a hinge
-    // d_i · R = (x_i − x_h) × R, the moment).
-    double body = body_[k] ? p_[k].inertia * body_[k]->acceleration(q) : 0.0;
-    for (int node : body_nodes_[k]) {
-      const Eigen::Vector2d d = direction(k, node);
-      const int rx = space_.velocity(node, 0), ry = space_.velocity(node, 1);
-      body += d[0] * F[rx] + d[1] * F[ry];
-      if (J) {
-        J->for_each_in_row(rx, [&](int c, double v) { J->add(row, c, d[0] * v); });
-        J->for_each_in_row(ry, [&](int c, double v) { J->add(row, c, d[1] * v); });
-      }
-    }
-    F[row] = body;
-    if (prescribed_) {
-      F[row] = q - theta_given_;
-      if (J) J->set_identity_row(row);
-    }
-    // Slaved velocity on the body: u_i − q̇ ∂x_i/∂q, or u_i − w_i (the mesh velocity).
-    const double qdot = prescribed_ ? thetadot_given_ : body_[k] ? body_[k]->velocity(q) : 0.0;
-    for (int node : body_nodes_[k]) {
-      const Eigen::Vector2d ub = p_[k].surface_velocity_from_mesh ? Eigen::Vector2d(w_.segment<2>(2 * node))
-                                                                   : Eigen::Vector2d(qdot * direction(k, node));
-      for (int i = 0; i < 2; ++i) {
-        const int r = space_.velocity(node, i);
-        F[r] = x[r] - ub[i];
-        if (J) J->set_identity_row(r);
-      }
-    }
-  }
+  for (const auto& b : body_models_) b->add(x, F, J);
+  slaved_.apply(x, F, J);
+  if (prescribed_) prescribed_rows_.apply(x, F, J);
   if (bc_) bc_->apply(x, F, J);
-}
-
-void HingedFlow::residual_only(const Eigen::VectorXd& x, Eigen::VectorXd& F) {
-  move_mesh(coordinates(x));
-  assemble_at_current_mesh(x, F, nullptr);
 }
 
 void HingedFlow::prescribe_motion(double theta, double thetadot) {
   if (bodies() != 1) throw std::logic_error("HingedFlow::prescribe_motion: partitioned coupling of one body only");
   prescribed_ = true;
-  theta_given_ = theta, thetadot_given_ = thetadot;
+  thetadot_given_ = thetadot;
+  prescribed_rows_.clear();
+  prescribed_rows_.add(theta_, theta);
 }
 
 void HingedFlow::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
-  if (J && prescribed_) {
-    // θ is fixed by its own row: its column (zero off the diagonal) is not needed.
-    move_mesh(coordinates(x));
-    assemble_at_current_mesh(x, F, J);
-  } else if (J) {
-    // Each q column by central differences of the whole residual (mesh motion included).
-    std::vector<Eigen::VectorXd> cols;
-    for (int k = 0; k < bodies(); ++k) {
-      const double h = p_[k].angle_step;
-      Eigen::VectorXd xp = x, xm = x, Fp, Fm;
-      xp[theta_ + k] += h;
-      xm[theta_ + k] -= h;
-      residual_only(xp, Fp);
-      residual_only(xm, Fm);
-      cols.push_back((Fp - Fm) / (2 * h));
-    }
-    move_mesh(coordinates(x));
-    assemble_at_current_mesh(x, F, J);
-    for (int k = 0; k < bodies(); ++k) {
-      auto vals = J->column_values(theta_ + k);
-      const auto rows = J->column_rows(theta_ + k);
-      for (std::size_t e = 0; e < vals.size(); ++e) vals[e] = cols[k][rows[e]];
-    }
-  } else {
-    residual_only(x, F);
-  }
+  const auto configured = [this](const Eigen::VectorXd& v, Eigen::VectorXd& R, fem::CscMatrix* Jv) {
+    configure(v);
+    evaluate(v, R, Jv);
+  };
+  // With a prescribed motion θ is fixed by its own row: its column (zero off the diagonal) is
+  // not needed.
+  if (!J || prescribed_) return configured(x, F, J);
+  std::vector<int> columns;
+  std::vector<double> steps;
+  for (int k = 0; k < bodies(); ++k) columns.push_back(theta_ + k), steps.push_back(p_[k].angle_step);
+  fem::assemble_with_differenced_columns(x, F, *J, columns, steps, configured);
 }
 
 double HingedFlow::fluid_moment(const Eigen::VectorXd& x, int k) {

@@ -10,27 +10,33 @@
 // velocity is the BDF formula of the node positions, the same formula as the fluid's time
 // derivative.
 //
-// Equations:
-//  - fluid momentum and continuity at every free node (NavierStokes, on the moved mesh);
-//  - body surface: u_i = q̇_k ∂x_i/∂q_k at every node of body k's boundary group, with
-//    ∂x_i/∂θ = e_z × (x_i − x_h) for a hinge (these rows replace the fluid momentum rows
-//    there: the velocity is slaved);
-//  - body k: I_k q̈_k + Σ_i ∂x_i/∂q_k · R_i = 0 over its surface nodes, with R_i the fluid's
-//    unreduced momentum residual there: −Σ is the hydrodynamic moment (force for a slide),
-//    the consistent (volume-form) reaction, no stress recovery. q̇, q̈ come from each body's
-//    time integrator (affine in q).
-// Jacobian: the (u, p) columns are exact (a body row is the lever-weighted sum of the
-// fluid's Jacobian rows at its slaved nodes); each q_k column — the shape derivative of the
-// whole residual through the mesh motion and mesh velocity, plus the slaving and inertia
-// terms — is a central difference of the assembled residual in q_k (two residual
-// assemblies and two mesh-extension solves per body per Newton iteration).
+// The system is a sum of residual models and constraints, evaluated on the mesh configured
+// to the iterate's q (configure(): the mesh moved and its velocity set, the state update):
+//  - the fluid: NavierStokes on the moved mesh, and the boundary terms (add_fluid_term);
+//  - each body's own equation, RigidHingeBody: I_k q̈_k (q̈ from the body's time integrator,
+//    affine in q);
+//  - the body surface slaved to the body (fem::SlavedRows): u_i = q̇_k ∂x_i/∂q_k at every node
+//    of body k's boundary group, with ∂x_i/∂θ = e_z × (x_i − x_h) for a hinge and the axis
+//    for a slide; the fluid's momentum residual R_i there is condensed into the body's row
+//    with the weight ∂x_i/∂q_k, so the body equation is I_k q̈_k + Σ_i ∂x_i/∂q_k · R_i = 0:
+//    −Σ is the hydrodynamic moment (force for a slide), the consistent (volume-form) reaction;
+//  - the other boundaries' conditions (set_dirichlet), and in a partitioned step the body's
+//    prescribed coordinate.
+// Jacobian: the (u, p) columns are exact (a body row is the lever-weighted sum of the fluid's
+// Jacobian rows at its slaved nodes); each q_k column — the shape derivative of the whole
+// residual through the mesh motion and mesh velocity, plus the slaving and inertia terms — is
+// a central difference of the assembled residual in q_k (fem::assemble_with_differenced_
+// columns: two residual assemblies and two mesh-extension solves per body per Jacobian).
 
 #include "fem/bdf.hpp"
 #include "fem/dirichlet.hpp"
+#include "fem/slaved_rows.hpp"
 #include "mesh/mesh_motion.hpp"
 #include "physics/body_time_integrator.hpp"
 #include "physics/navier_stokes.hpp"
+#include "physics/rigid_hinge_body.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -89,7 +95,8 @@ class HingedFlow {
     start_step(fluid, std::vector<const BodyTimeIntegrator*>(bodies(), body), x_now, x_before);
   }
 
-  // The assembled residual and (optionally) Jacobian at x; moves the mesh to x's q.
+  // The assembled residual and (optionally) Jacobian at x; configures the mesh to x's q first
+  // (and to q ± h for the difference columns).
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
   // Moves the mesh to the coordinates q and sets the mesh velocity (used by assemble); the
   // node positions of start_step's levels must still exist.
@@ -114,8 +121,11 @@ class HingedFlow {
   void release_motion() { prescribed_ = false; }
 
  private:
-  void residual_only(const Eigen::VectorXd& x, Eigen::VectorXd& F);
-  void assemble_at_current_mesh(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J);
+  // The state update of an iterate: the mesh at x's q with its velocity, and the surface
+  // rows slaved at that configuration.
+  void configure(const Eigen::VectorXd& x);
+  // The models' sum, the slaved rows and the conditions, on the configured mesh.
+  void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const;
   // ∂x_i/∂q_k at a node of body k: e_z × (x_i − x_h) for a hinge, the axis for a slide.
   Eigen::Vector2d direction(int k, int node) const;
 
@@ -135,8 +145,11 @@ class HingedFlow {
   const std::vector<Eigen::Vector2d>* x_before_ = nullptr;
   Eigen::VectorXd w_;  // mesh velocity
   std::vector<const fem::ResidualModel*> extra_;
+  std::vector<std::unique_ptr<RigidHingeBody>> body_models_;
+  fem::SlavedRows slaved_;
   bool prescribed_ = false;
-  double theta_given_ = 0, thetadot_given_ = 0;
+  double thetadot_given_ = 0;
+  fem::DirichletConditions prescribed_rows_;  // θ = θ_given in a partitioned step
 };
 
 }  // namespace valvefsi::physics

@@ -19,7 +19,7 @@ Eigen::Vector2d RigidHingeBody::load_point(double theta) const {
 }
 
 void RigidHingeBody::start_step(BodyTimeIntegrator integrator, double dt, const fem::BdfCoefficients& bdf) {
-  dynamic_ = true;
+  dynamic_ = true, external_ = nullptr;
   integrator_ = integrator;
   integrator_.start_step(dt, bdf, now_, before_);
 }
@@ -37,8 +37,9 @@ void RigidHingeBody::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscM
   double f = p_.spring * (th - p_.spring_rest) - load_.moment - cross(r, load_.force);
   double dfdth = p_.spring - cross(perp(r), load_.force);
   if (dynamic_) {
-    f += p_.inertia * integrator_.acceleration(th);
-    dfdth += p_.inertia * integrator_.dacceleration_dq();
+    const BodyTimeIntegrator& integrator = external_ ? *external_ : integrator_;
+    f += p_.inertia * integrator.acceleration(th);
+    dfdth += p_.inertia * integrator.dacceleration_dq();
   }
   F[offset_] += f;
   if (J) J->add(offset_, offset_, dfdth);
