@@ -3,10 +3,13 @@
 
 #include "fem/bdf.hpp"
 #include "fem/cell_values.hpp"
+#include "fem/differenced_columns.hpp"
 #include "fem/lagrange_triangle.hpp"
 #include "fem/lcp_ipopt.hpp"
 #include "fem/newton.hpp"
 #include "fem/quadrature.hpp"
+#include "fem/slaved_rows.hpp"
+#include "fem/solve_failure.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -212,6 +215,75 @@ TEST(Newton, ReusedFactorizationReachesTheSameRootWithFewerFactorizations) {
   ASSERT_TRUE(rep.converged) << rep.reason;
   EXPECT_LT((x1 - x2).norm(), 1e-12);
   EXPECT_LT(reuse.lu_statistics().factorizations, full.lu_statistics().factorizations);
+}
+
+// Central-difference columns of the nonlinear residual above against its exact Jacobian; the
+// other columns are left as assembled.
+TEST(DifferencedColumns, MatchTheExactJacobianToTheDifferenceError) {
+  CscMatrix exact = CscMatrix::from_couplings(3, {{0, 1, 2}}), J = exact;
+  Eigen::VectorXd x(3), F, Fe;
+  x << 1.3, 0.7, 0.9;
+  nonlinear(x, Fe, &exact);
+  int calls = 0;
+  assemble_with_differenced_columns(x, F, J, {1, 2}, {1e-6, 1e-6},
+                                    [&](const Eigen::VectorXd& v, Eigen::VectorXd& R, CscMatrix* Jv) {
+                                      ++calls;
+                                      nonlinear(v, R, Jv);
+                                    });
+  EXPECT_EQ(calls, 5);  // two per column, then x's
+  EXPECT_EQ(F, Fe);
+  double worst = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      const double d = std::abs(J.values()[J.position(r, c)] - exact.values()[exact.position(r, c)]);
+      if (c == 0) EXPECT_EQ(d, 0.0);
+      worst = std::max(worst, d);
+    }
+  std::printf("[ measured ] differenced columns: largest difference from the exact Jacobian %.2e\n", worst);
+  EXPECT_LT(worst, 1e-8);  // O(h²) of the cubic term: 3 x1 h² ~ 2e-12, plus round-off ~1e-10
+  EXPECT_GT(worst, 0.0);   // the columns were replaced
+}
+
+// Slaved rows: unknowns 0 and 1 take given values and their residual goes to unknown 2 with
+// weights (0.5, −2); on F = A x − b that is F_2 + 0.5 F_0 − 2 F_1, J's row 2 likewise, and the
+// slaved rows become x_r − g_r with identity Jacobian rows.
+TEST(SlavedRows, CondenseIntoTheMasterThenReplaceTheSlavedRows) {
+  Eigen::Matrix3d A;
+  A << 4, 1, 2, 1, 3, -1, 2, -1, 5;
+  const Eigen::Vector3d b(1, 2, 3), x(0.3, -0.2, 0.7);
+  CscMatrix J = CscMatrix::from_couplings(3, {{0, 1, 2}});
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) J.add(r, c, A(r, c));
+  Eigen::VectorXd F = A * x - b;
+  const Eigen::Vector3d R = F;
+  SlavedRows slaved;
+  slaved.add({0, 1}, Eigen::Vector2d(0.25, -0.5), {{2, Eigen::Vector2d(0.5, -2.0)}});
+  slaved.apply(x, F, &J);
+  EXPECT_DOUBLE_EQ(F[2], R[2] + 0.5 * R[0] - 2.0 * R[1]);
+  EXPECT_DOUBLE_EQ(F[0], x[0] - 0.25);
+  EXPECT_DOUBLE_EQ(F[1], x[1] + 0.5);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_DOUBLE_EQ(J.values()[J.position(2, c)], A(2, c) + 0.5 * A(0, c) - 2.0 * A(1, c)) << c;
+    EXPECT_EQ(J.values()[J.position(0, c)], c == 0 ? 1.0 : 0.0);
+    EXPECT_EQ(J.values()[J.position(1, c)], c == 1 ? 1.0 : 0.0);
+  }
+}
+
+// An assembly that fails at an iterate (an element inverted, fem::SolveFailure) ends the solve
+// as a report, not an exception, so the time stepper can cut the step.
+TEST(Newton, AFailedAssemblyIsReportedNotThrown) {
+  CscMatrix J = CscMatrix::from_couplings(3, {{0, 1, 2}});
+  NewtonSolver newton({1e-14, 1e-14, 20});
+  Eigen::VectorXd x(3);
+  x << 1, 1, 1;
+  int calls = 0;
+  const auto rep = newton.solve(x, J, [&](const Eigen::VectorXd& v, Eigen::VectorXd& F, CscMatrix* Jv) {
+    if (++calls == 3) throw SolveFailure("cell 7 is inverted");
+    nonlinear(v, F, Jv);
+  });
+  EXPECT_FALSE(rep.converged);
+  EXPECT_EQ(rep.reason, "cell 7 is inverted");
+  EXPECT_EQ(rep.iterations, 2);  // the third assembly is the residual after the second step
 }
 
 namespace {

@@ -47,16 +47,20 @@ TEST(FlexibleCase, RestartContinuesToTheSameResultAsAStraightRun) {
   const Result r = run_case(kCasesDir / "flexible_leaflet_ch11.toml", split, sets, true);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const History a = read_history(straight), b = read_history(split);
-  // The same steps to round-off: a restarted solver analyses the matrix pattern afresh (at
-  // step 6, not step 1), so UMFPACK's pivots, and the last digits, may differ.
+  // The same steps to 1e-10 (relative): the checkpoint holds the beam's history and the mesh
+  // in use, and full Newton's iterates depend on nothing else.
   ASSERT_EQ(a.rows.size(), 8u);
   ASSERT_EQ(b.rows.size(), 8u);
   const int residual = a.column("residual_norm");
+  double worst = 0;
   for (std::size_t k = 0; k < 8; ++k)
     for (std::size_t c = 0; c < a.columns.size(); ++c)
-      if (int(c) != residual)
-        EXPECT_NEAR(a.rows[k][c], b.rows[k][c], 1e-9 * std::max(1.0, std::abs(a.rows[k][c])))
-            << "step " << k + 1 << ", " << a.columns[c];
+      if (int(c) != residual) {
+        const double va = a.rows[k][c], vb = b.rows[k][c], tol = 1e-10 * std::abs(va) + 1e-300;
+        worst = std::max(worst, std::abs(va - vb) / (std::abs(va) + 1e-300));
+        EXPECT_NEAR(va, vb, tol) << "step " << k + 1 << ", " << a.columns[c];
+      }
+  std::printf("[ measured ] flexible restart: largest relative difference from the straight run %.2e\n", worst);
   const History sa = read_history(straight, "shape.csv"), sb = read_history(split, "shape.csv");
   ASSERT_EQ(sa.rows.size(), sb.rows.size());
   for (std::size_t k = 0; k < sa.rows.size(); ++k)
