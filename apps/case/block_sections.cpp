@@ -1,30 +1,12 @@
-// [mesh.block_channel] and the [body] of a block-channel case: the finite-element version of
-// the thesis's 1D gap test (ch. VII.2), a block on a prismatic joint (cases/KEYS.md).
-#include "apps/case/valve_sections.hpp"
+// The [body] of a block-channel case: the finite-element version of the thesis's 1D gap test
+// (ch. VII.2), a block on a prismatic joint (cases/KEYS.md; its keys: mesh_keys.cpp).
+#include "apps/case/case_sections.hpp"
 
 #include "physics/rigid_joint.hpp"
 
 #include <cmath>
 
 namespace valvefsi::cases::detail {
-
-void read_block_channel(const Scope& s, BlockChannelParams& g) {
-  const std::string from_body = "comes from the [body] URDF (the block's collision box and joint origin), not from "
-                                "[mesh.block_channel]";
-  s.only({"length", "height", "h_far", "h_gap"}, {},
-         {{"block_length", from_body}, {"gap", from_body}, {"block_x", from_body}});
-  positive(s, "length", g.length, "m");
-  positive(s, "height", g.height, "m");
-  positive(s, "h_far", g.h_far, "m");
-  positive(s, "h_gap", g.h_gap, "m");
-}
-
-void write_block_channel(std::ostream& o, const BlockChannelParams& g) {
-  o << "\n[mesh.block_channel]\nlength = " << toml_float(g.length) << "  # m\nheight = " << toml_float(g.height)
-    << "  # m\nh_far = " << toml_float(g.h_far) << "  # m\nh_gap = " << toml_float(g.h_gap) << "  # m\n"
-    << "# from [body]: block_length = " << fmt(g.block_length) << ", gap = " << fmt(g.gap)
-    << ", block_x = " << fmt(g.block_x) << "\n";
-}
 
 void fill_block_from_joint(const Scope& s, const physics::RigidJoint& j, const std::filesystem::path& urdf,
                            BlockChannelParams& g) {

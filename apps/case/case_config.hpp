@@ -1,6 +1,7 @@
 #pragma once
-// A case, as read from its TOML file: typed, validated, SI units. Every key and its
-// default is documented in cases/KEYS.md; keep the two in step.
+// A case, as read from its TOML file: typed, validated, SI units. The defaults below are the
+// keys' defaults: each key is declared once, with the member it fills, in apps/case/*_keys.cpp,
+// and cases/KEYS.md is generated from those declarations.
 
 #include "mesh/bileaflet_channel.hpp"
 #include "mesh/block_channel.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// Internal to the case reader: TOML helpers and `Scope`, which reads typed, validated values
-// out of one table and names the dotted key in every error. Shared by the reader's section
-// files (case_reader.cpp, valve_sections.cpp); not part of the case API.
+// Internal to the case reader: TOML helpers and `Scope`, which reads typed values out of one
+// table and names the dotted key in every error. The key declarations' fields
+// (key_fields.hpp) read through it; not part of the case API.
 
 #include "apps/case/case_config.hpp"
 
@@ -12,7 +12,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
@@ -45,8 +44,12 @@ inline std::string toml_float(double v) {
   return s;
 }
 
+// "[x, y]". Appended piece by piece: GCC 12 warns falsely (-Wrestrict, PR 105329) on
+// "literal" + std::string when this is inlined.
 inline std::string fmt_point(const std::array<double, 2>& p) {
-  return "[" + fmt(p[0]) + ", " + fmt(p[1]) + "]";
+  std::string s = "[";
+  s.append(fmt(p[0])).append(", ").append(fmt(p[1])).append("]");
+  return s;
 }
 
 // A TOML basic string: double-quoted, escaped (also used to quote user text in messages).
@@ -175,6 +178,7 @@ class Scope {
         std::string path)
       : file_(file), overridden_(overridden), t_(t), path_(std::move(path)) {}
 
+  const std::string& file() const { return file_; }  // the case file, as given
   const std::string& path() const { return path_; }
   const toml::table& table() const { return t_; }
   std::string full(std::string_view key) const {
@@ -189,17 +193,15 @@ class Scope {
 
   // Rejects every entry that is neither an allowed key nor an allowed sub-table. `conditional`
   // lists keys that exist but are not allowed here, with the reason.
-  void only(std::initializer_list<std::string_view> keys,
-            std::initializer_list<std::string_view> tables = {},
-            std::initializer_list<std::pair<std::string_view, std::string_view>> conditional = {})
-      const {
+  void only(const std::vector<std::string_view>& keys, const std::vector<std::string_view>& tables = {},
+            const std::vector<std::pair<std::string_view, std::string_view>>& conditional = {}) const {
     for (auto&& [k, node] : t_) {
       std::string_view key = k.str();
       if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
       if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
       for (const auto& [ck, why] : conditional)
         if (ck == key) fail(key, std::string(why));
-      std::vector<std::string_view> all(keys);
+      std::vector<std::string_view> all = keys;
       all.insert(all.end(), tables.begin(), tables.end());
       for (const auto& c : conditional) all.push_back(c.first);
       std::string what = node.is_table() ? "unknown table [" + full(key) + "]" : "unknown key";
@@ -368,14 +370,5 @@ class Scope {
   const toml::table& t_;
   std::string path_;
 };
-
-inline void require_positive(const Scope& s, std::string_view key, double v) {
-  if (!(v > 0)) s.fail(key, "must be > 0, got " + fmt(v));
-}
-
-// Reads a number that must be > 0, if present.
-inline void positive(const Scope& s, std::string_view key, double& out, std::string_view unit) {
-  if (s.number(key, out, unit)) require_positive(s, key, out);
-}
 
 }  // namespace valvefsi::cases::detail

@@ -1,0 +1,181 @@
+// The keys of [case], [fluid], [time], [newton], [forces] and [output], with their sections
+// of cases/KEYS.md. Rules between keys: case_reader.cpp.
+#include "apps/case/case_keys.hpp"
+#include "apps/case/key_fields.hpp"
+
+namespace valvefsi::cases::detail {
+namespace {
+
+// ---------------------------------------------------------------- [case]
+
+constexpr Key<CaseConfig> kCaseKeys[] = {
+    {.name = "name",
+     .field = string<&CaseConfig::name>(),
+     .check = [](const CaseConfig& c, const CaseConfig&) -> std::string {
+       if (c.name.empty()) return "must not be empty";
+       if (c.name.find_first_of("/\\") != std::string::npos)
+         return "must not contain '/' or '\\' (it names output files), got " + quote(c.name);
+       return "";
+     },
+     .doc = {.meaning = "Case name (names output files).",
+             .allowed = "non-empty, no `/` or `\\`",
+             .fallback = "file name without `.toml`"}},
+};
+constexpr Group<CaseConfig> kCaseGroups[] = {{"", kCaseKeys}};
+
+// ---------------------------------------------------------------- [fluid]
+
+constexpr Names<bool, 2> kStabilisations = {{{"none", false}, {"supg", true}}};
+
+constexpr Key<FluidConfig> kFluidKeys[] = {
+    {.name = "density",
+     .field = number<&FluidConfig::density>(),
+     .unit = "kg/m^3",
+     .range = kPositive,
+     .missing = "required key is missing",
+     .doc = {.meaning = "rho."}},
+    {.name = "viscosity",
+     .field = number<&FluidConfig::viscosity>(),
+     .unit = "Pa s",
+     .range = kPositive,
+     .missing = "required key is missing",
+     .doc = {.meaning = "Dynamic viscosity mu (kinematic nu = mu / rho)."}},
+    {.name = "stabilisation",
+     .field = either<&FluidConfig::supg, kStabilisations>(),
+     .omit_default = true,
+     .doc = {.meaning = "`\"supg\"` adds streamline-upwind/Petrov–Galerkin weighting of the strong momentum residual "
+                        "(Δu included, so consistent; τ and the streamline velocity from the previous time level, "
+                        "so the Jacobian stays exact) in transient runs, for jets the mesh does not resolve, such as "
+                        "a closed valve's leak. Steady solves ignore it. See physics/navier_stokes.hpp."}},
+};
+constexpr Group<FluidConfig> kFluidGroups[] = {{"", kFluidKeys}};
+
+// ---------------------------------------------------------------- [time]
+
+constexpr Key<TimeConfig> kTimeKeys[] = {
+    {.name = "scheme",
+     .field = choice<&TimeConfig::scheme, kTimeSchemes>(),
+     .missing = "required key is missing",
+     .doc = {.meaning = "Steady solve, or time stepping (start t = 0)."}},
+    {.name = "dt",
+     .field = number<&TimeConfig::dt>(),
+     .unit = "s",
+     .range = kPositive,
+     .doc = {.meaning = "Time step (unused when steady)."}},
+    {.name = "end",
+     .field = number<&TimeConfig::end>(),
+     .unit = "s",
+     .range = kPositive,
+     .doc = {.meaning = "End time (unused when steady).", .allowed = ">= `dt`"}},
+    {.name = "max_step_cuts",
+     .field = integer<&TimeConfig::max_step_cuts>(),
+     .range = at_least(0),
+     .doc = {.meaning = "Halvings of dt after a failed step before the run gives up."}},
+};
+constexpr Group<TimeConfig> kTimeGroups[] = {{"", kTimeKeys}};
+
+// ---------------------------------------------------------------- [newton]
+
+constexpr Key<NewtonConfig> kNewtonKeys[] = {
+    {.name = "rtol",
+     .field = number<&NewtonConfig::rtol>(),
+     .range = {.lo = 0, .hi = 1, .lo_open = true, .hi_open = true, .separate = true},
+     .doc = {.meaning = "Converged when `‖F‖ <= rtol ‖F_0‖` ..."}},
+    {.name = "atol",
+     .field = number<&NewtonConfig::atol>(),
+     .range = kPositive,
+     .doc = {.meaning = "... or when `‖F‖ <= atol` (atol in the residual's units)."}},
+    {.name = "max_iterations",
+     .field = integer<&NewtonConfig::max_iterations>(),
+     .range = at_least(1),
+     .doc = {.meaning = "Iterations per solve."}},
+    {.name = "reuse_factorization",
+     .field = boolean<&NewtonConfig::reuse_factorization>(),
+     .doc = {.meaning = "Keep the LU factorization of the Jacobian across Newton iterations and time steps (a "
+                        "modified Newton method); a fresh Jacobian is assembled and factorized whenever an iteration "
+                        "reduces the residual by less than `reuse_contraction`, and after every change of time "
+                        "step. The convergence test is unchanged, so the converged solution is the same; only the "
+                        "cost changes."}},
+    {.name = "reuse_contraction",
+     .field = number<&NewtonConfig::reuse_contraction>(),
+     .range = interval(0, 1, "()"),
+     .doc = {.meaning = "With `reuse_factorization`: the residual ratio \\|F_k+1\\| / \\|F_k\\| above which the "
+                        "factorization is refreshed."}},
+    {.name = "max_backtracks",
+     .field = integer<&NewtonConfig::max_backtracks>(),
+     .range = interval(0, 20, "[]"),
+     .doc = {.meaning = "A step on a fresh Jacobian that does not reduce \\|F\\| is halved (contact reactions with "
+                        "it) up to this many times, and the best point tried is kept. `0` takes full Newton steps. "
+                        "The converged solution is the same. Helps where the full steps diverge with an exact "
+                        "Jacobian, as in the bileaflet closed phases (`validation/README.md`: with SUPG, 11 step "
+                        "cuts instead of 61 over the last 0.11 s of the expanding case's third cycle)."}},
+};
+constexpr Group<NewtonConfig> kNewtonGroups[] = {{"", kNewtonKeys}};
+
+// ---------------------------------------------------------------- [forces]
+
+constexpr Key<ForcesConfig> kForcesKeys[] = {
+    {.name = "boundary",
+     .field = string<&ForcesConfig::boundary>(),
+     .doc = {.meaning = "Boundary whose force is reported as c = 2 F / (rho U^2 L); `\"\"`: none.",
+             .allowed = "`\"\"` or a declared `[boundary.NAME]`"}},
+    {.name = "reference_velocity",
+     .field = number<&ForcesConfig::reference_velocity>(),
+     .unit = "m/s",
+     .range = kPositive,
+     .doc = {.meaning = "U in the coefficients (Schäfer–Turek: the mean inflow)."}},
+    {.name = "reference_length",
+     .field = number<&ForcesConfig::reference_length>(),
+     .unit = "m",
+     .range = kPositive,
+     .doc = {.meaning = "L in the coefficients (the cylinder diameter)."}},
+    {.name = "pressure_points",
+     .field = points<&ForcesConfig::pressure_points>(),
+     .unit = "m",
+     .doc = {.meaning = "Pressure probes; with two, dp = p(first) - p(second).",
+             .allowed = "in the fluid (channel_cylinder mesh: in the channel, not inside the cylinder; on its "
+                        "surface is fine)"}},
+};
+constexpr Group<ForcesConfig> kForcesGroups[] = {{"", kForcesKeys}};
+
+// ---------------------------------------------------------------- [output]
+
+constexpr Key<OutputConfig> kOutputKeys[] = {
+    {.name = "fields_every",
+     .field = integer<&OutputConfig::fields_every>(),
+     .unit = "steps",
+     .range = at_least(0),
+     .doc = {.meaning = "Write fields (VTU) every N steps; 0: first and last only."}},
+    {.name = "progress_every",
+     .field = integer<&OutputConfig::progress_every>(),
+     .unit = "steps",
+     .range = at_least(1),
+     .doc = {.meaning = "Print a progress line every N steps."}},
+    {.name = "checkpoint_every",
+     .field = integer<&OutputConfig::checkpoint_every>(),
+     .unit = "steps",
+     .range = at_least(1),
+     .doc = {.meaning = "Write the restart checkpoint (`checkpoint.bin`) every N steps; `valvefsi run --restart` "
+                        "continues from it."}},
+    {.name = "wss_profile_times",
+     .field = numbers<&OutputConfig::wss_profile_times>(),
+     .unit = "s",
+     .omit_default = true,
+     .doc = {.meaning = "Valve cases (rigid or [beam] leaflets): the wall shear stress along both leaflet faces at "
+                        "the first step at or after each time, in `wss_profiles.csv` (step, time, face −1 "
+                        "ventricular / 1 aortic, s from the hinge, wss).",
+             .allowed = ">= 0, increasing",
+             .type = "[t, ...]"}},
+};
+constexpr Group<OutputConfig> kOutputGroups[] = {{"", kOutputKeys}};
+
+}  // namespace
+
+constexpr Table<CaseConfig> kCaseTable = {.heading = "## [case]", .prose = "", .groups = kCaseGroups};
+constexpr Table<FluidConfig> kFluidTable = {.heading = "## [fluid] (req)", .prose = "", .groups = kFluidGroups};
+constexpr Table<TimeConfig> kTimeTable = {.heading = "## [time] (req)", .prose = "", .groups = kTimeGroups};
+constexpr Table<NewtonConfig> kNewtonTable = {.heading = "## [newton]", .prose = "", .groups = kNewtonGroups};
+constexpr Table<ForcesConfig> kForcesTable = {.heading = "## [forces]", .prose = "", .groups = kForcesGroups};
+constexpr Table<OutputConfig> kOutputTable = {.heading = "## [output]", .prose = "", .groups = kOutputGroups};
+
+}  // namespace valvefsi::cases::detail

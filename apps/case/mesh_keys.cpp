@@ -1,0 +1,227 @@
+// The keys of [mesh] and of its generated meshes' tables, with their sections of
+// cases/KEYS.md. Rules between keys: case_reader.cpp (read_mesh) and the *_sections.cpp files.
+#include "apps/case/case_keys.hpp"
+#include "apps/case/key_fields.hpp"
+
+namespace valvefsi::cases::detail {
+namespace {
+
+// ---------------------------------------------------------------- [mesh]
+
+std::string only_mesh_file(const MeshConfig& m, const CaseConfig&) {
+  return m.source == MeshSource::File ? "" : "only allowed when mesh.source = \"file\"";
+}
+std::string only_generated(const MeshConfig& m, const CaseConfig&) {
+  return m.source != MeshSource::File ? "" : "only allowed for a generated mesh, not mesh.source = \"file\"";
+}
+
+constexpr Key<MeshConfig> kMeshKeys[] = {
+    {.name = "source",
+     .field = choice<&MeshConfig::source, kMeshSources>(),
+     .doc = {.meaning = "Generate the benchmark mesh, read one, generate the 2D aortic-valve channel with a hinged "
+                        "leaflet (needs a [body]), the channel with a sliding block of the finite-element gap test "
+                        "(needs a [body]), or the bileaflet mechanical valve in its conduit (needs a [body] with two "
+                        "joints and [contact])."}},
+    {.name = "file",
+     .field = path<&MeshConfig::file>("mesh file"),
+     .missing = "required when mesh.source = \"file\"",
+     .applies = only_mesh_file,
+     .doc = {.meaning = "Mesh file, relative to the case file's folder (or absolute). Stored resolved and absolute.",
+             .allowed = "only with `source = \"file\"`, required then; the file must exist"}},
+    {.name = "order",
+     .field = integer<&MeshConfig::order>(),
+     .range = {.lo = 1, .hi = 2, .phrase = "1 or 2"},
+     .doc = {.meaning = "Geometric order of the elements (2: curved boundaries)."}},
+    {.name = "size_scale",
+     .field = number<&MeshConfig::size_scale>(),
+     .range = kPositive,
+     .applies = only_generated,
+     .doc = {.meaning = "Multiplies every element size `h_*` of the generated mesh (one knob for mesh studies: h ∝ "
+                        "size_scale).",
+             .allowed = "generated meshes only"}},
+};
+constexpr Group<MeshConfig> kMeshGroups[] = {{"", kMeshKeys}};
+constexpr std::string_view kMeshTables[] = {"channel_cylinder", "valve_channel", "block_channel",
+                                            "bileaflet_channel"};
+
+// A length [m] of a generated mesh, > 0.
+template <auto M>
+constexpr Key<ObjectOf<M>> length(std::string_view name, std::string_view meaning) {
+  return {.name = name, .field = number<M>(), .unit = "m", .range = kPositive, .doc = {.meaning = meaning}};
+}
+
+// ---------------------------------------------------------------- [mesh.channel_cylinder]
+
+using CC = ChannelCylinderParams;
+constexpr Key<CC> kChannelCylinderKeys[] = {
+    length<&CC::length>("length", "Channel length."),
+    length<&CC::height>("height", "Channel height."),
+    {.name = "center",
+     .field = point<&CC::center>(),
+     .unit = "m",
+     .doc = {.meaning = "Cylinder centre.", .allowed = "strictly inside the channel"}},
+    {.name = "radius",
+     .field = number<&CC::radius>(),
+     .unit = "m",
+     .range = kPositive,
+     .doc = {.meaning = "Cylinder radius.", .allowed = "the cylinder must lie strictly inside the channel"}},
+    length<&CC::h_far>("h_far", "Element size far from the cylinder."),
+    {.name = "h_cylinder",
+     .field = number<&CC::h_cylinder>(),
+     .unit = "m",
+     .range = kPositive,
+     .doc = {.meaning = "Element size on the cylinder.", .allowed = "<= `radius`"}},
+    length<&CC::h_wake>("h_wake", "Element size in the wake box."),
+    length<&CC::wake_length>("wake_length", "Length of the wake box behind the cylinder."),
+    length<&CC::refine_distance>("refine_distance", "Distance over which h grows from `h_cylinder` to `h_far`."),
+};
+constexpr Group<CC> kChannelCylinderGroups[] = {{"", kChannelCylinderKeys}};
+
+// ---------------------------------------------------------------- [mesh.valve_channel]
+
+using VC = ValveChannelParams;
+constexpr Key<VC> kValveChannelKeys[] = {
+    length<&VC::channel_height>("channel_height", "h."),
+    length<&VC::inflow_length>("inflow_length", "l1, inlet to the upstream sinus edge."),
+    length<&VC::outflow_length>("outflow_length", "l2, downstream sinus edge to the outlet."),
+    length<&VC::sinus_radius>("sinus_radius", "r1."),
+    length<&VC::transition_radius>("transition_radius",
+                                   "r2, rounding of the downstream sinus edge (7 mm in ch. VII)."),
+    length<&VC::min_gap>("min_gap", "Smallest fluid gap leaflet–wall the mesher accepts; a leaflet closer to a wall "
+                                    "at its initial or closed angle is rejected when the case is read."),
+    length<&VC::h_far>("h_far", "Element size far from the leaflet."),
+    length<&VC::h_leaflet>("h_leaflet", "Element size on the leaflet."),
+    length<&VC::h_gap>("h_gap", "Element size at the tip and in the tip gap."),
+    length<&VC::h_sinus>("h_sinus", "Element size on the sinus and fillet arcs."),
+    length<&VC::refine_distance>("refine_distance", "Distance over which sizes grow to `h_far`."),
+};
+constexpr Group<VC> kValveChannelGroups[] = {{"", kValveChannelKeys}};
+constexpr std::string_view kFromLeafletUrdf =
+    "comes from the [body] URDF (its collision box, joint origin and valvefsi_initial), not from [mesh.valve_channel]";
+constexpr Refusal kValveChannelRefused[] = {
+    {"leaflet_length", "comes from the [body] URDF (its collision box, joint origin and valvefsi_initial), not from "
+                       "[mesh.valve_channel] (set body.geometric_length to mesh another length)"},
+    {"leaflet_thickness", kFromLeafletUrdf},
+    {"hinge_x", kFromLeafletUrdf},
+    {"hinge_offset", kFromLeafletUrdf},
+    {"theta", kFromLeafletUrdf},
+};
+
+// ---------------------------------------------------------------- [mesh.block_channel]
+
+using BC = BlockChannelParams;
+constexpr Key<BC> kBlockChannelKeys[] = {
+    length<&BC::length>("length", "Channel length."),
+    length<&BC::height>("height", "Channel height H; the gap fraction is a = 2 gap / H."),
+    length<&BC::h_far>("h_far", "Element size away from the block."),
+    length<&BC::h_gap>("h_gap", "Element size on the block and in the gaps (at most gap/3)."),
+};
+constexpr Group<BC> kBlockChannelGroups[] = {{"", kBlockChannelKeys}};
+constexpr std::string_view kFromBlockUrdf =
+    "comes from the [body] URDF (the block's collision box and joint origin), not from [mesh.block_channel]";
+constexpr Refusal kBlockChannelRefused[] = {
+    {"block_length", kFromBlockUrdf}, {"gap", kFromBlockUrdf}, {"block_x", kFromBlockUrdf}};
+
+// ---------------------------------------------------------------- [mesh.bileaflet_channel]
+
+using BL = BileafletChannelParams;
+constexpr Key<BL> kBileafletChannelKeys[] = {
+    length<&BL::inlet_diameter>("inlet_diameter", "D_in, the conduit up to the housing."),
+    {.name = "outlet_diameter",
+     .field = number<&BL::outlet_diameter>(),
+     .unit = "m",
+     .range = kPositive,
+     .doc = {.meaning = "D_out downstream: equal for a straight conduit, 0.040 for the thesis's expanding one.",
+             .allowed = ">= `inlet_diameter`"}},
+    length<&BL::upstream_length>("upstream_length", "Inlet to the valve plane (where the pivots must lie)."),
+    length<&BL::downstream_length>("downstream_length", "The valve plane to the outlet."),
+    length<&BL::expansion_length>("expansion_length",
+                                  "Length of the expansion ramp (two tangent arcs) from the housing's downstream face."),
+    length<&BL::orifice_diameter>("orifice_diameter", "The housing ring's inner diameter."),
+    length<&BL::housing_length>("housing_length", "The ring's axial length (centred on the valve plane)."),
+    {.name = "housing_chamfer",
+     .field = number<&BL::housing_chamfer>(),
+     .unit = "m",
+     .range = at_least(0),
+     .doc = {.meaning = "The axial length of each of the ring's 45° chamfers (0: a step)."}},
+    length<&BL::min_gap>("min_gap",
+                         "The smallest fluid gap a mesh may have (`contact.min_gap` must be at least this)."),
+    length<&BL::h_far>("h_far", "Element size far from the valve."),
+    length<&BL::h_leaflet>("h_leaflet", "Element size on the leaflets."),
+    length<&BL::h_gap>("h_gap", "Element size at the leaflets' edges; every gap gets ≥ 2 cells across."),
+    length<&BL::h_housing>("h_housing", "Element size on the housing."),
+    length<&BL::refine_distance>("refine_distance", "Leaflet and housing sizes grow to `h_far` over this distance."),
+};
+constexpr Group<BL> kBileafletChannelGroups[] = {{"", kBileafletChannelKeys}};
+constexpr std::string_view kFromLeafletsUrdf = "comes from the [body] joints' URDF (collision boxes, joint origins, "
+                                               "valvefsi_initial), not from [mesh.bileaflet_channel]";
+constexpr Refusal kBileafletChannelRefused[] = {
+    {"leaflet_chord", kFromLeafletsUrdf}, {"leaflet_thickness", kFromLeafletsUrdf}, {"pivot_offset", kFromLeafletsUrdf},
+    {"pivot_y", kFromLeafletsUrdf},       {"phi_upper", kFromLeafletsUrdf},         {"phi_lower", kFromLeafletsUrdf}};
+
+}  // namespace
+
+constexpr Table<MeshConfig> kMeshTable = {
+    .heading = "## [mesh]",
+    .prose = "Optional table; the default is the generated channel_cylinder mesh.",
+    .groups = kMeshGroups,
+    .tables = kMeshTables};
+
+constexpr Table<ChannelCylinderParams> kChannelCylinderTable = {.heading = "### [mesh.channel_cylinder]",
+                                                                .prose = R"md(
+Only allowed when `mesh.source = "channel_cylinder"`. Schäfer–Turek geometry: a channel
+`[0, length] x [0, height]` with a circular hole. Its boundaries (physical groups) are
+`inlet` (x = 0), `outlet` (x = length), `walls` (y = 0 and y = height), `cylinder`.
+)md",
+                                                                .groups = kChannelCylinderGroups};
+
+constexpr Table<ValveChannelParams> kValveChannelTable = {.heading = "### [mesh.valve_channel]",
+                                                          .prose = R"md(
+Only allowed when `mesh.source = "valve_channel"`: the 2D aortic-valve channel of the thesis
+(REFERENCE.md §3; `mesh/valve_channel.hpp` has the drawing and the geometric choices). A channel
+`[0, l1 + 2 r1 + l2] x [0, h]`, a half-disc sinus of radius `r1` centred on the top wall, the
+downstream sinus edge rounded with `r2`, the leaflet hinged on the top wall. Its boundaries are
+`inlet` (x = 0), `outlet`, `wall` (all rigid walls) and `leaflet` (the body: no [boundary] table).
+The leaflet's length, thickness, hinge point and initial angle are **not** keys here: they come
+from the [body] URDF (giving them here is an error that says so).
+)md",
+                                                          .groups = kValveChannelGroups,
+                                                          .refused = kValveChannelRefused};
+
+constexpr Table<BlockChannelParams> kBlockChannelTable = {.heading = "### [mesh.block_channel]",
+                                                          .prose = R"md(
+Only allowed when `mesh.source = "block_channel"`: the thesis's generic 1D coupling test
+(ch. VII.2, REFERENCE.md §2.1) in 2D (`mesh/block_channel.hpp`). A channel `[0, length] x
+[0, height]` with a rectangular block on its centre line that leaves a gap above and below it
+and slides along x on a prismatic joint. Boundaries: `inlet`, `outlet`, `wall` (y = 0 and
+y = height) and `block` (the body). The block's size, its centre and so the gap come from the
+[body] URDF: the collision box is "length-along-x height-along-y depth", centred on the joint
+origin, which must lie on y = height/2. `cases/gap_block.toml` is the shipped example.
+)md",
+                                                          .groups = kBlockChannelGroups,
+                                                          .refused = kBlockChannelRefused};
+
+constexpr Table<BileafletChannelParams> kBileafletChannelTable = {.heading = "### [mesh.bileaflet_channel]",
+                                                                  .prose = R"md(
+Only allowed when `mesh.source = "bileaflet_channel"`: a planar section of the ATS Open Pivot
+22 mm bileaflet valve (REFERENCE.md §5) in a straight or expanding conduit
+(`mesh/bileaflet_channel.hpp`: geometry, expansion shape, gap refinement). The leaflets'
+chord, thickness, pivot offset, pivots and initial angles come from the two [body] joints;
+naming them here is an error. Groups: `inlet`, `outlet`, `wall` (conduit and housing), and the
+bodies' `leaflet_upper` and `leaflet_lower`. The valve closes on contact, so [contact] is
+required. The run (`apps/bodies_run.hpp`) has no partitioned mode and no [beam]; checkpoints
+and `--restart` work as for one leaflet. A leaflet that comes to rest on the housing is held
+at its seat angle and let go when the wall would have to pull (the contact's complementarity
+at the step; `apps/bodies_run.hpp` says why). `history.csv` has `q0 [rad]`, `q1 [rad]` (θ of each leaflet, `physics/rigid_joint.hpp`:
+the upper leaflet's θ is φ, its angle from the valve plane; the lower one's is π − φ), their
+degrees and rates, the contact columns of [contact], and `seated` (the leaflets on the
+housing; the valve counts as closed for [indices] when both are), then the pressure probes
+and `flow_in [m2/s]` (into the inlet) and `orifice_velocity [m/s]` (u_x at
+`indices.orifice_point`), from which [indices] are computed. `summary.json` has
+`phi_upper/lower_min/max_deg`, `contact_active_steps`, `stop_active_steps`,
+`min_contact_gap_m` and the timing keys.
+)md",
+                                                                  .groups = kBileafletChannelGroups,
+                                                                  .refused = kBileafletChannelRefused};
+
+}  // namespace valvefsi::cases::detail
