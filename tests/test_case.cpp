@@ -310,6 +310,36 @@ TEST(Overrides, CannotDescendIntoAValue) {
   EXPECT_NE(m.find("not a table"), std::string::npos) << m;
 }
 
+// ------------------------------------------------------------------ where keys apply
+
+// A key is declared once, with where it applies (apps/case/*_keys.cpp): the reader names why
+// it does not apply here, and the resolved case leaves it out.
+TEST(KeysApply, AKeyWhereItDoesNotApplyIsRejectedWithTheReason) {
+  std::string m = error_of(kCases / "tue_validation.toml", {"body.joints=[\"a\", \"b\"]"});
+  EXPECT_NE(m.find("key 'body.joints': only for a bileaflet_channel mesh"), std::string::npos) << m;
+  m = error_of(kCases / "bileaflet_2d_straight.toml", {"body.alpha=0.5"});
+  EXPECT_NE(m.find("key 'body.alpha': only with integrator = \"family\""), std::string::npos) << m;
+  m = error_of(kCases / "flexible_leaflet_back_pressure.toml", {"boundary.inlet.closed_phase.start=0.5"});
+  EXPECT_NE(m.find("key 'boundary.inlet.closed_phase': only allowed on a velocity boundary"), std::string::npos) << m;
+  m = error_of(kCases / "cylinder_2d1.toml", {"mesh.file=x.msh"});
+  EXPECT_NE(m.find("key 'mesh.file': only allowed when mesh.source = \"file\""), std::string::npos) << m;
+}
+
+TEST(KeysApply, TheResolvedCaseWritesOnlyTheKeysThatApply) {
+  const std::string pulse = to_toml(read_case(kCases / "tue_validation.toml"));
+  EXPECT_NE(pulse.find("pulse_mean = 0.04  # m/s"), std::string::npos) << pulse;
+  EXPECT_EQ(pulse.find("peak_velocity"), std::string::npos) << pulse;  // the pulse is the velocity
+  EXPECT_EQ(pulse.find("time_scale"), std::string::npos) << pulse;
+  EXPECT_EQ(pulse.find("omega"), std::string::npos) << pulse;  // monolithic coupling
+  const std::string relaxed = to_toml(read_case(kCases / "tue_validation.toml", {"coupling.mode=relaxed"}));
+  EXPECT_NE(relaxed.find("omega = 0.025"), std::string::npos) << relaxed;
+  EXPECT_EQ(relaxed.find("delta"), std::string::npos) << relaxed;
+  const std::string cylinder = to_toml(read_case(kCases / "cylinder_2d1.toml"));
+  EXPECT_EQ(cylinder.find("\nfile ="), std::string::npos) << cylinder;
+  EXPECT_EQ(cylinder.find("\nstabilisation"), std::string::npos) << cylinder;  // "none", the default, is left out
+  EXPECT_EQ(cylinder.find("[body]"), std::string::npos) << cylinder;
+}
+
 // ------------------------------------------------------------------ broken case files
 
 using valvefsi::test::BadCase;

@@ -56,6 +56,8 @@ inline constexpr BadCase kBadCases[] = {
     {"valve_leaflet_boundary.toml", "key 'boundary.leaflet'", "is the body's surface"},
     {"valve_steady.toml", "key 'time.scheme'", "a case with a moving [body] needs"},
     {"valve_pulse_with_peak.toml", "key 'boundary.inlet.peak_velocity'", "not used with time_function = \"aortic_pulse\""},
+    {"valve_pulse_with_mitral_key.toml", "key 'boundary.inlet.e_duration'",
+     "only allowed with time_function = \"mitral_pulse\""},
     {"valve_leaflet_length_key.toml", "key 'mesh.valve_channel.leaflet_length'", "comes from the [body] URDF"},
     {"valve_coupling_unknown_mode.toml", "key 'coupling.mode'",
      "unknown value \"strong\"; allowed: \"monolithic\", \"explicit\", \"relaxed\", \"derivative\""},
