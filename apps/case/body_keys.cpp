@@ -12,26 +12,22 @@ namespace {
 // family of eq. VII.11, or one of its named members (REFERENCE.md §2, Table VII.3).
 struct Integrator {
   bool family;
-  bool preset;
+  bool preset;  // sets alpha, beta, gamma
   double alpha, beta, gamma;
 };
-constexpr Names<int, 7> kIntegratorWords = {{{"time_scheme", 0},
-                                             {"family", 1},
-                                             {"backward_euler", 2},
-                                             {"newmark_trapezoidal", 3},
-                                             {"newmark_implicit", 4},
-                                             {"newmark_damped", 5},
-                                             {"explicit", 6}}};
-constexpr Integrator kIntegrators[] = {
-    {false, false, 1, 1, 0},      {true, false, 1, 1, 0},   {true, true, 1, 1, 0},
-    {true, true, 0.25, 0.5, 0.25}, {true, true, 0.5, 1, 0}, {true, true, 0.4, 0.6, 0.1},
-    {true, true, 0, 0, 0},  // Table VII.1: partitioned only (see read_coupling)
-};
+constexpr Names<Integrator, 7> kIntegratorWords = {{
+    {"time_scheme", {false, false, 1, 1, 0}},
+    {"family", {true, false, 1, 1, 0}},
+    {"backward_euler", {true, true, 1, 1, 0}},
+    {"newmark_trapezoidal", {true, true, 0.25, 0.5, 0.25}},
+    {"newmark_implicit", {true, true, 0.5, 1, 0}},
+    {"newmark_damped", {true, true, 0.4, 0.6, 0.1}},
+    {"explicit", {true, true, 0, 0, 0}},  // Table VII.1: partitioned only (see read_coupling)
+}};
 
 bool read_integrator(const Scope& s, const Key<BodyConfig>& k, BodyConfig& b) {
-  int word = 0;
-  if (!s.enumeration(k.name, word, kIntegratorWords)) return false;
-  const Integrator& i = kIntegrators[word];
+  Integrator i{};
+  if (!s.enumeration(k.name, i, kIntegratorWords)) return false;
   b.integrator = i.family ? BodyConfig::Integrator::Family : BodyConfig::Integrator::TimeScheme;
   if (i.preset) b.alpha = i.alpha, b.beta = i.beta, b.gamma = i.gamma;
   return true;
