@@ -46,9 +46,10 @@ constexpr std::string_view kValveOutput = R"md(
 
 Besides `history.csv` (θ, θ̇, θ̈, fluid and stop moments, probe pressures, remesh flag and node
 count per step; for a leaflet, the last four columns are the wall shear stress on its ventricular and aortic
-faces, mean and maximum), `fields.pvd` (VTU of the moving mesh), `checkpoint.bin` (+ the mesh in use,
-`checkpoint_mesh_R.bin`) and `remeshes.csv` (step, time, angle, quality before/after, nodes
-before/after) and `newton.csv` (the residual norm of every Newton iteration of every step), `summary.json` has: `theta_max_deg`, `t_theta_max` (time from the start of the
+faces, mean and maximum), `fields.pvd` (VTU of the moving mesh), `checkpoint.bin` (with the mesh in
+use) and `remeshes.csv` (step, time, angle, quality before/after, nodes before/after) and
+`newton.csv` (the residual norm of every Newton iteration of every step), `summary.json` has:
+`theta_max_deg`, `t_theta_max` (time from the start of the
 last full inflow period, i.e. shifted time in the third of three cycles), `theta_min_deg`,
 `cycle_difference_deg` (max |θ(t) − θ(t − T)| over the last period), `cycle_N_theta_max_deg`,
 `pressure_difference_max`/`_min` (last period, from the two `forces.pressure_points`),

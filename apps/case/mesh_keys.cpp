@@ -209,10 +209,10 @@ Only allowed when `mesh.source = "bileaflet_channel"`: a planar section of the A
 chord, thickness, pivot offset, pivots and initial angles come from the two [body] joints;
 naming them here is an error. Groups: `inlet`, `outlet`, `wall` (conduit and housing), and the
 bodies' `leaflet_upper` and `leaflet_lower`. The valve closes on contact, so [contact] is
-required. The run (`apps/bodies_run.hpp`) has no partitioned mode and no [beam]; checkpoints
-and `--restart` work as for one leaflet. A leaflet that comes to rest on the housing is held
-at its seat angle and let go when the wall would have to pull (the contact's complementarity
-at the step; `apps/bodies_run.hpp` says why). `history.csv` has `q0 [rad]`, `q1 [rad]` (θ of each leaflet, `physics/rigid_joint.hpp`:
+required. The run (`solver/rigid_bodies_problem.hpp`, two bodies) has no partitioned mode and
+no [beam]; checkpoints and `--restart` work as for one leaflet. A leaflet that comes to rest on
+the housing is held at its seat angle and let go when the wall would have to pull (the
+contact's complementarity at the step; `physics/leaflet_seats.hpp` says why). `history.csv` has `q0 [rad]`, `q1 [rad]` (θ of each leaflet, `physics/rigid_joint.hpp`:
 the upper leaflet's θ is φ, its angle from the valve plane; the lower one's is π − φ), their
 degrees and rates, the contact columns of [contact], and `seated` (the leaflets on the
 housing; the valve counts as closed for [indices] when both are), then the pressure probes
