@@ -156,12 +156,15 @@ std::string fmt(double v, const char* f = "%.6g") {
   return b;
 }
 
-}  // namespace
+// The study's runs, every level resolved (its overrides validated) and identical cases
+// merged; a run already in the folder (by the case it ran, its case.toml read with today's
+// reader: a key added since, with its default, leaves an old run valid) is reused.
+struct Plan {
+  std::vector<Run> runs;
+  std::map<std::string, std::vector<Level>> levels;  // per family
+};
 
-int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quiet) {
-  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
-  // Runs already in the folder, by the case each one ran (its case.toml, read with today's
-  // reader: a key added since, with its default, leaves an old run valid).
+Plan plan_runs(const StudyConfig& study, const fs::path& out) {
   std::vector<std::pair<cases::CaseConfig, fs::path>> existing;
   std::error_code ec;
   if (fs::is_directory(out / "runs", ec))
@@ -173,10 +176,8 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
       } catch (const std::exception&) {  // not a run folder, or not readable: ignored
       }
     }
-  // Resolve every level (validating its overrides) and merge identical cases.
-  std::vector<Run> runs;
+  Plan plan;
   std::map<std::string, std::size_t> by_id;
-  std::map<std::string, std::vector<Level>> levels;
   for (const auto& fam : study.families)
     for (std::size_t k = 0; k < fam.values.size(); ++k) {
       std::vector<std::string> sets = study.sets;
@@ -184,7 +185,7 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
       sets.push_back(fam.parameter + "=" + number_text(fam.values[k]));
       const auto config = cases::read_case(study.case_file, sets);
       const std::string id = hex_hash(cases::to_toml(config));
-      auto [it, fresh] = by_id.emplace(id, runs.size());
+      auto [it, fresh] = by_id.emplace(id, plan.runs.size());
       if (fresh) {
         Run r;
         r.id = id, r.label = fam.name + "_" + number_text(fam.values[k]), r.sets = sets;
@@ -193,14 +194,17 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
         key.file.clear(), key.name.clear();
         for (const auto& [c, dir] : existing)
           if (c == key) r.dir = dir;
-        runs.push_back(r);
+        plan.runs.push_back(r);
       }
-      levels[fam.name].push_back({it->second, fam.values[k], fam.spacing[k]});
+      plan.levels[fam.name].push_back({it->second, fam.values[k], fam.spacing[k]});
     }
-  fs::create_directories(out / "runs");
-  const fs::path exe = fs::read_symlink("/proc/self/exe");
+  return plan;
+}
 
-  // Run what is not completed, `jobs` at a time.
+// Runs what is not completed, `jobs` at a time, as processes of this program; returns how
+// many runs are not completed afterwards.
+int run_pending(const StudyConfig& study, std::vector<Run>& runs, int jobs, bool quiet) {
+  const fs::path exe = fs::read_symlink("/proc/self/exe");
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (completed(runs[i].dir)) runs[i].done = true;
@@ -236,21 +240,69 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
   }
   int failed = 0;
   for (const auto& r : runs) failed += !r.done;
+  return failed;
+}
 
-  // levels.csv: what ran where.
+// levels.csv: what ran where.
+void write_levels(const StudyConfig& study, const Plan& plan, const fs::path& out) {
   std::ostringstream lv;
   lv << "family,parameter,value,spacing,run,status,wall_seconds\n";
   for (const auto& fam : study.families)
-    for (const auto& l : levels[fam.name]) {
-      const Run& r = runs[l.run];
+    for (const auto& l : plan.levels.at(fam.name)) {
+      const Run& r = plan.runs[l.run];
       const std::string js = read_text(r.dir / "summary.json");
       lv << fam.name << "," << fam.parameter << "," << number_text(l.value) << "," << number_text(l.h) << ","
          << fs::relative(r.dir, out).string() << "," << (r.done ? "completed" : "failed") << ","
          << fmt(json_number(js, "wall_seconds").value_or(NAN)) << "\n";
     }
   io::write_file_atomically(out / "levels.csv", lv.str());
+}
 
-  // Convergence of every output, per family.
+// The order of the whole curve: for the three finest levels (coarse to fine), the largest
+// difference of successive levels on the coarse level's times in each window.
+void curve_orders(const StudyConfig& study, const StudyFamily& fam, const Plan& plan, std::ostringstream& cv) {
+  std::vector<Level> sorted = plan.levels.at(fam.name);
+  std::sort(sorted.begin(), sorted.end(), [](const Level& a, const Level& b) { return a.h > b.h; });
+  const std::size_t n = sorted.size();
+  const Curve c = read_curve(plan.runs[sorted[n - 3].run].dir, study.curve),
+              m = read_curve(plan.runs[sorted[n - 2].run].dir, study.curve),
+              fcur = read_curve(plan.runs[sorted[n - 1].run].dir, study.curve);
+  for (const auto& w : study.curve_windows) {
+    // Both differences on the coarse level's times, so they are sampled alike.
+    const double e_cm = curve_difference(c, m, w);
+    double e_mf = 0;
+    for (std::size_t k = 0; k < c.t.size(); ++k)
+      if (c.t[k] >= w[0] && c.t[k] <= w[1]) e_mf = std::max(e_mf, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
+    const double r = sorted[n - 2].h / sorted[n - 1].h;
+    const double p = std::log(e_cm / e_mf) / std::log(r);
+    cv << fam.name << "," << study.curve << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
+       << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << "," << fmt(e_mf) << "," << fmt(p)
+       << "\n";
+  }
+}
+
+// The table of the curve orders in study.md.
+void curve_orders_table(const StudyConfig& study, const std::string& csv, std::ostringstream& md) {
+  md << "\n## Whole-curve order of `" << study.curve << "`\n\nmax over the coarsest level's times"
+     << " in the window of the difference between successive levels; p = ln(e_cm / e_mf) / ln(h_mid / h_fine).\n\n"
+     << "| family | window [s] | h coarse, mid, fine | e coarse-mid | e mid-fine | p |\n|---|---|---|---|---|---|\n";
+  std::stringstream ss(csv);
+  std::string line;
+  std::getline(ss, line);
+  while (std::getline(ss, line)) {
+    std::vector<std::string> c;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) c.push_back(cell);
+    const bool whole = std::strtod(c[2].c_str(), nullptr) < -1e299 && std::strtod(c[3].c_str(), nullptr) > 1e299;
+    md << "| " << c[0] << " | " << (whole ? std::string("whole run") : "[" + c[2] + ", " + c[3] + "]") << " | " << c[4]
+       << ", " << c[5] << ", " << c[6] << " | " << c[7] << " | " << c[8] << " | "
+       << fmt(std::strtod(c[9].c_str(), nullptr), "%.2f") << " |\n";
+  }
+}
+
+// study.csv and study.md (and curve_orders.csv): every output's convergence, per family.
+std::string write_convergence(const StudyConfig& study, const Plan& plan, const fs::path& out) {
   std::ostringstream csv, md, cv;
   csv << "family,parameter,output,h1,h2,h3,f1,f2,f3,r21,r32,order,extrapolated,gci_fine,change_finest,behaviour\n";
   md << "# Convergence study: " << study.file.filename().string() << "\n\ncase: `" << study.case_file.string()
@@ -260,9 +312,9 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   cv << "family,column,t0,t1,h_coarse,h_mid,h_fine,difference_coarse_mid,difference_mid_fine,order\n";
   for (const auto& fam : study.families) {
-    const auto& ls = levels[fam.name];
+    const auto& ls = plan.levels.at(fam.name);
     bool all = true;
-    for (const auto& l : ls) all &= runs[l.run].done;
+    for (const auto& l : ls) all &= plan.runs[l.run].done;
     if (!all) {
       md << "| " << fam.name << " | (runs failed or missing) | | | | | | | | | |\n";
       continue;
@@ -271,7 +323,7 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
       std::vector<double> h, f;
       for (const auto& l : ls) {
         h.push_back(l.h);
-        f.push_back(json_number(read_text(runs[l.run].dir / "summary.json"), key).value_or(NAN));
+        f.push_back(json_number(read_text(plan.runs[l.run].dir / "summary.json"), key).value_or(NAN));
       }
       const GridConvergence g = grid_convergence(h, f);
       csv << fam.name << "," << fam.parameter << "," << key << "," << fmt(g.h[0]) << "," << fmt(g.h[1]) << ","
@@ -283,50 +335,27 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quie
          << " | " << fmt(g.extrapolated) << " | " << fmt(100 * g.gci_fine, "%.3g") << " % | " << fmt(g.change_finest, "%.3g")
          << " | " << g.behaviour << " |\n";
     }
-    if (!study.curve.empty()) {
-      // Levels coarse to fine; the curve difference of successive pairs on the coarse times.
-      std::vector<Level> sorted = ls;
-      std::sort(sorted.begin(), sorted.end(), [](const Level& a, const Level& b) { return a.h > b.h; });
-      const std::size_t n = sorted.size();
-      const Curve c = read_curve(runs[sorted[n - 3].run].dir, study.curve),
-                  m = read_curve(runs[sorted[n - 2].run].dir, study.curve),
-                  fcur = read_curve(runs[sorted[n - 1].run].dir, study.curve);
-      for (const auto& w : study.curve_windows) {
-        // Both differences on the coarse level's times, so they are sampled alike.
-        const double e_cm = curve_difference(c, m, w);
-        double e_mf = 0;
-        for (std::size_t k = 0; k < c.t.size(); ++k)
-          if (c.t[k] >= w[0] && c.t[k] <= w[1]) e_mf = std::max(e_mf, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
-        const double r = sorted[n - 2].h / sorted[n - 1].h;
-        const double p = std::log(e_cm / e_mf) / std::log(r);
-        cv << fam.name << "," << study.curve << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
-           << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << "," << fmt(e_mf) << ","
-           << fmt(p) << "\n";
-      }
-    }
+    if (!study.curve.empty()) curve_orders(study, fam, plan, cv);
   }
   io::write_file_atomically(out / "study.csv", csv.str());
   if (!study.curve.empty()) {
     io::write_file_atomically(out / "curve_orders.csv", cv.str());
-    md << "\n## Whole-curve order of `" << study.curve << "`\n\nmax over the coarsest level's times"
-       << " in the window of the difference between successive levels; p = ln(e_cm / e_mf) / ln(h_mid / h_fine).\n\n"
-       << "| family | window [s] | h coarse, mid, fine | e coarse-mid | e mid-fine | p |\n|---|---|---|---|---|---|\n";
-    std::stringstream ss(cv.str());
-    std::string line;
-    std::getline(ss, line);
-    while (std::getline(ss, line)) {
-      std::vector<std::string> c;
-      std::stringstream ls(line);
-      std::string cell;
-      while (std::getline(ls, cell, ',')) c.push_back(cell);
-      const bool whole = std::strtod(c[2].c_str(), nullptr) < -1e299 && std::strtod(c[3].c_str(), nullptr) > 1e299;
-      md << "| " << c[0] << " | " << (whole ? std::string("whole run") : "[" + c[2] + ", " + c[3] + "]") << " | " << c[4] << ", " << c[5] << ", " << c[6] << " | "
-         << c[7] << " | " << c[8] << " | " << fmt(std::strtod(c[9].c_str(), nullptr), "%.2f") << " |\n";
-    }
+    curve_orders_table(study, cv.str(), md);
   }
   io::write_file_atomically(out / "study.md", md.str());
-  if (!quiet) std::printf("%s", md.str().c_str());
+  return md.str();
+}
 
+}  // namespace
+
+int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quiet) {
+  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  Plan plan = plan_runs(study, out);
+  fs::create_directories(out / "runs");
+  const int failed = run_pending(study, plan.runs, jobs, quiet);
+  write_levels(study, plan, out);
+  const std::string md = write_convergence(study, plan, out);
+  if (!quiet) std::printf("%s", md.c_str());
   // Plots (matplotlib is Debian's, behind /usr/bin/python3): a failure is reported, not fatal.
   const char* py = std::getenv("PYTHON");
   const std::string cmd = std::string(py ? py : "/usr/bin/python3") + " '" VALVEFSI_SOURCE_DIR "/scripts/plot_study.py' '" +
