@@ -2,6 +2,8 @@
 # checkpoints, observers) and the problems it steps: a flow, rigid bodies, a flexible leaflet.
 add_library(valvefsi_solver
   checkpoint.cpp
+  mesh_section.cpp
+  step_checks.cpp
   transient_problem.cpp
   time_stepper.cpp
   flow_problem.cpp

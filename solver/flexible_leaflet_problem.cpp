@@ -1,8 +1,9 @@
 #include "solver/flexible_leaflet_problem.hpp"
 
 #include "solver/flexible_leaflet_parts.hpp"
+#include "solver/mesh_section.hpp"
+#include "solver/step_checks.hpp"
 
-#include "mesh/mesh_snapshot.hpp"
 #include "physics/contact_walls.hpp"
 #include "physics/valve_probes.hpp"
 
@@ -93,18 +94,8 @@ void FlexibleLeafletProblem::assemble(const Eigen::VectorXd& x, Eigen::VectorXd&
 fem::InequalityConstraints* FlexibleLeafletProblem::constraints() { return parts_->contact ? &c_ : nullptr; }
 
 StepCheck FlexibleLeafletProblem::check(const Eigen::VectorXd& x, const fem::NewtonReport& report) {
-  StepCheck c{report.converged ? Verdict::Accept : Verdict::Cut, report.reason};
-  if (c.verdict == Verdict::Accept && parts_->contact && parts_->contact->set.moved_beyond_search(x))
-    c = {Verdict::Cut, "contact: a leaflet point moved more than (search_distance - min_gap)/2"};
-  // A curved cell can fold at a corner or mid-edge node, between the quadrature points the
-  // assembly checks: such a step is cut (solver/rigid_bodies_problem.cpp says why).
-  step_quality_ = NAN;
-  if (c.verdict == Verdict::Accept) {
-    step_quality_ = disc_->quality_at(angles(x));
-    if (!(step_quality_ > 0))
-      c = {Verdict::Cut, "the mesh at the step's solution has a cell with det J <= 0 at a corner or mid-edge node"};
-  }
-  return c;
+  return check_moving_mesh_step(report, parts_->contact ? &parts_->contact->set : nullptr, x,
+                                [&] { return disc_->quality_at(angles(x)); }, step_quality_);
 }
 
 bool FlexibleLeafletProblem::accept(Eigen::VectorXd& x) {
@@ -134,7 +125,7 @@ void FlexibleLeafletProblem::save(CheckpointWriter& w) const {
     for (const auto& p : *points) s.put(p[0]).put(p[1]);
   }
   s.put(contact_active_steps_).put(remeshes_).put(contact_force_max_).put(min_quality_).put(std::int64_t(next_profile_));
-  mesh::write_mesh(w.section("mesh", 1).stream(), disc_->motion().reference());
+  save_mesh_section(w, disc_->motion().reference());
 }
 
 void FlexibleLeafletProblem::load(const CheckpointReader& r) {
@@ -152,15 +143,7 @@ void FlexibleLeafletProblem::load(const CheckpointReader& r) {
   s.finish();
   for (const auto* v : {&reference_, &h.theta_n, &h.theta_nn, &h.rate_n, &h.rate_nn})
     if (v->size() != N) s.corrupt("a beam of another number of segments");
-  auto m = r.section("mesh", 1);
-  mesh::Mesh mesh;
-  try {
-    mesh = mesh::read_mesh(m.stream(), r.file().string() + ": checkpoint section 'mesh'");
-  } catch (const std::runtime_error& e) {
-    throw CheckpointError(e.what());
-  }
-  m.finish();
-  disc_ = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, reference_, std::move(mesh));
+  disc_ = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, reference_, load_mesh_section(r));
   disc_->beam().set_history(h);
   build_mesh_parts();
   disc_->flow().place_mesh(h.theta_n);

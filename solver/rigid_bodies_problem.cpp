@@ -1,8 +1,9 @@
 #include "solver/rigid_bodies_problem.hpp"
 
+#include "solver/mesh_section.hpp"
 #include "solver/rigid_bodies_parts.hpp"
+#include "solver/step_checks.hpp"
 
-#include "mesh/mesh_snapshot.hpp"
 #include "physics/contact_walls.hpp"
 #include "physics/valve_probes.hpp"
 
@@ -138,21 +139,15 @@ fem::NewtonReport RigidBodiesProblem::solve(fem::NewtonSolver& newton, Eigen::Ve
 }
 
 StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonReport& report) {
-  StepCheck c{report.converged ? Verdict::Accept : Verdict::Cut, report.reason};
-  if (c.verdict == Verdict::Accept && parts_->contact && parts_->contact->set.moved_beyond_search(x))
-    c = {Verdict::Cut, "contact: a leaflet point moved more than (search_distance - min_gap)/2"};
-  // The assembly checks det J at the quadrature points only; a curved cell can fold at a
-  // corner or mid-edge node between them (a body moving further in one step than the
-  // prediction the remesh check used). Such a step is cut: the shorter step stays on a valid
-  // mesh, and the next step's prediction then asks for the remesh.
-  step_quality_ = NAN;
-  if (c.verdict == Verdict::Accept) {
-    Eigen::VectorXd q = disc_->hinged().coordinates(x);
-    if (partitioned()) q[0] = bodies_.integrator(0).position_from_acceleration(coupled_.qddot);
-    step_quality_ = disc_->quality_at(q);
-    if (!(step_quality_ > 0))
-      c = {Verdict::Cut, "the mesh at the step's solution has a cell with det J <= 0 at a corner or mid-edge node"};
-  }
+  const StepCheck c = check_moving_mesh_step(
+      report, parts_->contact ? &parts_->contact->set : nullptr, x,
+      [&] {
+        // A partitioned mode accepts the angle its last θ̈ gives: check that one.
+        Eigen::VectorXd q = disc_->hinged().coordinates(x);
+        if (partitioned()) q[0] = bodies_.integrator(0).position_from_acceleration(coupled_.qddot);
+        return disc_->quality_at(q);
+      },
+      step_quality_);
   if (c.verdict == Verdict::Accept && !held_dofs_.empty()) {
     // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
     Eigen::VectorXd F(x.size());
@@ -217,7 +212,7 @@ void RigidBodiesProblem::save(CheckpointWriter& w) const {
   s.put(mesh_q_).put(bodies_.state()).put(seats_.state()).put(pressure_phase_);
   s.put(stop_active_steps_).put(contact_active_steps_).put(remeshes_).put(min_quality_).put(min_gap_);
   s.put(std::int64_t(next_profile_));
-  mesh::write_mesh(w.section("mesh", 1).stream(), disc_->motion().reference());
+  save_mesh_section(w, disc_->motion().reference());
 }
 
 void RigidBodiesProblem::load(const CheckpointReader& r) {
@@ -235,15 +230,7 @@ void RigidBodiesProblem::load(const CheckpointReader& r) {
     s.corrupt(e.what());
   }
   if (mesh_q_.size() != bodies_.size()) s.corrupt("another number of bodies");
-  auto m = r.section("mesh", 1);
-  mesh::Mesh mesh;
-  try {
-    mesh = mesh::read_mesh(m.stream(), r.file().string() + ": checkpoint section 'mesh'");
-  } catch (const std::runtime_error& e) {
-    throw CheckpointError(e.what());
-  }
-  m.finish();
-  disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_, std::move(mesh));
+  disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_, load_mesh_section(r));
   build_mesh_parts();
   disc_->hinged().place_mesh(bodies_.coordinates());
   positions_ready_ = false;
