@@ -168,11 +168,15 @@ TEST(BodiesRun, InletTurnsIntoAPressureBoundaryAndARestartRepeatsTheStraightRun)
   ASSERT_EQ(qr.size(), qs.size());
   EXPECT_GT(first.stats.remeshes, 0);  // the restart starts from a saved remeshed mesh
   EXPECT_EQ(restarted.stats.remeshes, straight.stats.remeshes);
+  double worst = 0;  // relative, over both angles and the inlet flow
   for (std::size_t n = 0; n < qs.size(); ++n) {
     ASSERT_NEAR(qr[n], qs[n], 1e-10 * std::abs(qs[n])) << "step " << n + 1;
     ASSERT_NEAR(lr[n], ls[n], 1e-10 * std::abs(ls[n])) << "step " << n + 1;
     ASSERT_NEAR(fr[n], fs_[n], 1e-10 * std::abs(fs_[12]) + 1e-14) << "step " << n + 1;
+    worst = std::max({worst, std::abs(qr[n] - qs[n]) / std::abs(qs[n]), std::abs(lr[n] - ls[n]) / std::abs(ls[n]),
+                      std::abs(fr[n] - fs_[n]) / std::abs(fs_[12])});
   }
+  std::printf("[ measured ] bileaflet restart: largest relative difference from the straight run %.2e\n", worst);
   // The velocity inlet prescribes the backflow until 6 ms; after it, the flow is the pressure's.
   const double prescribed = fs_[11];  // t = 6 ms
   EXPECT_LT(prescribed, 0);
