@@ -1,38 +1,22 @@
 #include "apps/boundary_data.hpp"
 
+#include "physics/inflow_waveforms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 
 namespace valvefsi::app {
 
-double aortic_pulse(const cases::BoundaryConfig& b, double t) {
-  // Eq. VIII.12: systole (37 % of the period) a sine arc, then a slower, half-amplitude arc
-  // through the backflow minimum; the two pieces are continuous at τ = 0.37 and τ = 1.
-  double tau = std::fmod(b.start_time + t, b.period) / b.period;
-  if (tau < 0) tau += 1;
-  return tau < 0.37 ? b.pulse_mean + b.pulse_amplitude * std::sin(2 * M_PI * tau / 0.74)
-                    : b.pulse_mean + 0.5 * b.pulse_amplitude * std::sin(2 * M_PI * (tau + 0.26) / 1.26);
+physics::PulseWaveform pulse_of(const cases::BoundaryConfig& b) {
+  physics::PulseWaveform w;
+  w.period = b.period, w.start_time = b.start_time, w.mean = b.pulse_mean, w.amplitude = b.pulse_amplitude;
+  w.systole_duration = b.systole_duration, w.backflow_duration = b.backflow_duration, w.backflow_fraction = b.backflow_fraction;
+  w.e_duration = b.e_duration, w.a_start = b.a_start, w.a_duration = b.a_duration, w.a_fraction = b.a_fraction;
+  return w;
 }
 
-double systolic_pulse(const cases::BoundaryConfig& b, double t) {
-  double tau = std::fmod(t, b.period);
-  if (tau < 0) tau += b.period;
-  if (tau < b.systole_duration) return std::sin(M_PI * tau / b.systole_duration);
-  tau -= b.systole_duration;
-  if (tau < b.backflow_duration) return -b.backflow_fraction * std::sin(M_PI * tau / b.backflow_duration);
-  return 0.0;
-}
-
-double mitral_pulse(const cases::BoundaryConfig& b, double t) {
-  double tau = std::fmod(t, b.period);
-  if (tau < 0) tau += b.period;
-  if (tau < b.e_duration) return std::sin(M_PI * tau / b.e_duration);
-  if (tau >= b.a_start && tau < b.a_start + b.a_duration) return b.a_fraction * std::sin(M_PI * (tau - b.a_start) / b.a_duration);
-  const double after = tau - b.a_start - b.a_duration;  // the closing backflow, if any
-  if (after >= 0 && after < b.backflow_duration) return -b.backflow_fraction * std::sin(M_PI * after / b.backflow_duration);
-  return 0.0;
-}
+double aortic_pulse(const cases::BoundaryConfig& b, double t) { return physics::aortic_pulse(pulse_of(b), t); }
 
 Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vector2d& x, double t) {
   double shape = 1.0;
@@ -50,8 +34,8 @@ double time_factor(const cases::BoundaryConfig& b, double t) {
     case cases::TimeFunction::Sine: return std::sin(M_PI * t / b.time_scale);
     case cases::TimeFunction::Ramp: return t < b.time_scale ? 0.5 * (1 - std::cos(M_PI * t / b.time_scale)) : 1.0;
     case cases::TimeFunction::AorticPulse: return aortic_pulse(b, t);
-    case cases::TimeFunction::SystolicPulse: return systolic_pulse(b, t);
-    case cases::TimeFunction::MitralPulse: return mitral_pulse(b, t);
+    case cases::TimeFunction::SystolicPulse: return physics::systolic_pulse(pulse_of(b), t);
+    case cases::TimeFunction::MitralPulse: return physics::mitral_pulse(pulse_of(b), t);
   }
   return 1.0;
 }

@@ -4,16 +4,17 @@
 
 #include "apps/case/case_config.hpp"
 #include "fem/dirichlet.hpp"
+#include "physics/inflow_waveforms.hpp"
 #include "physics/taylor_hood_space.hpp"
 
 #include <Eigen/Core>
 
 namespace valvefsi::app {
 
+// The boundary's pulse parameters (physics/inflow_waveforms.hpp has the waveforms).
+physics::PulseWaveform pulse_of(const cases::BoundaryConfig& b);
 // u(t) [m/s] of time_function = "aortic_pulse" (eq. VIII.12 of the thesis).
 double aortic_pulse(const cases::BoundaryConfig& b, double t);
-// f(t) of time_function = "mitral_pulse": the E and A waves (case_config.hpp).
-double mitral_pulse(const cases::BoundaryConfig& b, double t);
 
 // Velocity [m/s] of a "velocity" boundary at x [m], time t [s]:
 // peak_velocity · shape(x) · f(t) · direction.

@@ -28,6 +28,7 @@ add_library(valvefsi_physics
   leaflet_seats.cpp
   valve_probes.cpp
   partitioned_coupling.cpp
+  inflow_waveforms.cpp
 )
 target_include_directories(valvefsi_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_physics PUBLIC valvefsi_fem valvefsi_mesh PRIVATE valvefsi_warnings)
