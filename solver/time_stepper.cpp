@@ -163,7 +163,6 @@ void TimeStepper::take_step() {
   }
 }
 
-
 void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool remeshed, bool was_cut) {
   const bool restart_history = problem_.accept(x);
   // Observed before the levels roll: a force from the unreduced residual needs the step's

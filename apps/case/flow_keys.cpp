@@ -70,7 +70,9 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
     {.name = "max_step_cuts",
      .field = integer<&TimeConfig::max_step_cuts>(),
      .range = at_least(0),
-     .doc = {.meaning = "Halvings of dt after a failed step before the run gives up."}},
+     .doc = {.meaning = "Halvings of dt after a failed step before the run gives up. After a cut, dt doubles back "
+                        "once 8 steps succeed at its size (16, 32, ... up to 256 when the doubled step fails again; "
+                        "`solver/step_control.hpp`)."}},
 };
 constexpr Group<TimeConfig> kTimeGroups[] = {{"", kTimeKeys}};
 
