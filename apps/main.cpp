@@ -1,7 +1,9 @@
 // valvefsi: the one program. `run` solves a case, `check` validates it without solving.
-// Exit codes: 0 success, 2 bad input (case file, mesh, command line), 3 the run failed (a
-// step after all its cuts, a restart without a usable checkpoint, a file that cannot be
-// written), 4 an internal error (a broken invariant: a bug to report).
+// Exit codes: 0 success, 2 bad input (case file, mesh, command line, an output folder that
+// cannot be used or that another run is writing), 3 the run failed (a step after all its
+// cuts, a restart without a usable checkpoint, a file that cannot be written), 4 an internal
+// error (a broken invariant: a bug to report), 130 / 143 stopped by SIGINT / SIGTERM (after a
+// checkpoint: --restart continues it).
 
 #include "apps/case/case_config.hpp"
 #include "apps/bileaflet_case.hpp"
@@ -10,11 +12,14 @@
 #include "apps/flexible_case.hpp"
 #include "apps/valve_case.hpp"
 #include "apps/study/study.hpp"
+#include "apps/io/folder_lock.hpp"
+#include "solver/interruption.hpp"
 #include "fem/block_layout.hpp"
 #include "physics/taylor_hood_space.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -37,6 +42,13 @@ int check(const std::string& file, const std::vector<std::string>& sets) {
   std::printf("%s: ok (%d cells, %d nodes, %d unknowns)\n", file.c_str(), mesh.num_cells(), mesh.num_nodes(),
               layout.total());
   return 0;
+}
+
+// SIGINT and SIGTERM ask the run to stop after its current step, with a checkpoint; a
+// second one ends it at once.
+void on_stop_signal(int signal) {
+  solver::request_stop(signal);
+  std::signal(signal, SIG_DFL);
 }
 
 }  // namespace
@@ -78,6 +90,8 @@ int main(int argc, char** argv) {
     if (chk->parsed()) return check(case_file, sets);
     if (study->parsed()) return app::run_study(app::read_study(study_file), out_dir, jobs, quiet) == 0 ? 0 : 3;
     const auto config = cases::read_case(case_file, sets);
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
     if (config.mesh.source == cases::MeshSource::BileafletChannel)
       app::run_bileaflet_case(config, {out_dir, restart, quiet});
     else if (config.beam.present)
@@ -90,6 +104,12 @@ int main(int argc, char** argv) {
   } catch (const cases::CaseError& e) {
     std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());
     return 2;
+  } catch (const io::OutputFolderError& e) {
+    std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const solver::Interrupted& e) {
+    std::fprintf(stderr, "valvefsi: %s\n", one_line(e.what()).c_str());
+    return 128 + e.signal();
   } catch (const std::logic_error& e) {
     std::fprintf(stderr, "valvefsi: internal error: %s\n", one_line(e.what()).c_str());
     return 4;

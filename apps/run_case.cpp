@@ -1,8 +1,10 @@
 #include "apps/run_case.hpp"
 
+#include "apps/io/folder_lock.hpp"
 #include "apps/output/csv_observers.hpp"
 #include "apps/output/field_observer.hpp"
 #include "apps/output/progress_observer.hpp"
+#include "solver/interruption.hpp"
 
 #include <fstream>
 
@@ -56,7 +58,7 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
 
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
                  const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise) {
-  fs::create_directories(options.out);
+  const io::FolderLock lock(options.out);  // one run per folder
   fs::remove(options.out / "summary.json");
   std::ofstream(options.out / "case.toml") << cases::to_toml(config);
   solver::TimeStepper stepper(problem, settings);
@@ -70,13 +72,19 @@ void run_problem(solver::TransientProblem& problem, const solver::StepperSetting
   if (!options.quiet) stepper.add_observer(progress);
   io::SummaryJson summary;
   summary.set("case", config.name);
-  try {
-    stepper.run(options.restart);
-  } catch (const std::exception& e) {
-    summary.set("status", "failed");
+  auto record = [&](const char* status, const std::exception& e) {
+    summary.set("status", status);
     summary.set("error", std::string(e.what()));
     set_counters(summary, problem, stepper.statistics());
     summary.write(options.out / "summary.json");
+  };
+  try {
+    stepper.run(options.restart);
+  } catch (const solver::Interrupted& e) {
+    record("interrupted", e);
+    throw;
+  } catch (const std::exception& e) {
+    record("failed", e);
     throw;
   }
   summary.set("status", "completed");

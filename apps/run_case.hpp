@@ -36,7 +36,8 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
 using Summarise = std::function<void(io::SummaryJson&, const SeriesRecorder&, const solver::RunStatistics&)>;
 
 // Runs `problem` to the end and writes summary.json: "completed" with the counters and
-// summarise()'s results, or "failed" with the error and the counters so far (and rethrows).
+// summarise()'s results, or "failed" (or "interrupted", on a signal) with the error and the
+// counters so far (and rethrows). The output folder is locked for the run (io::FolderLock).
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
                  const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise);
 

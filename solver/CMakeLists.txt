@@ -2,6 +2,7 @@
 # checkpoints, observers) and the problems it steps: a flow, rigid bodies, a flexible leaflet.
 add_library(valvefsi_solver
   checkpoint.cpp
+  interruption.cpp
   mesh_section.cpp
   step_checks.cpp
   transient_problem.cpp

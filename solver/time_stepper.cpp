@@ -2,6 +2,7 @@
 
 #include "fem/solve_failure.hpp"
 #include "solver/failures.hpp"
+#include "solver/interruption.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,7 +57,19 @@ void TimeStepper::run(bool restart) {
   if (s_.steady) return run_steady();
   begin(restart);
   const double eps = 1e-12 * s_.end;
-  while (ts_.time < s_.end - eps) take_step();
+  while (ts_.time < s_.end - eps) {
+    take_step();
+    if (const int signal = stop_requested(); signal && ts_.time < s_.end - eps) stop(signal);
+  }
+}
+
+void TimeStepper::stop(int signal) {
+  const bool saved = s_.checkpoint_every > 0 && !s_.checkpoint.empty();
+  if (saved && ts_.step % s_.checkpoint_every != 0) write_checkpoint();  // else written with the step
+  char msg[192];
+  std::snprintf(msg, sizeof msg, "interrupted by signal %d after step %d (t = %.6g s)%s", signal, ts_.step, ts_.time,
+                saved ? "; continue it with --restart" : "");
+  throw Interrupted(signal, msg);
 }
 
 void TimeStepper::run_steady() {

@@ -58,7 +58,9 @@ class TimeStepper {
   // Not owned; called in the order added.
   void add_observer(StepObserver& o) { observers_.push_back(&o); }
   // Runs to the end time (or the one steady solve). Throws StepFailure when a step fails
-  // after all its cuts, CheckpointError when a restart cannot read its checkpoint.
+  // after all its cuts, CheckpointError when a restart cannot read its checkpoint, and
+  // Interrupted after the step during which a stop was requested (solver/interruption.hpp),
+  // with its checkpoint written.
   void run(bool restart);
   // So far (also after run threw).
   RunStatistics statistics() const;
@@ -74,6 +76,7 @@ class TimeStepper {
   StepCheck attempt(Eigen::VectorXd& x, fem::NewtonReport& rep);
   void accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool remeshed, bool was_cut);
   void write_checkpoint() const;
+  [[noreturn]] void stop(int signal);
   void flush_tables();
   RunStart run_start(bool restart) const;
   [[noreturn]] void fail(const std::string& reason) const;

@@ -8,6 +8,7 @@ add_library(valvefsi_io
   csv_history.cpp
   summary_json.cpp
   progress_line.cpp
+  folder_lock.cpp
 )
 target_include_directories(valvefsi_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_io PUBLIC valvefsi_mesh Eigen3::Eigen PRIVATE valvefsi_warnings)

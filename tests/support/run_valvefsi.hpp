@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,6 +20,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+extern char** environ;
 
 namespace valvefsi::testsupport {
 namespace fs = std::filesystem;
@@ -104,6 +109,40 @@ inline Result run_valvefsi(const std::vector<std::string>& args, const fs::path&
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_text(out);
   r.err = read_text(err);
+  return r;
+}
+
+// valvefsi ARGS... in the background, stdout and stderr captured to files in `capture_dir`;
+// wait_valvefsi collects it.
+struct Background {
+  pid_t pid = -1;
+  fs::path capture;
+};
+inline Background start_valvefsi(const std::vector<std::string>& args, const fs::path& capture_dir) {
+  fs::create_directories(capture_dir);
+  Background b;
+  b.capture = capture_dir;
+  std::vector<std::string> argv_s = {kExe.string()};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string out = (capture_dir / "stdout.txt").string(), err = (capture_dir / "stderr.txt").string();
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (posix_spawn(&b.pid, argv_s[0].c_str(), &fa, nullptr, argv.data(), environ) != 0) b.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return b;
+}
+inline Result wait_valvefsi(const Background& b) {
+  Result r;
+  int status = 0;
+  if (b.pid > 0 && waitpid(b.pid, &status, 0) == b.pid)
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_text(b.capture / "stdout.txt");
+  r.err = read_text(b.capture / "stderr.txt");
   return r;
 }
 
