@@ -58,13 +58,16 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::string case_file, out_dir;
   std::vector<std::string> sets;
-  bool restart = false, quiet = false;
+  bool restart = false, force = false, quiet = false;
 
   auto* run = cli.add_subcommand("run", "run a case and write its output folder");
   run->add_option("case", case_file, "case file (TOML)")->required();
   run->add_option("--out,-o", out_dir, "output folder")->required();
   run->add_option("--set", sets, "override a case key: --set time.dt=0.005 (repeatable)");
   run->add_flag("--restart", restart, "continue from OUT/checkpoint.bin");
+  run->add_flag("--force", force,
+                "with --restart: continue although the checkpoint was written by another version, or with another "
+                "time step or Newton settings (other keys may not change: cases/KEYS.md, Restarts)");
   run->add_flag("--quiet,-q", quiet, "no progress lines");
 
   auto* study = cli.add_subcommand("study", "run a convergence study (mesh / time-step families) and report orders, "
@@ -92,14 +95,15 @@ int main(int argc, char** argv) {
     const auto config = cases::read_case(case_file, sets);
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
+    const app::RunOptions options{out_dir, restart, force, quiet};
     if (config.mesh.source == cases::MeshSource::BileafletChannel)
-      app::run_bileaflet_case(config, {out_dir, restart, quiet});
+      app::run_bileaflet_case(config, options);
     else if (config.beam.present)
-      app::run_flexible_case(config, {out_dir, restart, quiet});
+      app::run_flexible_case(config, options);
     else if (config.body.present)
-      app::run_valve_case(config, {out_dir, restart, quiet});
+      app::run_valve_case(config, options);
     else
-      app::run_flow_case(config, {out_dir, restart, quiet});
+      app::run_flow_case(config, options);
     return 0;
   } catch (const cases::CaseError& e) {
     std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());

@@ -1,5 +1,6 @@
 #include "apps/run_case.hpp"
 
+#include "apps/case_identity.hpp"
 #include "apps/io/folder_lock.hpp"
 #include "apps/output/csv_observers.hpp"
 #include "apps/output/field_observer.hpp"
@@ -59,6 +60,10 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
                  const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise) {
   const io::FolderLock lock(options.out);  // one run per folder
+  CaseIdentity identity(config);
+  // A checkpoint of another case is refused before anything of the folder is touched.
+  if (options.restart && fs::exists(settings.checkpoint))
+    identity.check(solver::CheckpointReader(settings.checkpoint), options.force);
   fs::remove(options.out / "summary.json");
   std::ofstream(options.out / "case.toml") << cases::to_toml(config);
   solver::TimeStepper stepper(problem, settings);
@@ -69,6 +74,7 @@ void run_problem(solver::TransientProblem& problem, const solver::StepperSetting
   stepper.add_observer(csv);
   stepper.add_observer(fields);
   stepper.add_observer(series);
+  stepper.add_observer(identity);
   if (!options.quiet) stepper.add_observer(progress);
   io::SummaryJson summary;
   summary.set("case", config.name);

@@ -25,6 +25,7 @@ class RunError : public std::runtime_error {
 struct RunOptions {
   std::filesystem::path out;
   bool restart = false;  // continue from out/checkpoint.bin
+  bool force = false;    // with restart: although the checkpoint's version, time step or Newton settings differ
   bool quiet = false;    // no progress lines
 };
 

@@ -4,6 +4,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_fields.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/case_identity.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/csv_observers.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/field_observer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/progress_observer.cpp
@@ -17,6 +18,14 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp
 )
+# The version a checkpoint records: the project's, and the commit the build was configured at.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD OUTPUT_VARIABLE VALVEFSI_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE VALVEFSI_COMMIT_FAILED)
+if(VALVEFSI_COMMIT_FAILED OR NOT VALVEFSI_COMMIT)
+  set(VALVEFSI_COMMIT "no git")
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/case_identity.cpp PROPERTIES
+  COMPILE_DEFINITIONS "VALVEFSI_VERSION=\"${PROJECT_VERSION} (${VALVEFSI_COMMIT})\"")
 # The study command calls scripts/plot_study.py from the source tree.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp PROPERTIES
   COMPILE_DEFINITIONS VALVEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

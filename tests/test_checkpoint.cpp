@@ -1,7 +1,9 @@
-// The restart checkpoint of named, versioned sections (solver/checkpoint.hpp) and the step
-// control it restores (solver/step_control.hpp): what is written reads back bit for bit; a
-// file of the earlier positional layout, a damaged section, a missing section or one of
-// another version are each refused with one line that names the file and what is wrong.
+// The restart checkpoint of named, versioned sections (solver/checkpoint.hpp), the case it
+// records (apps/case_identity.hpp) and the step control it restores (solver/step_control.hpp):
+// what is written reads back bit for bit; a file of the earlier positional layout, a damaged
+// section, a missing section or one of another version, and a checkpoint of another case, are
+// each refused with one line that names the file and what is wrong.
+#include "apps/case_identity.hpp"
 #include "solver/checkpoint.hpp"
 #include "solver/step_control.hpp"
 
@@ -163,4 +165,49 @@ TEST(StepControl, ASizeThatFailsAgainIsTriedLessOften) {
   EXPECT_FALSE(g.cut(4, dt));
   EXPECT_EQ(g.step_size(0.9995, 1.0), 1.0 - 0.9995);  // the last step ends on the end time
   EXPECT_EQ(g.step_size(1.0 - 1e-3 * (1 + 1e-12), 1.0), 1e-3);  // to round-off on the end: not clipped
+}
+
+// The case a checkpoint was written for (apps/case_identity.hpp): the same case restarts; an
+// end time may change; a viscosity may not, even with --force; a Newton tolerance or another
+// program version only with --force. Each refusal is one line naming what differs.
+TEST(CaseIdentity, ARestartIsRefusedForAnotherCaseNamingTheKey) {
+  namespace cases = valvefsi::cases;
+  const fs::path dir = fs::temp_directory_path() / "valvefsi_case_identity";
+  fs::create_directories(dir);
+  const fs::path file = fs::path(VALVEFSI_SOURCE_DIR) / "cases" / "cylinder_2d3.toml";
+  const cases::CaseConfig base = cases::read_case(file);
+  CheckpointWriter w;
+  valvefsi::app::CaseIdentity(base, "0.1 (aaaaaaa)").save(w);
+  w.write(dir / "checkpoint.bin");
+  const CheckpointReader r(dir / "checkpoint.bin");
+  auto refusal_of = [&](const std::vector<std::string>& sets, const std::string& version, bool force) {
+    try {
+      valvefsi::app::CaseIdentity(cases::read_case(file, sets), version).check(r, force);
+    } catch (const CheckpointError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal_of({}, "0.1 (aaaaaaa)", false), "");
+  EXPECT_EQ(refusal_of({"time.end=12", "output.fields_every=7"}, "0.1 (aaaaaaa)", false), "");
+  const std::string viscosity = refusal_of({"fluid.viscosity=0.002"}, "0.1 (aaaaaaa)", true);
+  const std::string rtol = refusal_of({"newton.rtol=1e-8"}, "0.1 (aaaaaaa)", false);
+  const std::string version = refusal_of({}, "0.1 (bbbbbbb)", false);
+  std::printf("[ measured ] %s\n[ measured ] %s\n[ measured ] %s\n", viscosity.c_str(), rtol.c_str(), version.c_str());
+  EXPECT_NE(viscosity.find("checkpoint was written for another mesh or case: fluid.viscosity = 0.001 there, 0.002 here"),
+            std::string::npos);
+  EXPECT_NE(rtol.find("checkpoint written with newton.rtol = 1e-10, the case now has 1e-08; add --force"),
+            std::string::npos);
+  EXPECT_NE(version.find("written by valvefsi 0.1 (aaaaaaa), this is 0.1 (bbbbbbb); add --force"), std::string::npos);
+  EXPECT_EQ(refusal_of({"newton.rtol=1e-8"}, "0.1 (bbbbbbb)", true), "");
+  // Another case altogether: the first fixed key that differs.
+  const cases::CaseConfig other = cases::read_case(fs::path(VALVEFSI_SOURCE_DIR) / "cases" / "cylinder_2d2.toml");
+  std::string message;
+  try {
+    valvefsi::app::CaseIdentity(other, "0.1 (aaaaaaa)").check(r, true);
+  } catch (const CheckpointError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("boundary.inlet.time_function = \"sine\" there, \"constant\" here"), std::string::npos) << message;
+  fs::remove_all(dir);
 }

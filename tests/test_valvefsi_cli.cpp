@@ -232,13 +232,18 @@ TEST(NewtonFailureCli, FirstStepFailsAfterTheStepCuts) {
 
 TEST(NewtonFailureCli, LaterStepFailsAndHistoryKeepsTheStepsBefore) {
   // Five good steps, then a restart whose Newton settings cannot converge: step 6 fails.
+  // Without --force the restart is refused (other Newton settings than the checkpoint's).
   const fs::path dir = scratch(), out = dir / "out";
   const Result a = run_case(kCase3, out, concat(coarse_2d3(0.1), {"output.checkpoint_every=5"}));
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_EQ(Summary(out).string("status"), "completed");
   const History before = read_history(out);
   ASSERT_EQ(before.rows.size(), 5u);
-  const Result r = run_case(kCase3, out, concat(coarse_2d3(0.4), kFailingNewton), /*restart=*/true);
+  const Result refused = run_case(kCase3, out, concat(coarse_2d3(0.4), kFailingNewton), /*restart=*/true);
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_TRUE(contains(one_error_line(refused, kFailed), "add --force to continue it so")) << refused.err;
+  EXPECT_EQ(Summary(out).string("status"), "completed");  // the folder untouched
+  const Result r = run_case(kCase3, out, concat(coarse_2d3(0.4), kFailingNewton), /*restart=*/true, /*force=*/true);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const std::string line = one_error_line(r, kFailed);
   EXPECT_TRUE(contains(line, "step 6 at t = 0.100000 s: Newton failed after 2 step cuts")) << line;

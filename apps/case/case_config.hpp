@@ -306,4 +306,18 @@ CaseConfig read_case(const std::filesystem::path& file,
 // The resolved case (defaults filled, overrides applied) as TOML text, for the output folder.
 std::string to_toml(const CaseConfig& config);
 
+// How a restart may change a key from the case its checkpoint was written with: not at all
+// (it changes the equations or the discretisation), only with --force (numerical settings a
+// user may retune to get a run going: the step, Newton's tolerances), or freely (the end time
+// and the output cadence).
+enum class RestartRule { Fixed, Forced, Free };
+// One key of the resolved case: "table.key" (a boundary's as "boundary.NAME.key"), its value
+// as TOML, and its restart rule.
+struct CaseSetting {
+  std::string key, value;
+  RestartRule rule = RestartRule::Fixed;
+};
+// Every key to_toml writes, in its order.
+std::vector<CaseSetting> case_settings(const CaseConfig& config);
+
 }  // namespace valvefsi::cases

@@ -19,7 +19,8 @@ constexpr Key<CaseConfig> kCaseKeys[] = {
      },
      .doc = {.meaning = "Case name (names output files).",
              .allowed = "non-empty, no `/` or `\\`",
-             .fallback = "file name without `.toml`"}},
+             .fallback = "file name without `.toml`"},
+     .restart = RestartRule::Free},
 };
 constexpr Group<CaseConfig> kCaseGroups[] = {{"", kCaseKeys}};
 
@@ -61,18 +62,21 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      .field = number<&TimeConfig::dt>(),
      .unit = "s",
      .range = kPositive,
-     .doc = {.meaning = "Time step (unused when steady)."}},
+     .doc = {.meaning = "Time step (unused when steady)."},
+     .restart = RestartRule::Forced},
     {.name = "end",
      .field = number<&TimeConfig::end>(),
      .unit = "s",
      .range = kPositive,
-     .doc = {.meaning = "End time (unused when steady).", .allowed = ">= `dt`"}},
+     .doc = {.meaning = "End time (unused when steady).", .allowed = ">= `dt`"},
+     .restart = RestartRule::Free},
     {.name = "max_step_cuts",
      .field = integer<&TimeConfig::max_step_cuts>(),
      .range = at_least(0),
      .doc = {.meaning = "Halvings of dt after a failed step before the run gives up. After a cut, dt doubles back "
                         "once 8 steps succeed at its size (16, 32, ... up to 256 when the doubled step fails again; "
-                        "`solver/step_control.hpp`)."}},
+                        "`solver/step_control.hpp`)."},
+     .restart = RestartRule::Forced},
 };
 constexpr Group<TimeConfig> kTimeGroups[] = {{"", kTimeKeys}};
 
@@ -82,27 +86,32 @@ constexpr Key<NewtonConfig> kNewtonKeys[] = {
     {.name = "rtol",
      .field = number<&NewtonConfig::rtol>(),
      .range = {.lo = 0, .hi = 1, .lo_open = true, .hi_open = true, .separate = true},
-     .doc = {.meaning = "Converged when `‖F‖ <= rtol ‖F_0‖` ..."}},
+     .doc = {.meaning = "Converged when `‖F‖ <= rtol ‖F_0‖` ..."},
+     .restart = RestartRule::Forced},
     {.name = "atol",
      .field = number<&NewtonConfig::atol>(),
      .range = kPositive,
-     .doc = {.meaning = "... or when `‖F‖ <= atol` (atol in the residual's units)."}},
+     .doc = {.meaning = "... or when `‖F‖ <= atol` (atol in the residual's units)."},
+     .restart = RestartRule::Forced},
     {.name = "max_iterations",
      .field = integer<&NewtonConfig::max_iterations>(),
      .range = at_least(1),
-     .doc = {.meaning = "Iterations per solve."}},
+     .doc = {.meaning = "Iterations per solve."},
+     .restart = RestartRule::Forced},
     {.name = "reuse_factorization",
      .field = boolean<&NewtonConfig::reuse_factorization>(),
      .doc = {.meaning = "Keep the LU factorization of the Jacobian across Newton iterations and time steps (a "
                         "modified Newton method); a fresh Jacobian is assembled and factorized whenever an iteration "
                         "reduces the residual by less than `reuse_contraction`, and after every change of time "
                         "step. The convergence test is unchanged, so the converged solution is the same; only the "
-                        "cost changes."}},
+                        "cost changes."},
+     .restart = RestartRule::Forced},
     {.name = "reuse_contraction",
      .field = number<&NewtonConfig::reuse_contraction>(),
      .range = interval(0, 1, "()"),
      .doc = {.meaning = "With `reuse_factorization`: the residual ratio \\|F_k+1\\| / \\|F_k\\| above which the "
-                        "factorization is refreshed."}},
+                        "factorization is refreshed."},
+     .restart = RestartRule::Forced},
     {.name = "max_backtracks",
      .field = integer<&NewtonConfig::max_backtracks>(),
      .range = interval(0, 20, "[]"),
@@ -110,7 +119,8 @@ constexpr Key<NewtonConfig> kNewtonKeys[] = {
                         "it) up to this many times, and the best point tried is kept. `0` takes full Newton steps. "
                         "The converged solution is the same. Helps where the full steps diverge with an exact "
                         "Jacobian, as in the bileaflet closed phases (`validation/README.md`: with SUPG, 11 step "
-                        "cuts instead of 61 over the last 0.11 s of the expanding case's third cycle)."}},
+                        "cuts instead of 61 over the last 0.11 s of the expanding case's third cycle)."},
+     .restart = RestartRule::Forced},
 };
 constexpr Group<NewtonConfig> kNewtonGroups[] = {{"", kNewtonKeys}};
 
@@ -147,18 +157,21 @@ constexpr Key<OutputConfig> kOutputKeys[] = {
      .field = integer<&OutputConfig::fields_every>(),
      .unit = "steps",
      .range = at_least(0),
-     .doc = {.meaning = "Write fields (VTU) every N steps; 0: first and last only."}},
+     .doc = {.meaning = "Write fields (VTU) every N steps; 0: first and last only."},
+     .restart = RestartRule::Free},
     {.name = "progress_every",
      .field = integer<&OutputConfig::progress_every>(),
      .unit = "steps",
      .range = at_least(1),
-     .doc = {.meaning = "Print a progress line every N steps."}},
+     .doc = {.meaning = "Print a progress line every N steps."},
+     .restart = RestartRule::Free},
     {.name = "checkpoint_every",
      .field = integer<&OutputConfig::checkpoint_every>(),
      .unit = "steps",
      .range = at_least(1),
      .doc = {.meaning = "Write the restart checkpoint (`checkpoint.bin`) every N steps; `valvefsi run --restart` "
-                        "continues from it."}},
+                        "continues from it."},
+     .restart = RestartRule::Free},
     {.name = "wss_profile_times",
      .field = numbers<&OutputConfig::wss_profile_times>(),
      .unit = "s",

@@ -85,6 +85,7 @@ struct Key {
   // The resolved case leaves the key out at its default (a default that means "not given").
   bool omit_default = false;
   KeyDoc doc = {};
+  RestartRule restart = RestartRule::Fixed;  // how a restart may change it
 };
 
 // Keys documented together under one paragraph of KEYS.md.

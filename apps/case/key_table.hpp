@@ -63,19 +63,28 @@ void read_table(const Scope& s, const Table<S>& t, S& out, const CaseConfig& c) 
   read_keys(s, t, out, c);
 }
 
-// Writes "key = value" for every key that applies, a number's unit as a comment. The caller
-// writes the [header].
-template <class S>
-void write_table(std::ostream& o, const Table<S>& t, const S& in, const CaseConfig& c) {
+// f(key, value as TOML) for every key the resolved case writes: those that apply and have a
+// value (not one left out at its default).
+template <class S, class F>
+void for_each_written(const Table<S>& t, const S& in, const CaseConfig& c, F&& f) {
   for (const auto& g : t.groups)
     for (const auto& k : g.keys) {
       if (!why_not(k, in, c).empty()) continue;
       const std::string text = k.field.toml(in);
       if (text.empty() || (k.omit_default && text == k.field.toml(S{}))) continue;
-      o << k.name << " = " << text;
-      if (k.field.kind == Kind::Number && !k.unit.empty()) o << "  # " << k.unit;
-      o << "\n";
+      f(k, text);
     }
+}
+
+// Writes "key = value" for every key the resolved case writes, a number's unit as a comment.
+// The caller writes the [header].
+template <class S>
+void write_table(std::ostream& o, const Table<S>& t, const S& in, const CaseConfig& c) {
+  for_each_written(t, in, c, [&](const Key<S>& k, const std::string& text) {
+    o << k.name << " = " << text;
+    if (k.field.kind == Kind::Number && !k.unit.empty()) o << "  # " << k.unit;
+    o << "\n";
+  });
 }
 
 }  // namespace valvefsi::cases::detail

@@ -162,6 +162,33 @@ void write_section(std::ostream& o, const Table<S>& t) {
   }
 }
 
+// The table's name in its heading ("time" of "## [time] (req)").
+template <class S>
+std::string table_name(const Table<S>& t) {
+  const auto a = t.heading.find('['), b = t.heading.find(']');
+  return std::string(t.heading.substr(a + 1, b - a - 1));
+}
+
+// The keys of a rule, as `table.key` list items.
+template <class S>
+void restart_keys(std::string& out, const Table<S>& t, RestartRule rule) {
+  for (const auto& g : t.groups)
+    for (const auto& k : g.keys)
+      if (k.restart == rule) out += (out.empty() ? "`" : ", `") + table_name(t) + "." + std::string(k.name) + "`";
+}
+
+template <class... Tables>
+void write_restarts(std::ostream& o, const Tables&... tables) {
+  std::string free, forced;
+  (restart_keys(free, tables, RestartRule::Free), ...);
+  (restart_keys(forced, tables, RestartRule::Forced), ...);
+  o << "\n## Restarts\n\n`valvefsi run CASE --out OUT --restart` continues the run in OUT from its "
+       "`checkpoint.bin`, which records the program's version and every key of the resolved case. The restart "
+       "compares them with CASE before it touches OUT. Free to change: "
+    << free << ". With `--force` (numerical settings a stalled run may need, or another program version): " << forced
+    << ". Any other key that differs refuses the restart with one line naming it and both values.\n";
+}
+
 }  // namespace
 
 std::string keys_markdown() {
@@ -186,6 +213,10 @@ std::string keys_markdown() {
   write_section(o, kNewtonTable);
   write_section(o, kForcesTable);
   write_section(o, kOutputTable);
+  write_restarts(o, kCaseTable, kMeshTable, kChannelCylinderTable, kValveChannelTable, kBlockChannelTable,
+                 kBileafletChannelTable, kBodyTable, kBeamTable, kContactTable, kMeshMotionTable, kCouplingTable,
+                 kFluidTable, kIndicesTable, kBoundaryTable, kClosedPhaseTable, kTimeTable, kNewtonTable, kForcesTable,
+                 kOutputTable);
   paragraph(o, kValveOutput);
   paragraph(o, kShippedCases);
   return o.str();

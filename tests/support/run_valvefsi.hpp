@@ -148,9 +148,10 @@ inline Result wait_valvefsi(const Background& b) {
 
 // `valvefsi run CASE --out OUT -q --set S...`, capturing into OUT/../NAME.log.d.
 inline Result run_case(const fs::path& case_file, const fs::path& out, const std::vector<std::string>& sets,
-                       bool restart = false) {
+                       bool restart = false, bool force = false) {
   std::vector<std::string> args = {"run", case_file.string(), "--out", out.string(), "-q"};
   if (restart) args.push_back("--restart");
+  if (force) args.push_back("--force");
   for (const auto& s : sets) args.push_back("--set"), args.push_back(s);
   fs::path cap = out;
   cap += restart ? ".restart.log" : ".log";
