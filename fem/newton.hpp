@@ -97,6 +97,16 @@ class NewtonSolver {
   const LuStatistics& lu_statistics() const { return lu_.statistics(); }
   // Forces a fresh Jacobian at the next solve (the operator changed, e.g. a new Δt).
   void invalidate_factorization() { factorized_pattern_ = 0; }
+  // Whether a factorization of J's pattern is held for the next solve (modified Newton); J's
+  // values are then the factorized matrix (a solve leaves the matrix it factorized last).
+  bool holds_factorization(const CscMatrix& J) const {
+    return settings_.reuse_factorization && factorized_pattern_ != 0 && factorized_pattern_ == J.pattern_id();
+  }
+  // Factorizes J and holds it, as a solve would have (a restart rebuilding what it held).
+  void hold_factorization(const CscMatrix& J) {
+    lu_.factorize(J);
+    factorized_pattern_ = J.pattern_id();
+  }
   const NewtonSettings& settings() const { return settings_; }
 
  private:

@@ -1,8 +1,8 @@
 #pragma once
-// A mesh saved bit-exactly to a small binary file and read back: a restarted run continues
-// on the very mesh it stopped on. Regenerating it with Gmsh is not enough: Gmsh's output
-// depends on the session's history (a remesh in a long run and the same remesh as the first
-// mesh of a restarted process give different node counts).
+// A mesh saved bit-exactly (to a stream or a small binary file) and read back: a restarted run
+// continues on the very mesh it stopped on. Regenerating it with Gmsh is not enough: its
+// meshes jump with round-off changes of the geometry, so a remesh at an angle that differs in
+// the last digit gives another node count.
 
 #include "mesh/mesh.hpp"
 

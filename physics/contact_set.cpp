@@ -177,6 +177,25 @@ std::vector<ContactState> ContactSet::accept_step(const Eigen::VectorXd& x, cons
   return all;
 }
 
+std::vector<double> ContactSet::memory() const {
+  std::vector<double> m;
+  for (const auto& [key, g] : history_) {
+    for (int k : key) m.push_back(k);
+    m.insert(m.end(), {g.gap, g.gap_before, g.rate_before, double(g.closed), double(g.closed_before), double(g.has_before)});
+  }
+  return m;
+}
+
+void ContactSet::set_memory(const std::vector<double>& m) {
+  constexpr std::size_t per_pair = 11;
+  if (m.size() % per_pair != 0) throw std::invalid_argument("the contact memory is malformed");
+  history_.clear();
+  for (std::size_t i = 0; i < m.size(); i += per_pair) {
+    const std::array<int, 5> key = {int(m[i]), int(m[i + 1]), int(m[i + 2]), int(m[i + 3]), int(m[i + 4])};
+    history_[key] = {m[i + 5], m[i + 6], m[i + 7], m[i + 8] != 0, m[i + 9] != 0, m[i + 10] != 0};
+  }
+}
+
 void ContactSet::attach(fem::InequalityConstraints& c) const {
   if (c.relinearise) throw std::logic_error("ContactSet::attach: the constraints already relinearise");
   const int first = c.size();

@@ -82,6 +82,10 @@ class ContactSet {
   bool moved_beyond_search(const Eigen::VectorXd& x) const;
 
   const ContactSettings& settings() const { return s_; }
+  // The pairs' gap history (restitution's memory of the accepted steps), as numbers, for a
+  // checkpoint; set_memory throws std::invalid_argument on a malformed list.
+  std::vector<double> memory() const;
+  void set_memory(const std::vector<double>& m);
 
  private:
   struct Pair {

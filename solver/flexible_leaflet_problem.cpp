@@ -118,18 +118,19 @@ bool FlexibleLeafletProblem::accept(Eigen::VectorXd& x) {
 
 void FlexibleLeafletProblem::save(CheckpointWriter& w) const {
   const physics::BeamHistory h = disc_->beam().history();
-  auto& s = w.section("flexible_leaflet", 1);
+  auto& s = w.section("flexible_leaflet", 2);
   s.put(reference_).put(h.theta_n).put(h.theta_nn).put(h.rate_n).put(h.rate_nn);
   for (const auto* points : {&h.centre_n, &h.centre_nn, &h.velocity_n, &h.velocity_nn}) {
     s.put(std::int64_t(points->size()));
     for (const auto& p : *points) s.put(p[0]).put(p[1]);
   }
   s.put(contact_active_steps_).put(remeshes_).put(contact_force_max_).put(min_quality_).put(std::int64_t(next_profile_));
+  s.put(parts_->contact ? parts_->contact->set.memory() : std::vector<double>{});
   save_mesh_section(w, disc_->motion().reference());
 }
 
 void FlexibleLeafletProblem::load(const CheckpointReader& r) {
-  auto s = r.section("flexible_leaflet", 1);
+  auto s = r.section("flexible_leaflet", 2);
   const int N = disc_->beam().segments();
   physics::BeamHistory h;
   reference_ = s.vector(), h.theta_n = s.vector(), h.theta_nn = s.vector(), h.rate_n = s.vector(), h.rate_nn = s.vector();
@@ -140,12 +141,18 @@ void FlexibleLeafletProblem::load(const CheckpointReader& r) {
   }
   contact_active_steps_ = int(s.integer()), remeshes_ = int(s.integer());
   contact_force_max_ = s.real(), min_quality_ = s.real(), next_profile_ = std::size_t(s.integer());
+  const std::vector<double> contact_memory = s.reals();
   s.finish();
   for (const auto* v : {&reference_, &h.theta_n, &h.theta_nn, &h.rate_n, &h.rate_nn})
     if (v->size() != N) s.corrupt("a beam of another number of segments");
   disc_ = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, reference_, load_mesh_section(r));
   disc_->beam().set_history(h);
   build_mesh_parts();
+  try {
+    if (parts_->contact) parts_->contact->set.set_memory(contact_memory);
+  } catch (const std::invalid_argument& e) {
+    s.corrupt(e.what());
+  }
   disc_->flow().place_mesh(h.theta_n);
   positions_ready_ = false;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The mesh in use as a checkpoint section ("mesh", at its reference positions): a restarted
-// run continues on the very mesh it stopped on. Regenerating it with Gmsh is not enough:
-// Gmsh's output depends on the session's history.
+// run continues on the very mesh it stopped on, bit for bit, whatever Gmsh would make of the
+// same geometry in another build or version (its meshes jump with round-off changes of the
+// geometry: validation/README.md, the TU/e figures).
 
 #include "mesh/mesh.hpp"
 #include "solver/checkpoint.hpp"

@@ -208,21 +208,23 @@ void RigidBodiesProblem::accept_contacts(const Eigen::VectorXd& x) {
 }
 
 void RigidBodiesProblem::save(CheckpointWriter& w) const {
-  auto& s = w.section("rigid_bodies", 1);
+  auto& s = w.section("rigid_bodies", 2);
   s.put(mesh_q_).put(bodies_.state()).put(seats_.state()).put(pressure_phase_);
   s.put(stop_active_steps_).put(contact_active_steps_).put(remeshes_).put(min_quality_).put(min_gap_);
   s.put(std::int64_t(next_profile_));
+  s.put(parts_->contact ? parts_->contact->set.memory() : std::vector<double>{});
   save_mesh_section(w, disc_->motion().reference());
 }
 
 void RigidBodiesProblem::load(const CheckpointReader& r) {
-  auto s = r.section("rigid_bodies", 1);
+  auto s = r.section("rigid_bodies", 2);
   mesh_q_ = s.vector();
   const std::vector<double> bodies = s.reals(), seats = s.reals();
   pressure_phase_ = s.flag();
   stop_active_steps_ = int(s.integer()), contact_active_steps_ = int(s.integer()), remeshes_ = int(s.integer());
   min_quality_ = s.real(), min_gap_ = s.real();
   next_profile_ = std::size_t(s.integer());
+  const std::vector<double> contact_memory = s.reals();
   s.finish();
   try {
     bodies_.set_state(bodies), seats_.set_state(seats);
@@ -232,6 +234,11 @@ void RigidBodiesProblem::load(const CheckpointReader& r) {
   if (mesh_q_.size() != bodies_.size()) s.corrupt("another number of bodies");
   disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_, load_mesh_section(r));
   build_mesh_parts();
+  try {
+    if (parts_->contact) parts_->contact->set.set_memory(contact_memory);
+  } catch (const std::invalid_argument& e) {
+    s.corrupt(e.what());
+  }
   disc_->hinged().place_mesh(bodies_.coordinates());
   positions_ready_ = false;
 }

@@ -216,6 +216,12 @@ void TimeStepper::write_checkpoint() const {
       .put(std::int64_t(st.factorizations))
       .put(st.wall_seconds)
       .put(st.assembly_seconds);
+  // The held factorization's matrix: a restart factorizes it again, so the next step's Newton
+  // iterates are those of the uninterrupted run (a step on another factorization converges to
+  // the same tolerance by another path, and a remesh can magnify that to another mesh).
+  const bool held = newton_.holds_factorization(problem_.matrix());
+  auto& f = w.section("factorization", kLevelsVersion).put(held).put(factorized_dt_);
+  if (held) f.put(problem_.matrix().values());
   problem_.save(w);
   for (const auto* o : observers_) o->save(w);
   w.write(s_.checkpoint);
@@ -243,6 +249,18 @@ void TimeStepper::restore(const CheckpointReader& r) {
   problem_.load(r);
   if (levels_.now.size() != problem_.matrix().size() || levels_.before.size() != levels_.now.size())
     throw CheckpointError(r.file().string() + ": checkpoint was written for another mesh or case");
+  auto f = r.section("factorization", kLevelsVersion);
+  const bool held = f.flag();
+  factorized_dt_ = f.real();
+  if (held) {
+    fem::CscMatrix& J = problem_.matrix();
+    const std::vector<double> values = f.reals();
+    if (values.size() != J.values().size()) f.corrupt("a matrix of another pattern");
+    J.values() = values;
+    newton_.hold_factorization(J);
+    --factorizations_prior_;  // rebuilt, not the run's own: the counters stay those of the uninterrupted run
+  }
+  f.finish();
 }
 
 }  // namespace valvefsi::solver

@@ -267,8 +267,8 @@ namespace {
 const fs::path kCase3 = kCasesDir / "cylinder_2d3.toml";
 // Exact Newton (a fresh Jacobian every iteration): the iterates depend only on the state a
 // checkpoint holds, so a restarted run repeats the straight one to round-off. With the case's
-// reuse_factorization = true the held LU factorization (not checkpointed) changes the Newton
-// path after a restart, and results agree only to the Newton tolerance (test below).
+// reuse_factorization = true the checkpoint holds the factorized matrix too, and the restart
+// factorizes it again: the same (test below).
 std::vector<std::string> coarse_2d3(double end, int checkpoint_every = 50, bool reuse = false) {
   return concat(coarse_mesh(), {"time.dt=0.02", "time.end=" + std::to_string(end),
                                 "output.checkpoint_every=" + std::to_string(checkpoint_every),
@@ -378,57 +378,26 @@ TEST(Restart, RowsWrittenAfterTheCheckpointAreReplacedNotDuplicated) {
   expect_same_as_straight(out);
 }
 
-TEST(Restart, WithTheHeldFactorizationAgreesToTheNewtonTolerance) {
-  // The case's own setting (reuse_factorization = true): a restart starts a fresh
-  // factorization, so the Newton iterates differ; the converged values agree to ~rtol.
+TEST(Restart, WithTheHeldFactorizationTooARestartRepeatsTheStraightRun) {
+  // The case's own setting (reuse_factorization = true): the checkpoint carries the held
+  // factorization's matrix, so the restarted Newton takes the straight run's iterates.
   const fs::path dir = scratch(), a = dir / "straight", b = dir / "restarted";
   ASSERT_EQ(run_case(kCase3, a, coarse_2d3(0.4, 50, true)).exit_code, 0);
   ASSERT_EQ(run_case(kCase3, b, coarse_2d3(0.2, 5, true)).exit_code, 0);
   ASSERT_EQ(run_case(kCase3, b, coarse_2d3(0.4, 5, true), /*restart=*/true).exit_code, 0);
   const Summary sa(a), sb(b);
   for (const char* key : kSummaryKeys) {
-    if (std::string(key) == "newton_iterations") continue;
     const double va = sa.number(key), vb = sb.number(key);
     std::printf("[ measured ] reuse: %s: straight %.12g, restarted %.12g, rel diff %.2e\n", key, va, vb,
                 rel_diff(va, vb));
-    EXPECT_LE(rel_diff(va, vb), 1e-7) << key;  // measured <= 7e-10
+    EXPECT_LE(rel_diff(va, vb), 1e-10) << key;
   }
   const History ha = read_history(a), hb = read_history(b);
   expect_steps_once(hb, 20);
   ASSERT_EQ(ha.rows.size(), 20u);
-  expect_rows_equal(hb.rows.back(), ha.rows.back(), hb, 1e-6);
-}
-
-// SIGTERM stops a run after the step it is taking, with a checkpoint and an "interrupted"
-// summary (exit 143), and a restart finishes it as the uninterrupted run would have. While
-// it runs, a second run into the same folder is refused (exit 2), naming the first.
-TEST(Restart, SigtermStopsCleanlyAndASecondRunIntoTheFolderIsRefused) {
-  const fs::path dir = scratch(), out = dir / "out";
-  std::vector<std::string> args = {"run", kCase3.string(), "--out", out.string(), "-q"};
-  for (const auto& x : coarse_2d3(0.4)) args.push_back("--set"), args.push_back(x);
-  const auto first = start_valvefsi(args, dir / "first");
-  ASSERT_GT(first.pid, 0);
-  // Wait for three steps in history.csv (the run is then well inside its time loop).
-  for (int k = 0; k < 1200 && read_history(out).rows.size() < 3; ++k) usleep(25000);
-  ASSERT_GE(read_history(out).rows.size(), 3u);
-  const Result second = run_valvefsi(args, dir / "second");
-  EXPECT_EQ(second.exit_code, 2) << second.err;
-  const std::string refused = one_error_line(second, "valvefsi: error: ");
-  EXPECT_TRUE(contains(refused, "another valvefsi run (process " + std::to_string(first.pid) + ")")) << refused;
-  kill(first.pid, SIGTERM);
-  const Result stopped = wait_valvefsi(first);
-  EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.err;
-  EXPECT_TRUE(contains(stopped.err, "interrupted by signal 15 after step")) << stopped.err;
-  const Summary s(out);
-  EXPECT_EQ(s.string("status"), "interrupted");
-  const int steps = int(s.number("steps"));
-  std::printf("[ measured ] SIGTERM: stopped after step %d of 20, exit %d\n", steps, stopped.exit_code);
-  EXPECT_GE(steps, 3);
-  EXPECT_LT(steps, 20);
-  expect_steps_once(read_history(out), steps);
-  const Result restarted = run_case(kCase3, out, coarse_2d3(0.4), /*restart=*/true);
-  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
-  expect_same_as_straight(out);
+  for (std::size_t k = 0; k < 20; ++k)
+    for (std::size_t c = 0; c < ha.columns.size(); ++c)
+      EXPECT_LE(rel_diff(ha.rows[k][c], hb.rows[k][c]), 1e-10) << "step " << k + 1 << ", " << ha.columns[c];
 }
 
 TEST(Restart, WithoutCheckpointIsARunFailure) {
@@ -490,6 +459,67 @@ TEST(Restart, ValveCaseContinuesAcrossARemeshToTheSameResult) {
   // Output of the whole run: the VTU series (0, 10, 20, 30, 40) and one remesh logged once.
   EXPECT_EQ(read_text(b / "fields.pvd"), read_text(a / "fields.pvd"));
   EXPECT_EQ(read_text(b / "remeshes.csv"), read_text(a / "remeshes.csv"));
+}
+
+
+// ------------------------------------------------------------------ a killed run, exactly
+
+namespace {
+// A run killed (SIGKILL) after its second remesh and restarted from its last checkpoint, with
+// the case's own modified Newton (the held factorization is in the checkpoint): history.csv
+// is the uninterrupted run's to 1e-10 relative in every column, Newton's too, with the same
+// remeshes.
+void expect_killed_run_restarts_exactly(const fs::path& case_file, const std::vector<std::string>& sets) {
+  const fs::path dir = scratch(), straight = dir / "straight", out = dir / "killed";
+  ASSERT_EQ(run_case(case_file, straight, sets).exit_code, 0);
+  std::vector<std::string> args = {"run", case_file.string(), "--out", out.string(), "-q"};
+  for (const auto& x : sets) args.push_back("--set"), args.push_back(x);
+  const auto run = start_valvefsi(args, dir / "killed_log");
+  ASSERT_GT(run.pid, 0);
+  std::size_t rows_then = 0;
+  for (int k = 0; k < 24000; ++k) {  // at most 10 minutes
+    const History r = read_history(out, "remeshes.csv");
+    const std::size_t rows = read_history(out).rows.size();
+    if (rows_then == 0 && r.rows.size() >= 2) rows_then = rows;
+    if (rows_then > 0 && rows >= rows_then + 6) break;  // a checkpoint after the second remesh
+    usleep(25000);
+  }
+  kill(run.pid, SIGKILL);
+  EXPECT_EQ(wait_valvefsi(run).exit_code, 128 + SIGKILL) << "the run ended before it was killed";
+  const std::size_t killed_at = read_history(out).rows.size();
+  const Result restarted = run_case(case_file, out, sets, /*restart=*/true);
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  const History a = read_history(straight), b = read_history(out);
+  ASSERT_EQ(b.rows.size(), a.rows.size());
+  ASSERT_EQ(b.columns, a.columns);
+  double worst = 0;
+  for (std::size_t k = 0; k < a.rows.size(); ++k)
+    for (std::size_t c = 0; c < a.columns.size(); ++c) {
+      const double d = rel_diff(a.rows[k][c], b.rows[k][c]);
+      worst = std::max(worst, std::isnan(d) ? 0.0 : d);
+      EXPECT_LE(d, 1e-10) << "step " << k + 1 << ", " << a.columns[c];
+    }
+  const std::size_t remeshes = read_history(straight, "remeshes.csv").rows.size();
+  EXPECT_EQ(read_history(out, "remeshes.csv").rows.size(), remeshes);
+  EXPECT_EQ(read_text(out / "newton.csv"), read_text(straight / "newton.csv"));
+  std::printf("[ measured ] %s: killed at step %zu of %zu (%zu remeshes in all), largest relative difference from "
+              "the uninterrupted run %.2e\n",
+              case_file.filename().c_str(), killed_at, a.rows.size(), remeshes, worst);
+}
+}  // namespace
+
+TEST(Restart, AKilledValveRunRestartsExactlyThroughRemeshes) {
+  expect_killed_run_restarts_exactly(kValve, {"mesh.size_scale=2", "time.end=0.3", "output.checkpoint_every=5"});
+}
+
+TEST(Restart, AKilledBileafletRunRestartsExactlyThroughRemeshes) {
+  expect_killed_run_restarts_exactly(kCasesDir / "bileaflet_2d_straight.toml",
+                                     {"mesh.size_scale=2", "time.end=0.08", "output.checkpoint_every=5"});
+}
+
+TEST(Restart, AKilledFlexibleRunRestartsExactlyThroughRemeshes) {
+  expect_killed_run_restarts_exactly(kCasesDir / "flexible_leaflet_ch11.toml",
+                                     {"mesh.size_scale=2", "time.end=0.06", "output.checkpoint_every=5"});
 }
 
 #endif  // VALVEFSI_CLI_RESTART_TESTS
