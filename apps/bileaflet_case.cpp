@@ -57,6 +57,7 @@ solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
   };
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   p.setup.motion = motion_options(cfg);
+  p.setup.transfer = cfg.mesh_motion.transfer;
   p.setup.bodies.assign(2, physics::HingeParameters{});
   const char* groups[2] = {"leaflet_upper", "leaflet_lower"};
   p.initial.resize(2), p.lower.resize(2), p.upper.resize(2);

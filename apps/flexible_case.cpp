@@ -28,6 +28,7 @@ solver::FlexibleLeafletSetup flexible_setup(const cases::CaseConfig& cfg, const 
   };
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   p.setup.motion = motion_options(cfg);
+  p.setup.transfer = cfg.mesh_motion.transfer;
   auto& b = p.setup.beam;
   b.hinge = joint.origin;
   b.length = geometry.leaflet_length;  // as meshed

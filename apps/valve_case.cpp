@@ -155,6 +155,7 @@ solver::RigidBodiesSetup valve_setup(const CaseConfig& cfg, const physics::Rigid
   s.setup.mesh_at = mesh_at(cfg, joint);
   s.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   s.setup.motion = motion_options(cfg);
+  s.setup.transfer = cfg.mesh_motion.transfer;
   auto& h = s.setup.hinge();
   h.hinge = joint.origin, h.inertia = block ? joint.mass : joint.inertia, h.body_group = cfg.body.surface;
   h.prismatic = block, h.axis = block ? joint.axis : Eigen::Vector2d::UnitX();

@@ -10,6 +10,8 @@ add_library(valvefsi_mesh
   bileaflet_channel.cpp
   quality.cpp
   point_locator.cpp
+  triangle_intersection.cpp
+  galerkin_transfer.cpp
   measure.cpp
   mesh_motion.cpp
   mesh_snapshot.cpp

@@ -61,28 +61,32 @@ PointLocator::PointLocator(const Mesh& mesh) : mesh_(mesh) {
 
 std::optional<CellPoint> PointLocator::try_cell(int c, const Eigen::Vector2d& x) const {
   constexpr double tol = 1e-9;
-  std::array<Eigen::Vector2d, 6> X;
-  for (int a = 0; a < 6; ++a) X[a] = mesh_.nodes[mesh_.cells[c][a]];
   Eigen::Vector2d lo, hi;
   bounds(mesh_, c, lo, hi);
   const double size = (hi - lo).maxCoeff();
   if ((x - lo).minCoeff() < -tol * size || (hi - x).minCoeff() < -tol * size) return std::nullopt;
-  // Start from the straight-sided inverse, then Newton on the quadratic map.
-  Eigen::Matrix2d A;
-  A.col(0) = X[1] - X[0];
-  A.col(1) = X[2] - X[0];
-  Eigen::Vector2d xi = A.inverse() * (x - X[0]);
-  for (int it = 0; it < 20; ++it) {
-    Eigen::Vector2d y;
-    Eigen::Matrix2d J;
-    map(X, xi, y, J);
-    const Eigen::Vector2d d = J.inverse() * (x - y);
-    xi += d;
-    if (d.norm() < 1e-14) break;
-  }
+  const Eigen::Vector2d xi = reference_point(mesh_, c, x);
   const double rtol = 1e-8;
   if (xi[0] >= -rtol && xi[1] >= -rtol && xi[0] + xi[1] <= 1 + rtol) return CellPoint{c, xi};
   return std::nullopt;
+}
+
+std::vector<int> PointLocator::cells_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const {
+  std::vector<int> found;
+  if (buckets_.empty()) return found;
+  const Eigen::Vector2d a = (lo - lo_).cwiseQuotient(cell_size_), b = (hi - lo_).cwiseQuotient(cell_size_);
+  const int i0 = std::clamp(static_cast<int>(std::floor(a[0])), 0, nx_ - 1);
+  const int i1 = std::clamp(static_cast<int>(std::floor(b[0])), 0, nx_ - 1);
+  const int j0 = std::clamp(static_cast<int>(std::floor(a[1])), 0, ny_ - 1);
+  const int j1 = std::clamp(static_cast<int>(std::floor(b[1])), 0, ny_ - 1);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const auto& bucket = buckets_[static_cast<std::size_t>(j) * nx_ + i];
+      found.insert(found.end(), bucket.begin(), bucket.end());
+    }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  return found;
 }
 
 std::optional<CellPoint> PointLocator::locate(const Eigen::Vector2d& x) const {
@@ -126,6 +130,24 @@ CellPoint PointLocator::nearest(const Eigen::Vector2d& x, double* distance) cons
       }
   if (distance) *distance = best_d;
   return best;
+}
+
+Eigen::Vector2d reference_point(const Mesh& mesh, int c, const Eigen::Vector2d& x) {
+  std::array<Eigen::Vector2d, 6> X;
+  for (int a = 0; a < 6; ++a) X[a] = mesh.nodes[mesh.cells[c][a]];
+  Eigen::Matrix2d A;
+  A.col(0) = X[1] - X[0];
+  A.col(1) = X[2] - X[0];
+  Eigen::Vector2d xi = A.inverse() * (x - X[0]);
+  for (int it = 0; it < 20; ++it) {
+    Eigen::Vector2d y;
+    Eigen::Matrix2d J;
+    map(X, xi, y, J);
+    const Eigen::Vector2d d = J.inverse() * (x - y);
+    xi += d;
+    if (d.norm() < 1e-14) break;
+  }
+  return xi;
 }
 
 std::optional<CellPoint> locate(const Mesh& mesh, const Eigen::Vector2d& x) { return PointLocator(mesh).locate(x); }

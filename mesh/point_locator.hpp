@@ -28,6 +28,9 @@ class PointLocator {
   // image of the reference triangle comes closest to x, with ξ clamped into the triangle.
   // For points a curved boundary of another discretisation puts a hair outside this one.
   CellPoint nearest(const Eigen::Vector2d& x, double* distance = nullptr) const;
+  // Cells whose bucket range meets the box [lo, hi] (a superset of those whose bounding
+  // box overlaps it), sorted: the candidate pairs of a mesh-to-mesh intersection.
+  std::vector<int> cells_near(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
 
  private:
   std::optional<CellPoint> try_cell(int c, const Eigen::Vector2d& x) const;
@@ -36,6 +39,11 @@ class PointLocator {
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> buckets_;
 };
+
+// Reference coordinates ξ of x in cell c: the straight-sided inverse, refined by Newton on
+// the quadratic map. For x outside the cell, ξ falls outside the reference triangle (the
+// polynomial map extended).
+Eigen::Vector2d reference_point(const Mesh& mesh, int c, const Eigen::Vector2d& x);
 
 // One-off query (builds a locator).
 std::optional<CellPoint> locate(const Mesh& mesh, const Eigen::Vector2d& x);

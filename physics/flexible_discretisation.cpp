@@ -43,7 +43,7 @@ Eigen::VectorXd FlexibleDiscretisation::transfer_from(FlexibleDiscretisation& ol
   const Eigen::VectorXd theta = old.beam().angles(x_old);
   old.flow().place_mesh(theta);
   flow_->place_mesh(theta);
-  Eigen::VectorXd x = transfer_velocity(old.space(), x_old, *space_, size(), report);
+  Eigen::VectorXd x = transfer_velocity(old.space(), x_old, *space_, size(), setup_.transfer, report);
   x.segment(beam_->offset(), beam_->segments()) = theta;
   return x;
 }

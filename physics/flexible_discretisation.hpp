@@ -21,6 +21,7 @@ struct FlexibleSetup {
   std::function<mesh::Mesh(const Eigen::VectorXd& angles)> mesh_at;  // a fresh mesh, leaflet at θ
   FluidProperties fluid;
   mesh::MeshMotionOptions motion;
+  mesh::TransferMethod transfer = mesh::TransferMethod::Interpolation;  // of the velocity at a remesh
   BeamSegmentParameters beam;
   FlexibleLeafletParameters coupling;
   std::vector<std::string> no_slip_groups;                    // fixed walls (body nodes excluded)
@@ -48,8 +49,9 @@ class FlexibleDiscretisation {
 
   // Node positions of this mesh moved to the angles θ (restores the mesh to θ_current after).
   std::vector<Eigen::Vector2d> positions_at(const Eigen::VectorXd& theta, const Eigen::VectorXd& theta_current);
-  // The state of another discretisation carried over: velocity by P2 interpolation, the
-  // angles copied, pressure zero (the next solve recomputes it).
+  // The state of another discretisation carried over: velocity by the setup's transfer
+  // (interpolation or L2 projection), the angles copied,
+  // pressure zero (the next solve recomputes it).
   Eigen::VectorXd transfer_from(FlexibleDiscretisation& old, const Eigen::VectorXd& x_old, TransferReport* report = nullptr);
   // Min radius ratio of the mesh moved to θ, 0 if a cell is inverted.
   double quality_at(const Eigen::VectorXd& theta);

@@ -46,7 +46,7 @@ Eigen::VectorXd HingedDiscretisation::transfer_from(HingedDiscretisation& old, c
                                                     const Eigen::VectorXd& q_old, TransferReport* report) {
   old.hinged().place_mesh(q_old);
   hinged_->place_mesh(q_old);
-  Eigen::VectorXd x = transfer_velocity(old.space(), x_old, *space_, size(), report);
+  Eigen::VectorXd x = transfer_velocity(old.space(), x_old, *space_, size(), setup_.transfer, report);
   for (int k = 0; k < hinged_->bodies(); ++k) x[hinged_->angle_dof(k)] = x_old[old.hinged().angle_dof(k)];
   return x;
 }

@@ -22,6 +22,7 @@ struct HingedSetup {
   std::function<mesh::Mesh(const Eigen::VectorXd& q)> mesh_at;  // a fresh mesh with the bodies at q
   FluidProperties fluid;
   mesh::MeshMotionOptions motion;
+  mesh::TransferMethod transfer = mesh::TransferMethod::Interpolation;  // of the velocity at a remesh
   std::vector<HingeParameters> bodies = {HingeParameters{}};  // reference_angle is set per mesh
   HingeParameters& hinge() { return bodies.at(0); }  // the one body of a one-body flow
   const HingeParameters& hinge() const { return bodies.at(0); }
@@ -58,8 +59,9 @@ class HingedDiscretisation {
   std::vector<Eigen::Vector2d> positions_at(double theta, double theta_current) {
     return positions_at(one(theta), one(theta_current));
   }
-  // The state x of another discretisation carried over: velocity by P2 interpolation, the
-  // coordinates copied, pressure zero (the next solve recomputes it).
+  // The state x of another discretisation carried over: velocity by the setup's transfer
+  // (interpolation or L2 projection), the coordinates copied,
+  // pressure zero (the next solve recomputes it).
   Eigen::VectorXd transfer_from(HingedDiscretisation& old, const Eigen::VectorXd& x_old, const Eigen::VectorXd& q_old,
                                 TransferReport* report = nullptr);
   Eigen::VectorXd transfer_from(HingedDiscretisation& old, const Eigen::VectorXd& x_old, double theta_old,

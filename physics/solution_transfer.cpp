@@ -7,8 +7,27 @@
 
 namespace valvefsi::physics {
 
+namespace {
+
+Eigen::VectorXd projected(const TaylorHoodSpace& from, const Eigen::VectorXd& x_from, const TaylorHoodSpace& to,
+                          int to_size, TransferReport* report) {
+  const mesh::GalerkinTransfer transfer(from.mesh(), to.mesh());
+  Eigen::MatrixXd u(from.mesh().num_nodes(), 2);
+  for (int i = 0; i < from.mesh().num_nodes(); ++i)
+    for (int k = 0; k < 2; ++k) u(i, k) = x_from[from.velocity(i, k)];
+  const Eigen::MatrixXd v = transfer.apply(u);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(to_size);
+  for (int i = 0; i < to.mesh().num_nodes(); ++i)
+    for (int k = 0; k < 2; ++k) x[to.velocity(i, k)] = v(i, k);
+  if (report) *report = TransferReport{.nodes = to.mesh().num_nodes(), .located_cells = transfer.stats().located_cells};
+  return x;
+}
+
+}  // namespace
+
 Eigen::VectorXd transfer_velocity(const TaylorHoodSpace& from, const Eigen::VectorXd& x_from, const TaylorHoodSpace& to,
-                                  int to_size, TransferReport* report) {
+                                  int to_size, mesh::TransferMethod method, TransferReport* report) {
+  if (method == mesh::TransferMethod::Projection) return projected(from, x_from, to, to_size, report);
   const mesh::PointLocator locator(from.mesh());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(to_size);
   TransferReport r;

@@ -56,7 +56,7 @@ TEST(SolutionTransfer, QuadraticVelocityIsCarriedOverExactly) {
   }
   physics::TransferReport rep;
   const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::VectorXd xb = physics::transfer_velocity(sa, xa, sb, lb.total(), &rep);
+  const Eigen::VectorXd xb = physics::transfer_velocity(sa, xa, sb, lb.total(), mesh::TransferMethod::Interpolation, &rep);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // A physical quadratic is exactly in the isoparametric space only on straight-sided
   // cells; on the curved cells along the cylinder it is approximated to O(h^3).

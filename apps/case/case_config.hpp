@@ -6,6 +6,7 @@
 #include "mesh/bileaflet_channel.hpp"
 #include "mesh/block_channel.hpp"
 #include "mesh/channel_cylinder.hpp"
+#include "mesh/galerkin_transfer.hpp"
 #include "mesh/mesh_motion.hpp"
 #include "mesh/valve_channel.hpp"
 
@@ -223,6 +224,7 @@ struct MeshMotionConfig {
   double stiffening = 1.0;      // chi: stiffness ~ (|K|min/|K|)^chi
   double poisson_ratio = 0.3;   // elasticity only
   double remesh_quality = 0.3;  // remesh when the min radius ratio at the next angle falls below
+  mesh::TransferMethod transfer = mesh::TransferMethod::Interpolation;  // the velocity onto a new mesh
   bool operator==(const MeshMotionConfig&) const = default;
 };
 

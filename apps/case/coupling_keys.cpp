@@ -26,6 +26,12 @@ constexpr Key<MM> kMeshMotionKeys[] = {
      .field = number<&MM::remesh_quality>(),
      .range = {.lo = 0, .hi = 1, .hi_open = true, .note = "(0: never remesh)"},
      .doc = {.meaning = "Remesh threshold (0: never)."}},
+    {.name = "transfer",
+     .field = choice<&MM::transfer, kTransferMethods>(),
+     .doc = {.meaning = "How the velocity (both BDF levels, each at its own pose) moves to a new mesh: "
+                        "`\"interpolation\"` evaluates the old P2 field at the new nodes; `\"projection\"` is the "
+                        "L2 projection over the two meshes' intersection (exact for a field the new mesh holds, "
+                        "∫u kept; mesh/galerkin_transfer.hpp)."}},
 };
 constexpr Group<MM> kMeshMotionGroups[] = {{"", kMeshMotionKeys}};
 
