@@ -41,8 +41,9 @@ Eigen::VectorXd FlexibleLeafletProblem::initial_state() {
 
 bool FlexibleLeafletProblem::needs_remesh(const TimeState& ts, const SolutionLevels& levels) {
   remeshed_ = false;
-  quality_before_ = disc_->quality_at(angles(levels.now) + ts.dt * disc_->beam().history().rate_n);
-  return quality_before_ < s_.remesh_quality;
+  const Eigen::VectorXd predicted = angles(levels.now) + ts.dt * disc_->beam().history().rate_n;
+  quality_before_ = disc_->quality_at(predicted);
+  return quality_before_ < s_.remesh_quality || s_.remesh_lattice.due(predicted, reference_);
 }
 
 RemeshReport FlexibleLeafletProblem::remesh(SolutionLevels& levels) {
@@ -50,8 +51,9 @@ RemeshReport FlexibleLeafletProblem::remesh(SolutionLevels& levels) {
   r.quality_before = quality_before_;
   r.nodes_before = disc_->mesh().num_nodes();
   const Eigen::VectorXd th_n = angles(levels.now);
-  auto fresh = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, th_n);
-  reference_ = th_n;
+  const Eigen::VectorXd th_mesh = s_.remesh_lattice.mesh_at(th_n, reference_);
+  auto fresh = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, th_mesh);
+  reference_ = th_mesh;
   fresh->beam().set_history(disc_->beam().history());
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now), before = fresh->transfer_from(*disc_, levels.before);
   disc_ = std::move(fresh), levels.now = std::move(now), levels.before = std::move(before);

@@ -13,6 +13,7 @@
 #include "physics/contact_surface.hpp"
 #include "physics/flexible_discretisation.hpp"
 #include "physics/wall_shear_stress.hpp"
+#include "solver/remesh_lattice.hpp"
 #include "solver/transient_problem.hpp"
 
 #include <functional>
@@ -30,6 +31,7 @@ struct FlexibleLeafletSetup {
   std::function<double(double t)> inflow;
   Eigen::VectorXd initial_angles;             // the leaflet at rest at t = 0
   double remesh_quality = 0.3;
+  RemeshLattice remesh_lattice;  // new meshes at shared coordinates (solver/remesh_lattice.hpp)
   std::vector<Eigen::Vector2d> pressure_points;
   std::optional<physics::ContactSettings> contact;  // with the walls of contact_group
   std::string contact_group = "wall";

@@ -59,8 +59,9 @@ Eigen::VectorXd RigidBodiesProblem::initial_state() {
 
 bool RigidBodiesProblem::needs_remesh(const TimeState& ts, const SolutionLevels&) {
   remeshed_ = false;
-  quality_before_ = disc_->quality_at(bodies_.predicted(ts.dt));
-  return quality_before_ < s_.remesh_quality;
+  const Eigen::VectorXd predicted = bodies_.predicted(ts.dt);
+  quality_before_ = disc_->quality_at(predicted);
+  return quality_before_ < s_.remesh_quality || s_.remesh_lattice.due(predicted, mesh_q_);
 }
 
 RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
@@ -68,16 +69,17 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   r.quality_before = quality_before_;
   r.nodes_before = disc_->mesh().num_nodes();
   const Eigen::VectorXd q_now = bodies_.coordinates(), q_before = bodies_.previous_coordinates();
-  auto fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_now);
+  const Eigen::VectorXd q_mesh = s_.remesh_lattice.mesh_at(q_now, mesh_q_);
+  auto fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now, q_now);
   Eigen::VectorXd before = fresh->transfer_from(*disc_, levels.before, q_before);
   disc_ = std::move(fresh), levels.now = std::move(now), levels.before = std::move(before);
-  mesh_q_ = q_now;
+  mesh_q_ = q_mesh;
   build_mesh_parts();
   positions_ready_ = false, remeshed_ = true, ++remeshes_;
   r.quality_after = disc_->quality_at(q_now);
   r.nodes_after = disc_->mesh().num_nodes();
-  if (one_body()) r.coordinates = {q_now[0]};
+  if (one_body()) r.coordinates = {q_mesh[0]};  // the angle the new mesh is made at
   return r;
 }
 

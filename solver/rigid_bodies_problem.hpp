@@ -23,6 +23,7 @@
 #include "physics/partitioned_coupling.hpp"
 #include "physics/rigid_body_set.hpp"
 #include "physics/wall_shear_stress.hpp"
+#include "solver/remesh_lattice.hpp"
 #include "solver/transient_problem.hpp"
 
 #include <functional>
@@ -50,6 +51,7 @@ struct RigidBodiesSetup {
   };
   std::optional<Contact> contact;
   double remesh_quality = 0.3;
+  RemeshLattice remesh_lattice;  // new meshes at shared coordinates (solver/remesh_lattice.hpp)
   std::vector<Eigen::Vector2d> pressure_points;  // history: p at each, and p0 − p1
   Eigen::Vector2d orifice_point = Eigen::Vector2d::Zero();  // u_x here, for the indices
   // One leaflet of this length and thickness from its hinge along (sin θ, −cos θ): the wall

@@ -225,6 +225,7 @@ struct MeshMotionConfig {
   double poisson_ratio = 0.3;   // elasticity only
   double remesh_quality = 0.3;  // remesh when the min radius ratio at the next angle falls below
   mesh::TransferMethod transfer = mesh::TransferMethod::Interpolation;  // the velocity onto a new mesh
+  double remesh_angle_step = 0;  // [rad] > 0: new meshes only at the initial angles + multiples of it
   bool operator==(const MeshMotionConfig&) const = default;
 };
 

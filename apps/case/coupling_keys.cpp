@@ -26,6 +26,14 @@ constexpr Key<MM> kMeshMotionKeys[] = {
      .field = number<&MM::remesh_quality>(),
      .range = {.lo = 0, .hi = 1, .hi_open = true, .note = "(0: never remesh)"},
      .doc = {.meaning = "Remesh threshold (0: never)."}},
+    {.name = "remesh_angle_step",
+     .field = number<&MM::remesh_angle_step>(),
+     .unit = "rad",
+     .range = {.lo = 0, .note = "[rad] (0: at the current angle)"},
+     .doc = {.meaning = "Greater than 0: a new mesh is made only at the initial angles plus multiples of this "
+                        "step, and a remesh is due when the predicted angle is a step from the mesh's (the "
+                        "quality trigger stays as a safety net), so every run of a time-step study makes the same "
+                        "meshes (solver/remesh_lattice.hpp). 0: remesh on quality alone, at the current angle."}},
     {.name = "transfer",
      .field = choice<&MM::transfer, kTransferMethods>(),
      .doc = {.meaning = "How the velocity (both BDF levels, each at its own pose) moves to a new mesh: "

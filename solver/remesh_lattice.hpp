@@ -1,0 +1,40 @@
+#pragma once
+// Remeshing on a lattice of body coordinates, so that every run of a time-step family makes
+// the same meshes. Left to the quality trigger alone, each Δt remeshes at its own angle, and
+// Gmsh's mesh jumps with round-off changes of the angle: the levels then differ by a transfer
+// error that does not shrink with Δt. With a step s > 0, a new mesh is made only at the
+// initial coordinates plus multiples of s, and a remesh is due when the predicted coordinates
+// are a step away from the mesh's; the mesh motion carries the lattice mesh to the current
+// pose. The quality trigger stays as a safety net (choose s small enough that it never fires).
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace valvefsi::solver {
+
+struct RemeshLattice {
+  double step = 0;  // [rad]; 0: remesh on quality alone, at the current coordinates
+
+  bool on() const { return step > 0; }
+  // The predicted coordinates have moved a step (or more) from the mesh's.
+  bool due(const Eigen::VectorXd& predicted, const Eigen::VectorXd& mesh) const {
+    return on() && (predicted - mesh).cwiseAbs().maxCoeff() >= step;
+  }
+  // Where the new mesh is made: the current coordinates, or the nearest lattice point (at
+  // least one step from the old mesh's along the coordinate that moved most, so that a
+  // remesh the quality forces changes the mesh).
+  Eigen::VectorXd mesh_at(const Eigen::VectorXd& now, const Eigen::VectorXd& mesh) const {
+    if (!on()) return now;
+    const Eigen::VectorXd moved = now - mesh;
+    Eigen::VectorXd k = (moved / step).array().round();
+    if (k.cwiseAbs().maxCoeff() == 0) {
+      Eigen::Index i = 0;
+      moved.cwiseAbs().maxCoeff(&i);
+      k[i] = moved[i] >= 0 ? 1 : -1;
+    }
+    return mesh + step * k;
+  }
+};
+
+}  // namespace valvefsi::solver
