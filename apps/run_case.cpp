@@ -58,7 +58,8 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
 }  // namespace
 
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
-                 const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise) {
+                 const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise,
+                 solver::StopCriterion* until) {
   const io::FolderLock lock(options.out);  // one run per folder
   CaseIdentity identity(config);
   // A checkpoint of another case is refused before anything of the folder is touched.
@@ -67,6 +68,7 @@ void run_problem(solver::TransientProblem& problem, const solver::StepperSetting
   fs::remove(options.out / "summary.json");
   std::ofstream(options.out / "case.toml") << cases::to_toml(config);
   solver::TimeStepper stepper(problem, settings);
+  if (until) stepper.set_stop_criterion(*until);
   CsvObservers csv(options.out);
   FieldObserver fields(options.out, config.output.fields_every);
   ProgressObserver progress(config.output.progress_every);
@@ -96,6 +98,7 @@ void run_problem(solver::TransientProblem& problem, const solver::StepperSetting
   summary.set("status", "completed");
   const solver::RunStatistics statistics = stepper.statistics();
   set_counters(summary, problem, statistics);
+  if (!statistics.stopped_early.empty()) summary.set("stopped_early", statistics.stopped_early);
   summarise(summary, series, statistics);
   summary.write(options.out / "summary.json");
 }

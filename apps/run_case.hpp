@@ -39,7 +39,9 @@ using Summarise = std::function<void(io::SummaryJson&, const SeriesRecorder&, co
 // Runs `problem` to the end and writes summary.json: "completed" with the counters and
 // summarise()'s results, or "failed" (or "interrupted", on a signal) with the error and the
 // counters so far (and rethrows). The output folder is locked for the run (io::FolderLock).
+// `until`, if given, may end the run before its end time (summary: stopped_early).
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
-                 const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise);
+                 const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise,
+                 solver::StopCriterion* until = nullptr);
 
 }  // namespace valvefsi::app

@@ -2,12 +2,14 @@
 
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
+#include "solver/periodic_state.hpp"
 #include "solver/rigid_bodies_problem.hpp"
 #include "apps/io/summary_json.hpp"
 #include "apps/valve_indices.hpp"
 #include "physics/rigid_joint.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -244,10 +246,18 @@ void run_valve_case(const CaseConfig& cfg, const RunOptions& opt) {
   check_valve_case(cfg);
   const physics::RigidJoint joint = read_case_joint(cfg);
   solver::RigidBodiesProblem problem(valve_setup(cfg, joint));
+  std::optional<solver::PeriodicState> periodic;
+  if (cfg.time.until_periodic > 0) {  // on θ, the "q" column (key rules: an aortic pulse)
+    const auto columns = problem.columns();
+    const auto q = std::find_if(columns.begin(), columns.end(), [](const auto& c) { return c.name == "q"; });
+    periodic.emplace(int(q - columns.begin()), case_boundary(cfg, "inlet").period, cfg.time.until_periodic,
+                     joint.initial, 180 / M_PI);
+  }
   run_problem(problem, stepper_settings(cfg, opt, solver::Predictor::Previous), cfg, opt,
               [&](io::SummaryJson& s, const SeriesRecorder& r, const solver::RunStatistics& st) {
                 summarise_valve(cfg, joint, opt, s, r, st);
-              });
+              },
+              periodic ? &*periodic : nullptr);
 }
 
 }  // namespace valvefsi::app

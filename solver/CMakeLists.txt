@@ -7,6 +7,7 @@ add_library(valvefsi_solver
   step_checks.cpp
   transient_problem.cpp
   time_stepper.cpp
+  periodic_state.cpp
   flow_problem.cpp
   rigid_bodies_problem.cpp
   rigid_bodies_output.cpp

@@ -57,7 +57,7 @@ void TimeStepper::run(bool restart) {
   if (s_.steady) return run_steady();
   begin(restart);
   const double eps = 1e-12 * s_.end;
-  while (ts_.time < s_.end - eps) {
+  while (ts_.time < s_.end - eps && stats_.stopped_early.empty()) {
     take_step();
     if (const int signal = stop_requested(); signal && ts_.time < s_.end - eps) stop(signal);
   }
@@ -190,7 +190,8 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   stats_.steps = ts_.step;
   stats_.worst_newton_iterations = std::max(stats_.worst_newton_iterations, rep.iterations);
   control_.accepted(dt, was_cut);
-  const bool last = ts_.time >= s_.end - 1e-12 * s_.end;
+  if (until_ && until_->met(ts_.time, values)) stats_.stopped_early = until_->reason();
+  const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();
   const StepRecord r{ts_.step, ts_.time, dt, rep, values, x, problem_, remeshed, last, false,
                      problem_.progress_note(values)};
   for (auto* o : observers_) o->observed(r);
@@ -223,6 +224,7 @@ void TimeStepper::write_checkpoint() const {
   auto& f = w.section("factorization", kLevelsVersion).put(held).put(factorized_dt_);
   if (held) f.put(problem_.matrix().values());
   problem_.save(w);
+  if (until_) until_->save(w);
   for (const auto* o : observers_) o->save(w);
   w.write(s_.checkpoint);
 }
@@ -247,6 +249,7 @@ void TimeStepper::restore(const CheckpointReader& r) {
   n.finish();
   stats_.steps = ts_.step;
   problem_.load(r);
+  if (until_) until_->load(r);
   if (levels_.now.size() != problem_.matrix().size() || levels_.before.size() != levels_.now.size())
     throw CheckpointError(r.file().string() + ": checkpoint was written for another mesh or case");
   auto f = r.section("factorization", kLevelsVersion);

@@ -22,6 +22,7 @@
 #include "fem/newton.hpp"
 #include "solver/observer.hpp"
 #include "solver/step_control.hpp"
+#include "solver/stop_criterion.hpp"
 #include "solver/transient_problem.hpp"
 
 #include <chrono>
@@ -50,6 +51,7 @@ struct RunStatistics {
   long factorizations = 0;
   double end_time = 0, wall_seconds = 0, assembly_seconds = 0;
   fem::LuStatistics lu;  // of this process's factorizations
+  std::string stopped_early;  // the stop criterion's reason, if it ended the run before its end time
 };
 
 class TimeStepper {
@@ -57,6 +59,8 @@ class TimeStepper {
   TimeStepper(TransientProblem& problem, StepperSettings settings);
   // Not owned; called in the order added.
   void add_observer(StepObserver& o) { observers_.push_back(&o); }
+  // Not owned: ends the run at the first step that meets it (solver/stop_criterion.hpp).
+  void set_stop_criterion(StopCriterion& c) { until_ = &c; }
   // Runs to the end time (or the one steady solve). Throws StepFailure when a step fails
   // after all its cuts, CheckpointError when a restart cannot read its checkpoint, and
   // Interrupted after the step during which a stop was requested (solver/interruption.hpp),
@@ -84,6 +88,7 @@ class TimeStepper {
   TransientProblem& problem_;
   StepperSettings s_;
   std::vector<StepObserver*> observers_;
+  StopCriterion* until_ = nullptr;
   fem::NewtonSolver newton_;
   StepControl control_;
   TimeState ts_;

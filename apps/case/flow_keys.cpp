@@ -77,6 +77,21 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "once 8 steps succeed at its size (16, 32, ... up to 256 when the doubled step fails again; "
                         "`solver/step_control.hpp`)."},
      .restart = RestartRule::Forced},
+    {.name = "until_periodic",
+     .field = number<&TimeConfig::until_periodic>(),
+     .unit = "deg",
+     .range = {.lo = 0, .note = "[deg] (0: run to `end`)"},
+     .applies = [](const TimeConfig&, const CaseConfig& c) -> std::string {
+       const bool rigid_valve = c.body.present && !c.beam.present && c.mesh.source == MeshSource::ValveChannel;
+       bool pulse = false;
+       for (const auto& b : c.boundaries) pulse |= b.name == "inlet" && b.time_function == TimeFunction::AorticPulse;
+       return rigid_valve && pulse ? "" : "only for a rigid-leaflet valve_channel case with an aortic_pulse inlet";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Greater than 0: the run ends at the first full inflow period (from the second on) whose "
+                        "cycle difference max \\|θ(t) − θ(t − T)\\| falls below this; `end` caps the number of "
+                        "periods (`summary.json`: `stopped_early`, `cycle_differences_deg`).",
+             .allowed = "a rigid-leaflet `valve_channel` case with an `aortic_pulse` inlet"}},
 };
 constexpr Group<TimeConfig> kTimeGroups[] = {{"", kTimeKeys}};
 
