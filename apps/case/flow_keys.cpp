@@ -90,7 +90,7 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      .omit_default = true,
      .doc = {.meaning = "Greater than 0: the run ends at the first full inflow period (from the second on) whose "
                         "cycle difference max \\|θ(t) − θ(t − T)\\| falls below this; `end` caps the number of "
-                        "periods (`summary.json`: `stopped_early`, `cycle_differences_deg`).",
+                        "periods (`summary.json`: `stopped_early` says why, `cycle_difference_deg` is the last period's).",
              .allowed = "a rigid-leaflet `valve_channel` case with an `aortic_pulse` inlet"}},
 };
 constexpr Group<TimeConfig> kTimeGroups[] = {{"", kTimeKeys}};
