@@ -35,11 +35,37 @@ TEST(GridConvergence, RecoversOrderAndLimitOfAnExactPowerLaw) {
 TEST(GridConvergence, FlagsOscillationAndRejectsTooFewLevels) {
   const auto g = app::grid_convergence({1, 2, 4}, {1.0, 1.1, 0.9});
   EXPECT_EQ(g.behaviour, "oscillatory");
+  // No band is invented for levels that oscillate.
+  EXPECT_FALSE(g.asymptotic);
+  EXPECT_TRUE(std::isnan(g.gci_fine));
+  EXPECT_TRUE(std::isnan(g.extrapolated));
+  EXPECT_EQ(g.verdict, "not asymptotic: oscillatory");
   const auto c = app::grid_convergence({1, 2, 4}, {3.0, 3.0, 3.0});
   EXPECT_EQ(c.behaviour, "converged");
   EXPECT_EQ(c.gci_fine, 0.0);
   EXPECT_THROW(app::grid_convergence({1, 2}, {1, 2}), std::invalid_argument);
   EXPECT_THROW(app::grid_convergence({1, 1, 2}, {1, 2, 3}), std::invalid_argument);
+}
+
+TEST(GridConvergence, AnOrderFarFromTheFormalOneIsNotAsymptotic) {
+  // f = 2 + 0.3 h^p, ratio 2: p = 2 is within 25 % of a formal 2 (GCI given), p = 1 is not.
+  const std::vector<double> h = {0.01, 0.02, 0.04};
+  for (double p : {2.0, 1.0}) {
+    std::vector<double> f;
+    for (double x : h) f.push_back(2 + 0.3 * std::pow(x, p));
+    const auto g = app::grid_convergence(h, f, 2.0);
+    EXPECT_NEAR(g.order, p, 1e-9);
+    EXPECT_EQ(g.asymptotic, p == 2.0) << p;
+    if (p == 2.0) {
+      EXPECT_EQ(g.verdict, "asymptotic");
+      EXPECT_NEAR(g.gci_fine, 1.25 * 0.3 * 1e-4 / f[0], 1e-12);
+    } else {
+      EXPECT_EQ(g.verdict, "not asymptotic: p = 1.00 against formal 2");
+      EXPECT_TRUE(std::isnan(g.gci_fine));
+    }
+  }
+  // Without a formal order a monotone study keeps its GCI (Celik et al.).
+  EXPECT_TRUE(app::grid_convergence(h, {2.003, 2.006, 2.012}).asymptotic);
 }
 
 namespace {

@@ -19,10 +19,17 @@ struct GridConvergence {
   double gci_fine = 0;            // 1.25 |(f1 − f2)/f1| / (r21^p − 1), relative
   double change_finest = 0;       // |f1 − f2|
   std::string behaviour;          // "monotone", "oscillatory", "converged" (f1 = f2 = f3)
+  // In the asymptotic range: monotone with p within 25 % of the formal order (when one is
+  // given). Outside it no band is invented: extrapolated and gci_fine are NaN, and the
+  // verdict says why ("oscillatory", "p = 0.8, formal 2").
+  bool asymptotic = false;
+  double safety_factor = 1.25;    // Roache's F_s for a three-level study
+  std::string verdict;
 };
 
-// Levels in any order (each (h, f)); the three smallest h are used. Throws
-// std::invalid_argument with fewer than three distinct levels.
-GridConvergence grid_convergence(std::vector<double> h, std::vector<double> f);
+// Levels in any order (each (h, f)); the three smallest h are used. `formal_order` (0: not
+// known) is the scheme's order in h for this output. Throws std::invalid_argument with fewer
+// than three distinct levels.
+GridConvergence grid_convergence(std::vector<double> h, std::vector<double> f, double formal_order = 0);
 
 }  // namespace valvefsi::app

@@ -20,7 +20,9 @@
 //           one whole-curve order per window; default the whole run)
 //   [[family]] name (req), parameter (req, a case key), values (req, >= 3 numbers),
 //           spacing (the level size h per value; default: the values themselves),
-//           set (overrides for this family's runs)
+//           set (overrides for this family's runs), formal_order (the scheme's order in
+//           the family's h: an output is in the asymptotic range when its levels are
+//           monotone and its observed order within 25 % of it; outside, no GCI is given)
 
 #include <array>
 #include <filesystem>
@@ -33,6 +35,7 @@ struct StudyFamily {
   std::string name, parameter;
   std::vector<double> values, spacing;
   std::vector<std::string> sets;
+  double formal_order = 0;  // the scheme's order in h (0: not given)
 };
 
 struct StudyConfig {

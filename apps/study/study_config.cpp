@@ -103,7 +103,7 @@ StudyConfig read_study(const std::filesystem::path& file) {
     const std::string path = "family[" + std::to_string(i) + "]";
     const toml::table* f = fams->get(i)->as_table();
     if (!f) r.fail(path, "expected a table");
-    r.only(*f, path, {"name", "parameter", "values", "spacing", "set"});
+    r.only(*f, path, {"name", "parameter", "values", "spacing", "set", "formal_order"});
     StudyFamily fam;
     fam.name = (*f)["name"].value<std::string>().value_or("");
     if (fam.name.empty() || fam.name.find_first_of("/\\ ") != std::string::npos)
@@ -119,6 +119,10 @@ StudyConfig read_study(const std::filesystem::path& file) {
     for (double h : fam.spacing)
       if (!(h > 0)) r.fail(path + ".spacing", "level sizes must be > 0");
     fam.sets = r.strings(*f, "set", path + ".set");
+    if (const toml::node* p = f->get("formal_order")) {
+      fam.formal_order = r.number(*p, path + ".formal_order");
+      if (!(fam.formal_order > 0)) r.fail(path + ".formal_order", "must be > 0 (the scheme's order, e.g. 2 for BDF2)");
+    }
     c.families.push_back(fam);
   }
   return c;

@@ -304,11 +304,13 @@ void curve_orders_table(const StudyConfig& study, const std::string& csv, std::o
 // study.csv and study.md (and curve_orders.csv): every output's convergence, per family.
 std::string write_convergence(const StudyConfig& study, const Plan& plan, const fs::path& out) {
   std::ostringstream csv, md, cv;
-  csv << "family,parameter,output,h1,h2,h3,f1,f2,f3,r21,r32,order,extrapolated,gci_fine,change_finest,behaviour\n";
+  csv << "family,parameter,output,h1,h2,h3,f1,f2,f3,r21,r32,order,extrapolated,gci_fine,change_finest,behaviour,"
+         "formal_order,asymptotic,verdict\n";
   md << "# Convergence study: " << study.file.filename().string() << "\n\ncase: `" << study.case_file.string()
      << "`\n\nLevels finest first (h1 < h2 < h3). Observed order p, Richardson extrapolation and the fine-level "
-        "GCI (safety factor 1.25) after Celik et al. (2008).\n\n"
-     << "| family | output | h1, h2, h3 | f1 | f2 | f3 | p | extrapolated | GCI fine | abs(f1 - f2) | behaviour |\n"
+        "GCI (Roache's safety factor 1.25 for three levels) after Celik et al. (2008), given only in the "
+        "asymptotic range: monotone levels with p within 25 % of the family's formal order (when given).\n\n"
+     << "| family | output | h1, h2, h3 | f1 | f2 | f3 | p | extrapolated | GCI fine | abs(f1 - f2) | verdict |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   cv << "family,column,t0,t1,h_coarse,h_mid,h_fine,difference_coarse_mid,difference_mid_fine,order\n";
   for (const auto& fam : study.families) {
@@ -325,15 +327,16 @@ std::string write_convergence(const StudyConfig& study, const Plan& plan, const 
         h.push_back(l.h);
         f.push_back(json_number(read_text(plan.runs[l.run].dir / "summary.json"), key).value_or(NAN));
       }
-      const GridConvergence g = grid_convergence(h, f);
+      const GridConvergence g = grid_convergence(h, f, fam.formal_order);
       csv << fam.name << "," << fam.parameter << "," << key << "," << fmt(g.h[0]) << "," << fmt(g.h[1]) << ","
           << fmt(g.h[2]) << "," << fmt(g.f[0], "%.10g") << "," << fmt(g.f[1], "%.10g") << "," << fmt(g.f[2], "%.10g")
           << "," << fmt(g.r21) << "," << fmt(g.r32) << "," << fmt(g.order) << "," << fmt(g.extrapolated, "%.10g") << ","
-          << fmt(g.gci_fine) << "," << fmt(g.change_finest) << "," << g.behaviour << "\n";
+          << fmt(g.gci_fine) << "," << fmt(g.change_finest) << "," << g.behaviour << "," << fmt(fam.formal_order) << ","
+          << (g.asymptotic ? "yes" : "no") << "," << g.verdict << "\n";
       md << "| " << fam.name << " | " << key << " | " << fmt(g.h[0]) << ", " << fmt(g.h[1]) << ", " << fmt(g.h[2])
          << " | " << fmt(g.f[0]) << " | " << fmt(g.f[1]) << " | " << fmt(g.f[2]) << " | " << fmt(g.order, "%.2f")
-         << " | " << fmt(g.extrapolated) << " | " << fmt(100 * g.gci_fine, "%.3g") << " % | " << fmt(g.change_finest, "%.3g")
-         << " | " << g.behaviour << " |\n";
+         << " | " << fmt(g.extrapolated) << " | " << (std::isnan(g.gci_fine) ? std::string("none") : fmt(100 * g.gci_fine, "%.3g") + " %") << " | " << fmt(g.change_finest, "%.3g")
+         << " | " << g.verdict << " |\n";
     }
     if (!study.curve.empty()) curve_orders(study, fam, plan, cv);
   }
