@@ -122,7 +122,11 @@ bool RigidBodiesProblem::start_step(const TimeState& ts, const SolutionLevels& l
   disc_->hinged().start_step(tl, integrators, &x_now_, &x_before_);
   c_ = fem::InequalityConstraints();
   stop_body_.clear();
-  bodies_.add_stops(dof_of, c_, stop_body_);
+  // A trial of the impact locator is the same step without the body's stops; any other step
+  // (the stepper moved on, or cut the trial) ends the search.
+  if (impact_.searching() && (ts.time != impact_.start_time() || std::abs(ts.dt - trial_dt_) > 1e-14 * trial_dt_))
+    impact_.reset();
+  bodies_.add_stops(dof_of, c_, stop_body_, impact_.searching() && !impact_.located() ? impact_.body() : -1);
   if (parts_->contact) {
     parts_->contact->set.attach(c_);
     physics::LeafletSeats::strip(held_dofs_, c_);
@@ -150,6 +154,8 @@ StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonR
         return disc_->quality_at(q);
       },
       step_quality_);
+  if (c.verdict == Verdict::Accept && s_.locate_impacts && !partitioned())
+    if (auto shorten = locate_impact(x)) return *shorten;
   if (c.verdict == Verdict::Accept && !held_dofs_.empty()) {
     // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
     Eigen::VectorXd F(x.size());
@@ -159,6 +165,29 @@ StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonR
     if (seats_.release_pulled(F, [this](int k) { return dof(k); }, held_reaction_)) return {Verdict::Redo, ""};
   }
   return c;
+}
+
+std::optional<StepCheck> RigidBodiesProblem::locate_impact(const Eigen::VectorXd& x) {
+  if (impact_.searching()) {
+    if (impact_.located()) {  // the located step, taken with the stops: the body arrives at its end
+      located_body_ = impact_.body();
+      impact_.reset();
+      return std::nullopt;
+    }
+    trial_dt_ = impact_.next(ts_.dt, x[dof(impact_.body())]);
+    return StepCheck{Verdict::Shorten, "locating an impact", trial_dt_};
+  }
+  for (std::size_t i = 0; i < stop_body_.size(); ++i) {
+    const int k = stop_body_[i];
+    if (!(c_.lambda[int(i)] > 0) || bodies_.was_on_stop(k)) continue;
+    const bool lower = c_.rows[i].front().second > 0;  // q − lower ≥ 0, or upper − q ≥ 0
+    const physics::BodyState& n = bodies_.now(k);
+    trial_dt_ = impact_.start(ts_.time, ts_.dt, k, lower ? bodies_.lower(k) : bodies_.upper(k), lower ? -1.0 : 1.0,
+                              n.q, n.qdot, n.qddot);
+    if (trial_dt_ > 0) return StepCheck{Verdict::Shorten, "locating an impact", trial_dt_};
+    return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 bool RigidBodiesProblem::accept(Eigen::VectorXd& x) {
@@ -177,6 +206,8 @@ bool RigidBodiesProblem::accept(Eigen::VectorXd& x) {
     for (int k = 0; k < K; ++k) next[k] = bodies_.integrator(k).state(x[dof(k)]);
     stop_moment_ = one_body() && c_.lambda.size() == 2 ? c_.lambda[0] - c_.lambda[1] : 0.0;
   }
+  if (located_body_ >= 0 && !on_stop[located_body_]) on_stop[located_body_] = 1, ++stops_;
+  located_body_ = -1;
   on_stop_ = stops_ > 0;
   const bool impact = bodies_.accept(next, on_stop);
   disc_->hinged().move_mesh(bodies_.coordinates());

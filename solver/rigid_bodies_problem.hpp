@@ -23,6 +23,7 @@
 #include "physics/partitioned_coupling.hpp"
 #include "physics/rigid_body_set.hpp"
 #include "physics/wall_shear_stress.hpp"
+#include "solver/impact_locator.hpp"
 #include "solver/remesh_lattice.hpp"
 #include "solver/transient_problem.hpp"
 
@@ -52,6 +53,7 @@ struct RigidBodiesSetup {
   std::optional<Contact> contact;
   double remesh_quality = 0.3;
   RemeshLattice remesh_lattice;  // new meshes at shared coordinates (solver/remesh_lattice.hpp)
+  bool locate_impacts = false;   // solver/impact_locator.hpp
   std::vector<Eigen::Vector2d> pressure_points;  // history: p at each, and p0 − p1
   Eigen::Vector2d orifice_point = Eigen::Vector2d::Zero();  // u_x here, for the indices
   // One leaflet of this length and thickness from its hinge along (sin θ, −cos θ): the wall
@@ -100,6 +102,8 @@ class RigidBodiesProblem final : public TransientProblem {
   void build_mesh_parts();
   int dof(int k) const { return disc_->hinged().angle_dof(k); }
   bool partitioned() const { return s_.coupling.mode != physics::CouplingMode::Monolithic; }
+  // Shorten the step onto a body's arrival on a stop, or nothing (time.locate_impacts).
+  std::optional<StepCheck> locate_impact(const Eigen::VectorXd& x);
   bool one_body() const { return bodies_.size() == 1; }
   fem::NewtonReport solve_partitioned(fem::NewtonSolver& newton, Eigen::VectorXd& x);
   void accept_contacts(const Eigen::VectorXd& x);
@@ -111,6 +115,9 @@ class RigidBodiesProblem final : public TransientProblem {
   std::unique_ptr<physics::HingedDiscretisation> disc_;
   std::unique_ptr<MeshParts> parts_;
   Eigen::VectorXd mesh_q_;  // the coordinates the mesh in use was made at
+  ImpactLocator impact_;    // an arrival on a stop being located in the step
+  double trial_dt_ = 0;     // the step size the locator asked for
+  int located_body_ = -1;   // the body whose impact the step being accepted ends on
   bool pressure_phase_ = false;
 
   // The step being taken.

@@ -13,7 +13,11 @@
 //  - the last step ends on the end time: the proposal is clipped to it, unless it already
 //    ends there to round-off (1e-9 Δt), so a run continued from a shorter run's last
 //    checkpoint keeps the uninterrupted run's times. The clip does not change the proposal
-//    kept for the next step.
+//    kept for the next step;
+//  - after a step shortened to land on an event (an impact located in time), the next step
+//    ends where the step would have ended (`land_on`), so the run returns to its time grid
+//    and the levels of a Δt family keep common times; a remainder below 5 % of the step is
+//    merged into the step after.
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +32,18 @@ class StepControl {
 
   // The size of the step from t towards `end`.
   double step_size(double t, double end) const {
-    return std::abs((end - t) - proposal_) > 1e-9 * proposal_ ? std::min(proposal_, end - t) : proposal_;
+    double dt = proposal_;
+    if (target_ > t + 1e-9 * proposal_) {
+      dt = target_ - t;
+      if (dt < 0.05 * proposal_) dt += proposal_;
+    }
+    return std::abs((end - t) - dt) > 1e-9 * dt ? std::min(dt, end - t) : dt;
+  }
+  // The next step ends at time t (the end of a step an event shortened).
+  void land_on(double t) { target_ = t; }
+  // The run has reached time t: a target at or before it is done.
+  void reached(double t) {
+    if (target_ >= 0 && t >= target_ - 1e-9 * proposal_) target_ = -1;
   }
   // After the attempt with step dt failed: the smaller step to try, or false when the step
   // has been cut max_cuts times already.
@@ -53,9 +68,12 @@ class StepControl {
     double proposal;
     int since_cut, wait;
     bool regrown;
+    double target = -1;
   };
-  State state() const { return {proposal_, since_cut_, wait_, regrown_}; }
-  void set_state(const State& s) { proposal_ = s.proposal, since_cut_ = s.since_cut, wait_ = s.wait, regrown_ = s.regrown; }
+  State state() const { return {proposal_, since_cut_, wait_, regrown_, target_}; }
+  void set_state(const State& s) {
+    proposal_ = s.proposal, since_cut_ = s.since_cut, wait_ = s.wait, regrown_ = s.regrown, target_ = s.target;
+  }
 
  private:
   double dt_max_, proposal_;
@@ -63,6 +81,7 @@ class StepControl {
   int since_cut_ = 1000;  // steps accepted since the last cut
   int wait_ = kWait;      // successes needed before the step doubles
   bool regrown_ = false;  // the step just taken was the first at a doubled size
+  double target_ = -1;    // a time the next step lands on (-1: none)
 };
 
 }  // namespace valvefsi::solver

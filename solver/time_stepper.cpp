@@ -15,7 +15,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 // Version 1 of the stepper's sections.
-constexpr int kTimeVersion = 1, kLevelsVersion = 1, kCountersVersion = 1;
+constexpr int kTimeVersion = 2, kLevelsVersion = 1, kCountersVersion = 1;
 }  // namespace
 
 TimeStepper::TimeStepper(TransientProblem& problem, StepperSettings settings)
@@ -169,6 +169,13 @@ void TimeStepper::take_step() {
       newton_.invalidate_factorization();
       continue;
     }
+    if (check.verdict == Verdict::Shorten) {  // an event inside the step: end the step on it
+      if (!event_) event_dt_ = ts_.dt, control_.land_on(ts_.time + ts_.dt), event_ = true;
+      if (!(check.dt > 0 && check.dt <= event_dt_ * (1 + 1e-12)))
+        throw std::logic_error("step " + std::to_string(ts_.step + 1) + ": an event outside the step (" + check.reason + ")");
+      ts_.dt = check.dt;
+      continue;
+    }
     if (!control_.cut(cuts, ts_.dt)) fail(check.reason);
     ++cuts, ++stats_.step_cuts;
     newton_.invalidate_factorization();
@@ -190,6 +197,8 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   stats_.steps = ts_.step;
   stats_.worst_newton_iterations = std::max(stats_.worst_newton_iterations, rep.iterations);
   control_.accepted(dt, was_cut);
+  control_.reached(ts_.time);
+  event_ = false;
   if (until_ && until_->met(ts_.time, values)) stats_.stopped_early = until_->reason();
   const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();
   const StepRecord r{ts_.step, ts_.time, dt, rep, values, x, problem_, remeshed, last, false,
@@ -203,7 +212,7 @@ void TimeStepper::write_checkpoint() const {
   CheckpointWriter w;
   w.section("time", kTimeVersion).put(ts_.step).put(ts_.time).put(ts_.dt_previous);
   const StepControl::State c = control_.state();
-  w.section("step_control", kTimeVersion).put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown);
+  w.section("step_control", kTimeVersion).put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target);
   w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before);
   const RunStatistics st = statistics();
   w.section("counters", kCountersVersion)
@@ -236,6 +245,7 @@ void TimeStepper::restore(const CheckpointReader& r) {
   auto c = r.section("step_control", kTimeVersion);
   StepControl::State cs;
   cs.proposal = c.real(), cs.since_cut = int(c.integer()), cs.wait = int(c.integer()), cs.regrown = c.flag();
+  cs.target = c.real();
   c.finish();
   control_.set_state(cs);
   auto l = r.section("levels", kLevelsVersion);

@@ -97,6 +97,8 @@ class TimeStepper {
   long factorizations_prior_ = 0;
   double wall_prior_ = 0;
   double factorized_dt_ = -1;  // Δt of the operator the held factorization is of
+  bool event_ = false;         // the step being taken was shortened onto an event
+  double event_dt_ = 0;        // ... from this step size
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

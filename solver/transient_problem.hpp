@@ -36,10 +36,12 @@ enum class Verdict {
   Accept,  // take the step
   Cut,     // fail it: the stepper halves Δt and tries again
   Redo,    // try the same Δt again (the problem changed its state: a seated leaflet let go)
+  Shorten, // an event (an impact) lies inside the step: try again with the step `dt`
 };
 struct StepCheck {
   Verdict verdict = Verdict::Accept;
   std::string reason;  // of a cut
+  double dt = 0;       // Shorten: the step to try
 };
 
 // A remesh, for remeshes.csv: the mesh quality at the configuration that asked for it, and

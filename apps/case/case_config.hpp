@@ -166,6 +166,7 @@ struct TimeConfig {
   double end = 1.0;          // s (start is 0)
   int max_step_cuts = 6;     // halvings of dt before the run gives up
   double until_periodic = 0;  // deg > 0: end at the first period whose cycle difference is below it
+  bool locate_impacts = false;  // end a step on a body's arrival on a stop (solver/impact_locator.hpp)
   bool operator==(const TimeConfig&) const = default;
 };
 

@@ -77,6 +77,16 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "once 8 steps succeed at its size (16, 32, ... up to 256 when the doubled step fails again; "
                         "`solver/step_control.hpp`)."},
      .restart = RestartRule::Forced},
+    {.name = "locate_impacts",
+     .field = boolean<&TimeConfig::locate_impacts>(),
+     .applies = [](const TimeConfig&, const CaseConfig& c) -> std::string {
+       return c.body.present && !c.beam.present ? "" : "only for rigid bodies on stops";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "A step in which a rigid body arrives on a stop is taken again, shortened so that it ends "
+                        "at the arrival (found to 1e-10 rad, in about three extra solves), and the next step "
+                        "returns to the time grid: the impact's time is then second order in Δt instead of first "
+                        "(`solver/impact_locator.hpp`). Not with a partitioned coupling."}},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
      .unit = "deg",
