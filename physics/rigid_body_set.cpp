@@ -40,9 +40,10 @@ void RigidBodySet::start_step(double dt, const fem::BdfCoefficients& bdf) {
 }
 
 void RigidBodySet::add_stops(const std::function<int(int)>& dof, fem::InequalityConstraints& c,
-                             std::vector<int>& row_body) const {
+                             std::vector<int>& row_body, int free_body) const {
   std::vector<double> b(c.b.data(), c.b.data() + c.b.size());
   for (int k = 0; k < size(); ++k) {
+    if (k == free_body) continue;
     if (std::isfinite(lower_[k])) c.rows.push_back({{dof(k), 1.0}}), b.push_back(lower_[k]), row_body.push_back(k);
     if (std::isfinite(upper_[k])) c.rows.push_back({{dof(k), -1.0}}), b.push_back(-upper_[k]), row_body.push_back(k);
   }

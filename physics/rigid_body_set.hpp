@@ -43,7 +43,10 @@ class RigidBodySet {
 
   // Appends the stops, q_k − lower_k ≥ 0 and upper_k − q_k ≥ 0 for the finite limits, as rows
   // on the unknown dof(k); row_body gets the body of each row appended.
-  void add_stops(const std::function<int(int)>& dof, fem::InequalityConstraints& c, std::vector<int>& row_body) const;
+  // `free_body` (≥ 0): that body's stops are left out (a trial of an impact's location).
+  void add_stops(const std::function<int(int)>& dof, fem::InequalityConstraints& c, std::vector<int>& row_body,
+                 int free_body = -1) const;
+  bool was_on_stop(int k) const { return was_on_stop_[k] != 0; }
 
   // Takes the step: the bodies' states become `next` (level n), with on_stop[k] telling
   // whether body k rests on a stop. Returns true when one arrived on a stop (the impact
