@@ -7,6 +7,7 @@
 
 #include "apps/case/case_config.hpp"
 #include "apps/bileaflet_case.hpp"
+#include "apps/case_identity.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/flow_case.hpp"
 #include "apps/flexible_case.hpp"
@@ -21,6 +22,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 using namespace valvefsi;
@@ -51,11 +53,23 @@ void on_stop_signal(int signal) {
   std::signal(signal, SIG_DFL);
 }
 
+// The first word that is not an option must name a command: CLI11 would only say "A
+// subcommand is required", which hides the misspelt word.
+bool names_unknown_command(int argc, char** argv, const CLI::App& cli) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  for (const auto* sub : cli.get_subcommands({}))
+    if (sub->get_name() == argv[1]) return false;
+  std::fprintf(stderr, "valvefsi: error: unknown command '%s' (commands: run, check, study; see --help)\n",
+               one_line(argv[1]).c_str());
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{"ValveFSI: monolithic finite-element fluid-structure interaction for heart valves"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", "valvefsi " + app::program_version());
   std::string case_file, out_dir;
   std::vector<std::string> sets;
   bool restart = false, force = false, quiet = false;
@@ -83,6 +97,7 @@ int main(int argc, char** argv) {
   chk->add_option("case", case_file, "case file (TOML)")->required();
   chk->add_option("--set", sets, "override a case key (repeatable)");
 
+  if (names_unknown_command(argc, argv, cli)) return 2;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

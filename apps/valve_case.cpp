@@ -192,6 +192,15 @@ std::string coupling_name(cases::CouplingConfig::Mode m) {
   return m == M::Explicit ? "explicit" : m == M::Relaxed ? "relaxed" : m == M::Derivative ? "derivative" : "monolithic";
 }
 
+// The last two periods' largest angle difference, or why there is none: "nan deg" told a
+// user nothing about a run shorter than two periods.
+std::string cycle_difference_text(double degrees) {
+  if (!std::isfinite(degrees)) return "cycle difference: needs two complete cycles";
+  char text[64];
+  std::snprintf(text, sizeof text, "cycle difference %.3f deg", degrees);
+  return text;
+}
+
 void summarise_valve(const CaseConfig& cfg, const physics::RigidJoint& joint, const RunOptions& opt,
                      io::SummaryJson& summary, const SeriesRecorder& r, const solver::RunStatistics& st) {
   const auto& inlet = case_boundary(cfg, "inlet");
@@ -234,10 +243,10 @@ void summarise_valve(const CaseConfig& cfg, const physics::RigidJoint& joint, co
     std::printf("%s: s from %.4g to %.4g m, %d steps, %ld fluid solves, %.0f s\n", cfg.name.c_str(),
                 *std::min_element(q.begin(), q.end()), *qmax, st.steps, st.newton_solves, st.wall_seconds);
   else
-    std::printf("%s: theta_max %.2f deg at t' = %.3f s (last period), cycle difference %.3f deg, %d remeshes, "
-                "%d steps, %ld factorizations, %.0f s\n",
-                cfg.name.c_str(), cs.theta_max * deg, cs.t_theta_max, cs.cycle_difference * deg, st.remeshes, st.steps,
-                st.factorizations, st.wall_seconds);
+    std::printf("%s: theta_max %.2f deg at t' = %.3f s (last period), %s, %d remeshes, %d steps, %ld factorizations, "
+                "%.0f s\n",
+                cfg.name.c_str(), cs.theta_max * deg, cs.t_theta_max, cycle_difference_text(cs.cycle_difference * deg).c_str(),
+                st.remeshes, st.steps, st.factorizations, st.wall_seconds);
 }
 
 }  // namespace

@@ -105,6 +105,32 @@ TEST(BadInputCli, MissingCaseFile) {
   expect_bad_input(f, {}, {kErr + f.string() + ": no such case file"}, scratch());
 }
 
+TEST(BadInputCli, UnknownCommandIsNamed) {
+  // Was "A subcommand is required", which hid the misspelt word.
+  const Result r = run_valvefsi({"frobnicate", "cases/tue_validation.toml"}, scratch());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(one_error_line(r, kErr), kErr + "unknown command 'frobnicate' (commands: run, check, study; see --help)");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(Cli, VersionPrintsTheProgramVersion) {
+  // Was "A subcommand is required" and exit 2.
+  const Result r = run_valvefsi({"--version"}, scratch());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(std::regex_match(r.out, std::regex(R"(valvefsi \d+\.\d+ \(([0-9a-f]{7,}|no git)\)\n)"))) << r.out;
+}
+
+TEST(BadInputCli, AnUnusableOutFolderIsBadInputNotAFailedRun) {
+  // --out under a regular file: exit 2 (bad input), not 3 (a failed run), and no output.
+  const fs::path dir = scratch(), file = dir / "a_file";
+  std::ofstream(file) << "x\n";
+  const fs::path out = file / "out";
+  const Result r = run_valvefsi({"run", (kCasesDir / "cylinder_2d1.toml").string(), "--out", out.string(), "-q"}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(one_error_line(r, kErr), kErr + out.string() + ": cannot use as the output folder (Not a directory)");
+}
+
 TEST(BadInputCli, UnknownSetKey) {
   const fs::path f = kCasesDir / "cylinder_2d1.toml";
   expect_bad_input(f, {"time.dtt=0.01"},
@@ -185,6 +211,17 @@ TEST(CheckCli, ShippedCasesAreOkWithTheirUnknownCount) {
   // The three cases share the benchmark mesh.
   EXPECT_EQ(unknowns.at(0), unknowns.at(1));
   EXPECT_EQ(unknowns.at(0), unknowns.at(2));
+}
+
+TEST(ValveRunCli, AShortRunSaysWhyItHasNoCycleDifference) {
+  // Ten steps of one 0.86 s period: the console said "cycle difference nan deg".
+  const fs::path dir = scratch(), out = dir / "out";
+  const Result r = run_valvefsi({"run", (kCasesDir / "tue_validation.toml").string(), "--out", out.string(), "--set",
+                                 "mesh.size_scale=3", "--set", "time.end=0.0245", "--set", "output.progress_every=100"},
+                                dir / "log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, ", cycle difference: needs two complete cycles, ")) << r.out;
+  EXPECT_FALSE(contains(r.out, "nan")) << r.out;
 }
 
 // ------------------------------------------------------------------ failing Newton solve

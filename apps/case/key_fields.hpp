@@ -82,7 +82,8 @@ bool read_string(const Scope& s, const Key<ObjectOf<M>>& k, ObjectOf<M>& out) {
 }
 
 // A file named relative to the case file's folder (or absolute): stored absolute and
-// normalised, and it must exist.
+// normalised, and it must be a regular file (a folder or a device such as /dev/null exists,
+// but is no mesh or URDF: "not found" would send the user looking in the wrong place).
 template <auto M>
 bool read_path(const Scope& s, const Key<ObjectOf<M>>& k, ObjectOf<M>& out) {
   std::string f;
@@ -91,10 +92,14 @@ bool read_path(const Scope& s, const Key<ObjectOf<M>>& k, ObjectOf<M>& out) {
   std::filesystem::path p(f);
   if (p.is_relative()) p = std::filesystem::path(s.file()).parent_path() / p;
   p = std::filesystem::absolute(p).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // "dir/." normalises to "dir/"
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec))
+  if (!std::filesystem::exists(p, ec))
     s.fail(k.name, std::string(k.field.label) + " not found: " + p.string() +
                        " (relative paths are taken from the case file's folder)");
+  if (!std::filesystem::is_regular_file(p, ec))
+    s.fail(k.name, std::string(k.field.label) + " is not a regular file: " + p.string() +
+                       (std::filesystem::is_directory(p, ec) ? " (a folder)" : " (a device or other special file)"));
   out.*M = p;
   return true;
 }
