@@ -10,6 +10,7 @@ add_library(valvefsi_physics
   hinged_flow.cpp
   hinged_discretisation.cpp
   rigid_joint.cpp
+  urdf_numbers.cpp
   gap_coupling_model.cpp
   backflow_stabilisation.cpp
   boundary_facets.cpp

@@ -1,5 +1,7 @@
 #include "physics/rigid_joint.hpp"
 
+#include "physics/urdf_numbers.hpp"
+
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -42,7 +44,20 @@ class Capture final : public console_bridge::OutputHandler {
 struct Parsed {
   urdf::ModelInterfaceSharedPtr model;
   std::map<std::string, std::string> initial_attr;  // joint name → valvefsi_initial text
+  std::map<std::string, detail::LinkText> links;  // link name → its inertial and box numbers as written
 };
+
+// urdfdom lets a second joint to the same child link replace the first in its tree: the body
+// would hang on whichever joint it kept. A link has one parent joint.
+void check_one_parent_per_link(const std::string& f, const urdf::ModelInterface& model) {
+  std::map<std::string, std::string> parent_joint;  // child link → the first joint naming it
+  for (const auto& [name, joint] : model.joints_) {
+    const auto [it, first] = parent_joint.emplace(joint->child_link_name, name);
+    if (!first)
+      throw std::runtime_error(f + ": link '" + joint->child_link_name + "' is the child of two joints, '" +
+                               it->second + "' and '" + name + "' (a link has one parent joint)");
+  }
+}
 
 Parsed parse(const std::filesystem::path& file) {
   const std::string f = file.string();
@@ -59,10 +74,12 @@ Parsed parse(const std::filesystem::path& file) {
   if (doc.Error())
     throw std::runtime_error(f + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()) +
                              ": XML syntax error: " + one_line(doc.ErrorDesc()));
-  if (const TiXmlElement* robot = doc.FirstChildElement("robot"))
+  if (const TiXmlElement* robot = doc.FirstChildElement("robot")) {
     for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
       if (const char* name = j->Attribute("name"))
         if (const char* v = j->Attribute("valvefsi_initial")) p.initial_attr[name] = v;
+    p.links = detail::link_texts(*robot);
+  }
 
   static std::mutex mutex;
   std::lock_guard lock(mutex);
@@ -78,6 +95,7 @@ Parsed parse(const std::filesystem::path& file) {
   if (!p.model)
     throw std::runtime_error(f + ": invalid URDF: " +
                              one_line(capture.last_error.empty() ? "urdfdom gave no reason" : capture.last_error));
+  check_one_parent_per_link(f, *p.model);
   return p;
 }
 
@@ -176,6 +194,8 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
   if (!child->inertial) throw std::runtime_error(ln + " has no <inertial> (mass and inertia per metre of depth)");
   const auto& in = *child->inertial;
   in_plane_angle(in.origin.rotation, ln + ": inertial origin");
+  const auto text = p.links.find(r.child);
+  if (text != p.links.end()) detail::check_inertial_text(text->second, revolute, ln);
   if (!(in.mass > 0)) throw std::runtime_error(ln + ": mass = " + num(in.mass) + " kg/m must be positive");
   if (revolute ? !(in.izz > 0) : !(in.izz >= 0))
     throw std::runtime_error(ln + ": inertia izz = " + num(in.izz) + " kg m^2/m must be positive");
@@ -188,6 +208,9 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
   if (child->collision && child->collision->geometry)
     box = dynamic_cast<const urdf::Box*>(child->collision->geometry.get());
   if (!box) {
+    if (const std::string why = text != p.links.end() ? detail::box_size_problem(text->second) : "";
+        !why.empty())
+      throw std::runtime_error(ln + ": " + why);
     const bool other = child->collision && child->collision->geometry;
     throw std::runtime_error(ln + (other ? ": collision geometry is not a <box>" : " has no <collision> box") +
                              " (the box gives length and thickness)");

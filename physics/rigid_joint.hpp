@@ -45,7 +45,10 @@
 // with a z component, a parent that is not the root link, an origin rotated out of the
 // plane, a child link without <inertial>, mass ≤ 0, inertia ≤ 0 (revolute only; a prismatic
 // body does not rotate), no collision box (or non-box geometry), a box not along the link's
-// −y through the joint, an initial value outside [lower, upper]. dim other than 2 throws
+// −y through the joint, an initial value outside [lower, upper], a link that is the child of
+// two joints (urdfdom would keep one of them). Mass, inertia and box size are checked as the
+// file writes them, and reported so ("mass = nan kg/m is not finite"): urdfdom reads such
+// values as 0. Every inertia entry must be finite, and ixx, iyy, izz >= 0. dim other than 2 throws
 // std::invalid_argument. urdfdom's console_bridge output is captured, not printed. Reading
 // is serialised by a mutex (console_bridge's output handler is global).
 

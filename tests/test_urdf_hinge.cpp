@@ -140,7 +140,21 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{broken("missing_inertial"), "hinge", {"link 'leaflet'", "joint 'hinge'", "has no <inertial>"}},
         BadCase{broken("zero_mass"), "hinge", {"link 'leaflet'", "mass = 0 kg/m must be positive"}},
         BadCase{broken("zero_inertia"), "", {"link 'leaflet'", "inertia izz = 0 kg m^2/m must be positive"}},
-        BadCase{broken("negative_inertia"), "hinge", {"link 'leaflet'", "inertia izz = -1e-07"}},
+        BadCase{broken("negative_inertia"), "hinge", {"link 'leaflet'", "inertia izz = -1e-7 kg m^2/m must be positive"}},
+        // Values urdfdom reads as 0 are reported as the file writes them (was "mass = 0 kg/m
+        // must be positive" for all three, and "izz = 0" for a bad ixy).
+        BadCase{broken("nan_mass"), "hinge", {"link 'leaflet'", ": mass = nan kg/m is not finite"}},
+        BadCase{broken("inf_mass"), "hinge", {"link 'leaflet'", ": mass = inf kg/m is not finite"}},
+        BadCase{broken("text_mass"), "hinge", {"link 'leaflet'", ": mass = 'abc' is not a number (kg/m)"}},
+        BadCase{broken("nan_izz"), "hinge", {"link 'leaflet'", ": inertia izz = nan kg m^2/m is not finite"}},
+        BadCase{broken("inf_ixy"), "hinge", {"link 'leaflet'", ": inertia ixy = inf kg m^2/m is not finite"}},
+        // Was accepted: a moment of inertia cannot be negative, even one a 2D body does not use.
+        BadCase{broken("negative_ixx"), "hinge", {"link 'leaflet'", ": inertia ixx = -1 kg m^2/m must be >= 0"}},
+        BadCase{broken("infinite_box"), "hinge",
+                {"link 'leaflet'", ": collision box size = '0.001 inf 1' is not three finite numbers"}},
+        // Was accepted (urdfdom kept one of the two joints): one parent joint per link.
+        BadCase{broken("two_parent_joints"), "hinge",
+                {"link 'leaflet' is the child of two joints, 'hinge' and 'hinge2' (a link has one parent joint)"}},
         BadCase{broken("missing_collision"), "hinge", {"link 'leaflet'", "has no <collision> box"}},
         BadCase{broken("cylinder_collision"), "hinge", {"link 'leaflet'", "collision geometry is not a <box>"}},
         BadCase{broken("initial_outside"), "hinge",
