@@ -274,7 +274,7 @@ TEST(Overrides, LaterOverrideWins) {
 TEST(Overrides, ValuesAreValidatedLikeFileValues) {
   const fs::path f = kCases / "cylinder_2d1.toml";
   std::string m = error_of(f, {"fluid.viscosity=-1"});
-  EXPECT_NE(m.find("key 'fluid.viscosity': must be > 0, got -1"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'fluid.viscosity': must be in [1e-07, 10], got -1"), std::string::npos) << m;
   m = error_of(f, {"fluid.viscosity=1e-3 Pa s"});
   EXPECT_NE(m.find("expected a number in SI units (Pa s)"), std::string::npos) << m;
   m = error_of(f, {"time.scheme=bdf3"});

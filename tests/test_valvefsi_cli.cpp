@@ -150,7 +150,7 @@ TEST(BadInputCli, MalformedSet) {
 
 TEST(BadInputCli, BadSetValueIsValidated) {
   const fs::path f = kCasesDir / "cylinder_2d1.toml";
-  expect_bad_input(f, {"fluid.viscosity=-1"}, {kErr + f.string(), "key 'fluid.viscosity': must be > 0, got -1"},
+  expect_bad_input(f, {"fluid.viscosity=-1"}, {kErr + f.string(), "key 'fluid.viscosity': must be in [1e-07, 10], got -1"},
                    scratch());
 }
 

@@ -34,6 +34,16 @@ constexpr Range interval(double lo, double hi, std::string_view brackets) {
   return {.lo = lo, .hi = hi, .lo_open = brackets[0] == '(', .hi_open = brackets[1] == ')'};
 }
 
+// Physical ranges, generous: they refuse values no model here is meant for (1e300, and what a
+// slip of the exponent gives) when the case is read, instead of a run failing on them. The
+// reasons are the keys' `allowed` text in KEYS.md.
+constexpr Range kSpeed = interval(-100, 100, "[]");       // m/s
+constexpr Range kPressure = interval(-1e6, 1e6, "[]");    // Pa
+constexpr std::string_view kSpeedReason =
+    "up to 100 m/s either way: the flow is incompressible (Mach 0.3 in air; a valve's jets reach 6 m/s)";
+constexpr std::string_view kPressureReason =
+    "up to 1e6 Pa either way (10 bar; the heart's pressures are below 4e4 Pa)";
+
 // The reason a value is outside `r` ("must be > 0, got -1"), or "" if it is inside; `shown`
 // is the value as the message prints it.
 std::string range_violation(const Range& r, double v, const std::string& shown);
