@@ -17,34 +17,27 @@ void straighten(mesh::Mesh& m) {
     for (int e = 0; e < 3; ++e) m.nodes[c[3 + e]] = 0.5 * (m.nodes[c[edge[e][0]]] + m.nodes[c[edge[e][1]]]);
 }
 
+// The key that made a generated mesh's cells invert: its element sizes, scaled.
+std::string sizes_key(const cases::MeshConfig& m) {
+  using S = cases::MeshSource;
+  if (m.size_scale != 1) return "mesh.size_scale";
+  switch (m.source) {
+    case S::ChannelCylinder: return "mesh.channel_cylinder";
+    case S::ValveChannel: return "mesh.valve_channel";
+    case S::BlockChannel: return "mesh.block_channel";
+    case S::BileafletChannel: return "mesh.bileaflet_channel";
+    case S::File: break;
+  }
+  return "mesh";
+}
+
+const char* const kTooCoarse = " (the element sizes h_* x mesh.size_scale are too coarse for the curved boundary)";
+
 }  // namespace
-
-mesh::ChannelCylinderGeometry scaled_channel_cylinder(const cases::MeshConfig& m) {
-  auto g = m.channel_cylinder;
-  g.h_far *= m.size_scale, g.h_cylinder *= m.size_scale, g.h_wake *= m.size_scale;
-  return g;
-}
-
-mesh::ValveChannelGeometry scaled_valve_channel(const cases::MeshConfig& m) {
-  auto g = m.valve_channel;
-  g.h_far *= m.size_scale, g.h_leaflet *= m.size_scale, g.h_gap *= m.size_scale, g.h_sinus *= m.size_scale;
-  return g;
-}
-
-mesh::BlockChannelGeometry scaled_block_channel(const cases::MeshConfig& m) {
-  auto g = m.block_channel;
-  g.h_far *= m.size_scale, g.h_gap *= m.size_scale;
-  return g;
-}
-
-mesh::BileafletChannelGeometry scaled_bileaflet_channel(const cases::MeshConfig& m) {
-  auto g = m.bileaflet_channel;
-  g.h_far *= m.size_scale, g.h_leaflet *= m.size_scale, g.h_gap *= m.size_scale, g.h_housing *= m.size_scale;
-  return g;
-}
 
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   const std::string file = config.file.string();
+  const bool from_file = config.mesh.source == cases::MeshSource::File;
   mesh::Mesh m;
   try {
     if (config.mesh.source == cases::MeshSource::File)
@@ -57,15 +50,19 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
       m = mesh::mesh_bileaflet_channel(scaled_bileaflet_channel(config.mesh));
     else
       m = mesh::mesh_channel_cylinder(scaled_channel_cylinder(config.mesh));
+  } catch (const mesh::InvertedCellError& e) {
+    throw cases::CaseError(file, from_file ? "mesh.file" : sizes_key(config.mesh), e.what() + std::string(kTooCoarse));
   } catch (const std::exception& e) {
-    throw cases::CaseError(file, config.mesh.source == cases::MeshSource::File ? "mesh.file" : "mesh",
-                           e.what());
+    throw cases::CaseError(file, from_file ? "mesh.file" : "mesh", e.what());
   }
   if (config.mesh.order == 1) straighten(m);
   try {
     mesh::check_cells(m, "mesh");
   } catch (const std::exception& e) {
-    throw cases::CaseError(file, "mesh", e.what());
+    throw cases::CaseError(file, config.mesh.order == 1 ? "mesh.order" : from_file ? "mesh.file" : sizes_key(config.mesh),
+                           e.what() + std::string(config.mesh.order == 1 ? " (straight-sided, mesh.order = 1)"
+                                                  : from_file               ? ""
+                                                                            : kTooCoarse));
   }
   std::set<std::string> named;
   for (const auto& b : config.boundaries) {

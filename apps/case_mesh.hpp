@@ -3,15 +3,16 @@
 // read from a .msh file; checked against the boundary names the case uses.
 
 #include "apps/case/case_config.hpp"
+#include "apps/case/scaled_geometry.hpp"
 #include "mesh/mesh.hpp"
 
 namespace valvefsi::app {
 
 // The generator's parameters with every element size multiplied by mesh.size_scale.
-mesh::ChannelCylinderGeometry scaled_channel_cylinder(const cases::MeshConfig& m);
-mesh::ValveChannelGeometry scaled_valve_channel(const cases::MeshConfig& m);
-mesh::BlockChannelGeometry scaled_block_channel(const cases::MeshConfig& m);
-mesh::BileafletChannelGeometry scaled_bileaflet_channel(const cases::MeshConfig& m);
+using cases::scaled_bileaflet_channel;
+using cases::scaled_block_channel;
+using cases::scaled_channel_cylinder;
+using cases::scaled_valve_channel;
 
 // Throws cases::CaseError (naming mesh.file or the geometry) if the mesh cannot be made,
 // has inverted cells, or lacks a boundary the case names; and names any mesh boundary

@@ -1,5 +1,6 @@
 #include "mesh/bileaflet_channel.hpp"
 
+#include "mesh/geometry_error.hpp"
 #include "mesh/gmsh_fields.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/quality.hpp"
@@ -331,34 +332,15 @@ BileafletGap leaflet_gap(const std::array<Vector2d, 4>& A, const std::array<Vect
   return best;
 }
 
+// Throws GeometryError naming `name` unless `ok`.
+void require_that(bool ok, const char* name, const std::string& reason) {
+  if (!ok) throw GeometryError(kWhat, name, reason);
+}
+
 void validate_dimensions(const BileafletChannelGeometry& g) {
-  const std::pair<double, const char*> positive[] = {
-      {g.inlet_diameter, "inlet_diameter"},       {g.outlet_diameter, "outlet_diameter"},
-      {g.upstream_length, "upstream_length"},     {g.downstream_length, "downstream_length"},
-      {g.orifice_diameter, "orifice_diameter"},   {g.housing_length, "housing_length"},
-      {g.leaflet_chord, "leaflet_chord"},         {g.leaflet_thickness, "leaflet_thickness"},
-      {g.h_far, "h_far"},                         {g.h_leaflet, "h_leaflet"},
-      {g.h_gap, "h_gap"},                         {g.h_housing, "h_housing"},
-      {g.refine_distance, "refine_distance"}};
-  for (const auto& [v, name] : positive) require(v > 0, std::string(name) + " must be positive");
-  const bool expanding = g.outlet_diameter != g.inlet_diameter;
-  if (expanding) require(g.expansion_length > 0, "expansion_length must be positive");
-  require(g.housing_chamfer >= 0, "housing_chamfer must be >= 0");
-  require(g.min_gap >= 0, "min_gap must be >= 0");
-  require(g.orifice_diameter < g.inlet_diameter,
-          "orifice_diameter must be below inlet_diameter (the housing steps in)");
-  require(g.outlet_diameter >= g.inlet_diameter,
-          "outlet_diameter must be >= inlet_diameter (a straight or expanding conduit)");
-  require(2 * g.housing_chamfer < g.housing_length, "housing_chamfer must be below housing_length / 2");
-  require(g.housing_length / 2 < g.upstream_length, "upstream_length must exceed housing_length / 2");
-  if (expanding) {
-    require(g.expansion_length > (g.outlet_diameter - g.inlet_diameter) / 2,
-            "expansion_length must exceed (outlet_diameter - inlet_diameter) / 2 (arcs turning < 90 deg)");
-    require(g.housing_length / 2 + g.expansion_length < g.downstream_length,
-            "downstream_length must exceed housing_length / 2 + expansion_length");
-  } else {
-    require(g.housing_length / 2 < g.downstream_length, "downstream_length must exceed housing_length / 2");
-  }
+  check_bileaflet_conduit(g);
+  require(g.leaflet_chord > 0, "leaflet_chord must be positive");
+  require(g.leaflet_thickness > 0, "leaflet_thickness must be positive");
   require(g.leaflet_thickness < g.leaflet_chord, "leaflet_thickness must be below leaflet_chord");
   require(g.pivot_offset >= 0 && g.pivot_offset <= g.leaflet_chord,
           "pivot_offset must be in [0, leaflet_chord]");
@@ -537,6 +519,43 @@ void set_size_fields(const BileafletChannelGeometry& g, const Curves& c, const B
 
 BileafletChannelPoints bileaflet_channel_points(const BileafletChannelGeometry& g) {
   return layout(g).pts;
+}
+
+void check_bileaflet_conduit(const BileafletChannelGeometry& g) {
+  const std::pair<const char*, double> positive[] = {
+      {"inlet_diameter", g.inlet_diameter},     {"outlet_diameter", g.outlet_diameter},
+      {"upstream_length", g.upstream_length},   {"downstream_length", g.downstream_length},
+      {"expansion_length", g.expansion_length}, {"orifice_diameter", g.orifice_diameter},
+      {"housing_length", g.housing_length},     {"h_far", g.h_far},
+      {"h_leaflet", g.h_leaflet},               {"h_gap", g.h_gap},
+      {"h_housing", g.h_housing},               {"refine_distance", g.refine_distance}};
+  for (const auto& [name, v] : positive) require_positive(kWhat, name, v);
+  require_positive(kWhat, "housing_chamfer", g.housing_chamfer, true);
+  require_positive(kWhat, "min_gap", g.min_gap, true);
+  const auto n = [](double v) { return geometry_number(v); };
+  require_that(g.orifice_diameter < g.inlet_diameter, "orifice_diameter",
+               "must be below inlet_diameter (" + n(g.inlet_diameter) + " m: the housing steps in), got " +
+                   n(g.orifice_diameter));
+  require_that(g.outlet_diameter >= g.inlet_diameter, "outlet_diameter",
+               "must be >= inlet_diameter (" + n(g.inlet_diameter) + " m: a straight or expanding conduit), got " +
+                   n(g.outlet_diameter));
+  require_that(2 * g.housing_chamfer < g.housing_length, "housing_chamfer",
+               "must be below housing_length / 2 (" + n(g.housing_length / 2) + " m), got " + n(g.housing_chamfer));
+  require_that(g.housing_length / 2 < g.upstream_length, "housing_length",
+               "must be below 2 upstream_length (" + n(2 * g.upstream_length) + " m: the housing starts after the "
+               "inlet), got " + n(g.housing_length));
+  const bool expanding = g.outlet_diameter != g.inlet_diameter;
+  const double dr = (g.outlet_diameter - g.inlet_diameter) / 2;
+  require_that(!expanding || g.expansion_length > dr, "expansion_length",
+               "must exceed (outlet_diameter - inlet_diameter) / 2 = " + n(dr) + " m (arcs turning < 90 deg), got " +
+                   n(g.expansion_length));
+  const double needed = g.housing_length / 2 + (expanding ? g.expansion_length : 0.0);
+  require_that(needed < g.downstream_length, "downstream_length",
+               "must exceed housing_length / 2" + std::string(expanding ? " + expansion_length" : "") + " = " +
+                   n(needed) + " m, got " + n(g.downstream_length));
+  for (const auto& [name, h] : {std::pair{"h_far", g.h_far}, std::pair{"h_leaflet", g.h_leaflet},
+                                std::pair{"h_gap", g.h_gap}, std::pair{"h_housing", g.h_housing}})
+    require_size_within(kWhat, name, h, "orifice_diameter", g.orifice_diameter);
 }
 
 BileafletClosingFit bileaflet_closing_fit(const BileafletChannelGeometry& g, double phi_closed,

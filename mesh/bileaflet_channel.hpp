@@ -156,6 +156,11 @@ struct BileafletGaps {
 };
 BileafletGaps bileaflet_gaps(const BileafletChannelGeometry& g);
 
+// Checks the conduit's and the housing's parameters (not the leaflets'): positive and finite,
+// the housing inside the conduit, an expansion that fits, the element sizes at most
+// orifice_diameter. Throws GeometryError (mesh/geometry_error.hpp) naming the parameter.
+void check_bileaflet_conduit(const BileafletChannelGeometry& g);
+
 // Meshes the fluid = conduit - housing - both leaflets with curved P2 triangles. Groups:
 // "inlet" (x = 0), "outlet", "wall" (conduit walls and housing), "leaflet_upper",
 // "leaflet_lower", surface "fluid". Sizes: the minimum of h_far; h_leaflet on the leaflets

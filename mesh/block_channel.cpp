@@ -1,5 +1,6 @@
 #include "mesh/block_channel.hpp"
 
+#include "mesh/geometry_error.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
 
@@ -22,13 +23,24 @@ void require(bool ok, const std::string& reason) {
 }
 
 void validate(const BlockChannelGeometry& g) {
-  require(g.length > 0 && g.height > 0, "length and height must be positive");
+  check_block_channel(g);
   require(g.block_length > 0, "block_length must be positive");
   require(g.gap > 0 && 2 * g.gap < g.height, "gap must be in (0, height/2)");
   require(g.block_x - g.block_length / 2 > 0 && g.block_x + g.block_length / 2 < g.length,
           "the block (centre x " + std::to_string(g.block_x) + " m) must lie strictly between inlet and outlet");
-  require(g.h_far > 0 && g.h_gap > 0, "element sizes must be positive");
 }
+
+}  // namespace
+
+void check_block_channel(const BlockChannelGeometry& g) {
+  for (const auto& [name, v] : {std::pair{"length", g.length}, std::pair{"height", g.height},
+                                std::pair{"h_far", g.h_far}, std::pair{"h_gap", g.h_gap}})
+    require_positive(kWhat, name, v);
+  require_size_within(kWhat, "h_far", g.h_far, "height", g.height);
+  require_size_within(kWhat, "h_gap", g.h_gap, "height", g.height);
+}
+
+namespace {
 
 int classify_curve(const BlockChannelGeometry& g, int curve) {
   double x, y, z;

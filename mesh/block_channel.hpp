@@ -30,6 +30,10 @@ struct BlockChannelGeometry {
   bool operator==(const BlockChannelGeometry&) const = default;
 };
 
+// Checks the channel's parameters (not the block's): positive and finite, the element sizes
+// at most height. Throws GeometryError (mesh/geometry_error.hpp) naming the parameter.
+void check_block_channel(const BlockChannelGeometry& g);
+
 // Meshes the fluid with 6-node triangles. Groups: "inlet" (x = 0), "outlet" (x = length),
 // "wall" (y = 0 and y = H), "block"; surface "fluid". Throws std::runtime_error
 // "block_channel: ..." naming the bad parameter (a block that touches a wall or an end).

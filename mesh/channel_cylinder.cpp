@@ -1,5 +1,6 @@
 #include "mesh/channel_cylinder.hpp"
 
+#include "mesh/geometry_error.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
 
@@ -16,22 +17,37 @@ namespace valvefsi::mesh {
 namespace {
 const std::string kWhat = "channel_cylinder";
 
-void require(bool ok, const std::string& reason) {
-  if (!ok) throw std::runtime_error(kWhat + ": " + reason);
+std::string point_text(const std::array<double, 2>& p) {
+  return "[" + geometry_number(p[0]) + ", " + geometry_number(p[1]) + "]";
 }
 
-void validate(const ChannelCylinderGeometry& g) {
-  require(g.length > 0 && g.height > 0, "length and height must be positive");
-  require(g.radius > 0, "radius must be positive");
-  const double cx = g.center[0], cy = g.center[1];
+}  // namespace
+
+void check_channel_cylinder(const ChannelCylinderGeometry& g) {
+  const std::pair<const char*, double> positive[] = {
+      {"length", g.length}, {"height", g.height}, {"radius", g.radius}, {"h_far", g.h_far},
+      {"h_cylinder", g.h_cylinder}, {"h_wake", g.h_wake}, {"refine_distance", g.refine_distance}};
+  for (const auto& [name, v] : positive) require_positive(kWhat, name, v);
+  require_positive(kWhat, "wake_length", g.wake_length, true);
+  const auto [x, y] = g.center;
+  if (!(x > 0 && x < g.length && y > 0 && y < g.height))
+    throw GeometryError(kWhat, "center", "must lie inside the channel (0 < x < length = " + geometry_number(g.length) +
+                                             ", 0 < y < height = " + geometry_number(g.height) + "), got " +
+                                             point_text(g.center));
   // The disc must be strictly inside, else the cut changes the boundary topology.
-  require(cx - g.radius > 0 && cx + g.radius < g.length && cy - g.radius > 0 &&
-              cy + g.radius < g.height,
-          "cylinder must lie strictly inside the channel");
-  require(g.h_far > 0 && g.h_cylinder > 0 && g.h_wake > 0, "element sizes must be positive");
-  require(g.wake_length >= 0 && g.refine_distance > 0,
-          "wake_length must be >= 0 and refine_distance > 0");
+  const double r = g.radius;
+  if (!(x - r > 0 && x + r < g.length && y - r > 0 && y + r < g.height))
+    throw GeometryError(kWhat, "radius", "must keep the cylinder inside the channel: at " + point_text(g.center) +
+                                             " it leaves the channel (length " + geometry_number(g.length) + ", height " +
+                                             geometry_number(g.height) + "), got " + geometry_number(r));
+  if (g.h_cylinder > g.radius)
+    throw GeometryError(kWhat, "h_cylinder", "must be <= radius (" + geometry_number(g.radius) + "), got " +
+                                                 geometry_number(g.h_cylinder));
+  require_size_within(kWhat, "h_far", g.h_far, "height", g.height);
+  require_size_within(kWhat, "h_wake", g.h_wake, "height", g.height);
 }
+
+namespace {
 
 // The boundary curve a cut curve belongs to, from its centre of mass.
 int classify_curve(const ChannelCylinderGeometry& g, int curve) {
@@ -108,7 +124,7 @@ void set_size_fields(const ChannelCylinderGeometry& g, const std::vector<int>& c
 }  // namespace
 
 Mesh mesh_channel_cylinder(const ChannelCylinderGeometry& g) {
-  validate(g);
+  check_channel_cylinder(g);
   return mesh_with_gmsh(kWhat, [&] {
     std::vector<int> cylinder;
     build_geometry(g, cylinder);

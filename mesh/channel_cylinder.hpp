@@ -24,6 +24,11 @@ struct ChannelCylinderGeometry {
 // Physical tags, as in the peer meshes (fluid 1, inlet 2, outlet 3, walls 4, cylinder 5).
 enum ChannelCylinderTag : int { kFluid = 1, kInlet = 2, kOutlet = 3, kWalls = 4, kCylinder = 5 };
 
+// Checks the parameters: positive and finite, the cylinder strictly inside the channel,
+// h_cylinder <= radius, h_far and h_wake <= height. Throws GeometryError
+// (mesh/geometry_error.hpp) naming the parameter.
+void check_channel_cylinder(const ChannelCylinderGeometry& g);
+
 // Meshes the channel with curved 6-node triangles (mid nodes on the circle lie on it).
 // Boundary groups: "inlet" (x = 0), "outlet" (x = length), "walls" (y = 0 and y = height),
 // "cylinder". Throws std::runtime_error naming the bad parameter, or Gmsh's failure.

@@ -74,7 +74,7 @@ void check_cells(const Mesh& m, const std::string& what) {
         std::ostringstream os;
         os << what << ": cell " << c << " is inverted (det J = " << d << " at xi=" << p[0]
            << ", eta=" << p[1] << ")";
-        throw std::runtime_error(os.str());
+        throw InvertedCellError(os.str());
       }
     }
   }

@@ -4,6 +4,7 @@
 #include "mesh/mesh.hpp"
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,14 @@ double min_scaled_jacobian(const Mesh& m);
 // Per cell: radius ratio 2 r_in / r_circ of the vertex triangle (1 = equilateral, 0 = flat).
 std::vector<double> cell_quality(const Mesh& m);
 
-// Throws std::runtime_error "WHAT: cell K is inverted (det J = D at xi=..., eta=...)" for
+// An inverted cell: a type of its own, so that a caller can name what made it (the element
+// sizes of a generated mesh, the file of a read one).
+class InvertedCellError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws InvertedCellError "WHAT: cell K is inverted (det J = D at xi=..., eta=...)" for
 // the first cell whose det J <= 0 at a node or quadrature point.
 void check_cells(const Mesh& m, const std::string& what);
 

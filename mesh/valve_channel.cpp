@@ -1,5 +1,6 @@
 #include "mesh/valve_channel.hpp"
 
+#include "mesh/geometry_error.hpp"
 #include "mesh/gmsh_fields.hpp"
 #include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
@@ -14,6 +15,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace valvefsi::mesh {
@@ -205,18 +207,11 @@ Gap gap_of(const ValveChannelGeometry& g) {
 }
 
 void validate(const ValveChannelGeometry& g, const Gap& gap) {
-  require(g.channel_height > 0 && g.inflow_length > 0 && g.outflow_length > 0,
-          "channel_height, inflow_length and outflow_length must be positive");
-  require(g.sinus_radius > 0 && g.transition_radius > 0,
-          "sinus_radius and transition_radius must be positive");
+  check_valve_channel(g);
   require(g.leaflet_length > 0 && g.leaflet_thickness > 0,
           "leaflet_length and leaflet_thickness must be positive");
   require(g.leaflet_length > 3 * g.leaflet_thickness,
           "leaflet_length must exceed 3 leaflet_thickness");
-  require(g.h_far > 0 && g.h_leaflet > 0 && g.h_gap > 0 && g.h_sinus > 0,
-          "element sizes h_far, h_leaflet, h_gap, h_sinus must be positive");
-  require(g.refine_distance > 0, "refine_distance must be positive");
-  require(g.min_gap >= 0, "min_gap must be >= 0");
   require(std::isfinite(g.theta), "theta must be finite");
   for (double a : g.leaflet_angles) require(std::isfinite(a), "leaflet_angles must be finite");
   const auto th = segment_angles(g);
@@ -355,6 +350,29 @@ void set_size_fields(const ValveChannelGeometry& g, const Layout& L, const Curve
   field::setAsBackgroundMesh(min);
 }
 }  // namespace
+
+void check_valve_channel(const ValveChannelGeometry& g) {
+  const std::pair<const char*, double> positive[] = {
+      {"channel_height", g.channel_height}, {"inflow_length", g.inflow_length}, {"outflow_length", g.outflow_length},
+      {"sinus_radius", g.sinus_radius},     {"transition_radius", g.transition_radius},
+      {"h_far", g.h_far},                   {"h_leaflet", g.h_leaflet},        {"h_gap", g.h_gap},
+      {"h_sinus", g.h_sinus},               {"refine_distance", g.refine_distance}};
+  for (const auto& [name, v] : positive) require_positive(kWhat, name, v);
+  require_positive(kWhat, "min_gap", g.min_gap, true);
+  // The fillet of radius r2 touches the top wall sqrt(r1² + 2 r1 r2) − r1 past the sinus's
+  // downstream edge; beyond the outlet the wall would run backwards.
+  const double r1 = g.sinus_radius, r2 = g.transition_radius;
+  const double reach = std::sqrt(r1 * r1 + 2 * r1 * r2) - r1;
+  if (!(reach < g.outflow_length))
+    throw GeometryError(kWhat, "transition_radius",
+                        "must let the rounded transition end before the outlet: it meets the top wall "
+                        "sqrt(r1^2 + 2 r1 r2) - r1 = " + geometry_number(reach) + " m past the sinus (r1 = sinus_radius = " +
+                            geometry_number(r1) + " m), beyond outflow_length = " + geometry_number(g.outflow_length) +
+                            " m (make it smaller or outflow_length longer), got " + geometry_number(r2));
+  for (const auto& [name, h] : {std::pair{"h_far", g.h_far}, std::pair{"h_leaflet", g.h_leaflet},
+                                std::pair{"h_gap", g.h_gap}, std::pair{"h_sinus", g.h_sinus}})
+    require_size_within(kWhat, name, h, "channel_height", g.channel_height);
+}
 
 ValveChannelPoints valve_channel_points(const ValveChannelGeometry& g) { return layout(g).pts; }
 

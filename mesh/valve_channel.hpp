@@ -93,6 +93,11 @@ std::vector<Eigen::Vector2d> leaflet_joints(const ValveChannelGeometry& g);
 // minus the depth of the deepest point). Capped near L/2 by the hinge corner itself.
 double leaflet_wall_gap(const ValveChannelGeometry& g);
 
+// Checks the channel's parameters (not the leaflet's): every length and size positive and
+// finite, the rounded transition ending before the outlet, every element size at most
+// channel_height. Throws GeometryError (mesh/geometry_error.hpp) naming the parameter.
+void check_valve_channel(const ValveChannelGeometry& g);
+
 // Meshes the fluid = channel + sinus - leaflet with curved P2 triangles. Groups: "inlet"
 // (x = 0), "outlet", "wall" (all rigid walls, sinus, fillet, post), "leaflet", surface
 // "fluid". Throws std::runtime_error "valve_channel: ..." (one line) on inconsistent

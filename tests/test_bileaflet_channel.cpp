@@ -300,11 +300,11 @@ TEST(BileafletChannel, RejectsBadParametersNamingThem) {
     return message_of([&] { mesh_bileaflet_channel(g); });
   };
   EXPECT_EQ(msg([](auto& g) { g.leaflet_thickness = 0; }), "bileaflet_channel: leaflet_thickness must be positive");
-  EXPECT_EQ(msg([](auto& g) { g.inlet_diameter = -0.02; }), "bileaflet_channel: inlet_diameter must be positive");
-  EXPECT_EQ(msg([](auto& g) { g.h_gap = 0; }), "bileaflet_channel: h_gap must be positive");
-  EXPECT_EQ(msg([](auto& g) { g.downstream_length = 0; }), "bileaflet_channel: downstream_length must be positive");
+  EXPECT_EQ(msg([](auto& g) { g.inlet_diameter = -0.02; }), "bileaflet_channel: inlet_diameter must be > 0 and finite, got -0.02");
+  EXPECT_EQ(msg([](auto& g) { g.h_gap = 0; }), "bileaflet_channel: h_gap must be > 0 and finite, got 0");
+  EXPECT_EQ(msg([](auto& g) { g.downstream_length = 0; }), "bileaflet_channel: downstream_length must be > 0 and finite, got 0");
   EXPECT_EQ(msg([](auto& g) { g.outlet_diameter = 0.04, g.expansion_length = 0; }),
-            "bileaflet_channel: expansion_length must be positive");
+            "bileaflet_channel: expansion_length must be > 0 and finite, got 0");
   EXPECT_EQ(msg([](auto& g) { g.outlet_diameter = 0.04, g.expansion_length = 0.009; }).rfind(
                 "bileaflet_channel: expansion_length must exceed", 0),
             0u);
@@ -313,7 +313,10 @@ TEST(BileafletChannel, RejectsBadParametersNamingThem) {
   EXPECT_EQ(msg([](auto& g) { g.pivot_offset = -1e-3; }), "bileaflet_channel: pivot_offset must be in [0, leaflet_chord]");
   EXPECT_EQ(msg([](auto& g) { g.phi_lower = NAN; }), "bileaflet_channel: phi_lower must be finite");
   EXPECT_EQ(msg([](auto& g) { g.housing_chamfer = 0.004; }),
-            "bileaflet_channel: housing_chamfer must be below housing_length / 2");
+            "bileaflet_channel: housing_chamfer must be below housing_length / 2 (0.003 m), got 0.004");
+  EXPECT_EQ(msg([](auto& g) { g.h_far = 0.03; }),
+            "bileaflet_channel: h_far must be <= orifice_diameter (0.0208 m: one cell across the channel at least), "
+            "got 0.03");
 }
 
 TEST(BileafletChannel, RejectsOverlapsAndNarrowGaps) {

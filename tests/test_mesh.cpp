@@ -235,7 +235,8 @@ TEST(ChannelCylinder, RejectsCylinderOutsideChannel) {
   ChannelCylinderGeometry g = kGeom;
   g.center = {0.2, 0.39};
   EXPECT_EQ(message_of([&] { mesh_channel_cylinder(g); }),
-            "channel_cylinder: cylinder must lie strictly inside the channel");
+            "channel_cylinder: radius must keep the cylinder inside the channel: at [0.2, 0.39] it leaves the channel "
+            "(length 2.2, height 0.41), got 0.05");
 }
 
 TEST(ReadMsh, PeerMeshLinearRaisedToStraightP2) {

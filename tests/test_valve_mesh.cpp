@@ -4,6 +4,7 @@
 
 #include "mesh/measure.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/geometry_error.hpp"
 #include "mesh/valve_channel.hpp"
 
 #include <gtest/gtest.h>
@@ -144,13 +145,44 @@ TEST(ValveChannel, RejectsBadParameters) {
     edit(g);
     return message_of([&] { mesh_valve_channel(g); });
   };
-  EXPECT_EQ(msg([](auto& g) { g.h_far = 0; }),
-            "valve_channel: element sizes h_far, h_leaflet, h_gap, h_sinus must be positive");
-  EXPECT_EQ(msg([](auto& g) { g.sinus_radius = -1; }),
-            "valve_channel: sinus_radius and transition_radius must be positive");
+  EXPECT_EQ(msg([](auto& g) { g.h_far = 0; }), "valve_channel: h_far must be > 0 and finite, got 0");
+  EXPECT_EQ(msg([](auto& g) { g.sinus_radius = -1; }), "valve_channel: sinus_radius must be > 0 and finite, got -1");
+  EXPECT_EQ(msg([](auto& g) { g.h_sinus = 0.03; }),
+            "valve_channel: h_sinus must be <= channel_height (0.02 m: one cell across the channel at least), got 0.03");
   EXPECT_EQ(msg([](auto& g) { g.hinge_x = 0.05; }).rfind("valve_channel: hinge_x", 0), 0u);
   EXPECT_EQ(msg([](auto& g) { g.hinge_offset = -1e-3; }).rfind("valve_channel: hinge_offset", 0),
             0u);
+}
+
+// These aborted the process inside Gmsh (SIGABRT, an rtree assertion): the channel is checked
+// before Gmsh sees it, and the error names the parameter.
+TEST(ValveChannel, HugeRadiiAreRefusedBeforeGmsh) {
+  for (const char* which : {"sinus_radius", "transition_radius"}) {
+    SCOPED_TRACE(which);
+    ValveChannelGeometry g = base_geometry();
+    (std::string(which) == "sinus_radius" ? g.sinus_radius : g.transition_radius) = 1e300;
+    std::string parameter;
+    try {
+      mesh_valve_channel(g);
+    } catch (const GeometryError& e) {
+      parameter = e.parameter();
+    }
+    // Either way the fillet cannot end before the outlet: sqrt(r1² + 2 r1 r2) − r1 is huge.
+    EXPECT_EQ(parameter, "transition_radius");
+  }
+  ValveChannelGeometry g = base_geometry();
+  g.transition_radius = 0.2;  // the fillet meets the wall 0.0718 m past the sinus, the outlet 0.04 m
+  std::string m;
+  try {
+    check_valve_channel(g);
+  } catch (const GeometryError& e) {
+    m = e.what();
+  }
+  EXPECT_EQ(m.rfind("valve_channel: transition_radius must let the rounded transition end before the outlet: it "
+                    "meets the top wall sqrt(r1^2 + 2 r1 r2) - r1 = 0.0716515 m past the sinus",
+                    0),
+            0u)
+      << m;
 }
 
 TEST(ValveChannel, FluidAreaMatchesTheClosedForm) {

@@ -11,13 +11,6 @@
 
 namespace valvefsi::cases::detail {
 
-void read_bileaflet_channel(const Scope& s, CaseConfig& c) {
-  BileafletChannelParams& g = c.mesh.bileaflet_channel;
-  read_table(s, kBileafletChannelTable, g, c);
-  if (g.outlet_diameter < g.inlet_diameter)
-    s.fail("outlet_diameter", "must be >= inlet_diameter (straight or expanding), got " + fmt(g.outlet_diameter));
-}
-
 void fill_bileaflet_from_joints(const Scope& s, const physics::RigidJoint& up, const physics::RigidJoint& lo,
                                 const std::filesystem::path& urdf, BileafletChannelParams& g) {
   for (const auto* j : {&up, &lo}) {

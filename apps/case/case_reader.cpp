@@ -70,21 +70,6 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
 
 // ---------------------------------------------------------------- sections
 
-// Geometry that cannot be meshed (checked on the resolved values, defaults included).
-void read_channel_cylinder(const Scope& c, CaseConfig& config) {
-  ChannelCylinderParams& g = config.mesh.channel_cylinder;
-  read_table(c, kChannelCylinderTable, g, config);
-  const auto [x, y] = g.center;
-  if (!(x > 0 && x < g.length && y > 0 && y < g.height))
-    c.fail("center", "must lie inside the channel (0 < x < length = " + fmt(g.length) +
-                         ", 0 < y < height = " + fmt(g.height) + "), got " + fmt_point(g.center));
-  if (!(x - g.radius > 0 && x + g.radius < g.length && y - g.radius > 0 && y + g.radius < g.height))
-    c.fail("radius", "the cylinder (radius " + fmt(g.radius) + " at " + fmt_point(g.center) +
-                         ") leaves the channel (length " + fmt(g.length) + ", height " + fmt(g.height) + ")");
-  if (g.h_cylinder > g.radius)
-    c.fail("h_cylinder", "must be <= radius (" + fmt(g.radius) + "), got " + fmt(g.h_cylinder));
-}
-
 void read_mesh(const Scope& top, CaseConfig& c) {
   auto ms = top.sub("mesh");
   if (!ms) return;  // all defaults: the generated channel_cylinder mesh
@@ -97,11 +82,13 @@ void read_mesh(const Scope& top, CaseConfig& c) {
       s.fail(table, "only allowed when mesh.source = " + quote(table));
   if (m.source == MeshSource::File) return;
   auto g = s.sub(name_of(m.source, kMeshSources));
-  if (!g) return;
-  if (m.source == MeshSource::ValveChannel) read_table(*g, kValveChannelTable, m.valve_channel, c);
-  if (m.source == MeshSource::BlockChannel) read_table(*g, kBlockChannelTable, m.block_channel, c);
-  if (m.source == MeshSource::BileafletChannel) read_bileaflet_channel(*g, c);
-  if (m.source == MeshSource::ChannelCylinder) read_channel_cylinder(*g, c);
+  if (g) {
+    if (m.source == MeshSource::ValveChannel) read_table(*g, kValveChannelTable, m.valve_channel, c);
+    if (m.source == MeshSource::BlockChannel) read_table(*g, kBlockChannelTable, m.block_channel, c);
+    if (m.source == MeshSource::BileafletChannel) read_table(*g, kBileafletChannelTable, m.bileaflet_channel, c);
+    if (m.source == MeshSource::ChannelCylinder) read_table(*g, kChannelCylinderTable, m.channel_cylinder, c);
+  }
+  check_generated_geometry(s, g ? &*g : nullptr, c);
 }
 
 void read_fluid(const Scope& top, CaseConfig& c) {

@@ -39,8 +39,11 @@ void read_beam(const Scope& top, CaseConfig& c);
 // [contact]: only with a [beam] leaflet or the bileaflet valve; read after them and the mesh.
 void read_contact(const Scope& top, CaseConfig& c);
 
-// [mesh.bileaflet_channel]: the conduit and housing (the leaflets come from [body]).
-void read_bileaflet_channel(const Scope& s, CaseConfig& c);
+// The generated mesh's channel (not its body) checked by its generator, as given and with the
+// sizes times mesh.size_scale (geometry_sections.cpp); `table` is the generator's table, or
+// nullptr when the case gives none. Fails on the key, or on mesh.size_scale.
+void check_generated_geometry(const Scope& mesh_scope, const Scope* table, const CaseConfig& c);
+
 // The leaflets' geometry and initial angles from the two joints (θ_lower = π − φ_lower).
 void fill_bileaflet_from_joints(const Scope& s, const physics::RigidJoint& upper, const physics::RigidJoint& lower,
                                 const std::filesystem::path& urdf, BileafletChannelParams& g);

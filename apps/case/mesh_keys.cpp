@@ -44,10 +44,19 @@ constexpr Group<MeshConfig> kMeshGroups[] = {{"", kMeshKeys}};
 constexpr std::string_view kMeshTables[] = {"channel_cylinder", "valve_channel", "block_channel",
                                             "bileaflet_channel"};
 
-// A length [m] of a generated mesh, > 0.
+// Every length of a generated mesh: OpenCASCADE, Gmsh's geometry kernel, resolves 1e-7 m, and
+// no channel here is near 100 m; coordinates near 1e300 make Gmsh abort the process ([mesh]'s
+// prose in KEYS.md says so).
+constexpr Range kGeometryLength = interval(1e-6, 100, "[]");
+
+// A length [m] of a generated mesh; `allowed`: its rule against the other keys.
 template <auto M>
-constexpr Key<ObjectOf<M>> length(std::string_view name, std::string_view meaning) {
-  return {.name = name, .field = number<M>(), .unit = "m", .range = kPositive, .doc = {.meaning = meaning}};
+constexpr Key<ObjectOf<M>> length(std::string_view name, std::string_view meaning, std::string_view allowed = "") {
+  return {.name = name,
+          .field = number<M>(),
+          .unit = "m",
+          .range = kGeometryLength,
+          .doc = {.meaning = meaning, .allowed = allowed}};
 }
 
 // ---------------------------------------------------------------- [mesh.channel_cylinder]
@@ -63,13 +72,13 @@ constexpr Key<CC> kChannelCylinderKeys[] = {
     {.name = "radius",
      .field = number<&CC::radius>(),
      .unit = "m",
-     .range = kPositive,
+     .range = kGeometryLength,
      .doc = {.meaning = "Cylinder radius.", .allowed = "the cylinder must lie strictly inside the channel"}},
     length<&CC::h_far>("h_far", "Element size far from the cylinder."),
     {.name = "h_cylinder",
      .field = number<&CC::h_cylinder>(),
      .unit = "m",
-     .range = kPositive,
+     .range = kGeometryLength,
      .doc = {.meaning = "Element size on the cylinder.", .allowed = "<= `radius`"}},
     length<&CC::h_wake>("h_wake", "Element size in the wake box."),
     length<&CC::wake_length>("wake_length", "Length of the wake box behind the cylinder."),
@@ -85,8 +94,8 @@ constexpr Key<VC> kValveChannelKeys[] = {
     length<&VC::inflow_length>("inflow_length", "l1, inlet to the upstream sinus edge."),
     length<&VC::outflow_length>("outflow_length", "l2, downstream sinus edge to the outlet."),
     length<&VC::sinus_radius>("sinus_radius", "r1."),
-    length<&VC::transition_radius>("transition_radius",
-                                   "r2, rounding of the downstream sinus edge (7 mm in ch. VII)."),
+    length<&VC::transition_radius>("transition_radius", "r2, rounding of the downstream sinus edge (7 mm in ch. VII).",
+                                   "ends before the outlet: sqrt(r1² + 2 r1 r2) − r1 < `outflow_length`"),
     length<&VC::min_gap>("min_gap", "Smallest fluid gap leaflet–wall the mesher accepts; a leaflet closer to a wall "
                                     "at its initial or closed angle is rejected when the case is read."),
     length<&VC::h_far>("h_far", "Element size far from the leaflet."),
@@ -130,20 +139,24 @@ constexpr Key<BL> kBileafletChannelKeys[] = {
     {.name = "outlet_diameter",
      .field = number<&BL::outlet_diameter>(),
      .unit = "m",
-     .range = kPositive,
+     .range = kGeometryLength,
      .doc = {.meaning = "D_out downstream: equal for a straight conduit, 0.040 for the thesis's expanding one.",
              .allowed = ">= `inlet_diameter`"}},
     length<&BL::upstream_length>("upstream_length", "Inlet to the valve plane (where the pivots must lie)."),
-    length<&BL::downstream_length>("downstream_length", "The valve plane to the outlet."),
+    length<&BL::downstream_length>("downstream_length", "The valve plane to the outlet.",
+                                   "> `housing_length` / 2 (+ `expansion_length` when expanding)"),
     length<&BL::expansion_length>("expansion_length",
-                                  "Length of the expansion ramp (two tangent arcs) from the housing's downstream face."),
-    length<&BL::orifice_diameter>("orifice_diameter", "The housing ring's inner diameter."),
-    length<&BL::housing_length>("housing_length", "The ring's axial length (centred on the valve plane)."),
+                                  "Length of the expansion ramp (two tangent arcs) from the housing's downstream face.",
+                                  "> (`outlet_diameter` − `inlet_diameter`) / 2 when expanding"),
+    length<&BL::orifice_diameter>("orifice_diameter", "The housing ring's inner diameter.", "< `inlet_diameter`"),
+    length<&BL::housing_length>("housing_length", "The ring's axial length (centred on the valve plane).",
+                                "< 2 `upstream_length`"),
     {.name = "housing_chamfer",
      .field = number<&BL::housing_chamfer>(),
      .unit = "m",
-     .range = at_least(0),
-     .doc = {.meaning = "The axial length of each of the ring's 45° chamfers (0: a step)."}},
+     .range = interval(0, 100, "[]"),
+     .doc = {.meaning = "The axial length of each of the ring's 45° chamfers (0: a step).",
+             .allowed = "< `housing_length` / 2"}},
     length<&BL::min_gap>("min_gap",
                          "The smallest fluid gap a mesh may have (`contact.min_gap` must be at least this)."),
     length<&BL::h_far>("h_far", "Element size far from the valve."),
@@ -163,7 +176,16 @@ constexpr Refusal kBileafletChannelRefused[] = {
 
 constexpr Table<MeshConfig> kMeshTable = {
     .heading = "## [mesh]",
-    .prose = "Optional table; the default is the generated channel_cylinder mesh.",
+    .prose = R"md(
+Optional table; the default is the generated channel_cylinder mesh.
+
+The generated meshes' keys are checked against each other when the case is read, before Gmsh
+sees them (on some, such as a radius of 1e300, Gmsh aborts the process): every length is in
+[1e-06, 100] m (OpenCASCADE, Gmsh's geometry kernel, resolves 1e-7 m; no channel here is near
+100 m), the rules of each table below hold, and every element size `h_*`, times `size_scale`,
+is at most the channel's width (`height`, `channel_height` or `orifice_diameter`: one cell
+across it at least). A failure names the key, or `size_scale` when only the scaled size fails.
+)md",
     .groups = kMeshGroups,
     .tables = kMeshTables};
 

@@ -1,6 +1,7 @@
 // The message each broken case file in this folder must give: read by tests/test_case.cpp
 // (through the C++ API) and tests/test_valvefsi_cli.cpp (through the valvefsi program), so
-// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation, gap_block or flexible_leaflet_ch11) with one defect.
+// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation, gap_block,
+// flexible_leaflet_ch11 or bileaflet_2d_straight) with one defect.
 // Needs VALVEFSI_SOURCE_DIR (set by valvefsi_test).
 #pragma once
 
@@ -55,6 +56,19 @@ inline constexpr BadCase kBadCases[] = {
     {"forces_unknown_boundary.toml", "key 'forces.boundary'", "(did you mean 'cylinder'?)"},
     {"mesh_order_3.toml", "key 'mesh.order'", "must be 1 or 2, got 3"},
     {"zero_direction.toml", "key 'boundary.inlet.direction'", "must be a nonzero vector"},
+    {"cylinder_huge_size_scale.toml", "key 'mesh.size_scale'",
+     "size_scale x channel_cylinder.h_cylinder must be <= radius (0.05), got 1.5e+297 (size_scale = 1e+300)"},
+    // Generated geometry Gmsh would abort on, or cannot mesh.
+    {"valve_huge_sinus_radius.toml", "key 'mesh.valve_channel.sinus_radius'", "must be in [1e-06, 100], got 1e+300"},
+    {"valve_huge_transition_radius.toml", "key 'mesh.valve_channel.transition_radius'",
+     "must be in [1e-06, 100], got 1e+300"},
+    {"valve_transition_past_outlet.toml", "key 'mesh.valve_channel.transition_radius'",
+     "must let the rounded transition end before the outlet: it meets the top wall sqrt(r1^2 + 2 r1 r2) - r1 = "
+     "0.180998 m past the sinus (r1 = sinus_radius = 0.02 m), beyond outflow_length = 0.04 m"},
+    {"valve_h_far_above_channel.toml", "key 'mesh.valve_channel.h_far'",
+     "must be <= channel_height (0.02 m: one cell across the channel at least), got 0.05"},
+    {"bileaflet_orifice_wider_than_inlet.toml", "key 'mesh.bileaflet_channel.orifice_diameter'",
+     "must be below inlet_diameter (0.0219 m: the housing steps in), got 0.03"},
     // Valve cases (the valid tue_validation case with one defect).
     {"valve_leaflet_through_floor.toml", "key 'body.geometric_length'",
      "a leaflet of length 0.022 m at 0.384 rad (22 deg) leaves a gap of -0.000585 m to the walls"},

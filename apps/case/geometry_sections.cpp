@@ -1,0 +1,54 @@
+// The generated mesh's geometry, checked when the case is read, so that Gmsh is never handed
+// parameters it aborts on (mesh/geometry_error.hpp): each generator's own check, first on the
+// keys as given (a failure names the key), then with the element sizes times mesh.size_scale
+// (a failure names size_scale).
+#include "apps/case/case_sections.hpp"
+#include "apps/case/scaled_geometry.hpp"
+
+#include "mesh/geometry_error.hpp"
+
+namespace valvefsi::cases::detail {
+namespace {
+
+// `table` is the generator's table, or nullptr when the case has none (its defaults).
+template <class G>
+void check_as_given_and_scaled(const Scope& mesh_scope, const Scope* table, const std::string& table_name,
+                               const G& given, const G& scaled, double size_scale, void (*check)(const G&)) {
+  try {
+    check(given);
+  } catch (const mesh::GeometryError& e) {
+    if (table) table->fail(e.parameter(), e.reason());
+    mesh_scope.fail(table_name + "." + e.parameter(), e.reason());
+  }
+  try {
+    check(scaled);
+  } catch (const mesh::GeometryError& e) {
+    mesh_scope.fail("size_scale", "size_scale x " + table_name + "." + e.parameter() + " " + e.reason() +
+                                      " (size_scale = " + fmt(size_scale) + ")");
+  }
+}
+
+}  // namespace
+
+void check_generated_geometry(const Scope& mesh_scope, const Scope* table, const CaseConfig& c) {
+  const MeshConfig& m = c.mesh;
+  const double k = m.size_scale;
+  switch (m.source) {
+    case MeshSource::ChannelCylinder:
+      return check_as_given_and_scaled(mesh_scope, table, "channel_cylinder", m.channel_cylinder,
+                                       scaled_channel_cylinder(m), k, &mesh::check_channel_cylinder);
+    case MeshSource::ValveChannel:
+      return check_as_given_and_scaled(mesh_scope, table, "valve_channel", m.valve_channel, scaled_valve_channel(m), k,
+                                       &mesh::check_valve_channel);
+    case MeshSource::BlockChannel:
+      return check_as_given_and_scaled(mesh_scope, table, "block_channel", m.block_channel, scaled_block_channel(m), k,
+                                       &mesh::check_block_channel);
+    case MeshSource::BileafletChannel:
+      return check_as_given_and_scaled(mesh_scope, table, "bileaflet_channel", m.bileaflet_channel,
+                                       scaled_bileaflet_channel(m), k, &mesh::check_bileaflet_conduit);
+    case MeshSource::File:
+      return;
+  }
+}
+
+}  // namespace valvefsi::cases::detail
