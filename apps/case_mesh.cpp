@@ -55,6 +55,10 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   } catch (const std::exception& e) {
     throw cases::CaseError(file, from_file ? "mesh.file" : "mesh", e.what());
   }
+  if (from_file && m.num_cells() > config.mesh.max_cells)  // a generated mesh's estimate is checked on reading
+    throw cases::CaseError(file, "mesh.file", config.mesh.file.string() + " has " + std::to_string(m.num_cells()) +
+                                                   " cells, more than mesh.max_cells = " +
+                                                   std::to_string(config.mesh.max_cells));
   if (config.mesh.order == 1) straighten(m);
   try {
     mesh::check_cells(m, "mesh");

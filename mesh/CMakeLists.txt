@@ -9,6 +9,7 @@ add_library(valvefsi_mesh
   block_channel.cpp
   bileaflet_channel.cpp
   quality.cpp
+  cell_estimate.cpp
   point_locator.cpp
   triangle_intersection.cpp
   galerkin_transfer.cpp

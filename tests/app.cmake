@@ -6,3 +6,6 @@ add_dependencies(test_study valvefsi)
 valvefsi_test(test_bodies_run SOURCES test_bodies_run.cpp LIBS valvefsi_app LABELS verification)
 valvefsi_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS valvefsi_app LABELS unit)
 valvefsi_test(test_inflow_waveforms SOURCES test_inflow_waveforms.cpp LIBS valvefsi_app LABELS unit)
+# The cell count estimated before meshing against Gmsh's, for the shipped cases' meshes.
+valvefsi_test(test_cell_estimate SOURCES test_cell_estimate.cpp LIBS valvefsi_app LABELS mesh)
+target_include_directories(test_cell_estimate PRIVATE ${PROJECT_SOURCE_DIR})

@@ -326,4 +326,21 @@ TEST(Progress, HoursMinutesSeconds) {
   EXPECT_EQ(io::format_hms(3725), "01:02:05");
   EXPECT_EQ(io::format_hms(100 * 3600 + 5), "100:00:05");
   EXPECT_EQ(io::format_hms(-3), "00:00:00");
+  // Past 2^63 s llround gave "-2562047788015215:-30:-8" (time.end = 1e300 left "~" that).
+  EXPECT_EQ(io::format_hms(99999 * 3600.0 - 1), "99998:59:59");
+  EXPECT_EQ(io::format_hms(99999 * 3600.0), "> 99999 h");
+  EXPECT_EQ(io::format_hms(1e300), "> 99999 h");
+  EXPECT_EQ(io::format_hms(NAN), "--:--:--");
+  EXPECT_EQ(io::format_hms(INFINITY), "--:--:--");
+}
+
+TEST(Progress, ARunThatWouldNeverEndPrintsABoundNotGarbage) {
+  // time.end = 1e300: one second for 0.00245 s of it.
+  io::ProgressLine line(1e300, 0.0, [] { return 0.0; });
+  const std::string s = line.format(1, 0.005, 3, 1e-11, 1.0);
+  EXPECT_EQ(s, "step 1  t = 0.0050 s (0.0%)  newton 3  |F| 1.0e-11  elapsed 00:00:01  left > 99999 h");
+  // time.dt = 1e-300: t itself is tiny.
+  io::ProgressLine tiny(7.35, 0.0, [] { return 0.0; });
+  const std::string t = tiny.format(1, 1e-300, 1, 1e-11, 1.0);
+  EXPECT_EQ(t.substr(t.find("left")), "left > 99999 h") << t;
 }

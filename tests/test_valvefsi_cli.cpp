@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 
 #include <cstdio>
@@ -159,6 +160,45 @@ TEST(BadInputCli, BoundaryTheGeneratedMeshLacks) {
   expect_bad_input(f, {"boundary.valve.type=no_slip"},
                    {kErr + f.string(), "key 'boundary.valve'", "unknown boundary", "inlet, outlet, walls, cylinder"},
                    scratch());
+}
+
+// Issue 18, items 5 and 6: each of these aborted inside Gmsh, hung, or grew to gigabytes
+// within 30 s (a mesh or a run without end); now `check` and `run` refuse them at once, naming
+// the key.
+TEST(BadInputCli, UnboundedMeshesAndRunsAreRefusedNamingTheKey) {
+  const fs::path cyl = kCasesDir / "cylinder_2d1.toml", tue = kCasesDir / "tue_validation.toml";
+  const fs::path cyl3 = kCasesDir / "cylinder_2d3.toml";
+  const struct {
+    fs::path file;
+    std::string set, fragment;
+  } cases[] = {
+      {tue, "mesh.valve_channel.sinus_radius=1e300",
+       "key 'mesh.valve_channel.sinus_radius': must be in [1e-06, 100], got 1e+300"},
+      {tue, "mesh.valve_channel.transition_radius=1e300",
+       "key 'mesh.valve_channel.transition_radius': must be in [1e-06, 100], got 1e+300"},
+      {cyl, "mesh.channel_cylinder.h_far=1e-300", "key 'mesh.channel_cylinder.h_far': must be in [1e-06, 100]"},
+      {cyl, "mesh.channel_cylinder.h_cylinder=1e-9", "key 'mesh.channel_cylinder.h_cylinder': must be in [1e-06, 100]"},
+      {cyl, "mesh.channel_cylinder.refine_distance=1e300",
+       "key 'mesh.channel_cylinder.refine_distance': must be in [1e-06, 100]"},
+      // Within the ranges, the estimate of the cell count refuses them.
+      {cyl, "mesh.channel_cylinder.h_cylinder=1e-6",
+       "key 'mesh.channel_cylinder.h_cylinder': asks for about 2.91e+06 cells (estimated from the element sizes; "
+       "about 2.9e+06 from mesh.channel_cylinder.h_cylinder with refine_distance), more than mesh.max_cells = 300000"},
+      {cyl, "mesh.channel_cylinder.refine_distance=100",
+       "key 'mesh.channel_cylinder.refine_distance': asks for about 9.25e+05 cells"},
+      {tue, "mesh.size_scale=1e-300", "key 'mesh.size_scale': asks for more than 1e+300 cells"},
+      {cyl3, "time.dt=1e-300",
+       "key 'time.dt': time.end / time.dt = 8 s / 1e-300 s = 8e+300 steps, more than time.max_steps = 1000000"},
+      {cyl3, "time.end=1e300",
+       "key 'time.end': time.end / time.dt = 1e+300 s / 0.005 s = 2e+302 steps, more than time.max_steps = 1000000"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const auto t0 = std::chrono::steady_clock::now();
+    expect_bad_input(c.file, {c.set}, {kErr + c.file.string() + ": " + c.fragment}, scratch(std::to_string(k++)));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30);
+  }
 }
 
 TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {

@@ -81,6 +81,7 @@ struct MeshConfig {
   BileafletChannelParams bileaflet_channel;
   int order = 2;               // geometric order of the elements (2 = curved)
   double size_scale = 1.0;     // multiplies every element size of a generated mesh
+  int max_cells = 300000;      // refused above this (a generated mesh's estimate, a file's count)
   bool operator==(const MeshConfig&) const = default;
 };
 
@@ -165,6 +166,7 @@ struct TimeConfig {
   double dt = 0.01;          // s
   double end = 1.0;          // s (start is 0)
   int max_step_cuts = 6;     // halvings of dt before the run gives up
+  int max_steps = 1000000;   // refused when end / dt exceeds it
   double until_periodic = 0;  // deg > 0: end at the first period whose cycle difference is below it
   bool operator==(const TimeConfig&) const = default;
 };

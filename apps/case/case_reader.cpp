@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <utility>
 
@@ -103,6 +104,15 @@ void read_time(const Scope& top, CaseConfig& c) {
   TimeConfig& t = c.time;
   read_table(*ts, kTimeTable, t, c);
   if (t.end < t.dt) ts->fail("end", "must be >= time.dt (" + fmt(t.dt) + "), got " + fmt(t.end));
+  // A run of more steps than max_steps would not end in any useful time (dt = 1e-300). The key
+  // blamed is the one --set changed, if only one of the two was.
+  if (t.scheme != TimeScheme::Steady && t.end / t.dt > t.max_steps) {
+    const bool end = ts->overridden("end") && !ts->overridden("dt");
+    char steps[32];
+    std::snprintf(steps, sizeof steps, "%.3g", t.end / t.dt);
+    ts->fail(end ? "end" : "dt", "time.end / time.dt = " + fmt(t.end) + " s / " + fmt(t.dt) + " s = " + steps +
+                                     " steps, more than time.max_steps = " + std::to_string(t.max_steps));
+  }
 }
 
 void read_newton(const Scope& top, CaseConfig& c) {
@@ -229,6 +239,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_forces(top, c);
   read_indices(top, c);
   read_output(top, c);
+  check_cell_limit(top, c);
   return c;
 }
 

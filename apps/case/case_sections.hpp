@@ -44,6 +44,11 @@ void read_contact(const Scope& top, CaseConfig& c);
 // nullptr when the case gives none. Fails on the key, or on mesh.size_scale.
 void check_generated_geometry(const Scope& mesh_scope, const Scope* table, const CaseConfig& c);
 
+// mesh.max_cells against the generated mesh's estimated cell count (cell_limit.cpp), once the
+// whole case is read (the valve's leaflet comes from [body]). Fails on the key that makes most
+// of the cells, or on mesh.size_scale.
+void check_cell_limit(const Scope& top, const CaseConfig& c);
+
 // The leaflets' geometry and initial angles from the two joints (θ_lower = π − φ_lower).
 void fill_bileaflet_from_joints(const Scope& s, const physics::RigidJoint& upper, const physics::RigidJoint& lower,
                                 const std::filesystem::path& urdf, BileafletChannelParams& g);

@@ -79,6 +79,15 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "once 8 steps succeed at its size (16, 32, ... up to 256 when the doubled step fails again; "
                         "`solver/step_control.hpp`)."},
      .restart = RestartRule::Forced},
+    {.name = "max_steps",
+     .field = integer<&TimeConfig::max_steps>(),
+     .unit = "steps",
+     .range = at_least(1),
+     .doc = {.meaning = "A run whose `end / dt` exceeds this is refused when the case is read (`time.dt = 1e-300` "
+                        "or `end = 1e300` would never end). The shipped cases take at most 3 000 steps, a "
+                        "convergence study's finest dt 4 times as many; a million steps at a second each are 12 days.",
+             .allowed = "`end / dt` <= max_steps (time stepping only)"},
+     .restart = RestartRule::Free},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
      .unit = "deg",

@@ -39,6 +39,18 @@ constexpr Key<MeshConfig> kMeshKeys[] = {
      .doc = {.meaning = "Multiplies every element size `h_*` of the generated mesh (one knob for mesh studies: h ∝ "
                         "size_scale).",
              .allowed = "generated meshes only"}},
+    {.name = "max_cells",
+     .field = integer<&MeshConfig::max_cells>(),
+     .unit = "cells",
+     .range = at_least(1),
+     .doc = {.meaning = "The largest mesh a case may ask for, refused when the case is read: a generated mesh's cell "
+                        "count estimated from its sizes before Gmsh runs (`mesh/cell_estimate.hpp`: an over-estimate, "
+                        "1.2 to 4 times Gmsh's count for the shipped cases), a file's counted. The default is sized "
+                        "for 24 GiB: a rigid-leaflet run took 50 KB per cell (tue_validation at size_scale 0.25: "
+                        "43 600 cells, 2.2 GB peak), so 300 000 cells need about 15 GB, with room for the "
+                        "factorization's growth with n log n. Raise it on a larger machine.",
+             .allowed = "a generated mesh's estimate or a file's cells <= max_cells"},
+     .restart = RestartRule::Free},
 };
 constexpr Group<MeshConfig> kMeshGroups[] = {{"", kMeshKeys}};
 constexpr std::string_view kMeshTables[] = {"channel_cylinder", "valve_channel", "block_channel",

@@ -192,6 +192,8 @@ class Scope {
   }
 
   bool has(std::string_view key) const { return t_.contains(key); }
+  // The key's value came from --set (a message may then blame it rather than the file's).
+  bool overridden(std::string_view key) const { return overridden_.count(full(key)) > 0; }
 
   // Rejects every entry that is neither an allowed key nor an allowed sub-table. `conditional`
   // lists keys that exist but are not allowed here, with the reason.

@@ -4,11 +4,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace valvefsi::io {
 
+namespace {
+constexpr long long kMaxHours = 99999;
+}  // namespace
+
 std::string format_hms(double seconds) {
   if (!std::isfinite(seconds)) return "--:--:--";
+  // llround of more than 2^63 s is undefined (it printed -2562047788015215:-30:-8); no run
+  // here takes 11 years, so past 99 999 hours only the bound is printed.
+  if (seconds >= kMaxHours * 3600.0) return "> " + std::to_string(kMaxHours) + " h";
   const long long s = std::llround(std::max(0.0, seconds));
   char buf[48];
   std::snprintf(buf, sizeof buf, "%02lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
@@ -34,8 +42,8 @@ std::string ProgressLine::format(int step, double time, int newton_iterations, d
   const double total = end_time_ > 0 ? std::clamp(time / end_time_, 0.0, 1.0) : 1.0;
   std::string left = "--:--:--";
   if (done > 0) {
-    left = "~";
-    left += format_hms(elapsed * (1.0 - done) / done);
+    const std::string estimate = format_hms(elapsed * (1.0 - done) / done);
+    left = estimate.front() == '>' ? estimate : "~" + estimate;  // a bound is not an estimate
   }
   char buf[256];
   std::snprintf(buf, sizeof buf,

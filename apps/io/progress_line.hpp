@@ -33,7 +33,8 @@ class ProgressLine {
   double wall_start_;
 };
 
-// HH:MM:SS, rounded to the nearest second; hours grow past 99 as needed.
+// HH:MM:SS, rounded to the nearest second; hours grow past 99 as needed, up to 99 999
+// ("> 99999 h" beyond); "--:--:--" when not finite; negative times are 00:00:00.
 std::string format_hms(double seconds);
 
 }  // namespace valvefsi::io

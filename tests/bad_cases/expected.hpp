@@ -58,6 +58,10 @@ inline constexpr BadCase kBadCases[] = {
     {"zero_direction.toml", "key 'boundary.inlet.direction'", "must be a nonzero vector"},
     {"cylinder_huge_size_scale.toml", "key 'mesh.size_scale'",
      "size_scale x channel_cylinder.h_cylinder must be <= radius (0.05), got 1.5e+297 (size_scale = 1e+300)"},
+    {"cylinder_tiny_h_cylinder.toml", "key 'mesh.channel_cylinder.h_cylinder'",
+     "asks for about 2.91e+06 cells (estimated from the element sizes; about 2.9e+06 from "
+     "mesh.channel_cylinder.h_cylinder with refine_distance), more than mesh.max_cells = 300000 (about 50 KB of memory "
+     "each in a run), got 1e-06"},
     // Generated geometry Gmsh would abort on, or cannot mesh.
     {"valve_huge_sinus_radius.toml", "key 'mesh.valve_channel.sinus_radius'", "must be in [1e-06, 100], got 1e+300"},
     {"valve_huge_transition_radius.toml", "key 'mesh.valve_channel.transition_radius'",
