@@ -4,6 +4,7 @@ add_library(valvefsi_mesh
   gmsh_session.cpp
   gmsh_fields.cpp
   msh_reader.cpp
+  mesh_validation.cpp
   channel_cylinder.cpp
   valve_channel.cpp
   block_channel.cpp

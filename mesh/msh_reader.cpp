@@ -1,6 +1,7 @@
 #include "mesh/msh_reader.hpp"
 
 #include "mesh/gmsh_session.hpp"
+#include "mesh/mesh_validation.hpp"
 
 #include <gmsh.h>
 
@@ -122,6 +123,7 @@ Mesh read_msh(const std::filesystem::path& file, const TagNames& names) {
     throw std::runtime_error(what + ": cannot read mesh (" + gmsh_error_message() + ")");
   }
 
+  check_no_volume_elements(what);
   std::vector<int> types;
   gmsh::model::mesh::getElementTypes(types, 2);  // cannot fail once a model is loaded
   if (types.empty()) throw std::runtime_error(what + ": mesh has no triangles");
@@ -138,7 +140,9 @@ Mesh read_msh(const std::filesystem::path& file, const TagNames& names) {
                                ")");
     }
   }
-  return mesh_from_gmsh_model(what, names);
+  Mesh m = mesh_from_gmsh_model(what, names);
+  check_mesh_topology(m, what);
+  return m;
 }
 
 }  // namespace valvefsi::mesh

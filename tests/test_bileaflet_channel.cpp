@@ -5,6 +5,7 @@
 
 #include "mesh/bileaflet_channel.hpp"
 #include "mesh/measure.hpp"
+#include "mesh/mesh_validation.hpp"
 #include "mesh/quality.hpp"
 
 #include <gtest/gtest.h>
@@ -367,6 +368,8 @@ TEST_P(BileafletMesh, MeasuresMatchTheGeometry) {
   const auto t0 = std::chrono::steady_clock::now();
   const Mesh m = mesh_bileaflet_channel(g);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // What a mesh read from a file must satisfy, a generated one does (mesh/mesh_validation.hpp).
+  EXPECT_NO_THROW(check_mesh_topology(m, "bileaflet_channel"));
 
   // Groups exist, are non-empty and lie where they belong.
   for (const char* name : {"inlet", "outlet", "wall", "leaflet_upper", "leaflet_lower"}) {

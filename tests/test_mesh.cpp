@@ -5,11 +5,13 @@
 #include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
 #include "mesh/measure.hpp"
+#include "mesh/mesh_validation.hpp"
 #include "mesh/quality.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -299,17 +301,18 @@ TEST(ReadMsh, ClockwiseTrianglesAreFlippedWithTheirMidNodes) {
   // Unit square split in two; triangle 2 is written clockwise. Names from $PhysicalNames.
   const fs::path file = write_file("cw.msh",
                                    "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n"
-                                   "$PhysicalNames\n2\n1 7 \"bottom\"\n2 9 \"square\"\n"
+                                   "$PhysicalNames\n3\n1 7 \"bottom\"\n1 8 \"sides\"\n2 9 \"square\"\n"
                                    "$EndPhysicalNames\n"
                                    "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
-                                   "$Elements\n3\n1 1 2 7 1 1 2\n2 2 2 9 1 1 2 3\n"
-                                   "3 2 2 9 1 1 4 3\n$EndElements\n");
+                                   "$Elements\n6\n1 1 2 7 1 1 2\n2 2 2 9 1 1 2 3\n"
+                                   "3 2 2 9 1 1 4 3\n4 1 2 8 2 2 3\n5 1 2 8 2 3 4\n6 1 2 8 2 4 1\n"
+                                   "$EndElements\n");
   const Mesh m = read_msh(file, {});
   fs::remove(file);
   ASSERT_EQ(m.num_cells(), 2);
   ASSERT_EQ(m.num_nodes(), 9);
   EXPECT_EQ(m.tag("bottom"), 7);
-  ASSERT_EQ(m.facets.size(), 1u);
+  ASSERT_EQ(m.facets.size(), 4u);
   for (const auto& c : m.cells) {
     EXPECT_GT(cross(m.nodes[c[1]] - m.nodes[c[0]], m.nodes[c[2]] - m.nodes[c[0]]), 0);
     EXPECT_LT((m.nodes[c[3]] - 0.5 * (m.nodes[c[0]] + m.nodes[c[1]])).norm(), 1e-15);
@@ -367,4 +370,75 @@ TEST(Quality, CheckCellsThrowsOnInvertedCells) {
   const std::string msg = message_of([&] { check_cells(m, "hand"); });
   EXPECT_EQ(msg.rfind("hand: cell 0 is inverted (det J = ", 0), 0u) << msg;
   EXPECT_LE(min_scaled_jacobian(m), 0.0);
+}
+
+// ------------------------------------------------------------------ mesh validation on read
+
+// The fixtures of tests/bad_meshes/ (make_meshes.py): a unit-square channel, and four ways a
+// .msh file can be broken that Gmsh reads without complaint. Each ran to "completed" before.
+TEST(ReadMsh, BrokenMeshesAreRefusedNamingTheFirstOffendingCell) {
+  const fs::path dir = fs::path(VALVEFSI_SOURCE_DIR) / "tests" / "bad_meshes";
+  EXPECT_EQ(read_msh(dir / "square.msh").num_cells(), 8);
+  const std::pair<const char*, const char*> broken[] = {
+      {"tangled.msh", ": cell 3 (0.5, 0) (1, 0.5) (5, 5) and cell 6 (5, 5) (1, 1) (1, 0.5) lie on the same side of "
+                      "their common edge (1, 0.5)-(5, 5): the mesh is tangled or folded, its cells overlap"},
+      {"hole.msh", ": boundary edge (0.666667, 0.333333)-(0.333333, 0.333333) of cell 3 (0.333333, 0) (0.666667, "
+                   "0.333333) (0.333333, 0.333333) is in no physical group: a hole in the mesh"},
+      {"duplicate_triangle.msh", ": cell 8 (0.5, 0) (1, 0) (1, 0.5) duplicates cell 2"},
+      {"tetrahedron.msh", ": element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1)); "
+                          "a 2D case takes triangles (and their boundary lines) only"},
+  };
+  for (const auto& [name, reason] : broken) {
+    SCOPED_TRACE(name);
+    const fs::path file = dir / name;
+    const std::string m = message_of([&] { read_msh(file); });
+    EXPECT_EQ(m.rfind(file.string() + reason, 0), 0u) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+namespace {
+// Straight P2 cells on the vertices (mid nodes appended), every boundary edge named.
+Mesh straight_mesh(const std::vector<Vector2d>& vertices, const std::vector<std::array<int, 3>>& triangles) {
+  Mesh m;
+  m.nodes = vertices;
+  std::map<std::pair<int, int>, int> mid, uses;
+  auto mid_of = [&](int a, int b) {
+    const auto key = std::pair{std::min(a, b), std::max(a, b)};
+    ++uses[key];
+    if (!mid.count(key)) mid[key] = m.num_nodes(), m.nodes.push_back(0.5 * (vertices[a] + vertices[b]));
+    return mid[key];
+  };
+  for (const auto& t : triangles)
+    m.cells.push_back({t[0], t[1], t[2], mid_of(t[0], t[1]), mid_of(t[1], t[2]), mid_of(t[2], t[0])});
+  for (const auto& [key, n] : uses)
+    if (n == 1) m.facets.push_back({key.first, key.second, mid[key]}), m.facet_group.push_back(1);
+  m.group_tags = {{"wall", 1}};
+  return m;
+}
+}  // namespace
+
+TEST(CheckMeshTopology, OverlapsWithoutACommonEdgeAndPinchesAreRefused) {
+  const std::vector<Vector2d> v = {{0, 0}, {1, 0}, {0, 1}, {0.2, 0.2}, {1.2, 0.2}, {0.2, 1.2}};
+  EXPECT_NO_THROW(check_mesh_topology(straight_mesh(v, {{0, 1, 2}}), "one"));
+  // Two triangles lying across each other, all their edges named walls: the boundary crosses.
+  EXPECT_EQ(message_of([&] { check_mesh_topology(straight_mesh(v, {{0, 1, 2}, {3, 4, 5}}), "two"); })
+                .rfind("two: boundary edges ", 0),
+            0u);
+  EXPECT_NE(message_of([&] { check_mesh_topology(straight_mesh(v, {{0, 1, 2}, {3, 4, 5}}), "two"); })
+                .find(" cross: the mesh overlaps itself"),
+            std::string::npos);
+  // Two triangles touching at one vertex.
+  const std::vector<Vector2d> w = {{0, 0}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  EXPECT_EQ(message_of([&] { check_mesh_topology(straight_mesh(w, {{0, 1, 2}, {0, 3, 4}}), "pinch"); }),
+            "pinch: the boundary touches itself at node (0, 0) (4 boundary edges meet there)");
+  // A third triangle on an edge of two others.
+  const std::vector<Vector2d> u = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.8, 0.2}};
+  EXPECT_EQ(message_of([&] { check_mesh_topology(straight_mesh(u, {{0, 1, 2}, {0, 2, 3}, {0, 4, 2}}), "three"); })
+                .rfind("three: edge (0, 0)-(1, 1) is shared by 3 cells (0, 1, 2): cells overlap", 0),
+            0u);
+}
+
+TEST(CheckMeshTopology, TheGeneratedCylinderChannelPasses) {
+  EXPECT_NO_THROW(check_mesh_topology(base().mesh, "channel_cylinder"));
 }

@@ -3,6 +3,7 @@
 // curved cells over the opening range, and the inconsistency error of the thesis numbers.
 
 #include "mesh/measure.hpp"
+#include "mesh/mesh_validation.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/geometry_error.hpp"
 #include "mesh/valve_channel.hpp"
@@ -289,6 +290,8 @@ TEST(ValveChannel, OpeningRangeMeshesValidly) {
     EXPECT_GT(qmin, 0.2) << g.theta;
     EXPECT_GT(jmin, 0) << g.theta;
     EXPECT_LT(r.seconds, 2.0) << g.theta;
+    // What a mesh read from a file must satisfy, a generated one does (mesh/mesh_validation.hpp).
+    EXPECT_NO_THROW(check_mesh_topology(r.mesh, "valve_channel")) << g.theta;
   }
 }
 

@@ -201,6 +201,34 @@ TEST(BadInputCli, UnboundedMeshesAndRunsAreRefusedNamingTheKey) {
   }
 }
 
+// tests/bad_meshes/: a unit-square channel and four broken copies Gmsh reads without
+// complaint (make_meshes.py); each broken one "completed" before. Now `check` and `run` refuse
+// it, naming the file and the first offending cell or edge with its nodes' coordinates.
+TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
+  const fs::path dir = kSourceDir / "tests" / "bad_meshes", square = dir / "square_channel.toml";
+  const Result ok = run_valvefsi({"check", square.string()}, scratch("square"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.out, square.string() + ": ok (8 cells, 25 nodes, 59 unknowns)\n");
+  const std::pair<const char*, const char*> broken[] = {
+      {"tangled.msh", "cell 3 (0.5, 0) (1, 0.5) (5, 5) and cell 6 (5, 5) (1, 1) (1, 0.5) lie on the same side of "
+                      "their common edge (1, 0.5)-(5, 5): the mesh is tangled or folded, its cells overlap"},
+      {"hole.msh", "boundary edge (0.666667, 0.333333)-(0.333333, 0.333333) of cell 3"},
+      {"duplicate_triangle.msh", "cell 8 (0.5, 0) (1, 0) (1, 0.5) duplicates cell 2"},
+      {"tetrahedron.msh", "element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1))"},
+  };
+  for (const auto& [name, reason] : broken) {
+    SCOPED_TRACE(name);
+    expect_bad_input(square, {std::string("mesh.file=") + name},
+                     {kErr + square.string() + ": key 'mesh.file': " + (dir / name).string() + ": " + reason},
+                     scratch(name));
+  }
+  // A mesh file with more cells than mesh.max_cells.
+  expect_bad_input(square, {"mesh.max_cells=7"},
+                   {kErr + square.string() + ": key 'mesh.file': " + (dir / "square.msh").string() +
+                    " has 8 cells, more than mesh.max_cells = 7"},
+                   scratch("max_cells"));
+}
+
 TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {
   const fs::path dir = scratch();
   // cylinder_2d1 with [mesh] source = "file" and its [mesh.channel_cylinder] table removed.
