@@ -4,11 +4,13 @@ add_library(valvefsi_mesh
   gmsh_session.cpp
   gmsh_fields.cpp
   msh_reader.cpp
+  mesh_validation.cpp
   channel_cylinder.cpp
   valve_channel.cpp
   block_channel.cpp
   bileaflet_channel.cpp
   quality.cpp
+  cell_estimate.cpp
   point_locator.cpp
   triangle_intersection.cpp
   galerkin_transfer.cpp

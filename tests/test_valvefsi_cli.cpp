@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 
 #include <cstdio>
@@ -105,6 +106,32 @@ TEST(BadInputCli, MissingCaseFile) {
   expect_bad_input(f, {}, {kErr + f.string() + ": no such case file"}, scratch());
 }
 
+TEST(BadInputCli, UnknownCommandIsNamed) {
+  // Was "A subcommand is required", which hid the misspelt word.
+  const Result r = run_valvefsi({"frobnicate", "cases/tue_validation.toml"}, scratch());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(one_error_line(r, kErr), kErr + "unknown command 'frobnicate' (commands: run, check, study; see --help)");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(Cli, VersionPrintsTheProgramVersion) {
+  // Was "A subcommand is required" and exit 2.
+  const Result r = run_valvefsi({"--version"}, scratch());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(std::regex_match(r.out, std::regex(R"(valvefsi \d+\.\d+ \(([0-9a-f]{7,}|no git)\)\n)"))) << r.out;
+}
+
+TEST(BadInputCli, AnUnusableOutFolderIsBadInputNotAFailedRun) {
+  // --out under a regular file: exit 2 (bad input), not 3 (a failed run), and no output.
+  const fs::path dir = scratch(), file = dir / "a_file";
+  std::ofstream(file) << "x\n";
+  const fs::path out = file / "out";
+  const Result r = run_valvefsi({"run", (kCasesDir / "cylinder_2d1.toml").string(), "--out", out.string(), "-q"}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(one_error_line(r, kErr), kErr + out.string() + ": cannot use as the output folder (Not a directory)");
+}
+
 TEST(BadInputCli, UnknownSetKey) {
   const fs::path f = kCasesDir / "cylinder_2d1.toml";
   expect_bad_input(f, {"time.dtt=0.01"},
@@ -124,7 +151,7 @@ TEST(BadInputCli, MalformedSet) {
 
 TEST(BadInputCli, BadSetValueIsValidated) {
   const fs::path f = kCasesDir / "cylinder_2d1.toml";
-  expect_bad_input(f, {"fluid.viscosity=-1"}, {kErr + f.string(), "key 'fluid.viscosity': must be > 0, got -1"},
+  expect_bad_input(f, {"fluid.viscosity=-1"}, {kErr + f.string(), "key 'fluid.viscosity': must be in [1e-07, 10], got -1"},
                    scratch());
 }
 
@@ -133,6 +160,73 @@ TEST(BadInputCli, BoundaryTheGeneratedMeshLacks) {
   expect_bad_input(f, {"boundary.valve.type=no_slip"},
                    {kErr + f.string(), "key 'boundary.valve'", "unknown boundary", "inlet, outlet, walls, cylinder"},
                    scratch());
+}
+
+// Issue 18, items 5 and 6: each of these aborted inside Gmsh, hung, or grew to gigabytes
+// within 30 s (a mesh or a run without end); now `check` and `run` refuse them at once, naming
+// the key.
+TEST(BadInputCli, UnboundedMeshesAndRunsAreRefusedNamingTheKey) {
+  const fs::path cyl = kCasesDir / "cylinder_2d1.toml", tue = kCasesDir / "tue_validation.toml";
+  const fs::path cyl3 = kCasesDir / "cylinder_2d3.toml";
+  const struct {
+    fs::path file;
+    std::string set, fragment;
+  } cases[] = {
+      {tue, "mesh.valve_channel.sinus_radius=1e300",
+       "key 'mesh.valve_channel.sinus_radius': must be in [1e-06, 100], got 1e+300"},
+      {tue, "mesh.valve_channel.transition_radius=1e300",
+       "key 'mesh.valve_channel.transition_radius': must be in [1e-06, 100], got 1e+300"},
+      {cyl, "mesh.channel_cylinder.h_far=1e-300", "key 'mesh.channel_cylinder.h_far': must be in [1e-06, 100]"},
+      {cyl, "mesh.channel_cylinder.h_cylinder=1e-9", "key 'mesh.channel_cylinder.h_cylinder': must be in [1e-06, 100]"},
+      {cyl, "mesh.channel_cylinder.refine_distance=1e300",
+       "key 'mesh.channel_cylinder.refine_distance': must be in [1e-06, 100]"},
+      // Within the ranges, the estimate of the cell count refuses them.
+      {cyl, "mesh.channel_cylinder.h_cylinder=1e-6",
+       "key 'mesh.channel_cylinder.h_cylinder': asks for about 2.91e+06 cells (estimated from the element sizes; "
+       "about 2.9e+06 from mesh.channel_cylinder.h_cylinder with refine_distance), more than mesh.max_cells = 300000"},
+      {cyl, "mesh.channel_cylinder.refine_distance=100",
+       "key 'mesh.channel_cylinder.refine_distance': asks for about 9.25e+05 cells"},
+      {tue, "mesh.size_scale=1e-300", "key 'mesh.size_scale': asks for more than 1e+300 cells"},
+      {cyl3, "time.dt=1e-300",
+       "key 'time.dt': time.end / time.dt = 8 s / 1e-300 s = 8e+300 steps, more than time.max_steps = 1000000"},
+      {cyl3, "time.end=1e300",
+       "key 'time.end': time.end / time.dt = 1e+300 s / 0.005 s = 2e+302 steps, more than time.max_steps = 1000000"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const auto t0 = std::chrono::steady_clock::now();
+    expect_bad_input(c.file, {c.set}, {kErr + c.file.string() + ": " + c.fragment}, scratch(std::to_string(k++)));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30);
+  }
+}
+
+// tests/bad_meshes/: a unit-square channel and four broken copies Gmsh reads without
+// complaint (make_meshes.py); each broken one "completed" before. Now `check` and `run` refuse
+// it, naming the file and the first offending cell or edge with its nodes' coordinates.
+TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
+  const fs::path dir = kSourceDir / "tests" / "bad_meshes", square = dir / "square_channel.toml";
+  const Result ok = run_valvefsi({"check", square.string()}, scratch("square"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.out, square.string() + ": ok (8 cells, 25 nodes, 59 unknowns)\n");
+  const std::pair<const char*, const char*> broken[] = {
+      {"tangled.msh", "cell 3 (0.5, 0) (1, 0.5) (5, 5) and cell 6 (5, 5) (1, 1) (1, 0.5) lie on the same side of "
+                      "their common edge (1, 0.5)-(5, 5): the mesh is tangled or folded, its cells overlap"},
+      {"hole.msh", "boundary edge (0.666667, 0.333333)-(0.333333, 0.333333) of cell 3"},
+      {"duplicate_triangle.msh", "cell 8 (0.5, 0) (1, 0) (1, 0.5) duplicates cell 2"},
+      {"tetrahedron.msh", "element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1))"},
+  };
+  for (const auto& [name, reason] : broken) {
+    SCOPED_TRACE(name);
+    expect_bad_input(square, {std::string("mesh.file=") + name},
+                     {kErr + square.string() + ": key 'mesh.file': " + (dir / name).string() + ": " + reason},
+                     scratch(name));
+  }
+  // A mesh file with more cells than mesh.max_cells.
+  expect_bad_input(square, {"mesh.max_cells=7"},
+                   {kErr + square.string() + ": key 'mesh.file': " + (dir / "square.msh").string() +
+                    " has 8 cells, more than mesh.max_cells = 7"},
+                   scratch("max_cells"));
 }
 
 TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {
@@ -185,6 +279,17 @@ TEST(CheckCli, ShippedCasesAreOkWithTheirUnknownCount) {
   // The three cases share the benchmark mesh.
   EXPECT_EQ(unknowns.at(0), unknowns.at(1));
   EXPECT_EQ(unknowns.at(0), unknowns.at(2));
+}
+
+TEST(ValveRunCli, AShortRunSaysWhyItHasNoCycleDifference) {
+  // Ten steps of one 0.86 s period: the console said "cycle difference nan deg".
+  const fs::path dir = scratch(), out = dir / "out";
+  const Result r = run_valvefsi({"run", (kCasesDir / "tue_validation.toml").string(), "--out", out.string(), "--set",
+                                 "mesh.size_scale=3", "--set", "time.end=0.0245", "--set", "output.progress_every=100"},
+                                dir / "log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, ", cycle difference: needs two complete cycles, ")) << r.out;
+  EXPECT_FALSE(contains(r.out, "nan")) << r.out;
 }
 
 // ------------------------------------------------------------------ failing Newton solve

@@ -1,6 +1,7 @@
 // The message each broken case file in this folder must give: read by tests/test_case.cpp
 // (through the C++ API) and tests/test_valvefsi_cli.cpp (through the valvefsi program), so
-// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation, gap_block or flexible_leaflet_ch11) with one defect.
+// both check the same expectations. Each file is a valid shipped case (cylinder_2d1, tue_validation, gap_block,
+// flexible_leaflet_ch11 or bileaflet_2d_straight) with one defect.
 // Needs VALVEFSI_SOURCE_DIR (set by valvefsi_test).
 #pragma once
 
@@ -17,9 +18,13 @@ inline constexpr BadCase kBadCases[] = {
     {"unknown_key.toml", "key 'time.tolerance'", "unknown key"},
     {"unknown_table.toml", "key 'solver'", "unknown table [solver]"},
     {"misspelt_key.toml", "key 'fluid.viscosty'", "unknown key (did you mean 'viscosity'?)"},
-    {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be > 0, got -0.001"},
+    {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be in [1e-07, 10], got -0.001"},
+    {"huge_viscosity.toml", "key 'fluid.viscosity'", "must be in [1e-07, 10], got 1e+300"},
+    {"huge_density.toml", "key 'fluid.density'", "must be in [0.1, 1e+05], got 1e+300"},
+    {"huge_velocity.toml", "key 'boundary.inlet.peak_velocity'", "must be in [-100, 100], got 1e+300"},
+    {"huge_atol.toml", "key 'newton.atol'", "must be in (0, 1e-06], got 1e+300"},
     {"unknown_stabilisation.toml", "key 'fluid.stabilisation'", "must be \"none\" or \"supg\", got \"streamline\""},
-    {"zero_density.toml", "key 'fluid.density'", "must be > 0, got 0"},
+    {"zero_density.toml", "key 'fluid.density'", "must be in [0.1, 1e+05], got 0"},
     {"string_for_number.toml", "key 'boundary.inlet.peak_velocity'",
      "expected a number, got a string \"fast\""},
     {"units_in_string.toml", "key 'fluid.viscosity'",
@@ -31,6 +36,9 @@ inline constexpr BadCase kBadCases[] = {
     {"velocity_without_peak.toml", "key 'boundary.inlet.peak_velocity'", "required key is missing"},
     {"missing_mesh_file.toml", "key 'mesh.file'",
      "mesh file not found: " VALVEFSI_SOURCE_DIR "/tests/bad_cases/no_such_mesh.msh"},
+    {"mesh_file_dev_null.toml", "key 'mesh.file'", "mesh file is not a regular file: /dev/null (a device or other special file)"},
+    {"mesh_file_folder.toml", "key 'mesh.file'",
+     "mesh file is not a regular file: " VALVEFSI_SOURCE_DIR "/tests/bad_cases (a folder)"},
     {"zero_dt.toml", "key 'time.dt'", "must be > 0, got 0"},
     {"end_before_dt.toml", "key 'time.end'", "must be >= time.dt (0.01), got 0.001"},
     {"h_cylinder_too_large.toml", "key 'mesh.channel_cylinder.h_cylinder'",
@@ -48,10 +56,31 @@ inline constexpr BadCase kBadCases[] = {
     {"forces_unknown_boundary.toml", "key 'forces.boundary'", "(did you mean 'cylinder'?)"},
     {"mesh_order_3.toml", "key 'mesh.order'", "must be 1 or 2, got 3"},
     {"zero_direction.toml", "key 'boundary.inlet.direction'", "must be a nonzero vector"},
+    {"cylinder_huge_size_scale.toml", "key 'mesh.size_scale'",
+     "size_scale x channel_cylinder.h_cylinder must be <= radius (0.05), got 1.5e+297 (size_scale = 1e+300)"},
+    {"cylinder_tiny_h_cylinder.toml", "key 'mesh.channel_cylinder.h_cylinder'",
+     "asks for about 2.91e+06 cells (estimated from the element sizes; about 2.9e+06 from "
+     "mesh.channel_cylinder.h_cylinder with refine_distance), more than mesh.max_cells = 300000 (about 50 KB of memory "
+     "each in a run), got 1e-06"},
+    // Generated geometry Gmsh would abort on, or cannot mesh.
+    {"valve_huge_sinus_radius.toml", "key 'mesh.valve_channel.sinus_radius'", "must be in [1e-06, 100], got 1e+300"},
+    {"valve_huge_transition_radius.toml", "key 'mesh.valve_channel.transition_radius'",
+     "must be in [1e-06, 100], got 1e+300"},
+    {"valve_transition_past_outlet.toml", "key 'mesh.valve_channel.transition_radius'",
+     "must let the rounded transition end before the outlet: it meets the top wall sqrt(r1^2 + 2 r1 r2) - r1 = "
+     "0.180998 m past the sinus (r1 = sinus_radius = 0.02 m), beyond outflow_length = 0.04 m"},
+    {"valve_h_far_above_channel.toml", "key 'mesh.valve_channel.h_far'",
+     "must be <= channel_height (0.02 m: one cell across the channel at least), got 0.05"},
+    {"bileaflet_orifice_wider_than_inlet.toml", "key 'mesh.bileaflet_channel.orifice_diameter'",
+     "must be below inlet_diameter (0.0219 m: the housing steps in), got 0.03"},
     // Valve cases (the valid tue_validation case with one defect).
     {"valve_leaflet_through_floor.toml", "key 'body.geometric_length'",
      "a leaflet of length 0.022 m at 0.384 rad (22 deg) leaves a gap of -0.000585 m to the walls"},
     {"valve_missing_urdf.toml", "key 'body.urdf'", "URDF file not found"},
+    {"valve_urdf_nan_mass.toml", "key 'body.urdf'",
+     VALVEFSI_SOURCE_DIR "/tests/urdf/nan_mass.urdf: link 'leaflet' (child of joint 'hinge'): mass = nan kg/m is not finite"},
+    {"valve_urdf_two_parents.toml", "key 'body.urdf'",
+     "/tests/urdf/two_parent_joints.urdf: link 'leaflet' is the child of two joints, 'hinge' and 'hinge2'"},
     {"valve_unknown_joint.toml", "key 'body.joint'", "no joint named 'hinje' (joints: hinge)"},
     {"valve_leaflet_boundary.toml", "key 'boundary.leaflet'", "is the body's surface"},
     {"valve_steady.toml", "key 'time.scheme'", "a case with a moving [body] needs"},
