@@ -505,6 +505,38 @@ TEST(Restart, WithTheHeldFactorizationTooARestartRepeatsTheStraightRun) {
       EXPECT_LE(rel_diff(ha.rows[k][c], hb.rows[k][c]), 1e-10) << "step " << k + 1 << ", " << ha.columns[c];
 }
 
+// SIGTERM stops a run after the step it is taking, with a checkpoint and an "interrupted"
+// summary (exit 143), and a restart finishes it as the uninterrupted run would have. While
+// it runs, a second run into the same folder is refused (exit 2), naming the first.
+TEST(Restart, SigtermStopsCleanlyAndASecondRunIntoTheFolderIsRefused) {
+  const fs::path dir = scratch(), out = dir / "out";
+  std::vector<std::string> args = {"run", kCase3.string(), "--out", out.string(), "-q"};
+  for (const auto& x : coarse_2d3(0.4)) args.push_back("--set"), args.push_back(x);
+  const auto first = start_valvefsi(args, dir / "first");
+  ASSERT_GT(first.pid, 0);
+  // Wait for three steps in history.csv (the run is then well inside its time loop).
+  for (int k = 0; k < 1200 && read_history(out).rows.size() < 3; ++k) usleep(25000);
+  ASSERT_GE(read_history(out).rows.size(), 3u);
+  const Result second = run_valvefsi(args, dir / "second");
+  EXPECT_EQ(second.exit_code, 2) << second.err;
+  const std::string refused = one_error_line(second, "valvefsi: error: ");
+  EXPECT_TRUE(contains(refused, "another valvefsi run (process " + std::to_string(first.pid) + ")")) << refused;
+  kill(first.pid, SIGTERM);
+  const Result stopped = wait_valvefsi(first);
+  EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.err;
+  EXPECT_TRUE(contains(stopped.err, "interrupted by signal 15 after step")) << stopped.err;
+  const Summary s(out);
+  EXPECT_EQ(s.string("status"), "interrupted");
+  const int steps = int(s.number("steps"));
+  std::printf("[ measured ] SIGTERM: stopped after step %d of 20, exit %d\n", steps, stopped.exit_code);
+  EXPECT_GE(steps, 3);
+  EXPECT_LT(steps, 20);
+  expect_steps_once(read_history(out), steps);
+  const Result restarted = run_case(kCase3, out, coarse_2d3(0.4), /*restart=*/true);
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  expect_same_as_straight(out);
+}
+
 TEST(Restart, WithoutCheckpointIsARunFailure) {
   const fs::path dir = scratch(), out = dir / "out";
   const Result r = run_case(kCase3, out, coarse_2d3(0.4), /*restart=*/true);
