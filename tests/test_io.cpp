@@ -343,4 +343,8 @@ TEST(Progress, ARunThatWouldNeverEndPrintsABoundNotGarbage) {
   io::ProgressLine tiny(7.35, 0.0, [] { return 0.0; });
   const std::string t = tiny.format(1, 1e-300, 1, 1e-11, 1.0);
   EXPECT_EQ(t.substr(t.find("left")), "left > 99999 h") << t;
+  // A time too large for %.4f (a dt of 1e290) in exponent form, not 300 digits.
+  io::ProgressLine huge(1e296, 0.0, [] { return 0.0; });
+  EXPECT_EQ(huge.format(1, 1e290, 1, 1e-11, 1.0),
+            "step 1  t = 1.0000e+290 s (0.0%)  newton 1  |F| 1.0e-11  elapsed 00:00:01  left ~277:46:39");
 }

@@ -46,9 +46,11 @@ std::string ProgressLine::format(int step, double time, int newton_iterations, d
     left = estimate.front() == '>' ? estimate : "~" + estimate;  // a bound is not an estimate
   }
   char buf[256];
+  // %.4f of a time past 1e9 s would print hundreds of digits into the line.
   std::snprintf(buf, sizeof buf,
-                "step %d  t = %.4f s (%.1f%%)  newton %d  |F| %.1e  elapsed %s  left %s", step, time, 100.0 * total, newton_iterations, residual,
-                format_hms(elapsed).c_str(), left.c_str());
+                std::abs(time) < 1e9 ? "step %d  t = %.4f s (%.1f%%)  newton %d  |F| %.1e  elapsed %s  left %s"
+                                     : "step %d  t = %.4e s (%.1f%%)  newton %d  |F| %.1e  elapsed %s  left %s",
+                step, time, 100.0 * total, newton_iterations, residual, format_hms(elapsed).c_str(), left.c_str());
   return buf;
 }
 
