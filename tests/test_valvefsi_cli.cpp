@@ -292,6 +292,21 @@ TEST(ValveRunCli, AShortRunSaysWhyItHasNoCycleDifference) {
   EXPECT_FALSE(contains(r.out, "nan")) << r.out;
 }
 
+TEST(CheckCli, EveryShippedCasePasses) {
+  // The ranges and limits of the declarations (physical ranges, geometry, mesh.max_cells,
+  // time.max_steps) must not refuse a case the project ships.
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(kCasesDir)) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const Result r = run_valvefsi({"check", e.path().string()}, scratch(e.path().stem().string()));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(starts_with(r.out, e.path().string() + ": ok (")) << r.out;
+    ++n;
+  }
+  EXPECT_GE(n, 13u);
+}
+
 // ------------------------------------------------------------------ failing Newton solve
 
 namespace {
