@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
+#include <string_view>
 #include <unordered_map>
 
 namespace valvefsi::mesh {
@@ -113,6 +115,14 @@ Mesh read_msh(const std::filesystem::path& file, const TagNames& names) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw std::runtime_error(what + ": no such mesh file");
+  // gmsh::merge runs a file that does not start as a mesh as a .geo script, which can run shell
+  // commands (SystemCall): only a MSH file is handed to it.
+  {
+    char head[11] = {};
+    std::ifstream in(file, std::ios::binary);
+    if (!in.read(head, sizeof head) || std::string_view(head, sizeof head) != "$MeshFormat")
+      throw std::runtime_error(what + ": cannot read mesh (not a MSH file: it does not start with $MeshFormat)");
+  }
 
   GmshSession session;
   GmshModel model("valvefsi_read_msh");

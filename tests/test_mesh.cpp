@@ -347,6 +347,19 @@ TEST(ReadMsh, ErrorsNameTheFileOnOneLineAndGmshStaysQuiet) {
   EXPECT_EQ(out, "");
 }
 
+TEST(ReadMsh, AGmshScriptIsRefusedNotRun) {
+  // gmsh::merge runs a file that does not start as a mesh as a .geo script, SystemCall included
+  // (found by tests/fuzz: tests/fuzz/corpus/msh/geo_script.msh).
+  const fs::path marker = fs::temp_directory_path() / "valvefsi_test_mesh_script_ran";
+  fs::remove(marker);
+  const fs::path script = write_file("script.msh", "SystemCall \"touch '" + marker.string() + "'\";\n");
+  const std::string m = message_of([&] { read_msh(script); });
+  fs::remove(script);
+  EXPECT_FALSE(fs::exists(marker));
+  fs::remove(marker);
+  EXPECT_EQ(m, script.string() + ": cannot read mesh (not a MSH file: it does not start with $MeshFormat)");
+}
+
 TEST(Quality, CheckCellsThrowsOnInvertedCells) {
   Mesh m;
   m.nodes = {Vector2d(0, 0), Vector2d(1, 0),   Vector2d(0, 1),
