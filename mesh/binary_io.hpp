@@ -1,8 +1,8 @@
 #pragma once
 // Raw little helpers for the restart files (checkpoint, mesh snapshot): values and arrays
-// written as their bytes with a 64-bit length; reading checks the length before resizing,
-// so a corrupt file throws instead of allocating wildly. Same machine, same build: these
-// files are for restarting a run, not for exchange.
+// written as their bytes with a 64-bit length; reading checks the length against the bytes
+// left before resizing, so a corrupt file throws instead of allocating wildly. Same machine,
+// same build: these files are for restarting a run, not for exchange.
 
 #include <cstdint>
 #include <istream>
@@ -17,6 +17,16 @@ template <class T>
 void put(std::ostream& o, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
   o.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+// The bytes left to read in `i` (a file or a string stream); 0 if it has failed.
+inline std::int64_t remaining(std::istream& i) {
+  const std::istream::pos_type here = i.tellg();
+  if (here < 0) return 0;
+  i.seekg(0, std::ios::end);
+  const std::istream::pos_type end = i.tellg();
+  i.seekg(here);
+  return end < here ? 0 : std::int64_t(end - here);
 }
 
 template <class T>
@@ -39,7 +49,10 @@ void get_array(std::istream& i, V& v, std::int64_t max_size = std::int64_t(1) <<
   using T = std::remove_cv_t<std::remove_reference_t<decltype(*v.data())>>;
   std::int64_t n = -1;
   get(i, n);
-  if (!i || n < 0 || n > max_size) throw std::runtime_error("bad array size");
+  // The length is checked against what is left before resizing: a damaged length of 2^29
+  // cells would otherwise zero-fill 12 GB (the resize value-initialises them).
+  if (!i || n < 0 || n > max_size || n > remaining(i) / std::int64_t(sizeof(T)))
+    throw std::runtime_error("bad array size");
   v.resize(n);
   i.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
 }

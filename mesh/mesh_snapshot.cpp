@@ -2,6 +2,7 @@
 
 #include "mesh/binary_io.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
@@ -51,9 +52,11 @@ Mesh read_mesh(std::istream& i, const std::string& what) {
   }
   if (!i) throw std::runtime_error(what + ": mesh snapshot is truncated");
   if (m.facet_group.size() != m.facets.size()) throw std::runtime_error(what + ": mesh snapshot is corrupt");
-  for (const auto& c : m.cells)
-    for (int n : c)
-      if (n < 0 || n >= m.num_nodes()) throw std::runtime_error(what + ": mesh snapshot is corrupt");
+  auto in_range = [&](const auto& nodes) {
+    return std::all_of(nodes.begin(), nodes.end(), [&](int n) { return n >= 0 && n < m.num_nodes(); });
+  };
+  if (!std::all_of(m.cells.begin(), m.cells.end(), in_range) || !std::all_of(m.facets.begin(), m.facets.end(), in_range))
+    throw std::runtime_error(what + ": mesh snapshot is corrupt");
   return m;
 }
 

@@ -1,5 +1,7 @@
 #include "solver/checkpoint.hpp"
 
+#include "mesh/binary_io.hpp"
+
 #include <algorithm>
 #include <fstream>
 
@@ -57,18 +59,21 @@ std::int64_t SectionReader::integer() {
   if (!get(in_, v)) corrupt("it ends early");
   return v;
 }
-std::int64_t SectionReader::length(std::int64_t max) {
+// A length is checked against the bytes left in the section before anything is allocated for
+// it: a damaged one must not ask for gigabytes.
+std::int64_t SectionReader::length(std::int64_t max, std::int64_t item_bytes) {
   const std::int64_t n = integer();
-  if (n < 0 || n > max) corrupt("a length of " + std::to_string(n));
+  if (n < 0 || n > max || n > binary_io::remaining(in_) / item_bytes)
+    corrupt("a length of " + std::to_string(n));
   return n;
 }
 std::string SectionReader::text() {
-  std::string s(std::size_t(length(1 << 20)), '\0');
+  std::string s(std::size_t(length(1 << 20, 1)), '\0');
   if (!in_.read(s.data(), std::streamsize(s.size()))) corrupt("it ends early");
   return s;
 }
 Eigen::VectorXd SectionReader::vector() {
-  Eigen::VectorXd v(length(kMaxLength / 8));
+  Eigen::VectorXd v(length(kMaxLength / 8, sizeof(double)));
   if (!in_.read(reinterpret_cast<char*>(v.data()), std::streamsize(v.size() * sizeof(double)))) corrupt("it ends early");
   return v;
 }
@@ -77,7 +82,7 @@ std::vector<double> SectionReader::reals() {
   return {v.data(), v.data() + v.size()};
 }
 std::vector<Eigen::VectorXd> SectionReader::rows() {
-  std::vector<Eigen::VectorXd> r(std::size_t(length(kMaxLength / 8)));
+  std::vector<Eigen::VectorXd> r(std::size_t(length(kMaxLength / 8, sizeof(std::int64_t))));  // a row's length
   for (auto& row : r) row = vector();
   return r;
 }
@@ -136,6 +141,7 @@ CheckpointReader::CheckpointReader(std::filesystem::path file) : file_(std::move
     std::string name(std::size_t(name_length), '\0');
     if (!i.read(name.data(), name_length) || !get(i, version) || !get(i, size)) throw truncated();
     if (size < 0 || size > kMaxLength) throw CheckpointError(f + ": checkpoint is corrupt");
+    if (size > binary_io::remaining(i)) throw truncated();  // before allocating it
     std::string bytes(std::size_t(size), '\0');
     std::uint64_t sum = 0;
     if (!i.read(bytes.data(), std::streamsize(size)) || !get(i, sum)) throw truncated();

@@ -73,7 +73,7 @@ class SectionReader {
   [[noreturn]] void corrupt(const std::string& what = "") const;
 
  private:
-  std::int64_t length(std::int64_t max);
+  std::int64_t length(std::int64_t max, std::int64_t item_bytes);
   std::istringstream in_;
   std::string where_;
 };

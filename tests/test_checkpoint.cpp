@@ -8,7 +8,9 @@
 #include "solver/step_control.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +38,11 @@ std::string refusal(const fs::path& f, const std::string& name = "", int v = 1) 
     return e.what();
   }
   return "";
+}
+long peak_rss_kb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
 }
 }  // namespace
 
@@ -121,6 +128,42 @@ TEST(Checkpoint, DamagedOldOrMismatchedFilesAreRefusedNamingWhatIsWrong) {
   auto l = r.section("levels", 1);
   l.integer();
   EXPECT_THROW(l.finish(), CheckpointError);
+  fs::remove_all(dir);
+}
+
+// Lengths beyond what the file holds (found by tests/fuzz): a section of 32 GB in a file of 48
+// bytes, and inside a section a vector of 2^32 reals and 2^30 rows, are refused before anything
+// is allocated for them.
+TEST(Checkpoint, ALengthBeyondTheFileIsRefusedBeforeItIsAllocated) {
+  const fs::path dir = fs::temp_directory_path() / "valvefsi_checkpoint_lengths";
+  fs::create_directories(dir);
+  std::string b = "VFSICK04";
+  for (std::int64_t v : {std::int64_t(1), std::int64_t(4)}) b.append(reinterpret_cast<const char*>(&v), 8);
+  b += "time";
+  for (std::int64_t v : {std::int64_t(1), std::int64_t(1) << 35, std::int64_t(0)}) b.append(reinterpret_cast<const char*>(&v), 8);
+  write_bytes(dir / "long_section.bin", b);
+  CheckpointWriter w;
+  w.section("levels", 1).put(std::int64_t(1) << 32).put(1.0).put(2.0);
+  w.section("series", 1).put(std::int64_t(1) << 30).put(std::int64_t(0));
+  w.write(dir / "long_vector.bin");
+
+  const long rss_before = peak_rss_kb();
+  EXPECT_EQ(refusal(dir / "long_section.bin"), (dir / "long_section.bin").string() + ": checkpoint is truncated");
+  const CheckpointReader r(dir / "long_vector.bin");
+  const std::string where = (dir / "long_vector.bin").string() + ": checkpoint section ";
+  auto message = [](auto&& read) {
+    try {
+      read();
+    } catch (const CheckpointError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message([&] { r.section("levels", 1).vector(); }), where + "'levels' is corrupt (a length of 4294967296)");
+  EXPECT_EQ(message([&] { r.section("series", 1).rows(); }), where + "'series' is corrupt (a length of 1073741824)");
+  const long grown_kb = peak_rss_kb() - rss_before;
+  std::printf("[ measured ] peak memory grew by %ld kB\n", grown_kb);
+  EXPECT_LT(grown_kb, 64 * 1024);
   fs::remove_all(dir);
 }
 

@@ -5,8 +5,11 @@
 #include "tests/support/square_mesh.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 
 using namespace valvefsi;
 namespace fs = std::filesystem;
@@ -41,4 +44,39 @@ TEST(MeshSnapshot, RefusesTruncatedAndForeignFiles) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
   }
+}
+
+// Found by tests/fuzz: a damaged array length (2^26 cells, 1.6 GB once zero-filled) is refused
+// before the resize, and a boundary facet naming a node the mesh does not have is corrupt too
+// (cells were checked, facets were not).
+TEST(MeshSnapshot, ADamagedLengthOrFacetIsRefusedWithoutAllocating) {
+  const fs::path dir = testsupport::scratch();
+  const mesh::Mesh m = testsupport::rectangle_mesh(3, 3);
+  mesh::write_mesh_snapshot(dir / "mesh.bin", m);
+  std::string b;
+  {
+    std::ifstream i(dir / "mesh.bin", std::ios::binary);
+    b.assign(std::istreambuf_iterator<char>(i), std::istreambuf_iterator<char>());
+  }
+  const std::int64_t cells = std::int64_t(1) << 26;  // the cells' length follows magic, nodes' length, nodes
+  b.replace(16 + 16 * m.nodes.size(), 8, reinterpret_cast<const char*>(&cells), 8);
+  std::ofstream(dir / "long.bin", std::ios::binary) << b;
+  mesh::Mesh bad = m;
+  bad.facets.at(0)[1] = m.num_nodes();
+  mesh::write_mesh_snapshot(dir / "facet.bin", bad);
+
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const long rss_before = u.ru_maxrss;
+  for (const char* name : {"long.bin", "facet.bin"}) {
+    try {
+      mesh::read_mesh_snapshot(dir / name);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), (dir / name).string() + ": mesh snapshot is corrupt");
+    }
+  }
+  getrusage(RUSAGE_SELF, &u);
+  std::printf("[ measured ] peak memory grew by %ld kB\n", u.ru_maxrss - rss_before);
+  EXPECT_LT(u.ru_maxrss - rss_before, 64 * 1024);
 }
