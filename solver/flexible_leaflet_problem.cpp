@@ -135,9 +135,10 @@ void FlexibleLeafletProblem::load(const CheckpointReader& r) {
   physics::BeamHistory h;
   reference_ = s.vector(), h.theta_n = s.vector(), h.theta_nn = s.vector(), h.rate_n = s.vector(), h.rate_nn = s.vector();
   for (auto* points : {&h.centre_n, &h.centre_nn, &h.velocity_n, &h.velocity_nn}) {
-    points->resize(std::size_t(s.integer()));
+    // The count is checked before the resize: a damaged one must not allocate.
+    if (s.integer() != N) s.corrupt("a beam of another number of segments");
+    points->resize(std::size_t(N));
     for (auto& p : *points) p[0] = s.real(), p[1] = s.real();
-    if (int(points->size()) != N) s.corrupt("a beam of another number of segments");
   }
   contact_active_steps_ = int(s.integer()), remeshes_ = int(s.integer());
   contact_force_max_ = s.real(), min_quality_ = s.real(), next_profile_ = std::size_t(s.integer());

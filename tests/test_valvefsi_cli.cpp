@@ -9,7 +9,11 @@
 
 #include <csignal>
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
 
@@ -520,6 +524,55 @@ TEST(Restart, AKilledBileafletRunRestartsExactlyThroughRemeshes) {
 TEST(Restart, AKilledFlexibleRunRestartsExactlyThroughRemeshes) {
   expect_killed_run_restarts_exactly(kCasesDir / "flexible_leaflet_ch11.toml",
                                      {"mesh.size_scale=2", "time.end=0.06", "output.checkpoint_every=5"});
+}
+
+// A damaged count of beam points in the flexible leaflet's section (-1 here, with its checksum
+// made right) is refused as corrupt before the loader resizes anything: it was resized first
+// and checked after, so the restart ended as an internal error (vector::_M_default_append) or
+// allocated what the count said. Found by reviewing the fuzz harness's copy of that loader.
+TEST(Restart, ADamagedBeamCountIsACorruptCheckpoint) {
+  const fs::path dir = scratch(), out = dir / "out";
+  const fs::path ch11 = kCasesDir / "flexible_leaflet_ch11.toml";
+  const std::vector<std::string> sets = {"mesh.size_scale=12", "time.end=0.01", "output.checkpoint_every=1"};
+  ASSERT_EQ(run_case(ch11, out, sets).exit_code, 0);
+  const fs::path file = out / "checkpoint.bin";
+  std::string b;
+  {
+    std::ifstream i(file, std::ios::binary);
+    b.assign(std::istreambuf_iterator<char>(i), std::istreambuf_iterator<char>());
+  }
+  auto int64_at = [&](std::size_t p) {
+    std::int64_t v = 0;
+    std::memcpy(&v, b.data() + p, 8);
+    return v;
+  };
+  // Sections: name length, name, version, payload length, payload, FNV-1a checksum.
+  std::size_t p = 16;
+  while (true) {
+    ASSERT_LT(p + 8, b.size()) << "no section flexible_leaflet";
+    const auto name_length = std::size_t(int64_at(p));
+    const std::string name = b.substr(p + 8, name_length);
+    const std::size_t payload = p + 8 + name_length + 16, size = std::size_t(int64_at(payload - 8));
+    if (name == "flexible_leaflet") {
+      const auto segments = std::size_t(int64_at(payload));
+      const std::size_t count = payload + 5 * (8 + 8 * segments);  // after five vectors of the segments
+      ASSERT_EQ(int64_at(count), std::int64_t(segments));
+      const std::int64_t minus_one = -1;
+      std::memcpy(b.data() + count, &minus_one, 8);
+      std::uint64_t h = 1469598103934665603ull;
+      for (std::size_t k = payload; k < payload + size; ++k) h = (h ^ static_cast<unsigned char>(b[k])) * 1099511628211ull;
+      std::memcpy(b.data() + payload + size, &h, 8);
+      break;
+    }
+    p = payload + size + 8;
+  }
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << b;
+  const Result r = run_case(ch11, out, {"mesh.size_scale=12", "time.end=0.02", "output.checkpoint_every=1"},
+                            /*restart=*/true);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(one_error_line(r, kFailed), kFailed + file.string() +
+                                            ": checkpoint section 'flexible_leaflet' is corrupt (a beam of another "
+                                            "number of segments)");
 }
 
 #endif  // VALVEFSI_CLI_RESTART_TESTS
