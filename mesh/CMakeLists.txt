@@ -4,6 +4,7 @@ add_library(valvefsi_mesh
   gmsh_session.cpp
   gmsh_fields.cpp
   msh_reader.cpp
+  msh_preflight.cpp
   channel_cylinder.cpp
   valve_channel.cpp
   block_channel.cpp

@@ -1,14 +1,15 @@
 #include "mesh/msh_reader.hpp"
 
 #include "mesh/gmsh_session.hpp"
+#include "mesh/msh_preflight.hpp"
 
 #include <gmsh.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
-#include <string_view>
 #include <unordered_map>
 
 namespace valvefsi::mesh {
@@ -115,14 +116,19 @@ Mesh read_msh(const std::filesystem::path& file, const TagNames& names) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw std::runtime_error(what + ": no such mesh file");
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   // gmsh::merge runs a file that does not start as a mesh as a .geo script, which can run shell
   // commands (SystemCall): only a MSH file is handed to it.
-  {
-    char head[11] = {};
-    std::ifstream in(file, std::ios::binary);
-    if (!in.read(head, sizeof head) || std::string_view(head, sizeof head) != "$MeshFormat")
-      throw std::runtime_error(what + ": cannot read mesh (not a MSH file: it does not start with $MeshFormat)");
-  }
+  if (bytes.compare(0, 11, "$MeshFormat") != 0)
+    throw std::runtime_error(what + ": cannot read mesh (not a MSH file: it does not start with $MeshFormat)");
+
+  // Gmsh trusts the counts a file declares: they are checked against its size first.
+  if (const std::string problem = msh_count_problem(bytes); !problem.empty())
+    throw std::runtime_error(what + ": cannot read mesh (" + problem + ")");
 
   GmshSession session;
   GmshModel model("valvefsi_read_msh");

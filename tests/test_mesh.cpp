@@ -8,10 +8,12 @@
 #include "mesh/quality.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -358,6 +360,63 @@ TEST(ReadMsh, AGmshScriptIsRefusedNotRun) {
   EXPECT_FALSE(fs::exists(marker));
   fs::remove(marker);
   EXPECT_EQ(m, script.string() + ": cannot read mesh (not a MSH file: it does not start with $MeshFormat)");
+}
+
+// Gmsh sizes its arrays from the counts a file declares, before it reads what they count (found
+// by tests/fuzz: a 4.1 file of 100 bytes declaring 2e8 nodes took 4.7 GB and 29 s, 2e9 nodes
+// more memory than there is). read_msh compares every such count with what is left of the file
+// first, in ASCII and binary, MSH 2 and 4, and the dimension of a physical name; sections it
+// has no use for are refused.
+TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
+  auto bin = [](auto v) { return std::string(reinterpret_cast<const char*>(&v), sizeof v); };
+  const std::string v41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const std::string v41b = "$MeshFormat\n4.1 1 8\n" + bin(std::int32_t(1)) + "\n$EndMeshFormat\n";
+  const std::string v22b = "$MeshFormat\n2.2 1 8\n" + bin(std::int32_t(1)) + "\n$EndMeshFormat\n";
+  const std::string node = "$Nodes\n1 1 1 1\n2 1 0 1\n1\n0 0 0\n$EndNodes\n";
+  struct Case {
+    std::string name, text, reason;
+  };
+  const std::vector<Case> cases = {
+      {"total.msh", v41 + "$Nodes\n1 200000000 1 200000000\n2 1 0 200000000\n$EndNodes\n",
+       "$Nodes declares 200000000 nodes in 27 bytes"},
+      {"elements.msh", v41 + node + "$Elements\n1 1 1 1\n2 1 2 200000000\n1 1 1 1\n$EndElements\n",
+       "$Elements: its blocks hold more elements than the 1 it declares"},
+      {"binary_block.msh",  // 50 nodes fit as a count, not as 50 tags of 8 bytes
+       v41b + "$Nodes\n" + bin(std::uint64_t(1)) + bin(std::uint64_t(50)) + bin(std::uint64_t(1)) +
+           bin(std::uint64_t(50)) + bin(std::int32_t(2)) + bin(std::int32_t(1)) + bin(std::int32_t(0)) +
+           bin(std::uint64_t(50)) + "\n$EndNodes\n" + std::string(40, '\n'),
+       "$Nodes declares 50 nodes in a block in 51 bytes"},
+      {"binary_tags.msh",
+       v22b + "$Nodes\n1\n" + bin(std::int32_t(1)) + bin(0.0) + bin(0.0) + bin(0.0) + "\n$EndNodes\n$Elements\n1\n" +
+           bin(std::int32_t(2)) + bin(std::int32_t(1)) + bin(std::int32_t(1) << 30) + "\n$EndElements\n",
+       "$Elements declares 1073741828 numbers per element in 14 bytes"},
+      {"periodic.msh", v41 + node + "$Periodic\n0\n$EndPeriodic\n",
+       "section $Periodic is not supported: ValveFSI reads a plain mesh"},
+      {"version3.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n",
+       "MSH format version '3.0 0 8' is not supported (2.x and 4.x are)"},
+      // Gmsh fills an array of the declared total from the blocks: it wrote past its end, and
+      // the program crashed later (SIGSEGV).
+      {"blocks.msh", v41 + "$Nodes\n1 1 1 1\n0 2 0 2\n1\n2\n0 0 0\n0 0 0\n$EndNodes\n",
+       "$Nodes: its blocks hold more nodes than the 1 it declares"},
+      // Gmsh indexes an array of four dimensions with it: the program crashed (SIGSEGV).
+      {"dimension.msh", v41 + "$PhysicalNames\n1\n9 3 \"walls\"\n$EndPhysicalNames\n" + node,
+       "$PhysicalNames gives physical group 3 the dimension 9"},
+  };
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const long rss_before = u.ru_maxrss;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& c : cases) {
+    const fs::path f = write_file(c.name, c.text);
+    EXPECT_EQ(message_of([&] { read_msh(f); }), f.string() + ": cannot read mesh (" + c.reason + ")");
+    fs::remove(f);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  getrusage(RUSAGE_SELF, &u);
+  std::printf("[ measured ] %zu files refused in %.2f s, peak memory grew by %ld kB\n", cases.size(), seconds,
+              u.ru_maxrss - rss_before);
+  EXPECT_LT(u.ru_maxrss - rss_before, 64 * 1024);
+  EXPECT_LT(seconds, 5.0);
 }
 
 TEST(Quality, CheckCellsThrowsOnInvertedCells) {

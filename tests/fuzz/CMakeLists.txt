@@ -77,7 +77,8 @@ target_link_libraries(fuzz_urdf_reader PUBLIC fuzz_flags Eigen3::Eigen ${urdfdom
 
 # 3. .msh files through Gmsh (Debian's libgmsh, not instrumented).
 add_library(fuzz_msh_reader STATIC
-  ${VALVEFSI_ROOT}/mesh/msh_reader.cpp ${VALVEFSI_ROOT}/mesh/gmsh_session.cpp ${VALVEFSI_ROOT}/mesh/mesh.cpp)
+  ${VALVEFSI_ROOT}/mesh/msh_reader.cpp ${VALVEFSI_ROOT}/mesh/msh_preflight.cpp ${VALVEFSI_ROOT}/mesh/gmsh_session.cpp
+  ${VALVEFSI_ROOT}/mesh/mesh.cpp)
 target_link_libraries(fuzz_msh_reader PUBLIC fuzz_flags Eigen3::Eigen PRIVATE Gmsh::Gmsh)
 
 # 1. Case files: apps/case, the URDF reader for [body], and the valve channel's gap check
