@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <limits>
 #include <string>
 
 namespace valvefsi::mesh {
@@ -49,27 +50,38 @@ class Walk {
 
   std::string problem() {
     try {
+      std::string_view l;  // the line a section starts on
       while (true) {
-        std::string_view l;
-        do {
+        while (l.empty() || l[0] != '$') {
           if (p_ >= b_.size()) return "";
           l = line(fgets_size());
-        } while (l.empty() || l[0] != '$');
-        const std::string name(l.substr(1));  // with its line break, as Gmsh compares it
-        const std::string_view bare = trimmed(name);
+        }
+        // Gmsh compares the line's bytes with strncmp, and names the section's end from the
+        // line as a C string (to a NUL byte, if there is one).
+        const std::string_view raw = l.substr(1);
+        const std::string name(raw.substr(0, raw.find('\0')));
         for (const char* s : kUnsupported)
-          if (starts_with(bare, s))
+          if (starts_with(raw, s))
             throw Refused{"section $" + std::string(s) + " is not supported: ValveFSI reads a plain mesh"};
-        if (starts_with(bare, "MeshFormat")) format();
-        else if (msh4_ && starts_with(bare, "PhysicalNames")) physical_names4();
-        else if (msh4_ && starts_with(bare, "Nodes")) nodes4();
-        else if (msh4_ && starts_with(bare, "Elements")) elements4();
-        else if (msh4_ && binary_ && starts_with(bare, "Entities")) entities4();
-        else if (!msh4_ && (starts_with(bare, "Elements") || starts_with(bare, "ELM"))) elements2();
-        const std::string end = "End" + name, end2 = "END" + name;  // MSH 2 takes both
-        while (p_ < b_.size()) {
-          const std::string_view e = line(fgets_size()).substr(1);
-          if (e == end || (!msh4_ && e == end2)) break;
+        if (starts_with(raw, "MeshFormat")) format();
+        else if (msh4_ && starts_with(raw, "PhysicalNames")) physical_names4();
+        else if (msh4_ && starts_with(raw, "Nodes")) nodes4();
+        else if (msh4_ && starts_with(raw, "Elements")) elements4();
+        else if (msh4_ && binary_ && starts_with(raw, "Entities")) entities4();
+        else if (!msh4_ && (starts_with(raw, "Elements") || starts_with(raw, "ELM"))) elements2();
+        // Where the next section is looked for: Gmsh 4.8's MSH 4 reader goes past the line
+        // "$End<name>"; its MSH 2 reader only to the next line that starts with '$', which
+        // may be any (tried: a broken "$EndMeshFormat" does not stop it).
+        if (msh4_) {
+          const std::string end = "End" + name;
+          while (p_ < b_.size() && !starts_with(line(fgets_size()).substr(1), end)) {
+          }
+          l = {};
+        } else {
+          do {
+            if (p_ >= b_.size()) return "";
+            l = line(fgets_size());
+          } while (l[0] != '$');
         }
       }
     } catch (const Refused& r) {
@@ -234,15 +246,40 @@ class Walk {
       if (std::uint64_t(n) > total - in_blocks)  // as for the nodes
         throw Refused{"$Elements: its blocks hold more elements than the " + std::to_string(total) + " it declares"};
       in_blocks += std::uint64_t(n);
-      if (binary_) {  // read into one array of the block's size
-        const std::uint64_t per_element = 8 * (1 + nodes_of(type));
-        fits(std::uint64_t(n), per_element, "$Elements", "elements in a block");
-        skip_bytes(std::uint64_t(n) * per_element);
-      } else {  // a tag, then the rest of its line (fgets of 10000)
+      const std::uint64_t nodes = nodes_of(type);
+      if (binary_) {  // read into one array of the block's size: a tag and the nodes of each
+        fits(std::uint64_t(n), 8 * (1 + nodes), "$Elements", "elements in a block");
+        for (long long e = 0; e < n; ++e) {
+          raw<std::uint64_t>();
+          for (std::uint64_t k = 0; k < nodes; ++k) node_tag(raw<std::uint64_t>());
+        }
+      } else {  // a tag, then the rest of its line (fgets of 10000) holds the nodes
         fits(std::uint64_t(n), 1, "$Elements", "elements in a block");
-        for (long long e = 0; e < n; ++e) token(), line(10000);
+        for (long long e = 0; e < n; ++e) {
+          token();
+          std::string_view rest = line(10000);
+          for (std::uint64_t k = 0; k < nodes; ++k) {
+            const std::size_t b = rest.find_first_not_of(" \t\r\n");
+            if (b == std::string_view::npos) break;  // Gmsh fails on this element
+            const std::size_t e2 = std::min(rest.find_first_of(" \t\r\n", b), rest.size());
+            const std::string t(rest.substr(b, e2 - b));
+            char* end = nullptr;
+            const unsigned long long v = std::strtoull(t.c_str(), &end, 10);  // as %lu: "-1" is 2^64 - 1
+            if (end == t.c_str()) break;
+            node_tag(v);
+            rest.remove_prefix(e2);
+          }
+        }
       }
     }
+  }
+
+  // Gmsh looks an element's nodes up by an int: a tag beyond one read out of bounds
+  // (GModel::getMeshVertexByTag with a negative index: SIGSEGV, found by tests/fuzz).
+  static void node_tag(std::uint64_t tag) {
+    if (tag > std::uint64_t(std::numeric_limits<int>::max()))
+      throw Refused{"$Elements names node " + std::to_string(tag) + ", beyond the tags Gmsh can look up (" +
+                    std::to_string(std::numeric_limits<int>::max()) + ")"};
   }
 
   void entities4() {  // binary only: each entity's physical tags and bounding entities are arrays

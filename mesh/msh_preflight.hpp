@@ -6,10 +6,11 @@
 // bytes the file has left (each thing counted takes at least one byte), walking the sections
 // the way Gmsh's readers do: $Nodes and $Elements (MSH 4, ASCII and binary), $Entities (MSH 4
 // binary) and $Elements (MSH 2, ASCII and binary); and the dimension of each MSH 4 physical
-// name, which Gmsh uses as an index unchecked. Sections ValveFSI has no use for and whose
-// counts Gmsh trusts too (partitions, periodic links, ghost cells, parametrizations,
-// post-processing data) are refused. Where a section's layout cannot be followed any further
-// (a malformed number) the walk stops there: Gmsh's reader fails at the same place.
+// name and the node tags of elements, which Gmsh uses as indices unchecked. Sections ValveFSI
+// has no use for and whose counts Gmsh trusts too (partitions, periodic links, ghost cells,
+// parametrizations, post-processing data) are refused. Where a section's layout cannot be
+// followed any further (a malformed number) the walk stops there: Gmsh's reader fails at the
+// same place.
 
 #include <string>
 #include <string_view>

@@ -365,8 +365,8 @@ TEST(ReadMsh, AGmshScriptIsRefusedNotRun) {
 // Gmsh sizes its arrays from the counts a file declares, before it reads what they count (found
 // by tests/fuzz: a 4.1 file of 100 bytes declaring 2e8 nodes took 4.7 GB and 29 s, 2e9 nodes
 // more memory than there is). read_msh compares every such count with what is left of the file
-// first, in ASCII and binary, MSH 2 and 4, and the dimension of a physical name; sections it
-// has no use for are refused.
+// first, in ASCII and binary, MSH 2 and 4, and the dimension of a physical name and the node
+// tags of elements, which Gmsh uses as indices unchecked; sections it has no use for are refused.
 TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
   auto bin = [](auto v) { return std::string(reinterpret_cast<const char*>(&v), sizeof v); };
   const std::string v41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
@@ -390,6 +390,12 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
        v22b + "$Nodes\n1\n" + bin(std::int32_t(1)) + bin(0.0) + bin(0.0) + bin(0.0) + "\n$EndNodes\n$Elements\n1\n" +
            bin(std::int32_t(2)) + bin(std::int32_t(1)) + bin(std::int32_t(1) << 30) + "\n$EndElements\n",
        "$Elements declares 1073741828 numbers per element in 14 bytes"},
+      // Gmsh's MSH 2 reader looks for the next section at the next line starting with '$':
+      // a broken "$EndMeshFormat" does not hide the elements from it.
+      {"broken_end.msh",
+       "$MeshFormat\n2.2 1 8\n" + bin(std::int32_t(1)) + "\n$EndMeshFoXrmat\n$Elements\n1\n" + bin(std::int32_t(2)) +
+           bin(std::int32_t(1)) + bin(std::int32_t(1) << 30) + "\n$EndElements\n",
+       "$Elements declares 1073741828 numbers per element in 14 bytes"},
       {"periodic.msh", v41 + node + "$Periodic\n0\n$EndPeriodic\n",
        "section $Periodic is not supported: ValveFSI reads a plain mesh"},
       {"version3.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n",
@@ -398,6 +404,13 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
       // the program crashed later (SIGSEGV).
       {"blocks.msh", v41 + "$Nodes\n1 1 1 1\n0 2 0 2\n1\n2\n0 0 0\n0 0 0\n$EndNodes\n",
        "$Nodes: its blocks hold more nodes than the 1 it declares"},
+      // Gmsh looks nodes up by an int: this one read out of bounds (SIGSEGV).
+      {"node_tag.msh", v41 + node + "$Elements\n1 1 1 1\n0 1 15 1\n1 4294967295\n$EndElements\n",
+       "$Elements names node 4294967295, beyond the tags Gmsh can look up (2147483647)"},
+      // A section named to a NUL byte ends where Gmsh sees it end: the walk goes on from there.
+      {"nul_name.msh", v41 + "$En" + std::string(1, '\0') + "tities\n$EndEntities\n" +
+                           "$Nodes\n1 200000000 1 200000000\n$EndNodes\n",
+       "$Nodes declares 200000000 nodes in 11 bytes"},
       // Gmsh indexes an array of four dimensions with it: the program crashed (SIGSEGV).
       {"dimension.msh", v41 + "$PhysicalNames\n1\n9 3 \"walls\"\n$EndPhysicalNames\n" + node,
        "$PhysicalNames gives physical group 3 the dimension 9"},
