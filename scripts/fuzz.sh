@@ -3,7 +3,8 @@
 #   bash scripts/fuzz.sh            build build-fuzz/, fuzz each harness for FUZZ_SECONDS (60) s:
 #                                   the part of `bash scripts/setup.sh test` that CI runs
 #   bash scripts/fuzz.sh 1000000    a longer campaign: 10^6 executions per harness, going on past
-#                                   findings (libFuzzer's fork mode)
+#                                   findings (libFuzzer's fork mode); with FUZZ_SECONDS set as
+#                                   well, each harness stops at whichever comes first
 #   bash scripts/fuzz.sh coverage   line coverage of each reader's sources on the seeds and the
 #                                   corpus the runs grew (build-fuzz-cov/, clang's llvm-cov)
 # Prints, per harness: executions, findings, libFuzzer's coverage counters (cov: edges, ft:
@@ -22,6 +23,7 @@ mode="${1:-time}"
 harnesses=(${FUZZ_HARNESSES:-case urdf msh checkpoint})
 jobs="${FUZZ_JOBS:-$(nproc)}"
 seconds="${FUZZ_SECONDS:-60}"
+time_cap="${FUZZ_SECONDS:-}"  # a campaign's time limit, if one is given
 timeout="${FUZZ_TIMEOUT:-20}"
 rss="${FUZZ_RSS_MB:-2048}"
 cxx="${CXX_FUZZ:-$(command -v clang++-14 || command -v clang++ || true)}"
@@ -64,6 +66,7 @@ run_harness() {  # run_harness NAME: fuzz it, log in build-fuzz/NAME.log
     opts+=(-max_total_time="$seconds")
   else
     opts+=(-runs="$mode" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+    [ -n "$time_cap" ] && opts+=(-max_total_time="$time_cap")
   fi
   local rc=0
   TMPDIR="$top/build-fuzz/tmp/$h" "build-fuzz/fuzz_$h" "${opts[@]}" "$corpus" "tests/fuzz/corpus/$h" \
@@ -81,7 +84,7 @@ report() {  # one line per harness; returns 1 if any found something
     last="$(grep -E 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)"
     cov="$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<< "$last")"
     ft="$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<< "$last")"
-    corp="$(sed -nE 's/.*corp: ([0-9]+\/[0-9]+[a-zA-Z]*).*/\1/p' <<< "$last")"
+    corp="$(sed -nE 's/.*corp: ([0-9]+(\/[0-9]+[a-zA-Z]*)?).*/\1/p' <<< "$last")"
     runs="$(sed -nE 's/^Done ([0-9]+) runs in ([0-9]+) second.*/\1/p' "$log" | tail -1)"
     secs="$(sed -nE 's/^Done ([0-9]+) runs in ([0-9]+) second.*/\2/p' "$log" | tail -1)"
     if [ -z "$runs" ]; then  # fork mode, or stopped by a finding: the last status line
@@ -114,7 +117,7 @@ coverage() {
     case "$h" in
       case) sources=(apps/case/*.cpp apps/case/*.hpp) ;;
       urdf) sources=(physics/rigid_joint.cpp) ;;
-      msh) sources=(mesh/msh_reader.cpp mesh/gmsh_session.cpp) ;;
+      msh) sources=(mesh/msh_reader.cpp mesh/msh_preflight.cpp mesh/gmsh_session.cpp) ;;
       checkpoint) sources=(solver/checkpoint.cpp solver/mesh_section.cpp mesh/mesh_snapshot.cpp mesh/binary_io.hpp) ;;
     esac
     local paths=()

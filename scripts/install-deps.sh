@@ -14,6 +14,7 @@ packages=(
   libtomlplusplus-dev      # TOML case files
   libcli11-dev             # command line
   python3-matplotlib python3-numpy   # plots, through /usr/bin/python3
+  clang-14 libclang-rt-14-dev llvm-14  # fuzzing (scripts/fuzz.sh): libFuzzer, ASan/UBSan, llvm-symbolizer, llvm-cov
 )
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine:
 #   bash scripts/setup.sh main   install what is missing, build, run the main job
-#   bash scripts/setup.sh test   install what is missing, build, run the whole test suite
+#   bash scripts/setup.sh test   install what is missing, build, run the whole test suite,
+#                                then fuzz the input readers for a minute each
 # The build goes to build/ (Release); the main job writes out/cylinder_2d1/.
 set -euo pipefail
 mode="${1:-main}"
@@ -20,8 +21,10 @@ case "$mode" in
     /usr/bin/python3 validation/schaefer_turek/compare.py out/cylinder_2d1
     ;;
   test)
-    cd build
-    ctest --output-on-failure -j"$(nproc)" --timeout 900
+    (cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900)
+    # The readers of outside input fuzzed for FUZZ_SECONDS (60) s each, as many at once as there
+    # are cores; anything a harness finds fails the test command (scripts/fuzz.sh, build-fuzz/).
+    bash scripts/fuzz.sh
     ;;
   *)
     echo "usage: bash scripts/setup.sh main|test" >&2
