@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <unordered_set>
 
 namespace valvefsi::mesh {
 namespace {
@@ -17,9 +18,9 @@ struct Refused {  // a count that does not fit, or a section that is not read
 };
 struct Lost {};  // the layout cannot be followed further: Gmsh's reader fails here too
 
-constexpr const char* kUnsupported[] = {"PartitionedEntities", "Periodic",    "GhostElements",
-                                        "Parametrizations",    "NodeData",    "ElementData",
-                                        "ElementNodeData",     "InterpolationScheme"};
+constexpr const char* kUnsupported[] = {"PartitionedEntities", "Periodic",        "GhostElements",
+                                        "Parametrizations",    "NodeData",        "ElementData",
+                                        "ElementNodeData",     "InterpolationScheme", "ParametricNodes"};
 
 // Nodes of each MSH element type 1..137, as Gmsh 4.8 gives them (getElementProperties; -1: a
 // type it does not know). Gmsh's own lookup builds the type's polynomial basis, which is slow
@@ -68,6 +69,7 @@ class Walk {
         else if (msh4_ && starts_with(raw, "Nodes")) nodes4();
         else if (msh4_ && starts_with(raw, "Elements")) elements4();
         else if (msh4_ && binary_ && starts_with(raw, "Entities")) entities4();
+        else if (!msh4_ && (starts_with(raw, "NO") || starts_with(raw, "Nodes"))) nodes2();
         else if (!msh4_ && (starts_with(raw, "Elements") || starts_with(raw, "ELM"))) elements2();
         // Where the next section is looked for: Gmsh 4.8's MSH 4 reader goes past the line
         // "$End<name>"; its MSH 2 reader only to the next line that starts with '$', which
@@ -109,24 +111,42 @@ class Walk {
     return l;
   }
 
-  // The next number as fscanf's %lu or %d reads it (a sign is allowed in both).
-  std::string_view token() {
-    while (p_ < b_.size() && is_space(b_[p_])) ++p_;
-    const std::size_t b = p_;
-    while (p_ < b_.size() && !is_space(b_[p_])) ++p_;
-    if (b == p_) throw Lost{};
-    return b_.substr(b, p_ - b);
+  // The next number as fscanf's %lu or %d reads it: a sign and digits, up to the first other
+  // character (a sign is allowed in both; %lu negates it). Too large: any huge value.
+  static bool scan_integer(std::string_view s, std::size_t& p, long long& v) {
+    while (p < s.size() && is_space(s[p])) ++p;
+    std::size_t q = p + (p < s.size() && (s[p] == '+' || s[p] == '-'));
+    const std::size_t digits = q;
+    while (q < s.size() && s[q] >= '0' && s[q] <= '9') ++q;
+    if (q == digits) return false;
+    const std::string t(s.substr(p, q - p));
+    errno = 0;
+    v = std::strtoll(t.c_str(), nullptr, 10);
+    if (errno == ERANGE) v = v < 0 ? -1 : std::int64_t(1) << 62;
+    p = q;
+    return true;
   }
   long long integer() {
-    const std::string t(token());
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(t.c_str(), &end, 10);
-    if (end == t.c_str()) throw Lost{};
-    return errno == ERANGE ? (v < 0 ? -1 : std::int64_t(1) << 62) : v;  // out of range: too large anyway
+    long long v = 0;
+    if (!scan_integer(b_, p_, v)) throw Lost{};
+    return v;
   }
-  void skip_tokens(std::uint64_t n) {
-    for (std::uint64_t k = 0; k < n; ++k) token();
+  // The next number as fscanf's %lf reads it: as much as strtod takes, so "0.5.1" is two.
+  void real() {
+    while (p_ < b_.size() && is_space(b_[p_])) ++p_;
+    std::size_t q = p_;
+    while (q < b_.size() && !is_space(b_[q])) ++q;
+    const std::string t(b_.substr(p_, q - p_));
+    char* end = nullptr;
+    std::strtod(t.c_str(), &end);
+    if (end == t.c_str()) throw Lost{};
+    p_ += std::size_t(end - t.c_str());
+  }
+  void skip_integers(std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k) integer();
+  }
+  void skip_reals(std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k) real();
   }
 
   template <class T>
@@ -218,9 +238,13 @@ class Walk {
         skip_bytes(std::uint64_t(n) * 8);
         fits(std::uint64_t(n), 8 * per_node, "$Nodes", "nodes in a block");
         skip_bytes(std::uint64_t(n) * 8 * per_node);
-      } else {
+      } else if (version_ >= 4.1) {  // the tags, then the coordinates
         fits(std::uint64_t(n), 1, "$Nodes", "nodes in a block");
-        skip_tokens(std::uint64_t(n) * (per_node + 1));
+        skip_integers(std::uint64_t(n));
+        skip_reals(std::uint64_t(n) * per_node);
+      } else {  // each node's tag and coordinates
+        fits(std::uint64_t(n), 1, "$Nodes", "nodes in a block");
+        for (long long k = 0; k < n; ++k) integer(), skip_reals(per_node);
       }
     }
   }
@@ -256,18 +280,21 @@ class Walk {
       } else {  // a tag, then the rest of its line (fgets of 10000) holds the nodes
         fits(std::uint64_t(n), 1, "$Elements", "elements in a block");
         for (long long e = 0; e < n; ++e) {
-          token();
+          integer();
+          // Gmsh takes the nodes from the line with sscanf(str, "%lu %[0-9- ]"): a node, then
+          // the rest of the line as far as it holds only digits, '-' and spaces.
           std::string_view rest = line(10000);
           for (std::uint64_t k = 0; k < nodes; ++k) {
-            const std::size_t b = rest.find_first_not_of(" \t\r\n");
-            if (b == std::string_view::npos) break;  // Gmsh fails on this element
-            const std::size_t e2 = std::min(rest.find_first_of(" \t\r\n", b), rest.size());
-            const std::string t(rest.substr(b, e2 - b));
-            char* end = nullptr;
-            const unsigned long long v = std::strtoull(t.c_str(), &end, 10);  // as %lu: "-1" is 2^64 - 1
-            if (end == t.c_str()) break;
-            node_tag(v);
-            rest.remove_prefix(e2);
+            std::size_t q = 0;
+            long long v = 0;
+            if (!scan_integer(rest, q, v)) throw Lost{};  // Gmsh fails on this element
+            node_tag(std::uint64_t(v));  // as %lu: "-1" is 2^64 - 1
+            if (k + 1 == nodes) break;
+            while (q < rest.size() && is_space(rest[q])) ++q;
+            std::size_t r = q;
+            while (r < rest.size() && ((rest[r] >= '0' && rest[r] <= '9') || rest[r] == '-' || rest[r] == ' ')) ++r;
+            if (r == q) throw Lost{};
+            rest = rest.substr(q, r - q);
           }
         }
       }
@@ -297,30 +324,61 @@ class Walk {
       }
   }
 
+  // The MSH 2 reader's nodes, for the elements' references: with tags 1..n it keeps them in an
+  // array it indexes with a bound one too large, so node n + 1 was read past its end (SIGSEGV
+  // later, found by tests/fuzz). Each $Nodes replaces the ones before, as in Gmsh.
+  void nodes2() {
+    const long long n = std::strtoll(std::string(line(fgets_size())).c_str(), nullptr, 10);
+    node_tags_.clear();
+    for (long long k = 0; k < n; ++k) {
+      if (binary_) {
+        node_tags_.insert(raw<std::int32_t>());
+        skip_bytes(24);
+      } else {
+        node_tags_.insert(int(integer()));  // %d
+        skip_reals(3);
+      }
+    }
+  }
+  void node2(long long tag) {
+    if (!node_tags_.count(int(tag)))
+      throw Refused{"$Elements names node " + std::to_string(int(tag)) + ", which $Nodes does not have"};
+  }
+
   void elements2() {
-    const long long total = std::strtoll(std::string(line(fgets_size())).c_str(), nullptr, 10);
+    // Gmsh does not check that this line holds a number, and goes on with an uninitialised
+    // count (an input that ran out of memory under the fuzzer).
+    std::size_t q = 0;
+    long long total = 0;
+    if (!scan_integer(line(fgets_size()), q, total))
+      throw Refused{"$Elements does not start with the number of elements"};
     if (!binary_) {
       for (long long e = 0; e < total; ++e) {
         integer();
         const long long type = integer(), tags = integer();
         fits(std::uint64_t(std::max(0LL, tags)), 1, "$Elements", "tags of an element");
-        skip_tokens(std::uint64_t(std::max(0LL, tags)));
+        skip_integers(std::uint64_t(std::max(0LL, tags)));
         long long nodes = (long long)nodes_of(type);
         if (nodes == 0) {  // a polygon or polyhedron gives its number of nodes: an array of it
           nodes = integer();
           fits_signed(nodes, "$Elements", "nodes of an element");
         }
-        skip_tokens(std::uint64_t(nodes));
+        for (long long k = 0; k < nodes; ++k) node2(integer());
       }
       return;
     }
     for (long long read = 0; read < total;) {  // blocks: type, elements, tags, then the elements
       const long long type = raw<std::int32_t>(), n = raw<std::int32_t>(), tags = raw<std::int32_t>();
-      const std::uint32_t per_element = std::uint32_t(1 + tags + (long long)nodes_of(type));  // Gmsh's unsigned int
+      // Gmsh reads the nodes after the tags: fewer than none would put them before its array.
+      fits_signed(tags, "$Elements", "tags of an element");
+      const std::uint64_t nodes = nodes_of(type), per_element = 1 + std::uint64_t(tags) + nodes;
       fits(per_element, 4, "$Elements", "numbers per element");  // allocated even for no elements
       if (n > 0) {
-        fits(std::uint64_t(n), 4 * std::uint64_t(per_element), "$Elements", "elements in a block");
-        skip_bytes(std::uint64_t(n) * 4 * per_element);
+        fits(std::uint64_t(n), 4 * per_element, "$Elements", "elements in a block");
+        for (long long e = 0; e < n; ++e) {  // the tag and the tags, then the nodes
+          skip_bytes(4 * (1 + std::uint64_t(tags)));
+          for (std::uint64_t k = 0; k < nodes; ++k) node2(raw<std::int32_t>());
+        }
       }
       read += n;
     }
@@ -328,13 +386,13 @@ class Walk {
 
   std::string_view b_;
   std::size_t p_ = 0;
+  std::unordered_set<int> node_tags_;  // MSH 2
   double version_ = 0;
   bool format_seen_ = false, msh4_ = false, binary_ = false, swap_ = false;
 };
 
 }  // namespace
 
-std::string msh_count_problem(std::string_view file) { return Walk(file).problem();
-}
+std::string msh_count_problem(std::string_view file) { return Walk(file).problem(); }
 
 }  // namespace valvefsi::mesh

@@ -371,6 +371,7 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
   auto bin = [](auto v) { return std::string(reinterpret_cast<const char*>(&v), sizeof v); };
   const std::string v41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   const std::string v41b = "$MeshFormat\n4.1 1 8\n" + bin(std::int32_t(1)) + "\n$EndMeshFormat\n";
+  const std::string v22 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
   const std::string v22b = "$MeshFormat\n2.2 1 8\n" + bin(std::int32_t(1)) + "\n$EndMeshFormat\n";
   const std::string node = "$Nodes\n1 1 1 1\n2 1 0 1\n1\n0 0 0\n$EndNodes\n";
   struct Case {
@@ -389,13 +390,15 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
       {"binary_tags.msh",
        v22b + "$Nodes\n1\n" + bin(std::int32_t(1)) + bin(0.0) + bin(0.0) + bin(0.0) + "\n$EndNodes\n$Elements\n1\n" +
            bin(std::int32_t(2)) + bin(std::int32_t(1)) + bin(std::int32_t(1) << 30) + "\n$EndElements\n",
-       "$Elements declares 1073741828 numbers per element in 14 bytes"},
+       "$Elements declares 1073741824 tags of an element in 14 bytes"},
       // Gmsh's MSH 2 reader looks for the next section at the next line starting with '$':
       // a broken "$EndMeshFormat" does not hide the elements from it.
       {"broken_end.msh",
        "$MeshFormat\n2.2 1 8\n" + bin(std::int32_t(1)) + "\n$EndMeshFoXrmat\n$Elements\n1\n" + bin(std::int32_t(2)) +
            bin(std::int32_t(1)) + bin(std::int32_t(1) << 30) + "\n$EndElements\n",
-       "$Elements declares 1073741828 numbers per element in 14 bytes"},
+       "$Elements declares 1073741824 tags of an element in 14 bytes"},
+      // Gmsh does not check this count and goes on with an uninitialised one.
+      {"no_count.msh", v22 + "$Elements\nx\n$EndElements\n", "$Elements does not start with the number of elements"},
       {"periodic.msh", v41 + node + "$Periodic\n0\n$EndPeriodic\n",
        "section $Periodic is not supported: ValveFSI reads a plain mesh"},
       {"version3.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n",
@@ -404,6 +407,10 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
       // the program crashed later (SIGSEGV).
       {"blocks.msh", v41 + "$Nodes\n1 1 1 1\n0 2 0 2\n1\n2\n0 0 0\n0 0 0\n$EndNodes\n",
        "$Nodes: its blocks hold more nodes than the 1 it declares"},
+      // Gmsh's MSH 2 reader bounds a node array of tags 1..3 at 4: node 4 was read past its end.
+      {"node_beyond.msh",
+       v22 + "$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$EndNodes\n$Elements\n1\n1 2 2 9 1 1 2 4\n$EndElements\n",
+       "$Elements names node 4, which $Nodes does not have"},
       // Gmsh looks nodes up by an int: this one read out of bounds (SIGSEGV).
       {"node_tag.msh", v41 + node + "$Elements\n1 1 1 1\n0 1 15 1\n1 4294967295\n$EndElements\n",
        "$Elements names node 4294967295, beyond the tags Gmsh can look up (2147483647)"},
