@@ -2,7 +2,7 @@
 # One entry point for a fresh Debian 12 machine:
 #   bash scripts/setup.sh main   install what is missing, build, run the main job
 #   bash scripts/setup.sh test   install what is missing, build, run the whole test suite,
-#                                then fuzz the input readers for a minute each
+#                                then fuzz the input readers for 45 s each
 # The build goes to build/ (Release); the main job writes out/cylinder_2d1/.
 set -euo pipefail
 mode="${1:-main}"
@@ -22,9 +22,11 @@ case "$mode" in
     ;;
   test)
     (cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900)
-    # The readers of outside input fuzzed for FUZZ_SECONDS (60) s each, as many at once as there
+    # The readers of outside input fuzzed for 45 s each (FUZZ_SECONDS), as many at once as there
     # are cores; anything a harness finds fails the test command (scripts/fuzz.sh, build-fuzz/).
-    bash scripts/fuzz.sh
+    # 45 s rather than 60 keeps .ci/run within 15 min on two cores: the clang build of the
+    # harnesses and the runs took 5.1 min with 60 s.
+    FUZZ_SECONDS="${FUZZ_SECONDS:-45}" bash scripts/fuzz.sh
     ;;
   *)
     echo "usage: bash scripts/setup.sh main|test" >&2
