@@ -1,7 +1,6 @@
 #include "mesh/msh_preflight.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -111,18 +110,16 @@ class Walk {
     return l;
   }
 
-  // The next number as fscanf's %lu or %d reads it: a sign and digits, up to the first other
-  // character (a sign is allowed in both; %lu negates it). Too large: any huge value.
+  // The next number as fscanf's %lu reads it: a sign and digits, up to the first other
+  // character (%lu negates a '-'; beyond 64 bits: the largest). %d: the same, cut to an int as
+  // glibc does.
   static bool scan_integer(std::string_view s, std::size_t& p, long long& v) {
     while (p < s.size() && is_space(s[p])) ++p;
     std::size_t q = p + (p < s.size() && (s[p] == '+' || s[p] == '-'));
     const std::size_t digits = q;
     while (q < s.size() && s[q] >= '0' && s[q] <= '9') ++q;
     if (q == digits) return false;
-    const std::string t(s.substr(p, q - p));
-    errno = 0;
-    v = std::strtoll(t.c_str(), nullptr, 10);
-    if (errno == ERANGE) v = v < 0 ? -1 : std::int64_t(1) << 62;
+    v = std::strtoll(std::string(s.substr(p, q - p)).c_str(), nullptr, 10);
     p = q;
     return true;
   }
@@ -130,6 +127,15 @@ class Walk {
     long long v = 0;
     if (!scan_integer(b_, p_, v)) throw Lost{};
     return v;
+  }
+  long long int32() { return int(integer()); }
+  // A count alone on a line, as sscanf(line, "%d") reads it.
+  long long count_line(const char* section) {
+    std::size_t q = 0;
+    long long v = 0;
+    if (!scan_integer(line(fgets_size()), q, v))
+      throw Refused{std::string(section) + " does not start with its count"};
+    return int(v);
   }
   // The next number as fscanf's %lf reads it: as much as strtod takes, so "0.5.1" is two.
   void real() {
@@ -143,7 +149,7 @@ class Walk {
     p_ += std::size_t(end - t.c_str());
   }
   void skip_integers(std::uint64_t n) {
-    for (std::uint64_t k = 0; k < n; ++k) integer();
+    for (std::uint64_t k = 0; k < n; ++k) integer();  // %lu and %d alike
   }
   void skip_reals(std::uint64_t n) {
     for (std::uint64_t k = 0; k < n; ++k) real();
@@ -196,9 +202,9 @@ class Walk {
   // Gmsh 4.8 indexes an array of the four dimensions with each name's dimension unchecked:
   // 9 or -1 crashed the program (SIGSEGV, found by tests/fuzz).
   void physical_names4() {
-    const long long n = std::strtoll(std::string(line(fgets_size())).c_str(), nullptr, 10);
+    const long long n = count_line("$PhysicalNames");
     for (long long k = 0; k < n; ++k) {
-      const long long dim = integer(), tag = integer();
+      const long long dim = int32(), tag = int32();
       if (dim < 0 || dim > 3)
         throw Refused{"$PhysicalNames gives physical group " + std::to_string(tag) + " the dimension " +
                       std::to_string(dim)};
@@ -222,9 +228,9 @@ class Walk {
         dim = raw<std::int32_t>(), raw<std::int32_t>(), parametric = raw<std::int32_t>();
         n = std::int64_t(raw<std::uint64_t>());
       } else if (version_ >= 4.1) {
-        dim = integer(), integer(), parametric = integer(), n = integer();
+        dim = int32(), int32(), parametric = int32(), n = integer();
       } else {
-        integer(), dim = integer(), parametric = integer(), n = integer();
+        int32(), dim = int32(), parametric = int32(), n = integer();
       }
       if (dim < 0 || dim > 3) throw Lost{};  // Gmsh: "Invalid dimension"
       // Gmsh fills an array of the declared total from the blocks, unchecked: blocks holding
@@ -265,7 +271,7 @@ class Walk {
         raw<std::int32_t>(), raw<std::int32_t>(), type = raw<std::int32_t>();
         n = std::int64_t(raw<std::uint64_t>());
       } else {
-        integer(), integer(), type = integer(), n = integer();
+        int32(), int32(), type = int32(), n = integer();
       }
       if (std::uint64_t(n) > total - in_blocks)  // as for the nodes
         throw Refused{"$Elements: its blocks hold more elements than the " + std::to_string(total) + " it declares"};
@@ -328,14 +334,14 @@ class Walk {
   // array it indexes with a bound one too large, so node n + 1 was read past its end (SIGSEGV
   // later, found by tests/fuzz). Each $Nodes replaces the ones before, as in Gmsh.
   void nodes2() {
-    const long long n = std::strtoll(std::string(line(fgets_size())).c_str(), nullptr, 10);
+    const long long n = count_line("$Nodes");
     node_tags_.clear();
     for (long long k = 0; k < n; ++k) {
       if (binary_) {
         node_tags_.insert(raw<std::int32_t>());
         skip_bytes(24);
       } else {
-        node_tags_.insert(int(integer()));  // %d
+        node_tags_.insert(int(int32()));
         skip_reals(3);
       }
     }
@@ -348,22 +354,19 @@ class Walk {
   void elements2() {
     // Gmsh does not check that this line holds a number, and goes on with an uninitialised
     // count (an input that ran out of memory under the fuzzer).
-    std::size_t q = 0;
-    long long total = 0;
-    if (!scan_integer(line(fgets_size()), q, total))
-      throw Refused{"$Elements does not start with the number of elements"};
+    const long long total = count_line("$Elements");
     if (!binary_) {
       for (long long e = 0; e < total; ++e) {
-        integer();
-        const long long type = integer(), tags = integer();
+        int32();
+        const long long type = int32(), tags = int32();
         fits(std::uint64_t(std::max(0LL, tags)), 1, "$Elements", "tags of an element");
         skip_integers(std::uint64_t(std::max(0LL, tags)));
         long long nodes = (long long)nodes_of(type);
         if (nodes == 0) {  // a polygon or polyhedron gives its number of nodes: an array of it
-          nodes = integer();
+          nodes = int32();
           fits_signed(nodes, "$Elements", "nodes of an element");
         }
-        for (long long k = 0; k < nodes; ++k) node2(integer());
+        for (long long k = 0; k < nodes; ++k) node2(int32());
       }
       return;
     }

@@ -398,7 +398,7 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
            bin(std::int32_t(1)) + bin(std::int32_t(1) << 30) + "\n$EndElements\n",
        "$Elements declares 1073741824 tags of an element in 14 bytes"},
       // Gmsh does not check this count and goes on with an uninitialised one.
-      {"no_count.msh", v22 + "$Elements\nx\n$EndElements\n", "$Elements does not start with the number of elements"},
+      {"no_count.msh", v22 + "$Elements\nx\n$EndElements\n", "$Elements does not start with its count"},
       {"periodic.msh", v41 + node + "$Periodic\n0\n$EndPeriodic\n",
        "section $Periodic is not supported: ValveFSI reads a plain mesh"},
       {"version3.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n",
