@@ -6,7 +6,6 @@
 // Input: the file's bytes (MSH 2.2 or 4.x, ASCII or binary), written as mesh.msh: Gmsh picks
 // its reader by the extension. Boundary tag 2 is named "inlet" by the caller, as a case does.
 
-#include "mesh/gmsh_session.hpp"
 #include "mesh/msh_reader.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
@@ -14,14 +13,6 @@
 #include <stdexcept>
 
 using namespace valvefsi;
-
-// One Gmsh session for the whole run: read_msh's own session is then nested and does not
-// initialize and finalize Gmsh for every input, which took most of the time (18 inputs/s).
-// Each input is still read into a model of its own, removed after it.
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  static const mesh::GmshSession session;
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto file = fuzz::write_file("mesh.msh", fuzz::as_text(data, size));
