@@ -32,6 +32,11 @@ GmshSession::GmshSession() {
       // No config files: a user's ~/.gmshrc must not change the meshes we produce.
       gmsh::initialize(0, nullptr, false);
       gmsh::option::setNumber("General.Terminal", std::getenv("VALVEFSI_GMSH_VERBOSE") ? 1 : 0);
+      // Gmsh 4.8 keeps its error count through finalize and initialize, and setOrder does
+      // nothing while it is nonzero: after one file Gmsh failed to read, every later .msh read
+      // in the process stayed linear ("mesh has no triangles"; found by the fuzzing's coverage
+      // report). clear() starts the count again (quietly, once the terminal is off).
+      gmsh::clear();
     } catch (...) {
       gmsh_mutex().unlock();
       throw;

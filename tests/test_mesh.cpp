@@ -439,6 +439,29 @@ TEST(ReadMsh, CountsTheFileCannotHoldAreRefusedBeforeGmshAllocatesThem) {
   EXPECT_LT(seconds, 5.0);
 }
 
+// Gmsh 4.8 kept its error count from one session to the next, and setOrder(2) did nothing while
+// it was nonzero: after a file Gmsh failed to read, a good linear mesh read later in the same
+// process came back "mesh has no triangles" (found by the fuzzing's coverage report).
+TEST(ReadMsh, AFileGmshFailsOnDoesNotSpoilTheNextRead) {
+  testing::internal::CaptureStderr();
+  const fs::path bad = write_file("fails.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\nxx yy\n");
+  const fs::path good = write_file("linear.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 1 0 0\n"
+                                                 "3 0 1 0\n$EndNodes\n$Elements\n1\n1 2 2 9 1 1 2 3\n$EndElements\n");
+  EXPECT_EQ(message_of([&] { read_msh(bad); }).rfind(bad.string() + ": cannot read mesh (", 0), 0u);
+  std::string m;
+  Mesh mesh;
+  try {
+    mesh = read_msh(good);
+  } catch (const std::exception& e) {
+    m = e.what();
+  }
+  testing::internal::GetCapturedStderr();
+  fs::remove(bad), fs::remove(good);
+  EXPECT_EQ(m, "");
+  EXPECT_EQ(mesh.num_nodes(), 6);  // raised to order 2
+  EXPECT_EQ(mesh.cells.size(), 1u);
+}
+
 TEST(Quality, CheckCellsThrowsOnInvertedCells) {
   Mesh m;
   m.nodes = {Vector2d(0, 0), Vector2d(1, 0),   Vector2d(0, 1),
