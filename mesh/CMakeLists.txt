@@ -5,6 +5,7 @@ add_library(valvefsi_mesh
   gmsh_fields.cpp
   msh_reader.cpp
   mesh_validation.cpp
+  msh_preflight.cpp
   channel_cylinder.cpp
   valve_channel.cpp
   block_channel.cpp
