@@ -98,6 +98,12 @@ class CheckpointReader {
   // The section `name`, which must have been written with `version`.
   SectionReader section(const std::string& name, int version) const;
   const std::filesystem::path& file() const { return file_; }
+  // Every section's name and version, in name order.
+  std::vector<std::pair<std::string, int>> contents() const {
+    std::vector<std::pair<std::string, int>> c;
+    for (const auto& [name, s] : sections_) c.emplace_back(name, s.first);
+    return c;
+  }
 
  private:
   std::filesystem::path file_;

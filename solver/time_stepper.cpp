@@ -15,7 +15,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 // Version 1 of the stepper's sections.
-constexpr int kTimeVersion = 2, kLevelsVersion = 1, kCountersVersion = 1;
+constexpr int kTimeVersion = 3, kLevelsVersion = 1, kCountersVersion = 1;
 }  // namespace
 
 TimeStepper::TimeStepper(TransientProblem& problem, StepperSettings settings)
@@ -184,7 +184,15 @@ void TimeStepper::take_step() {
 }
 
 void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool remeshed, bool was_cut) {
-  const bool restart_history = problem_.accept(x);
+  // An impact brings the body to rest at the end of this step; the fluid next to it follows in
+  // the next step, a backward Euler one. BDF2 in the step after that would difference the
+  // fluid across that jump, (3u^{n+1} - 4u^n + u^{n-1}) / 2Δt with u^{n-1} still moving with
+  // the body: a force ~ 1/Δt for one step, an impulse that does not shrink with Δt, which
+  // threw the TU/e leaflet off its stop at 0.8-1.8 rad/s depending on Δt. So the history is
+  // restarted once more after the step that holds the jump.
+  const bool impact = problem_.accept(x);
+  const bool restart_history = impact || jump_in_next_step_;
+  jump_in_next_step_ = impact;
   // Observed before the levels roll: a force from the unreduced residual needs the step's
   // own time levels x^n, x^{n-1}.
   const std::vector<double> values = problem_.observe(x);
@@ -210,7 +218,7 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
 
 void TimeStepper::write_checkpoint() const {
   CheckpointWriter w;
-  w.section("time", kTimeVersion).put(ts_.step).put(ts_.time).put(ts_.dt_previous);
+  w.section("time", kTimeVersion).put(ts_.step).put(ts_.time).put(ts_.dt_previous).put(jump_in_next_step_);
   const StepControl::State c = control_.state();
   w.section("step_control", kTimeVersion).put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target);
   w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before);
@@ -241,6 +249,7 @@ void TimeStepper::write_checkpoint() const {
 void TimeStepper::restore(const CheckpointReader& r) {
   auto t = r.section("time", kTimeVersion);
   ts_.step = int(t.integer()), ts_.time = t.real(), ts_.dt_previous = t.real();
+  jump_in_next_step_ = t.flag();
   t.finish();
   auto c = r.section("step_control", kTimeVersion);
   StepControl::State cs;

@@ -16,6 +16,9 @@
 //    operator changed; a change of BDF order at the same Δt (the first BDF2 step, a restarted
 //    history after an impact) keeps it, since Newton's contraction test refactorizes when
 //    the held matrix stops contracting;
+//  - a restarted history (an impact) makes the next two steps backward Euler: the first takes
+//    the jump of the fluid next to the body brought to rest, and the second must not reach
+//    back across that jump, as BDF2 would;
 //  - a checkpoint every `checkpoint_every` steps and after the last, with every part's
 //    sections; a restart reads them back and continues as the uninterrupted run would.
 
@@ -99,6 +102,7 @@ class TimeStepper {
   double factorized_dt_ = -1;  // Δt of the operator the held factorization is of
   bool event_ = false;         // the step being taken was shortened onto an event
   double event_dt_ = 0;        // ... from this step size
+  bool jump_in_next_step_ = false;  // the step after a restarted history (see accept)
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

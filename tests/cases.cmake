@@ -42,3 +42,8 @@ add_dependencies(test_periodic_state valvefsi)
 valvefsi_test(test_impact_locator SOURCES test_impact_locator.cpp LABELS verification)
 target_include_directories(test_impact_locator PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_impact_locator valvefsi)
+
+# The checkpoint fuzz harness's copy of the loaders against the checkpoints the program writes.
+valvefsi_test(test_checkpoint_sections SOURCES test_checkpoint_sections.cpp LIBS valvefsi_app LABELS restart)
+target_include_directories(test_checkpoint_sections PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_checkpoint_sections valvefsi)

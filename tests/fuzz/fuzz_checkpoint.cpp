@@ -8,11 +8,13 @@
 // and would otherwise never reach the sections' readers. The seeds are real checkpoints.
 //
 // Each section is read with the calls of its loader, in the same order (the parts themselves
-// need a whole run to be built): keep these in step with the loaders named below. The mesh
-// section is read by the program's own solver::load_mesh_section.
+// need a whole run to be built): tests/fuzz/checkpoint_sections.hpp, which a ctest holds to the
+// checkpoints the program writes. The mesh section is read by the program's own
+// solver::load_mesh_section.
 
 #include "solver/checkpoint.hpp"
 #include "solver/mesh_section.hpp"
+#include "tests/fuzz/checkpoint_sections.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 #include <array>
@@ -30,67 +32,6 @@ using solver::CheckpointReader;
 using solver::SectionReader;
 
 namespace {
-
-struct Section {
-  const char* name;
-  int version;
-  std::function<void(SectionReader&)> read;  // everything up to and including finish()
-};
-
-// solver/time_stepper.cpp (TimeStepper::restore), solver/flow_problem.cpp, solver/rigid_bodies_problem.cpp,
-// solver/flexible_leaflet_problem.cpp (their load), apps/case_identity.cpp (recorded),
-// apps/output/field_observer.cpp and series_recorder.cpp (their load).
-const std::vector<Section>& sections() {
-  static const std::vector<Section> all = {
-      {"time", 1, [](SectionReader& s) { s.integer(), s.real(), s.real(), s.finish(); }},
-      {"step_control", 1, [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.finish(); }},
-      {"levels", 1, [](SectionReader& s) { s.vector(), s.vector(), s.finish(); }},
-      {"counters", 1,
-       [](SectionReader& s) {
-         for (int k = 0; k < 8; ++k) s.integer();
-         s.real(), s.real(), s.finish();
-       }},
-      {"factorization", 1,
-       [](SectionReader& s) {
-         const bool held = s.flag();
-         s.real();
-         if (held) s.reals();
-         s.finish();
-       }},
-      {"flow_mesh", 1, [](SectionReader& s) { s.real(), s.finish(); }},
-      {"rigid_bodies", 2,
-       [](SectionReader& s) {
-         s.vector(), s.reals(), s.reals(), s.flag();
-         s.integer(), s.integer(), s.integer(), s.real(), s.real(), s.integer();
-         s.reals(), s.finish();
-       }},
-      {"flexible_leaflet", 2,
-       [](SectionReader& s) {
-         const auto n = s.vector().size();  // the beam's segments (the loader knows them from its case)
-         for (int k = 0; k < 4; ++k) s.vector();
-         for (int k = 0; k < 4; ++k) {
-           if (s.integer() != std::int64_t(n)) s.corrupt("a beam of another number of segments");
-           std::vector<std::array<double, 2>> points(n);
-           for (auto& p : points) p[0] = s.real(), p[1] = s.real();
-         }
-         s.integer(), s.integer(), s.real(), s.real(), s.integer();
-         s.reals(), s.finish();
-       }},
-      {"case", 1,
-       [](SectionReader& s) {
-         s.text();
-         for (std::int64_t k = 0, n = s.integer(); k < n; ++k) s.text(), s.text(), s.integer();
-         s.finish();
-       }},
-      {"fields", 1,
-       [](SectionReader& s) {
-         for (std::int64_t k = 0, n = s.integer(); k < n; ++k) s.real(), s.text();
-         s.finish();
-       }},
-      {"series", 1, [](SectionReader& s) { s.rows(), s.finish(); }},
-  };
-  return all;
-}
 
 // The checkpoint's checksum of a section's payload (solver/checkpoint.cpp: FNV-1a, 64 bits).
 std::uint64_t fnv1a(std::string_view bytes) {
@@ -129,7 +70,7 @@ void read_checkpoint(const std::string& bytes) {
   std::unique_ptr<CheckpointReader> r;
   fuzz::expect_only<CheckpointError>("fuzz_checkpoint", [&] { r = std::make_unique<CheckpointReader>(file); });
   if (!r) return;
-  for (const Section& sec : sections()) {
+  for (const fuzz::CheckpointSection& sec : fuzz::checkpoint_sections()) {
     bool found = false;
     fuzz::expect_only<CheckpointError>("fuzz_checkpoint", [&] {
       SectionReader s = r->section(sec.name, sec.version);
