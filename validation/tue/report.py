@@ -3,12 +3,18 @@
 
   OUT/tue_validation/               the primary geometric reading (three cycles)
   OUT/tue_validation_long_leaflet/  the alternative reading (optional)
-  OUT/study/                        the convergence study (optional: the uncertainty column)
+  OUT/study/                        the convergence study (optional: the uncertainty column;
+                                    another study folder with --study DIR)
 
 writes OUT/angle.png (θ over the third cycle in shifted time, the second cycle dashed, the
 TU/e and thesis peaks marked, the inflow pulse underneath) and OUT/report.md.
 
-    /usr/bin/python3 validation/tue/report.py OUT
+    /usr/bin/python3 validation/tue/report.py OUT [--study DIR]
+
+The uncertainty column is Roache's GCI of the study's middle level (the shipped resolution),
+per family, where the study finds the family in its asymptotic range (study.csv: monotone
+levels, observed order within 25 % of the formal one). Where it does not, the column says so
+and why (the study's verdict) instead of giving a band.
 """
 import csv
 import json
@@ -24,7 +30,16 @@ import numpy as np
 EXPERIMENT = (0.95, 85.5)  # t' [s], θ_max [deg]: TU/e CCD, third cycle
 THESIS = (0.88, 93.2)      # Fluent, partitioned, third cycle
 
-out = Path(sys.argv[1] if len(sys.argv) > 1 else "validation/tue/out")
+args = [a for a in sys.argv[1:]]
+study_dir = None
+if "--study" in args:
+    k = args.index("--study")
+    if k + 1 >= len(args):
+        sys.exit("report.py: --study needs a folder")
+    study_dir = Path(args[k + 1])
+    del args[k:k + 2]
+out = Path(args[0] if args else "validation/tue/out")
+study_dir = study_dir or out / "study"
 primary = out / "tue_validation"
 alternative = out / "tue_validation_long_leaflet"
 
@@ -40,17 +55,14 @@ def load(run):
 
 def uncertainty(study_rows, family, output):
     """Roache's GCI of the study's MIDDLE level (the shipped case's resolution): 1.25 |f1 − f2|
-    r21^p / (r21^p − 1), absolute; None if the family is missing or not monotone."""
+    r21^p / (r21^p − 1), absolute, where the study calls the family asymptotic; else u = None
+    and the study's verdict. None if the family is missing."""
     for r in study_rows:
         if r["family"] == family and r["output"] == output:
             p, r21 = float(r["order"]), float(r["r21"])
             f1, f2 = float(r["f1"]), float(r["f2"])
-            if r["behaviour"] != "monotone" or not math.isfinite(p) or not 0.5 <= p <= 5:
-                # No usable observed order (oscillating levels, or a quantity quantised by the
-                # step like the time of the maximum): 1.25 times the largest level change.
-                why = r["behaviour"] if r["behaviour"] != "monotone" else f"order {p:.2f} outside [0.5, 5]"
-                return dict(u=1.25 * max(abs(f1 - f2), abs(float(r["f3"]) - f2)), p=float("nan"), f1=f1, f2=f2,
-                            ext=float(r["extrapolated"]), note=why + ": 1.25 x the largest level change")
+            if r.get("asymptotic", "no") != "yes":
+                return dict(u=None, p=p, f1=f1, f2=f2, note=r.get("verdict") or r["behaviour"])
             rp = r21 ** p
             return dict(u=1.25 * abs(f1 - f2) * rp / (rp - 1), p=p, f1=f1, f2=f2, ext=float(r["extrapolated"]),
                         note="GCI of the middle level")
@@ -91,18 +103,25 @@ ax.set_title("TU/e rigid leaflet: third cycle (REFERENCE.md §3)", fontsize=10)
 fig.tight_layout()
 fig.savefig(out / "angle.png", dpi=120)
 
-study_rows = list(csv.DictReader(open(out / "study" / "study.csv"))) if (out / "study" / "study.csv").exists() else []
+study_rows = list(csv.DictReader(open(study_dir / "study.csv"))) if (study_dir / "study.csv").exists() else []
 
 
 def band(output):
-    parts, notes = [], []
+    parts, notes, missing = [], [], []
     for fam in ("mesh", "time_step_bdf2"):
         u = uncertainty(study_rows, fam, output)
-        if u:
+        if not u:
+            continue
+        if u["u"] is None:
+            missing.append(fam)
+            notes.append(f"{fam}: no GCI, {u['note']} (levels {u['f1']:.6g}, {u['f2']:.6g})")
+        else:
             parts.append(u["u"])
-            notes.append(f"{fam} ±{u['u']:.3g} (" + (f"p = {u['p']:.2f}, " if math.isfinite(u["p"]) else "") + f"{u['note']})")
-    if not parts:
+            notes.append(f"{fam} ±{u['u']:.3g} (p = {u['p']:.2f}, {u['note']})")
+    if not notes:
         return "(no study)", ""
+    if missing:
+        return "not asymptotic in " + " and ".join(missing), "; ".join(notes)
     return f"±{math.sqrt(sum(x * x for x in parts)):.2g}", "; ".join(notes)
 
 
@@ -158,12 +177,12 @@ lines += ["", f"Δp(inlet − outlet), third cycle: zero at t' = " + ", ".join(f
           f"{dc.max():.0f} Pa (thesis plots: about ±60 Pa)."]
 if n_theta:
     lines += ["", f"Uncertainty of θ_max: {n_theta}.", f"Uncertainty of its time: {n_time}.",
-              "Combined as the root sum of squares of the mesh and time-step parts."]
+              "Combined, where both families are asymptotic, as the root sum of squares of the mesh and "
+              "time-step parts."]
 
 # The study: the acceptance criteria, and backward Euler beside BDF2.
-study_dir = out / "study"
 if study_rows:
-    lines += ["", "## Convergence (validation/tue/study.toml)", ""]
+    lines += ["", f"## Convergence (`{study_dir}`)", ""]
     for fam, what in (("mesh", "meshes"), ("time_step_bdf2", "time steps (BDF2)"),
                       ("time_step_backward_euler", "time steps (backward Euler)")):
         for r in study_rows:
@@ -171,7 +190,7 @@ if study_rows:
                 ch = float(r["change_finest"])
                 lines.append(f"- θ_max between the two finest {what}: {float(r['f2']):.3f}° → {float(r['f1']):.3f}°, "
                              f"change {ch:.3f}° ({'below' if ch < 0.5 else 'NOT below'} 0.5°); observed order "
-                             f"{float(r['order']):.2f}, Richardson {float(r['extrapolated']):.3f}°.")
+                             f"{float(r['order']):.2f}; {r.get('verdict') or r['behaviour']}.")
     levels = list(csv.DictReader(open(study_dir / "levels.csv")))
     by = {}
     for lv in levels:
