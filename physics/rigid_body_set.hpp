@@ -5,7 +5,8 @@
 //
 // Impact rule (inelastic, restitution 0): a body that arrives on a stop in a step loses its
 // velocity history: q̇ = q̈ = 0 at level n, level n−1 set equal to it, and the time history
-// of the whole system restarts (the next step is backward Euler for every unknown). BDF2's
+// of the whole system restarts (the next two steps are backward Euler for every unknown, the
+// second so that BDF2 does not reach back across the fluid's jump: solver/time_stepper.hpp). BDF2's
 // memory of the approach velocity would otherwise throw the body back off the stop, step
 // after step (chatter), and the mesh velocity, the BDF formula of node positions, would not
 // be zero next to a body at rest.

@@ -14,7 +14,7 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-// Version 1 of the stepper's sections.
+// The versions of the stepper's sections (time 3: with the pending second history restart).
 constexpr int kTimeVersion = 3, kLevelsVersion = 1, kCountersVersion = 1;
 }  // namespace
 
