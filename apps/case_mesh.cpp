@@ -2,8 +2,10 @@
 
 #include "mesh/channel_cylinder.hpp"
 #include "mesh/msh_reader.hpp"
+#include "mesh/point_locator.hpp"
 #include "mesh/quality.hpp"
 
+#include <cstdio>
 #include <set>
 
 namespace valvefsi::app {
@@ -32,6 +34,60 @@ std::string sizes_key(const cases::MeshConfig& m) {
 }
 
 const char* const kTooCoarse = " (the element sizes h_* x mesh.size_scale are too coarse for the curved boundary)";
+
+// The probes a run reads the flow at must lie in the fluid of the mesh at t = 0: outside it a
+// valve run read nothing there (forces.pressure_points) or crashed ([indices]' orifice_point,
+// found by scripts/mutation_campaign.py). Only the channel_cylinder mesh's probes are checked
+// on reading, against its geometry; every mesh's are checked here, against its cells.
+void check_probes(const cases::CaseConfig& config, const mesh::Mesh& m) {
+  const mesh::PointLocator locator(m);
+  auto outside = [&](const std::array<double, 2>& p) { return !locator.locate(Eigen::Vector2d(p[0], p[1])); };
+  auto where = [](const std::array<double, 2>& p) {
+    char b[96];
+    std::snprintf(b, sizeof b, "(%g, %g)", p[0], p[1]);
+    return std::string(b);
+  };
+  const auto& points = config.forces.pressure_points;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (outside(points[i]))
+      throw cases::CaseError(config.file.string(), "forces.pressure_points",
+                             "point " + std::to_string(i) + " " + where(points[i]) + " is outside the fluid (not in the mesh)");
+  if (config.indices.present && outside(config.indices.orifice_point))
+    throw cases::CaseError(config.file.string(), "indices.orifice_point",
+                           where(config.indices.orifice_point) + " is outside the fluid (not in the mesh)");
+}
+
+// A parabolic inflow vanishes at the ends of [profile_from, profile_to] and is clamped to zero
+// beyond them, so the segment must lie within the mesh and the boundary on it: profile_to =
+// [1e300, 1e300] put every inlet node at s = 0, and a run "completed" with no inflow and no
+// Newton iteration (found by scripts/mutation_campaign.py).
+void check_profiles(const cases::CaseConfig& config, const mesh::Mesh& m) {
+  Eigen::Vector2d lo = m.nodes.front(), hi = m.nodes.front();
+  for (const auto& x : m.nodes) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  const double slack = 1e-9 * (hi - lo).norm();
+  auto fmt = [](const Eigen::Vector2d& p) {
+    char b[96];
+    std::snprintf(b, sizeof b, "(%g, %g)", p.x(), p.y());
+    return std::string(b);
+  };
+  for (const auto& b : config.boundaries) {
+    if (b.type != cases::BoundaryType::Velocity || b.profile != cases::Profile::Parabolic) continue;
+    const std::string key = "boundary." + b.name + ".";
+    const Eigen::Vector2d a(b.profile_from[0], b.profile_from[1]), c(b.profile_to[0], b.profile_to[1]);
+    for (const auto& [end, name] : {std::pair{a, "profile_from"}, std::pair{c, "profile_to"}})
+      if ((end.array() < lo.array() - slack).any() || (end.array() > hi.array() + slack).any())
+        throw cases::CaseError(config.file.string(), key + name,
+                               fmt(end) + " is outside the mesh, which spans " + fmt(lo) + " to " + fmt(hi) +
+                                   " (the parabola's segment spans the boundary)");
+    for (int node : m.nodes_on(m.tag(b.name))) {
+      const double s = (m.nodes[node] - a).dot(c - a) / (c - a).squaredNorm();
+      if (!(s >= -1e-6 && s <= 1 + 1e-6))
+        throw cases::CaseError(config.file.string(), key + "profile_to",
+                               "node " + fmt(m.nodes[node]) + " of boundary '" + b.name + "' lies beyond the segment " +
+                                   fmt(a) + "-" + fmt(c) + " (the parabola would be clamped to zero there)");
+    }
+  }
+}
 
 }  // namespace
 
@@ -77,6 +133,8 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
       throw cases::CaseError(file, "boundary." + b.name, "the mesh has no boundary of that name (it has: " + known + ")");
     }
   }
+  check_probes(config, m);
+  check_profiles(config, m);
   if (config.body.present) named.insert(config.body.surface);
   if (config.mesh.source == cases::MeshSource::BileafletChannel) named.insert("leaflet_lower");
   for (const auto& [name, tag] : m.group_tags)

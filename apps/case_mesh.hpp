@@ -15,8 +15,8 @@ using cases::scaled_channel_cylinder;
 using cases::scaled_valve_channel;
 
 // Throws cases::CaseError (naming mesh.file or the geometry) if the mesh cannot be made,
-// has inverted cells, or lacks a boundary the case names; and names any mesh boundary
-// the case leaves without a condition.
+// has inverted cells, or lacks a boundary the case names; names any mesh boundary the case
+// leaves without a condition, and a pressure probe or [indices] orifice point outside it.
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config);
 
 }  // namespace valvefsi::app

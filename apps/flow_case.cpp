@@ -3,10 +3,7 @@
 #include "apps/boundary_data.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/shedding_statistics.hpp"
-#include "mesh/point_locator.hpp"
 #include "solver/flow_problem.hpp"
-
-#include <cstdio>
 
 #include <memory>
 
@@ -67,13 +64,7 @@ void summarise_unsteady(const cases::CaseConfig& cfg, io::SummaryJson& s, const 
 }  // namespace
 
 void run_flow_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
-  mesh::Mesh mesh = build_case_mesh(cfg);
-  for (const auto& p : cfg.forces.pressure_points)
-    if (!mesh::locate(mesh, Eigen::Vector2d(p[0], p[1]))) {
-      char b[96];
-      std::snprintf(b, sizeof b, "point (%g, %g) lies outside the mesh", p[0], p[1]);
-      throw cases::CaseError(cfg.file.string(), "forces.pressure_points", b);
-    }
+  mesh::Mesh mesh = build_case_mesh(cfg);  // also checks the pressure probes are in it
   auto problem = std::make_unique<solver::FlowProblem>(std::move(mesh), flow_setup(cfg));
   const auto settings = stepper_settings(cfg, opt, solver::Predictor::Linear);
   run_problem(*problem, settings, cfg, opt, [&](io::SummaryJson& s, const SeriesRecorder& r, const solver::RunStatistics&) {

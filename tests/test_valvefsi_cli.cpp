@@ -233,6 +233,46 @@ TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
                    scratch("max_cells"));
 }
 
+// Found by scripts/mutation_campaign.py: outside the channel_cylinder mesh no probe was
+// checked. A pressure probe off the mesh of a valve case passed and its run read nothing there;
+// an [indices] orifice point off it passed, and the run crashed (SIGSEGV).
+TEST(BadInputCli, ProbesOutsideTheFluidAreRefusedNamingTheKey) {
+  const struct {
+    const char* file;
+    std::string set, fragment;
+  } cases[] = {
+      {"tue_validation", "forces.pressure_points=[[-1.0,-1.0]]",
+       "key 'forces.pressure_points': point 0 (-1, -1) is outside the fluid (not in the mesh)"},
+      {"gap_block", "forces.pressure_points=[[0.0,0.005],[1e300,0.0]]",
+       "key 'forces.pressure_points': point 1 (1e+300, 0) is outside the fluid (not in the mesh)"},
+      {"flexible_leaflet_closure", "indices.orifice_point=[1e300,1e300]",
+       "key 'indices.orifice_point': (1e+300, 1e+300) is outside the fluid (not in the mesh)"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const fs::path f = kCasesDir / (std::string(c.file) + ".toml");
+    expect_bad_input(f, {c.set}, {kErr + f.string() + ": " + c.fragment}, scratch(std::to_string(k++)));
+  }
+}
+
+// Found by scripts/mutation_campaign.py: a parabolic inflow is clamped to zero beyond
+// [profile_from, profile_to], so with profile_to = [1e300, 1e300] the bileaflet run "completed"
+// with no inflow and no Newton iteration, and a segment short of the inlet stopped part of it.
+TEST(BadInputCli, AParabolaThatMissesTheInletIsRefused) {
+  const fs::path bileaflet = kCasesDir / "bileaflet_2d_straight.toml";
+  expect_bad_input(bileaflet, {"boundary.inlet.profile_to=[1e300,1e300]"},
+                   {kErr + bileaflet.string() + ": key 'boundary.inlet.profile_to': (1e+300, 1e+300) is outside the "
+                                                "mesh, which spans (0, -0.01095) to ("},
+                   scratch("huge"));
+  const fs::path square = kSourceDir / "tests" / "bad_meshes" / "square_channel.toml";
+  expect_bad_input(square, {"boundary.inlet.profile_to=[0.0,0.5]"},
+                   {kErr + square.string() + ": key 'boundary.inlet.profile_to': node (0, ",
+                    ") of boundary 'inlet' lies beyond the segment (0, 0)-(0, 0.5) (the parabola would be clamped to "
+                    "zero there)"},
+                   scratch("short"));
+}
+
 TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {
   const fs::path dir = scratch();
   // cylinder_2d1 with [mesh] source = "file" and its [mesh.channel_cylinder] table removed.

@@ -126,7 +126,7 @@ constexpr Key<IndicesConfig> kIndicesKeys[] = {
      .field = point<&IndicesConfig::orifice_point>(),
      .unit = "m",
      .missing = "required key is missing (where the Doppler velocity is taken, [x, y] m)",
-     .doc = {.meaning = "Where the Doppler velocity is taken.", .allowed = "in the fluid"}},
+     .doc = {.meaning = "Where the Doppler velocity is taken.", .allowed = "in the fluid: in a cell of the mesh at t = 0"}},
     {.name = "geometric_orifice",
      .field = number<&IndicesConfig::geometric_orifice>(),
      .unit = "m",

@@ -186,8 +186,8 @@ constexpr Key<ForcesConfig> kForcesKeys[] = {
      .field = points<&ForcesConfig::pressure_points>(),
      .unit = "m",
      .doc = {.meaning = "Pressure probes; with two, dp = p(first) - p(second).",
-             .allowed = "in the fluid (channel_cylinder mesh: in the channel, not inside the cylinder; on its "
-                        "surface is fine)"}},
+             .allowed = "in the fluid: in a cell of the mesh at t = 0, its boundary included (channel_cylinder "
+                        "mesh: in the channel, not inside the cylinder, checked on reading)"}},
 };
 constexpr Group<ForcesConfig> kForcesGroups[] = {{"", kForcesKeys}};
 
