@@ -2,6 +2,7 @@
 
 #include "physics/urdf_numbers.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -17,6 +18,7 @@ namespace valvefsi::physics {
 namespace {
 
 constexpr double kTol = 1e-9;
+constexpr double kDensestSolid = 22590;  // kg/m^3, osmium
 
 std::string one_line(std::string s) {
   for (char& c : s)
@@ -119,6 +121,34 @@ const char* type_name(int t) {
     case urdf::Joint::FIXED: return "fixed";
     default: return "unknown";
   }
+}
+
+// A body the file's numbers could be: its inertia tensor positive semi-definite (the 2D files
+// leave ixx, iyy at 0), no denser than osmium in its collision box, izz (revolute) no more than
+// its mass at the box's farthest points, and stops less than a turn apart. Without these a URDF with
+// mass = 1e300 passed check and its run hung or failed on a non-finite residual, and an
+// indefinite tensor passed (scripts/mutation_campaign.py).
+void check_realisable(const urdf::Inertial& in, const RigidJoint& r, bool revolute, const std::string& ln,
+                      const std::string& jn) {
+  Eigen::Matrix3d inertia;
+  inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  if (smallest < -1e-12 * inertia.cwiseAbs().maxCoeff())
+    throw std::runtime_error(ln + ": the inertia tensor (ixx ... izz) is not positive semi-definite (eigenvalue " +
+                             num(smallest) + " kg m^2/m): no body has it");
+  const double length = r.box.x(), thickness = r.box.y();
+  const double heaviest = kDensestSolid * length * thickness;
+  if (in.mass > heaviest)
+    throw std::runtime_error(ln + ": mass = " + num(in.mass) + " kg/m is more than its collision box (" + num(length) +
+                             " m x " + num(thickness) + " m) holds of the densest solid (osmium, 22590 kg/m^3): " +
+                             num(heaviest) + " kg/m");
+  const double izz_max = in.mass * (length * length + thickness * thickness);
+  if (revolute && in.izz > izz_max)
+    throw std::runtime_error(ln + ": inertia izz = " + num(in.izz) + " kg m^2/m is more than its mass can have about "
+                             "its centre inside its collision box, m (l^2 + t^2) = " + num(izz_max));
+  if (revolute && r.upper - r.lower > 2 * M_PI)
+    throw std::runtime_error(jn + ": limits [" + num(r.lower) + ", " + num(r.upper) +
+                             "] rad span more than a turn (2 pi): a joint that turns round has no stops");
 }
 
 RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) {
@@ -227,6 +257,7 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
                              " must be positive (thickness along x, length along y)");
   r.box = {box->dim.y, box->dim.x};
   r.box_offset = -co.position.y;
+  check_realisable(in, r, revolute, ln, jn);
   return r;
 }
 

@@ -48,7 +48,12 @@
 // −y through the joint, an initial value outside [lower, upper], a link that is the child of
 // two joints (urdfdom would keep one of them). Mass, inertia and box size are checked as the
 // file writes them, and reported so ("mass = nan kg/m is not finite"): urdfdom reads such
-// values as 0. Every inertia entry must be finite, and ixx, iyy, izz >= 0. dim other than 2 throws
+// values as 0. Every inertia entry must be finite, and ixx, iyy, izz >= 0. The numbers must be a
+// body's: the inertia tensor positive semi-definite (ixx = iyy = 0, as the 2D files write them,
+// is), the mass no more than the densest solid (osmium, 22 590 kg/m³) fills the collision box
+// with (ρ l t per metre of depth), for a revolute joint izz no more than m (l² + t²) (all the
+// mass at the box's far corners from its centre of mass) and the limits less than a turn (2π)
+// apart (a joint that turns round has no stops). dim other than 2 throws
 // std::invalid_argument. urdfdom's console_bridge output is captured, not printed. Reading
 // is serialised by a mutex (console_bridge's output handler is global).
 

@@ -155,6 +155,20 @@ INSTANTIATE_TEST_SUITE_P(
         // Was accepted (urdfdom kept one of the two joints): one parent joint per link.
         BadCase{broken("two_parent_joints"), "hinge",
                 {"link 'leaflet' is the child of two joints, 'hinge' and 'hinge2' (a link has one parent joint)"}},
+        // Were accepted (scripts/mutation_campaign.py): numbers no body has. mass = 1e300 ran
+        // into the 30 s timeout of a two-step run, izz = 1e300 failed it on a non-finite residual.
+        BadCase{broken("indefinite_inertia"), "hinge",
+                {"link 'leaflet'", ": the inertia tensor (ixx ... izz) is not positive semi-definite (eigenvalue -1e-05 "
+                                   "kg m^2/m): no body has it"}},
+        BadCase{broken("huge_mass"), "hinge",
+                {"link 'leaflet'", ": mass = 1e+300 kg/m is more than its collision box (0.022 m x 0.001 m) holds of the "
+                                   "densest solid (osmium, 22590 kg/m^3): 0.49698 kg/m"}},
+        BadCase{broken("huge_izz"), "hinge",
+                {"link 'leaflet'", ": inertia izz = 1e+300 kg m^2/m is more than its mass can have about its centre "
+                                   "inside its collision box, m (l^2 + t^2) = 1.1737e-05"}},
+        BadCase{broken("huge_limit"), "hinge",
+                {"joint 'hinge'", ": limits [0.384, 1e+300] rad span more than a turn (2 pi): a joint that turns round "
+                                  "has no stops"}},
         BadCase{broken("missing_collision"), "hinge", {"link 'leaflet'", "has no <collision> box"}},
         BadCase{broken("cylinder_collision"), "hinge", {"link 'leaflet'", "collision geometry is not a <box>"}},
         BadCase{broken("initial_outside"), "hinge",

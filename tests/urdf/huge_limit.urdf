@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<!-- Broken on purpose: upper limit = 1e300 rad (scripts/mutation_campaign.py found it accepted) -->
+<robot name="broken">
+  <link name="channel"/>
+  <link name="leaflet">
+    <inertial>
+      <origin xyz="0 -0.011 0" rpy="0 0 0"/>
+      <mass value="0.0242"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="9.718e-7"/>
+    </inertial>
+    <collision>
+      <origin xyz="0 -0.011 0" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.022 1"/></geometry>
+    </collision>
+  </link>
+  <joint name="hinge" type="revolute" valvefsi_initial="0.384">
+    <parent link="channel"/>
+    <child link="leaflet"/>
+    <origin xyz="0.04 0.02 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="0.384" upper="1e300" effort="0" velocity="0"/>
+  </joint>
+</robot>
