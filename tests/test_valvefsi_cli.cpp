@@ -273,6 +273,34 @@ TEST(BadInputCli, AParabolaThatMissesTheInletIsRefused) {
                    scratch("short"));
 }
 
+// Found by scripts/mutation_campaign.py: keys whose documented range had no upper bound took
+// 1e300. The runs failed on a singular matrix (stiffening, bending_stiffness), froze the
+// aortic pulse (start_time + t rounded to start_time), or gave volumes of 1e299 ml (depth).
+TEST(BadInputCli, AbsurdValuesOfOpenEndedKeysAreRefusedNamingTheKey) {
+  const struct {
+    const char* file;
+    std::string set, fragment;
+  } cases[] = {
+      {"bileaflet_2d_straight", "indices.depth=1e300", "key 'indices.depth': must be in (0, 100], got 1e+300"},
+      {"flexible_leaflet_closure", "indices.geometric_orifice=1e300",
+       "key 'indices.geometric_orifice': must be in (0, 100], got 1e+300"},
+      {"cylinder_2d1", "forces.reference_length=1e300", "key 'forces.reference_length': must be in (0, 100], got 1e+300"},
+      {"flexible_leaflet_back_pressure", "contact.search_distance=1e300",
+       "key 'contact.search_distance': must be in (0, 100], got 1e+300"},
+      {"tue_validation", "mesh_motion.stiffening=1e300", "key 'mesh_motion.stiffening': must be in [0, 10], got 1e+300"},
+      {"flexible_leaflet_ch11", "beam.bending_stiffness=1e300",
+       "key 'beam.bending_stiffness': must be in (0, 1000], got 1e+300"},
+      {"tue_validation", "boundary.inlet.start_time=1e300",
+       "key 'boundary.inlet.start_time': must be in [0, period) = [0, 2.45) s (a phase), got 1e+300"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const fs::path f = kCasesDir / (std::string(c.file) + ".toml");
+    expect_bad_input(f, {c.set}, {kErr + f.string() + ": " + c.fragment}, scratch(std::to_string(k++)));
+  }
+}
+
 TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {
   const fs::path dir = scratch();
   // cylinder_2d1 with [mesh] source = "file" and its [mesh.channel_cylinder] table removed.

@@ -188,7 +188,9 @@ constexpr Key<B> kAorticKeys[] = {
      .unit = "s",
      .applies = with_aortic,
      .doc = {.meaning = "Phase of the pulse at the run's t = 0 (TU/e: 2.05, where u = 0, so run time = the thesis's "
-                        "shifted time t')."}},
+                        "shifted time t').",
+             .allowed = "in [0, period): a phase (another value is the same phase whole periods away; a huge one "
+                        "swallows t: start_time + t = start_time, and the pulse stood still)"}},
 };
 
 constexpr Key<B> kSystolicKeys[] = {

@@ -36,6 +36,9 @@ void check_waveform(const Scope& b, BoundaryConfig& bc) {
   if (periodic(bc) && !b.has("period"))
     b.fail("period", "required key is missing with time_function = " + quote(name_of(bc.time_function, kTimeFunctions)));
   if (bc.time_function == TF::AorticPulse) bc.peak_velocity = 1.0;  // the pulse is the velocity itself
+  // A phase: start_time = 1e300 passed, and start_time + t rounded to start_time for every t.
+  if (bc.time_function == TF::AorticPulse && !(bc.start_time >= 0 && bc.start_time < bc.period))
+    b.fail("start_time", "must be in [0, period) = [0, " + fmt(bc.period) + ") s (a phase), got " + fmt(bc.start_time));
   if (bc.time_function == TF::MitralPulse) check_mitral(b, bc);
   if (bc.time_function == TF::SystolicPulse && bc.systole_duration + bc.backflow_duration > bc.period)
     b.fail("backflow_duration", "systole_duration + backflow_duration must not exceed the period " + fmt(bc.period));

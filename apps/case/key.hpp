@@ -43,6 +43,11 @@ constexpr std::string_view kSpeedReason =
     "up to 100 m/s either way: the flow is incompressible (Mach 0.3 in air; a valve's jets reach 6 m/s)";
 constexpr std::string_view kPressureReason =
     "up to 1e6 Pa either way (10 bar; the heart's pressures are below 4e4 Pa)";
+// A length that is not one of the generated meshes' own (those are in [1e-6, 100] m,
+// mesh_keys.cpp): at most 100 m too. Open-ended, a depth or an orifice of 1e300 m passed and gave
+// volumes of 1e299 ml (scripts/mutation_campaign.py).
+constexpr Range kLength = interval(0, 100, "(]");  // m
+constexpr std::string_view kLengthReason = "at most 100 m, as every length of the generated meshes (no channel here is near 100 m)";
 
 // The reason a value is outside `r` ("must be > 0, got -1"), or "" if it is inside; `shown`
 // is the value as the message prints it.
