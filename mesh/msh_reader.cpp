@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -48,6 +49,13 @@ Mesh extract(const std::string& what, const TagNames& names) {
     if (it == slot.end())
       throw std::runtime_error(what + ": triangle refers to unknown node " + std::to_string(t));
     const double* x = &coords[3 * it->second];
+    // Gmsh reads "nan" and "inf" as coordinates; its cells were then reported as inverted. (Not
+    // named by tag: Gmsh renumbers the nodes it reads.)
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) {
+      char xyz[96];
+      std::snprintf(xyz, sizeof xyz, "(%g, %g, %g)", x[0], x[1], x[2]);
+      throw std::runtime_error(what + ": a node's coordinates are not finite: " + xyz);
+    }
     if (std::abs(x[2]) > 1e-12 * (1.0 + std::abs(x[0]) + std::abs(x[1])))
       throw std::runtime_error(what + ": node " + std::to_string(t) + " is not in the plane z = 0");
     index[t] = static_cast<int>(m.nodes.size());

@@ -219,6 +219,8 @@ TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
       {"hole.msh", "boundary edge (0.666667, 0.333333)-(0.333333, 0.333333) of cell 3"},
       {"duplicate_triangle.msh", "cell 8 (0.5, 0) (1, 0) (1, 0.5) duplicates cell 2"},
       {"tetrahedron.msh", "element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1))"},
+      // Was "mesh: cell 4 is inverted (det J = nan at xi=0, eta=0)" (scripts/mutation_campaign.py).
+      {"nan_node.msh", "a node's coordinates are not finite: (nan, 0.5, 0)"},
   };
   for (const auto& [name, reason] : broken) {
     SCOPED_TRACE(name);

@@ -50,5 +50,7 @@ n, t, l = grid(4)
 write("hole.msh", "hole", n, [x for x in t if x[0] != (1, 1)], l)
 n, t, l = grid(3)
 write("duplicate_triangle.msh", "duplicate", n, t + [t[2]], l)
+n4 = dict(n); n4[5] = (float("nan"), 0.5, 0.0)   # Gmsh reads it; its cells were reported as inverted
+write("nan_node.msh", "nan", n4, t, l)
 n3 = dict(n); n3[10] = (0.5, 0.5, 1.0)
 write("tetrahedron.msh", "tet", n3, t, l, extra=["4 2 11 11 1 2 4 10"])
