@@ -43,7 +43,8 @@ What it does
        hang            the timeout, or the memory cap (std::bad_alloc).
      Accepted mutants that change a value (all URDF and mesh mutants) are then run for
      two time steps (`run --set time.end=2dt`; steady cases once), so a defect that shows
-     only when solving is seen: a crash or hang there counts as one; a failed run (exit 3)
+     only when solving is seen (timeout 120 s: a failing run tries every step cut first):
+     a crash or hang there counts as one; a failed run (exit 3)
      or a summary.json holding nan/inf is reported in the run table.
   3. Prints a per-kind table, writes every mutant (label, rule, command, exit code, first
      stderr line, class) to BUILD/mutation/mutants.csv and the table, the command and the
@@ -80,7 +81,8 @@ from pathlib import Path
 
 SEED = 18  # issue 18
 TARGETS = {"case": 676, "urdf": 248, "mesh": 47}  # the original campaign's numbers (07197e6)
-TIMEOUT_S = 30
+TIMEOUT_S = 30       # a check
+RUN_TIMEOUT_S = 120  # a two-step run: a failing one takes every step cut (the bileaflet's: 6 x 20 iterations)
 MEMORY_BYTES = 4 << 30
 REPO = Path(__file__).resolve().parent.parent
 HUGE, TINY = 1e300, 1e-300
@@ -585,6 +587,16 @@ def case_mutant(base, op, target, text, label, why, names, run=False):
     return Mutant("case", ident, label, why, {fname: text}, case=fname, names=names + [fname], run=run, op=op)
 
 
+WAVEFORM_END = ("systole_duration", "backflow_duration", "a_start", "a_duration")
+
+
+def waveform_end(inlet):
+    """When the inlet's systolic or mitral velocity waveform ends in its period (KEYS.md)."""
+    if inlet.get("time_function") == "mitral_pulse":
+        return inlet.get("a_start", 0.45) + inlet.get("a_duration", 0.15) + inlet.get("backflow_duration", 0.0)
+    return inlet.get("systole_duration", 0.3) + inlet.get("backflow_duration", 0.05)
+
+
 def cross_rule(target, op, new, case):
     """(label, why, keys a refusal may name) when a rule of KEYS.md between keys decides the
     label of changing `target` to the TOML value `new` in the parsed base `case`, else None.
@@ -598,8 +610,16 @@ def cross_rule(target, op, new, case):
     if target == "boundary.inlet.period" and number and inlet.get("time_function") in ("systolic_pulse", "mitral_pulse") \
             and 0 < value < inlet.get("systole_duration", 0.3):
         return "invalid", "KEYS.md backflow_duration: systole_duration + backflow_duration <= period", ["boundary.inlet"]
+    if (closed := inlet.get("closed_phase")) and number and target.startswith("boundary.inlet."):
+        key = target.removeprefix("boundary.inlet.")
+        changed = dict(inlet, **({key: value} if key in WAVEFORM_END else {}))
+        start = value if key == "closed_phase.start" else closed["start"]
+        if waveform_end(changed) > start + 1e-12:
+            return "invalid", "KEYS.md closed_phase.start: >= the end of the velocity waveform", ["boundary.inlet"]
     if target == "forces.pressure_points" and op == "delete" and "indices" in case:
         return "invalid", "KEYS.md [indices]: both forces.pressure_points are required", ["indices", "pressure_points"]
+    if target == "boundary.inlet.time_function" and op == "delete" and inlet.get("time_function", "constant") != "constant":
+        return "invalid", "KEYS.md: the waveform's keys (period, ...) are only allowed with their time_function", ["boundary.inlet"]
     if target == "mesh.source" and op == "delete" and case["mesh"]["source"] != "channel_cylinder":
         return "invalid", "KEYS.md: [mesh.X] only allowed when mesh.source = X (the default is channel_cylinder)", ["mesh."]
     if target == "mesh.size_scale" and number and 0 < value < 1e-3:
@@ -696,11 +716,11 @@ def limits():
     os.setsid()
 
 
-def execute(argv, cwd):
+def execute(argv, cwd, timeout=TIMEOUT_S):
     """(exit code or None on timeout, stdout, stderr); a negative code is a signal."""
     proc = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=limits)
     try:
-        out, err = proc.communicate(timeout=TIMEOUT_S)
+        out, err = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         out, err = proc.communicate()
@@ -768,7 +788,7 @@ def short_run(binary, m, folder, case_text):
     argv = [str(binary), "run", m.case, "--out", str(out_dir), "-q"]
     for s in m.sets + extra:
         argv += ["--set", s]
-    rc, _, err = execute(argv, folder)
+    rc, _, err = execute(argv, folder, RUN_TIMEOUT_S)
     line = first_line(err)
     if rc is None or "bad_alloc" in err:
         result = "hang"
