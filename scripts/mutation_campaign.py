@@ -54,7 +54,11 @@ How to run it (from the repository root; about 15 minutes on two busy cores)
     /usr/bin/python3 scripts/mutation_campaign.py --binary build/apps/valvefsi
   Options: --build DIR (default build/; mutants go to DIR/mutation/), --kinds case,urdf,mesh,
   --no-run (skip the two-step runs), --only SUBSTRING (mutants whose id contains it; no
-  report file is written then), --report FILE (default validation/robustness/mutation.md).
+  report file is written then), --report FILE (default validation/robustness/mutation.md),
+  --keys FILE (the KEYS.md the case labels follow, default cases/KEYS.md; another commit's,
+  `git show COMMIT:cases/KEYS.md`, to hold that commit's binary to its own documentation),
+  --binary-commit COMMIT (recorded in the report: --version gives the commit CMake was
+  configured at, which can be older than the one built).
 
 What it prints
   One line per mutant that is not refused or accepted as labelled (its id, class, exit code
@@ -890,8 +894,9 @@ def git_commit():
         return "unknown"
 
 
-def write_report(path, rows, kinds, command, binary):
+def write_report(path, rows, kinds, command, binary, binary_commit):
     version = subprocess.run([str(binary), "--version"], capture_output=True, text=True).stdout.strip()
+    version += f"; built from {binary_commit}" if binary_commit else ""
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(f"""# Mutation campaign (issue 18)
 
@@ -901,7 +906,7 @@ file or key), run through `valvefsi check` and classified (`scripts/mutation_cam
 header gives the rules). Accepted value-changing, URDF and mesh mutants were also run for two
 time steps.
 
-Source tree: {git_commit()}; binary `{binary}` (`{version}`).
+Labels and script: source tree {git_commit()}. Binary: `{binary}` (`{version}`).
 
     {command}
 
@@ -1495,14 +1500,14 @@ def mesh_mutants(folder, rng):
 
 # ---------------------------------------------------------------------------------------
 
-def prepare(kind, folder, rng):
+def prepare(kind, folder, rng, keys_md):
     """The mutants of one kind, with their folder made and its fixed files written."""
     shutil.rmtree(folder, ignore_errors=True)
     folder.mkdir(parents=True)
     if kind == "case":
         for name, target in CASE_LINKS.items():
             (folder / name).symlink_to(target)
-        return case_mutants(read_keys(REPO / "cases" / "KEYS.md"))
+        return case_mutants(read_keys(keys_md))
     if kind == "urdf":
         return urdf_mutants()
     mutants, fixed = mesh_mutants(folder, rng)
@@ -1519,6 +1524,10 @@ def main():
     ap.add_argument("--only", default="")
     ap.add_argument("--no-run", action="store_true")
     ap.add_argument("--report", default=str(REPO / "validation" / "robustness" / "mutation.md"))
+    ap.add_argument("--binary-commit", default="",
+                    help="the commit the binary was built from, for the report (its --version is the configure time's)")
+    ap.add_argument("--keys", default=str(REPO / "cases" / "KEYS.md"),
+                    help="the KEYS.md the case labels follow (another commit's, to run its binary by its own contract)")
     args = ap.parse_args()
     binary = Path(args.binary).resolve()
     kinds = args.kinds.split(",")
@@ -1526,7 +1535,7 @@ def main():
     rows = []
     for kind in kinds:
         folder = out / kind
-        mutants = [m for m in prepare(kind, folder, random.Random(f"{SEED}/{kind}")) if args.only in m.ident]
+        mutants = [m for m in prepare(kind, folder, random.Random(f"{SEED}/{kind}"), Path(args.keys)) if args.only in m.ident]
         for i, m in enumerate(mutants):
             write_mutant(m, folder)
             row = run_mutant(binary, m, folder, not args.no_run)
@@ -1547,7 +1556,7 @@ def main():
     if not args.only:
         command = "/usr/bin/python3 scripts/mutation_campaign.py " + " ".join(
             a if not a.startswith(str(REPO)) else os.path.relpath(a, REPO) for a in sys.argv[1:])
-        write_report(Path(args.report), rows, kinds, command.strip(), binary)
+        write_report(Path(args.report), rows, kinds, command.strip(), binary, args.binary_commit)
     bad = [r for r in rows if r["class"] not in ("refused", "accepted valid")]
     return 1 if bad else 0
 
