@@ -90,6 +90,7 @@ RUN_TIMEOUT_S = 120  # a two-step run: a failing one takes every step cut (the b
 MEMORY_BYTES = 4 << 30
 REPO = Path(__file__).resolve().parent.parent
 HUGE, TINY = 1e300, 1e-300
+SPECS = {}  # the KEYS.md in use (case_mutants)
 
 
 @dataclasses.dataclass
@@ -601,11 +602,29 @@ def waveform_end(inlet):
     return inlet.get("systole_duration", 0.3) + inlet.get("backflow_duration", 0.05)
 
 
+def profile_misses_mesh(target, op, case, specs):
+    """A parabolic profile left with a default end ([0, 0] or [0, 0.41], the Schaefer-Turek
+    inlet's) on another mesh, where the KEYS.md in use asks the segment to lie in the mesh and
+    the boundary on it (80add05's did not: there this is valid, and ran with a wrong inflow)."""
+    parts = target.split(".")
+    if len(parts) != 3 or parts[0] != "boundary" or op != "delete":
+        return False
+    b = dict(case["boundary"][parts[1]])
+    b.pop(parts[2], None)
+    rule = spec_for(specs, "boundary.NAME", "profile_from")
+    on_default = "profile_from" not in b or "profile_to" not in b
+    other_mesh = case.get("mesh", {}).get("source", "channel_cylinder") != "channel_cylinder"
+    return (b.get("type") == "velocity" and b.get("profile", "parabolic") == "parabolic" and on_default and other_mesh
+            and "mesh's extent" in rule.allowed)
+
+
 def cross_rule(target, op, new, case):
     """(label, why, keys a refusal may name) when a rule of KEYS.md between keys decides the
     label of changing `target` to the TOML value `new` in the parsed base `case`, else None.
     These are the rules the first run of the campaign showed a single change can trip; each
     cites the KEYS.md text it follows."""
+    if profile_misses_mesh(target, op, case, SPECS):
+        return "invalid", "KEYS.md profile_from/to: both ends in the mesh's extent (the default segment is 0 to 0.41 m)", ["profile"]
     inlet = case.get("boundary", {}).get("inlet", {})
     value = tomllib.loads(f"v = {new}")["v"] if op not in ("delete", "typo", "duplicate") else None
     number = isinstance(value, (int, float)) and not isinstance(value, bool)
@@ -704,6 +723,8 @@ def sample(candidates, target):
 
 
 def case_mutants(specs):
+    global SPECS  # cross_rule() reads rules that exist in one KEYS.md and not in another
+    SPECS = specs
     candidates = []
     for base in case_bases():
         text = base.read_text()
