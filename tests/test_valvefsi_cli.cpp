@@ -219,6 +219,8 @@ TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
       {"hole.msh", "boundary edge (0.666667, 0.333333)-(0.333333, 0.333333) of cell 3"},
       {"duplicate_triangle.msh", "cell 8 (0.5, 0) (1, 0) (1, 0.5) duplicates cell 2"},
       {"tetrahedron.msh", "element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1))"},
+      // Was "mesh: cell 4 is inverted (det J = nan at xi=0, eta=0)" (scripts/mutation_campaign.py).
+      {"nan_node.msh", "a node's coordinates are not finite: (nan, 0.5, 0)"},
   };
   for (const auto& [name, reason] : broken) {
     SCOPED_TRACE(name);
@@ -231,6 +233,74 @@ TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
                    {kErr + square.string() + ": key 'mesh.file': " + (dir / "square.msh").string() +
                     " has 8 cells, more than mesh.max_cells = 7"},
                    scratch("max_cells"));
+}
+
+// Found by scripts/mutation_campaign.py: outside the channel_cylinder mesh no probe was
+// checked. A pressure probe off the mesh of a valve case passed and its run read nothing there;
+// an [indices] orifice point off it passed, and the run crashed (SIGSEGV).
+TEST(BadInputCli, ProbesOutsideTheFluidAreRefusedNamingTheKey) {
+  const struct {
+    const char* file;
+    std::string set, fragment;
+  } cases[] = {
+      {"tue_validation", "forces.pressure_points=[[-1.0,-1.0]]",
+       "key 'forces.pressure_points': point 0 (-1, -1) is outside the fluid (not in the mesh)"},
+      {"gap_block", "forces.pressure_points=[[0.0,0.005],[1e300,0.0]]",
+       "key 'forces.pressure_points': point 1 (1e+300, 0) is outside the fluid (not in the mesh)"},
+      {"flexible_leaflet_closure", "indices.orifice_point=[1e300,1e300]",
+       "key 'indices.orifice_point': (1e+300, 1e+300) is outside the fluid (not in the mesh)"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const fs::path f = kCasesDir / (std::string(c.file) + ".toml");
+    expect_bad_input(f, {c.set}, {kErr + f.string() + ": " + c.fragment}, scratch(std::to_string(k++)));
+  }
+}
+
+// Found by scripts/mutation_campaign.py: a parabolic inflow is clamped to zero beyond
+// [profile_from, profile_to], so with profile_to = [1e300, 1e300] the bileaflet run "completed"
+// with no inflow and no Newton iteration, and a segment short of the inlet stopped part of it.
+TEST(BadInputCli, AParabolaThatMissesTheInletIsRefused) {
+  const fs::path bileaflet = kCasesDir / "bileaflet_2d_straight.toml";
+  expect_bad_input(bileaflet, {"boundary.inlet.profile_to=[1e300,1e300]"},
+                   {kErr + bileaflet.string() + ": key 'boundary.inlet.profile_to': (1e+300, 1e+300) is outside the "
+                                                "mesh, which spans (0, -0.01095) to ("},
+                   scratch("huge"));
+  const fs::path square = kSourceDir / "tests" / "bad_meshes" / "square_channel.toml";
+  expect_bad_input(square, {"boundary.inlet.profile_to=[0.0,0.5]"},
+                   {kErr + square.string() + ": key 'boundary.inlet.profile_to': node (0, ",
+                    ") of boundary 'inlet' lies beyond the segment (0, 0)-(0, 0.5) (the parabola would be clamped to "
+                    "zero there)"},
+                   scratch("short"));
+}
+
+// Found by scripts/mutation_campaign.py: keys whose documented range had no upper bound took
+// 1e300. The runs failed on a singular matrix (stiffening, bending_stiffness), froze the
+// aortic pulse (start_time + t rounded to start_time), or gave volumes of 1e299 ml (depth).
+TEST(BadInputCli, AbsurdValuesOfOpenEndedKeysAreRefusedNamingTheKey) {
+  const struct {
+    const char* file;
+    std::string set, fragment;
+  } cases[] = {
+      {"bileaflet_2d_straight", "indices.depth=1e300", "key 'indices.depth': must be in (0, 100], got 1e+300"},
+      {"flexible_leaflet_closure", "indices.geometric_orifice=1e300",
+       "key 'indices.geometric_orifice': must be in (0, 100], got 1e+300"},
+      {"cylinder_2d1", "forces.reference_length=1e300", "key 'forces.reference_length': must be in (0, 100], got 1e+300"},
+      {"flexible_leaflet_back_pressure", "contact.search_distance=1e300",
+       "key 'contact.search_distance': must be in (0, 100], got 1e+300"},
+      {"tue_validation", "mesh_motion.stiffening=1e300", "key 'mesh_motion.stiffening': must be in [0, 10], got 1e+300"},
+      {"flexible_leaflet_ch11", "beam.bending_stiffness=1e300",
+       "key 'beam.bending_stiffness': must be in (0, 1000], got 1e+300"},
+      {"tue_validation", "boundary.inlet.start_time=1e300",
+       "key 'boundary.inlet.start_time': must be in [0, period) = [0, 2.45) s (a phase), got 1e+300"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const fs::path f = kCasesDir / (std::string(c.file) + ".toml");
+    expect_bad_input(f, {c.set}, {kErr + f.string() + ": " + c.fragment}, scratch(std::to_string(k++)));
+  }
 }
 
 TEST(BadInputCli, GarbageMeshFileNamesMeshFile) {

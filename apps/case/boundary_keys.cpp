@@ -152,12 +152,14 @@ constexpr Key<B> kVelocityKeys[] = {
      .field = point<&B::profile_from>(),
      .unit = "m",
      .applies = on_velocity,
-     .doc = {.meaning = "Segment end where the parabola vanishes.", .allowed = "differs from `profile_to` (parabolic)"}},
+     .doc = {.meaning = "Segment end where the parabola vanishes.",
+             .allowed = "differs from `profile_to` (parabolic); both ends in the mesh's extent, and the boundary's "
+                        "nodes on the segment (the parabola is clamped to zero beyond it)"}},
     {.name = "profile_to",
      .field = point<&B::profile_to>(),
      .unit = "m",
      .applies = on_velocity,
-     .doc = {.meaning = "Other end of that segment."}},
+     .doc = {.meaning = "Other end of that segment.", .allowed = "as `profile_from`"}},
     duration<&B::time_scale>("time_scale", kPositive, with_time_scale,
                              {.meaning = "T above.", .allowed = "not with the three pulses"}),
     duration<&B::period>("period", kPositive, with_period,
@@ -186,7 +188,9 @@ constexpr Key<B> kAorticKeys[] = {
      .unit = "s",
      .applies = with_aortic,
      .doc = {.meaning = "Phase of the pulse at the run's t = 0 (TU/e: 2.05, where u = 0, so run time = the thesis's "
-                        "shifted time t')."}},
+                        "shifted time t').",
+             .allowed = "in [0, period): a phase (another value is the same phase whole periods away; a huge one "
+                        "swallows t: start_time + t = start_time, and the pulse stood still)"}},
 };
 
 constexpr Key<B> kSystolicKeys[] = {

@@ -180,14 +180,14 @@ constexpr Key<ForcesConfig> kForcesKeys[] = {
     {.name = "reference_length",
      .field = number<&ForcesConfig::reference_length>(),
      .unit = "m",
-     .range = kPositive,
-     .doc = {.meaning = "L in the coefficients (the cylinder diameter)."}},
+     .range = kLength,
+     .doc = {.meaning = "L in the coefficients (the cylinder diameter).", .allowed = kLengthReason}},
     {.name = "pressure_points",
      .field = points<&ForcesConfig::pressure_points>(),
      .unit = "m",
      .doc = {.meaning = "Pressure probes; with two, dp = p(first) - p(second).",
-             .allowed = "in the fluid (channel_cylinder mesh: in the channel, not inside the cylinder; on its "
-                        "surface is fine)"}},
+             .allowed = "in the fluid: in a cell of the mesh at t = 0, its boundary included (channel_cylinder "
+                        "mesh: in the channel, not inside the cylinder, checked on reading)"}},
 };
 constexpr Group<ForcesConfig> kForcesGroups[] = {{"", kForcesKeys}};
 
