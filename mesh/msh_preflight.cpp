@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <utility>
 #include <unordered_set>
 
 namespace valvefsi::mesh {
@@ -212,7 +213,9 @@ class Walk {
     }
   }
 
-  void nodes4() {
+  // The first line of an MSH 4 $Nodes or $Elements section: its blocks and its total (then the
+  // smallest and largest tag, unused here).
+  std::pair<std::uint64_t, std::uint64_t> blocks_and_total4() {
     std::uint64_t blocks = 0, total = 0;
     if (binary_) {
       blocks = raw<std::uint64_t>(), total = raw<std::uint64_t>(), raw<std::uint64_t>(), raw<std::uint64_t>();
@@ -220,6 +223,11 @@ class Walk {
       blocks = std::uint64_t(integer()), total = std::uint64_t(integer());
       if (version_ >= 4.1) integer(), integer();
     }
+    return {blocks, total};
+  }
+
+  void nodes4() {
+    const auto [blocks, total] = blocks_and_total4();
     fits(total, 1, "$Nodes", "nodes");
     std::uint64_t in_blocks = 0;
     for (std::uint64_t k = 0; k < blocks; ++k) {
@@ -256,13 +264,7 @@ class Walk {
   }
 
   void elements4() {
-    std::uint64_t blocks = 0, total = 0;
-    if (binary_) {
-      blocks = raw<std::uint64_t>(), total = raw<std::uint64_t>(), raw<std::uint64_t>(), raw<std::uint64_t>();
-    } else {
-      blocks = std::uint64_t(integer()), total = std::uint64_t(integer());
-      if (version_ >= 4.1) integer(), integer();
-    }
+    const auto [blocks, total] = blocks_and_total4();
     fits(total, 1, "$Elements", "elements");
     std::uint64_t in_blocks = 0;
     for (std::uint64_t k = 0; k < blocks; ++k) {
