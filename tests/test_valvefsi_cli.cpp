@@ -626,6 +626,30 @@ TEST(Restart, SigtermStopsCleanlyAndASecondRunIntoTheFolderIsRefused) {
   expect_same_as_straight(out);
 }
 
+TEST(Restart, SigintStopsCleanlyWithExit130AndTheRunRestarts) {
+  // Ctrl-C at a terminal: as SIGTERM, with the shell's code for SIGINT.
+  const fs::path dir = scratch(), out = dir / "out";
+  std::vector<std::string> args = {"run", kCase3.string(), "--out", out.string(), "-q"};
+  for (const auto& x : coarse_2d3(0.4)) args.push_back("--set"), args.push_back(x);
+  const auto run = start_valvefsi(args, dir / "run");
+  ASSERT_GT(run.pid, 0);
+  for (int k = 0; k < 1200 && read_history(out).rows.size() < 3; ++k) usleep(25000);
+  ASSERT_GE(read_history(out).rows.size(), 3u);
+  kill(run.pid, SIGINT);
+  const Result stopped = wait_valvefsi(run);
+  EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
+  EXPECT_TRUE(contains(stopped.err, "interrupted by signal 2 after step")) << stopped.err;
+  const Summary s(out);
+  EXPECT_EQ(s.string("status"), "interrupted");
+  const int steps = int(s.number("steps"));
+  std::printf("[ measured ] SIGINT: stopped after step %d of 20, exit %d\n", steps, stopped.exit_code);
+  EXPECT_LT(steps, 20);
+  expect_steps_once(read_history(out), steps);
+  const Result restarted = run_case(kCase3, out, coarse_2d3(0.4), /*restart=*/true);
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  expect_same_as_straight(out);
+}
+
 TEST(Restart, WithoutCheckpointIsARunFailure) {
   const fs::path dir = scratch(), out = dir / "out";
   const Result r = run_case(kCase3, out, coarse_2d3(0.4), /*restart=*/true);
