@@ -26,6 +26,11 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
   s.predictor = predictor;
   s.checkpoint_every = c.output.checkpoint_every;
   s.checkpoint = opt.out / "checkpoint.bin";
+  // A located impact's impulse step: short against a heart cycle's time scales and a leaflet's
+  // viscous time ρh²/μ (about 3 ms next to the TU/e leaflet), so that its backward Euler step
+  // is the impulsive stop of the flow, the same at every Δt; long enough that Newton reaches
+  // its tolerance (at 5e-9 s, ρ/τ swamped the residual's last digits).
+  if (c.time.locate_impacts && c.body.present) s.impact_impulse_step = 1e-5;
   return s;
 }
 

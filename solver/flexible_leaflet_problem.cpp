@@ -14,6 +14,7 @@ namespace valvefsi::solver {
 
 FlexibleLeafletProblem::FlexibleLeafletProblem(FlexibleLeafletSetup setup)
     : s_(std::move(setup)), reference_(s_.initial_angles) {
+  s_.remesh_lattice.origin = s_.initial_angles;
   disc_ = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, reference_);
   build_mesh_parts();
 }
@@ -51,8 +52,13 @@ RemeshReport FlexibleLeafletProblem::remesh(SolutionLevels& levels) {
   r.quality_before = quality_before_;
   r.nodes_before = disc_->mesh().num_nodes();
   const Eigen::VectorXd th_n = angles(levels.now);
-  const Eigen::VectorXd th_mesh = s_.remesh_lattice.mesh_at(th_n, reference_);
+  Eigen::VectorXd th_mesh = s_.remesh_lattice.mesh_at(th_n, reference_);
   auto fresh = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, th_mesh);
+  if (s_.remesh_lattice.on() && !(fresh->quality_at(th_n) >= s_.remesh_quality)) {
+    // The lattice's mesh, bent to the current shape, is poor or folded: this one is made at it.
+    th_mesh = th_n;
+    fresh = std::make_unique<physics::FlexibleDiscretisation>(s_.setup, th_mesh);
+  }
   reference_ = th_mesh;
   fresh->beam().set_history(disc_->beam().history());
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now), before = fresh->transfer_from(*disc_, levels.before);

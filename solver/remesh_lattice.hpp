@@ -14,7 +14,8 @@
 namespace valvefsi::solver {
 
 struct RemeshLattice {
-  double step = 0;  // [rad]; 0: remesh on quality alone, at the current coordinates
+  double step = 0;          // [rad]; 0: remesh on quality alone, at the current coordinates
+  Eigen::VectorXd origin;   // the lattice's point 0 (the bodies at t = 0); empty: the old mesh's
 
   bool on() const { return step > 0; }
   // The predicted coordinates have moved a step (or more) from the mesh's.
@@ -23,17 +24,22 @@ struct RemeshLattice {
   }
   // Where the new mesh is made: the current coordinates, or the nearest lattice point (at
   // least one step from the old mesh's along the coordinate that moved most, so that a
-  // remesh the quality forces changes the mesh).
+  // remesh the quality forces changes the mesh). Lattice points are origin + k step, each
+  // computed from the origin, so every Δt level makes a mesh at bitwise the same angle
+  // whatever path of remeshes led there (Gmsh's mesh can change with the angle's last bit),
+  // and a mesh made off the lattice (the problems' fallback when the lattice's mesh is poor
+  // at the current pose) returns to it at the next remesh.
   Eigen::VectorXd mesh_at(const Eigen::VectorXd& now, const Eigen::VectorXd& mesh) const {
     if (!on()) return now;
-    const Eigen::VectorXd moved = now - mesh;
-    Eigen::VectorXd k = (moved / step).array().round();
-    if (k.cwiseAbs().maxCoeff() == 0) {
+    const Eigen::VectorXd& base = origin.size() == now.size() ? origin : mesh;
+    Eigen::VectorXd k = ((now - base) / step).array().round();
+    if (((base + step * k) - mesh).cwiseAbs().maxCoeff() < 1e-9 * step) {
       Eigen::Index i = 0;
+      const Eigen::VectorXd moved = now - mesh;
       moved.cwiseAbs().maxCoeff(&i);
-      k[i] = moved[i] >= 0 ? 1 : -1;
+      k[i] += moved[i] >= 0 ? 1 : -1;
     }
-    return mesh + step * k;
+    return base + step * k;
   }
 };
 

@@ -129,6 +129,7 @@ std::vector<NamedValue> RigidBodiesProblem::counters() const {
   std::vector<NamedValue> v = {{"min_mesh_quality", min_quality_},
                                {"stop_active_steps", double(stop_active_steps_), true},
                                {"impacts", double(bodies_.impacts()), true}};
+  if (s_.remesh_lattice.on()) v.push_back({"off_lattice_remeshes", double(off_lattice_remeshes_), true});
   if (parts_->contact)
     v.insert(v.end(), {{"contact_active_steps", double(contact_active_steps_), true},
                        {"min_contact_gap_m", min_gap_},

@@ -27,9 +27,12 @@ std::vector<physics::BodyTimeIntegrator> integrators(const RigidBodiesSetup& s) 
 
 RigidBodiesProblem::RigidBodiesProblem(RigidBodiesSetup setup)
     : s_(std::move(setup)), bodies_(integrators(s_), s_.initial, s_.lower, s_.upper),
-      seats_(int(s_.setup.bodies.size())), mesh_q_(s_.initial) {
+      seats_(int(s_.setup.bodies.size())), mesh_q_(s_.initial),
+      reaction_(s_.setup.bodies.size(), 0.0), reaction_before_(s_.setup.bodies.size(), 0.0),
+      rest_steps_(s_.setup.bodies.size(), 0) {
   if (s_.contact && int(s_.contact->shapes.size()) != bodies_.size())
     throw std::invalid_argument("RigidBodiesProblem: one contact shape per body");
+  s_.remesh_lattice.origin = s_.initial;
   disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_);
   build_mesh_parts();
   int tables = 0;
@@ -69,8 +72,14 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   r.quality_before = quality_before_;
   r.nodes_before = disc_->mesh().num_nodes();
   const Eigen::VectorXd q_now = bodies_.coordinates(), q_before = bodies_.previous_coordinates();
-  const Eigen::VectorXd q_mesh = s_.remesh_lattice.mesh_at(q_now, mesh_q_);
+  Eigen::VectorXd q_mesh = s_.remesh_lattice.mesh_at(q_now, mesh_q_);
   auto fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
+  if (s_.remesh_lattice.on() && !(fresh->quality_at(q_now) >= s_.remesh_quality)) {
+    // The lattice's mesh, moved to the current pose, is poor or folded (the long TU/e leaflet's
+    // tip passes the floor 0.015 rad after its start): this one mesh is made where the body is.
+    q_mesh = q_now, ++off_lattice_remeshes_;
+    fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
+  }
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now, q_now);
   Eigen::VectorXd before = fresh->transfer_from(*disc_, levels.before, q_before);
   disc_ = std::move(fresh), levels.now = std::move(now), levels.before = std::move(before);
@@ -115,6 +124,13 @@ bool RigidBodiesProblem::start_step(const TimeState& ts, const SolutionLevels& l
     }
   free_bc_ = bc_;  // without the held angles: for their reactions
   held_dofs_ = seats_.hold(bc_, dof_of);
+  // A trial of the event locator is the same step without the body's stops (an arrival's,
+  // until located) or with the body held on its stop (a departure's, the located step too); any
+  // other step (the stepper moved on, or cut the trial) ends the search.
+  if (events_.searching() && (ts.time != events_.start_time() || std::abs(ts.dt - trial_dt_) > 1e-14 * trial_dt_))
+    events_.reset();
+  const bool held = events_.searching() && events_.event() == StopEventLocator::Event::Departure;
+  if (held) bc_.add(dof(events_.body()), resting_stop(events_.body()));
   disc_->hinged().set_dirichlet(&bc_);
   disc_->set_time(ts.next_time());
   std::vector<const physics::BodyTimeIntegrator*> integrators;
@@ -122,11 +138,8 @@ bool RigidBodiesProblem::start_step(const TimeState& ts, const SolutionLevels& l
   disc_->hinged().start_step(tl, integrators, &x_now_, &x_before_);
   c_ = fem::InequalityConstraints();
   stop_body_.clear();
-  // A trial of the impact locator is the same step without the body's stops; any other step
-  // (the stepper moved on, or cut the trial) ends the search.
-  if (impact_.searching() && (ts.time != impact_.start_time() || std::abs(ts.dt - trial_dt_) > 1e-14 * trial_dt_))
-    impact_.reset();
-  bodies_.add_stops(dof_of, c_, stop_body_, impact_.searching() && !impact_.located() ? impact_.body() : -1);
+  const bool unstopped = held || (events_.searching() && !events_.located());
+  bodies_.add_stops(dof_of, c_, stop_body_, unstopped ? events_.body() : -1);
   if (parts_->contact) {
     parts_->contact->set.attach(c_);
     physics::LeafletSeats::strip(held_dofs_, c_);
@@ -155,7 +168,7 @@ StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonR
       },
       step_quality_);
   if (c.verdict == Verdict::Accept && s_.locate_impacts && !partitioned())
-    if (auto shorten = locate_impact(x)) return *shorten;
+    if (auto shorten = locate_stop_event(x)) return *shorten;
   if (c.verdict == Verdict::Accept && !held_dofs_.empty()) {
     // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
     Eigen::VectorXd F(x.size());
@@ -167,27 +180,75 @@ StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonR
   return c;
 }
 
-std::optional<StepCheck> RigidBodiesProblem::locate_impact(const Eigen::VectorXd& x) {
-  if (impact_.searching()) {
-    if (impact_.located()) {  // the located step, taken with the stops: the body arrives at its end
-      located_body_ = impact_.body();
-      impact_.reset();
+std::optional<StepCheck> RigidBodiesProblem::locate_stop_event(const Eigen::VectorXd& x) {
+  using Event = StopEventLocator::Event;
+  if (events_.searching()) {
+    const int k = events_.body();
+    const bool arrival = events_.event() == Event::Arrival;
+    held_reaction_now_ = arrival ? 0.0 : held_stop_reaction(x, k);
+    if (events_.located()) {  // the located step: the body arrives, or is let go, at its end
+      (arrival ? located_body_ : departing_body_) = k;
+      events_.reset();
       return std::nullopt;
     }
-    trial_dt_ = impact_.next(ts_.dt, x[dof(impact_.body())]);
-    return StepCheck{Verdict::Shorten, "locating an impact", trial_dt_};
+    trial_dt_ = arrival ? events_.next(ts_.dt, x[dof(k)]) : events_.next_departure(ts_.dt, held_reaction_now_);
+    return StepCheck{Verdict::Shorten, arrival ? "locating an impact" : "locating a departure", trial_dt_};
   }
   for (std::size_t i = 0; i < stop_body_.size(); ++i) {
     const int k = stop_body_[i];
     if (!(c_.lambda[int(i)] > 0) || bodies_.was_on_stop(k)) continue;
     const bool lower = c_.rows[i].front().second > 0;  // q − lower ≥ 0, or upper − q ≥ 0
     const physics::BodyState& n = bodies_.now(k);
-    trial_dt_ = impact_.start(ts_.time, ts_.dt, k, lower ? bodies_.lower(k) : bodies_.upper(k), lower ? -1.0 : 1.0,
+    trial_dt_ = events_.start(ts_.time, ts_.dt, k, lower ? bodies_.lower(k) : bodies_.upper(k), lower ? -1.0 : 1.0,
                               n.q, n.qdot, n.qddot);
     if (trial_dt_ > 0) return StepCheck{Verdict::Shorten, "locating an impact", trial_dt_};
     return std::nullopt;
   }
+  return start_departure();
+}
+
+std::optional<StepCheck> RigidBodiesProblem::start_departure() {
+  // A body that rested on a stop pushing it (reaction > 0) and is off it at this step's end
+  // left somewhere inside the step.
+  std::vector<char> stopped(bodies_.size(), 0);
+  for (std::size_t i = 0; i < stop_body_.size(); ++i)
+    if (c_.lambda[int(i)] > 0) stopped[stop_body_[i]] = 1;
+  for (int k = 0; k < bodies_.size(); ++k) {
+    // A body that leaves in the impulse step after its arrival (solver/step_control.hpp) leaves
+    // with it. Right after that step, the reaction it ended with is the impulse, not the push
+    // the held trials continue: the push at the step's start is then not known (the locator
+    // takes its scale from the first trial).
+    if (rest_steps_[k] < 2 || !bodies_.was_on_stop(k) || stopped[k] || seats_.held(k)) continue;
+    const bool after_impulse = rest_steps_[k] == 2;
+    if (!after_impulse && !(reaction_[k] > 0)) continue;
+    trial_dt_ = after_impulse ? events_.start_departure(ts_.time, ts_.dt, k, NAN, 0, 0)
+                              : events_.start_departure(ts_.time, ts_.dt, k, reaction_[k], reaction_before_[k], reaction_dt_);
+    return StepCheck{Verdict::Shorten, "locating a departure", trial_dt_};
+  }
   return std::nullopt;
+}
+
+double RigidBodiesProblem::held_stop_reaction(const Eigen::VectorXd& x, int k) {
+  // The residual of the held angle's moment balance, without the hold, is the stop's push.
+  Eigen::VectorXd F(x.size());
+  disc_->hinged().set_dirichlet(&free_bc_);
+  disc_->hinged().assemble(x, F, nullptr);
+  disc_->hinged().set_dirichlet(&bc_);
+  return F[dof(k)] * stop_row_sign(k);
+}
+
+double RigidBodiesProblem::resting_stop(int k) const {
+  const double q = bodies_.now(k).q, lo = bodies_.lower(k), hi = bodies_.upper(k);
+  return std::abs(q - lo) <= std::abs(q - hi) ? lo : hi;
+}
+
+void RigidBodiesProblem::record_stop_reactions(const std::vector<char>& on_stop) {
+  // The multiplier of a stop row q − lower ≥ 0 (or upper − q ≥ 0) is the wall's push.
+  std::vector<double> r(bodies_.size(), 0.0);
+  for (std::size_t i = 0; i < stop_body_.size(); ++i) r[stop_body_[i]] += std::max(0.0, c_.lambda[int(i)]);
+  if (departing_body_ >= 0) r[departing_body_] = 0;  // let go where the push vanished
+  reaction_before_ = std::move(reaction_), reaction_ = std::move(r), reaction_dt_ = ts_.dt;
+  for (int k = 0; k < bodies_.size(); ++k) rest_steps_[k] = on_stop[k] ? rest_steps_[k] + 1 : 0;
 }
 
 bool RigidBodiesProblem::accept(Eigen::VectorXd& x) {
@@ -207,7 +268,12 @@ bool RigidBodiesProblem::accept(Eigen::VectorXd& x) {
     stop_moment_ = one_body() && c_.lambda.size() == 2 ? c_.lambda[0] - c_.lambda[1] : 0.0;
   }
   if (located_body_ >= 0 && !on_stop[located_body_]) on_stop[located_body_] = 1, ++stops_;
-  located_body_ = -1;
+  if (departing_body_ >= 0) {  // held on its stop to the step's end, where it leaves
+    on_stop[departing_body_] = 1, ++stops_;
+    if (one_body()) stop_moment_ = stop_row_sign(0) * held_reaction_now_;
+  }
+  if (!partitioned()) record_stop_reactions(on_stop);
+  located_body_ = departing_body_ = -1;
   on_stop_ = stops_ > 0;
   const bool impact = bodies_.accept(next, on_stop);
   disc_->hinged().move_mesh(bodies_.coordinates());
@@ -241,8 +307,10 @@ void RigidBodiesProblem::accept_contacts(const Eigen::VectorXd& x) {
 }
 
 void RigidBodiesProblem::save(CheckpointWriter& w) const {
-  auto& s = w.section("rigid_bodies", 2);
+  auto& s = w.section("rigid_bodies", 3);
   s.put(mesh_q_).put(bodies_.state()).put(seats_.state()).put(pressure_phase_);
+  s.put(reaction_).put(reaction_before_).put(reaction_dt_).put(std::vector<double>(rest_steps_.begin(), rest_steps_.end()));
+  s.put(off_lattice_remeshes_);
   s.put(stop_active_steps_).put(contact_active_steps_).put(remeshes_).put(min_quality_).put(min_gap_);
   s.put(std::int64_t(next_profile_));
   s.put(parts_->contact ? parts_->contact->set.memory() : std::vector<double>{});
@@ -250,10 +318,16 @@ void RigidBodiesProblem::save(CheckpointWriter& w) const {
 }
 
 void RigidBodiesProblem::load(const CheckpointReader& r) {
-  auto s = r.section("rigid_bodies", 2);
+  auto s = r.section("rigid_bodies", 3);
   mesh_q_ = s.vector();
   const std::vector<double> bodies = s.reals(), seats = s.reals();
   pressure_phase_ = s.flag();
+  reaction_ = s.reals(), reaction_before_ = s.reals(), reaction_dt_ = s.real();
+  const std::vector<double> rest = s.reals();
+  for (double v : rest)
+    if (!(v >= 0 && v <= 1e9)) s.corrupt("a body's steps at rest out of range");
+  rest_steps_.assign(rest.begin(), rest.end());
+  off_lattice_remeshes_ = int(s.integer());
   stop_active_steps_ = int(s.integer()), contact_active_steps_ = int(s.integer()), remeshes_ = int(s.integer());
   min_quality_ = s.real(), min_gap_ = s.real();
   next_profile_ = std::size_t(s.integer());
@@ -264,7 +338,9 @@ void RigidBodiesProblem::load(const CheckpointReader& r) {
   } catch (const std::invalid_argument& e) {
     s.corrupt(e.what());
   }
-  if (mesh_q_.size() != bodies_.size()) s.corrupt("another number of bodies");
+  if (mesh_q_.size() != bodies_.size() || int(reaction_.size()) != bodies_.size() ||
+      int(reaction_before_.size()) != bodies_.size() || int(rest_steps_.size()) != bodies_.size())
+    s.corrupt("another number of bodies");
   disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_, load_mesh_section(r));
   build_mesh_parts();
   try {

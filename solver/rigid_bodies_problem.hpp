@@ -23,7 +23,7 @@
 #include "physics/partitioned_coupling.hpp"
 #include "physics/rigid_body_set.hpp"
 #include "physics/wall_shear_stress.hpp"
-#include "solver/impact_locator.hpp"
+#include "solver/stop_event_locator.hpp"
 #include "solver/remesh_lattice.hpp"
 #include "solver/transient_problem.hpp"
 
@@ -53,7 +53,7 @@ struct RigidBodiesSetup {
   std::optional<Contact> contact;
   double remesh_quality = 0.3;
   RemeshLattice remesh_lattice;  // new meshes at shared coordinates (solver/remesh_lattice.hpp)
-  bool locate_impacts = false;   // solver/impact_locator.hpp
+  bool locate_impacts = false;   // arrivals on and departures from stops: solver/stop_event_locator.hpp
   std::vector<Eigen::Vector2d> pressure_points;  // history: p at each, and p0 − p1
   Eigen::Vector2d orifice_point = Eigen::Vector2d::Zero();  // u_x here, for the indices
   // One leaflet of this length and thickness from its hinge along (sin θ, −cos θ): the wall
@@ -102,8 +102,15 @@ class RigidBodiesProblem final : public TransientProblem {
   void build_mesh_parts();
   int dof(int k) const { return disc_->hinged().angle_dof(k); }
   bool partitioned() const { return s_.coupling.mode != physics::CouplingMode::Monolithic; }
-  // Shorten the step onto a body's arrival on a stop, or nothing (time.locate_impacts).
-  std::optional<StepCheck> locate_impact(const Eigen::VectorXd& x);
+  // Shorten the step onto a body's arrival on or departure from a stop, or nothing
+  // (time.locate_impacts).
+  std::optional<StepCheck> locate_stop_event(const Eigen::VectorXd& x);
+  std::optional<StepCheck> start_departure();
+  // The reaction of body k's stop (≥ 0: the wall pushes) when the step held it there.
+  double held_stop_reaction(const Eigen::VectorXd& x, int k);
+  double resting_stop(int k) const;  // the stop body k rests on
+  double stop_row_sign(int k) const { return resting_stop(k) == bodies_.lower(k) ? 1.0 : -1.0; }
+  void record_stop_reactions(const std::vector<char>& on_stop);
   bool one_body() const { return bodies_.size() == 1; }
   fem::NewtonReport solve_partitioned(fem::NewtonSolver& newton, Eigen::VectorXd& x);
   void accept_contacts(const Eigen::VectorXd& x);
@@ -115,9 +122,15 @@ class RigidBodiesProblem final : public TransientProblem {
   std::unique_ptr<physics::HingedDiscretisation> disc_;
   std::unique_ptr<MeshParts> parts_;
   Eigen::VectorXd mesh_q_;  // the coordinates the mesh in use was made at
-  ImpactLocator impact_;    // an arrival on a stop being located in the step
-  double trial_dt_ = 0;     // the step size the locator asked for
-  int located_body_ = -1;   // the body whose impact the step being accepted ends on
+  StopEventLocator events_;  // an arrival on or departure from a stop being located in the step
+  double trial_dt_ = 0;      // the step size the locator asked for
+  int located_body_ = -1;    // the body whose impact the step being accepted ends on
+  int departing_body_ = -1;  // the body held to the departure the step being accepted ends on
+  // Per body, its stop's reaction at the last two accepted steps (0: not on a stop), and the
+  // last step's size: the first guess of a departure's time.
+  std::vector<double> reaction_, reaction_before_;
+  double reaction_dt_ = 0, held_reaction_now_ = 0;
+  std::vector<int> rest_steps_;  // per body: the accepted steps it has ended on its stop, in a row
   bool pressure_phase_ = false;
 
   // The step being taken.
@@ -137,7 +150,7 @@ class RigidBodiesProblem final : public TransientProblem {
   int contacts_ = 0, stops_ = 0, seated_ = 0;
 
   // Counters of the run.
-  int stop_active_steps_ = 0, contact_active_steps_ = 0, remeshes_ = 0;
+  int stop_active_steps_ = 0, contact_active_steps_ = 0, remeshes_ = 0, off_lattice_remeshes_ = 0;
   double min_quality_ = 1, min_gap_ = INFINITY;
   std::size_t next_profile_ = 0;
   std::vector<TableRow> rows_;

@@ -14,8 +14,9 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-// The versions of the stepper's sections (time 3: with the pending second history restart).
-constexpr int kTimeVersion = 3, kLevelsVersion = 1, kCountersVersion = 1;
+// The versions of the stepper's sections (time 3: with the pending second history restart;
+// step_control 4: with the ramp after an impact).
+constexpr int kTimeVersion = 3, kStepControlVersion = 4, kLevelsVersion = 1, kCountersVersion = 1;
 }  // namespace
 
 TimeStepper::TimeStepper(TransientProblem& problem, StepperSettings settings)
@@ -149,7 +150,7 @@ void TimeStepper::flush_tables() {
 }
 
 void TimeStepper::take_step() {
-  ts_.dt = control_.step_size(ts_.time, s_.end);
+  ts_.dt = control_.take(ts_.time, s_.end);
   const bool remeshed = remesh_if_needed();
   Eigen::VectorXd x;
   fem::NewtonReport rep;
@@ -206,6 +207,7 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   stats_.worst_newton_iterations = std::max(stats_.worst_newton_iterations, rep.iterations);
   control_.accepted(dt, was_cut);
   control_.reached(ts_.time);
+  if (impact && s_.impact_impulse_step > 0) control_.ramp_from(s_.impact_impulse_step);
   event_ = false;
   if (until_ && until_->met(ts_.time, values)) stats_.stopped_early = until_->reason();
   const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();
@@ -220,7 +222,8 @@ void TimeStepper::write_checkpoint() const {
   CheckpointWriter w;
   w.section("time", kTimeVersion).put(ts_.step).put(ts_.time).put(ts_.dt_previous).put(jump_in_next_step_);
   const StepControl::State c = control_.state();
-  w.section("step_control", kTimeVersion).put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target);
+  w.section("step_control", kStepControlVersion)
+      .put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target).put(c.ramp);
   w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before);
   const RunStatistics st = statistics();
   w.section("counters", kCountersVersion)
@@ -251,10 +254,10 @@ void TimeStepper::restore(const CheckpointReader& r) {
   ts_.step = int(t.integer()), ts_.time = t.real(), ts_.dt_previous = t.real();
   jump_in_next_step_ = t.flag();
   t.finish();
-  auto c = r.section("step_control", kTimeVersion);
+  auto c = r.section("step_control", kStepControlVersion);
   StepControl::State cs;
   cs.proposal = c.real(), cs.since_cut = int(c.integer()), cs.wait = int(c.integer()), cs.regrown = c.flag();
-  cs.target = c.real();
+  cs.target = c.real(), cs.ramp = c.real();
   c.finish();
   control_.set_state(cs);
   auto l = r.section("levels", kLevelsVersion);

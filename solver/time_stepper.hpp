@@ -44,6 +44,8 @@ struct StepperSettings {
   fem::NewtonSettings newton;
   Predictor predictor = Predictor::Previous;
   int checkpoint_every = 0;            // steps; 0: none
+  // > 0: after an impact, a step this short, then steps doubling to Δt (solver/step_control.hpp) [s]
+  double impact_impulse_step = 0;
   std::filesystem::path checkpoint;    // the file (needed for checkpoints and restarts)
 };
 

@@ -39,9 +39,9 @@ add_dependencies(test_remesh_lattice valvefsi)
 valvefsi_test(test_periodic_state SOURCES test_periodic_state.cpp LIBS valvefsi_solver LABELS verification)
 target_include_directories(test_periodic_state PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_periodic_state valvefsi)
-valvefsi_test(test_impact_locator SOURCES test_impact_locator.cpp LABELS verification)
-target_include_directories(test_impact_locator PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(test_impact_locator valvefsi)
+valvefsi_test(test_stop_event_locator SOURCES test_stop_event_locator.cpp LABELS verification)
+target_include_directories(test_stop_event_locator PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_stop_event_locator valvefsi)
 
 # The checkpoint fuzz harness's copy of the loaders against the checkpoints the program writes.
 valvefsi_test(test_checkpoint_sections SOURCES test_checkpoint_sections.cpp LIBS valvefsi_app LABELS restart)

@@ -100,6 +100,9 @@ TEST(Checkpoint, DamagedOldOrMismatchedFilesAreRefusedNamingWhatIsWrong) {
   b[6] = '0', b[7] = '3';  // the layout before the sections
   write_bytes(dir / "v03.bin", b);
   write_bytes(dir / "text.bin", "time = 0.24\n");
+  b = good;
+  for (int i = 8; i < 16; ++i) b[i] = char(0x5a);  // issue 18's reproducer: bytes 8-15, magic intact
+  write_bytes(dir / "header.bin", b);
   struct Case {
     std::string file, section;
     int version;
@@ -110,6 +113,7 @@ TEST(Checkpoint, DamagedOldOrMismatchedFilesAreRefusedNamingWhatIsWrong) {
       {"cut.bin", "", 1, "cut.bin: checkpoint is truncated"},
       {"v03.bin", "", 1, "v03.bin: a version-03 checkpoint, from before the one time stepper"},
       {"text.bin", "", 1, "text.bin: not a ValveFSI checkpoint"},
+      {"header.bin", "", 1, "header.bin: checkpoint is corrupt"},
       {"missing.bin", "", 1, "missing.bin: no checkpoint to restart from"},
       {"good.bin", "beam", 1, "good.bin: checkpoint has no section 'beam'"},
       {"good.bin", "levels", 2, "good.bin: checkpoint section 'levels' is version 1, this version reads 2"},
@@ -208,6 +212,38 @@ TEST(StepControl, ASizeThatFailsAgainIsTriedLessOften) {
   EXPECT_FALSE(g.cut(4, dt));
   EXPECT_EQ(g.step_size(0.9995, 1.0), 1.0 - 0.9995);  // the last step ends on the end time
   EXPECT_EQ(g.step_size(1.0 - 1e-3 * (1 + 1e-12), 1.0), 1e-3);  // to round-off on the end: not clipped
+}
+
+// After an impact between grid times (solver/step_control.hpp): the impulse step, then steps
+// at most doubling (four times to land), back on the grid, and whole steps on it after.
+TEST(StepControl, AfterAnImpactStepsGrowFromTheImpulseStepAndReturnToTheGrid) {
+  const double grid = 5e-3;
+  valvefsi::solver::StepControl g(grid, 4);
+  double t = 0;
+  for (int k = 0; k < 3; ++k) t += g.take(t, 1), g.accepted(grid, false), g.reached(t);
+  // An arrival located 0.3 ms into the step: the stepper lands on the step's end next.
+  g.land_on(t + grid);
+  t += 3e-4, g.accepted(3e-4, false), g.reached(t);
+  g.ramp_from(1e-5);
+  std::vector<double> steps;
+  while (t < 0.04 - 1e-12) {
+    const double dt = g.take(t, 1);
+    steps.push_back(dt), t += dt, g.accepted(dt, false), g.reached(t);
+  }
+  EXPECT_DOUBLE_EQ(steps[0], 1e-5);
+  std::size_t whole = 0;
+  for (std::size_t k = 1; k < steps.size(); ++k) {
+    EXPECT_LE(steps[k], 4 * steps[k - 1] * (1 + 1e-12)) << k;
+    if (whole == 0 && std::abs(steps[k] - grid) < 1e-15) whole = k;
+  }
+  std::printf("[ measured ] %zu steps from the impact to the first whole step\n", whole);
+  ASSERT_GT(whole, 0u);
+  EXPECT_LE(whole, 12u);
+  double at = 0.015 + 3e-4;
+  for (std::size_t k = 0; k < whole; ++k) at += steps[k];
+  EXPECT_NEAR(at / grid, std::round(at / grid), 1e-9) << "the whole steps start on the grid";
+  for (std::size_t k = whole; k < steps.size(); ++k) EXPECT_NEAR(steps[k], grid, 1e-15);
+  EXPECT_EQ(g.state().ramp, 0.0);
 }
 
 // The case a checkpoint was written for (apps/case_identity.hpp): the same case restarts; an

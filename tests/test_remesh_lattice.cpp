@@ -22,7 +22,7 @@ Eigen::VectorXd v(std::initializer_list<double> x) {
 }  // namespace
 
 TEST(RemeshLattice, NewMeshesOnlyAtLatticeAnglesAndDueAStepAway) {
-  const RemeshLattice off, lattice{0.05};
+  const RemeshLattice off, lattice{0.05, {}};
   EXPECT_FALSE(off.due(v({1.0}), v({0.0})));
   EXPECT_EQ(off.mesh_at(v({0.123}), v({0.1}))[0], 0.123);
   EXPECT_FALSE(lattice.due(v({0.3 + 0.0499}), v({0.3})));
@@ -35,6 +35,19 @@ TEST(RemeshLattice, NewMeshesOnlyAtLatticeAnglesAndDueAStepAway) {
   const Eigen::VectorXd two = lattice.mesh_at(v({0.3 + 0.06, 1.2 - 0.004}), v({0.3, 1.2}));
   EXPECT_NEAR(two[0], 0.35, 1e-15);
   EXPECT_NEAR(two[1], 1.2, 1e-15);
+}
+
+TEST(RemeshLattice, PointsComeFromTheOriginSoAMeshMadeOffTheLatticeReturnsToIt) {
+  const RemeshLattice lattice{0.05, v({0.3})};
+  // From a mesh made off the lattice (the fallback at the current angle, 0.337): back on it.
+  EXPECT_EQ(lattice.mesh_at(v({0.39}), v({0.337}))[0], 0.3 + 0.05 * 2);
+  EXPECT_EQ(lattice.mesh_at(v({0.36}), v({0.337}))[0], 0.3 + 0.05 * 1);
+  // Forced by the quality within half a step of the mesh's lattice point: one step on.
+  EXPECT_EQ(lattice.mesh_at(v({0.345}), v({0.3 + 0.05}))[0], 0.3 + 0.05 * 0);
+  // Ten steps as one jump or as ten remeshes: the same bits (Gmsh's mesh may change with them).
+  Eigen::VectorXd mesh = v({0.3});
+  for (int k = 1; k <= 10; ++k) mesh = lattice.mesh_at(mesh + v({0.05 * 1.01}), mesh);
+  EXPECT_EQ(mesh[0], lattice.mesh_at(v({0.3 + 0.5}), v({0.3}))[0]);
 }
 
 TEST(RemeshLattice, TwoTimeStepsOfTheValveCaseRemeshAtTheSameAnglesOntoTheSameMeshes) {
@@ -64,4 +77,23 @@ TEST(RemeshLattice, TwoTimeStepsOfTheValveCaseRemeshAtTheSameAnglesOntoTheSameMe
     }
   }
   std::printf("[ measured ] %zu remeshes at the same lattice angles for both Δt\n", angles[0].size());
+}
+
+TEST(RemeshLattice, AMeshTheLatticeWouldFoldIsMadeAtTheCurrentAngleAndTheNextOnTheLatticeAgain) {
+  // The long TU/e leaflet falls below the quality trigger 0.015 rad after its start (0.48 rad),
+  // where the lattice's next angle, 0.54 rad, carried back to 0.495 rad folds a cell: that run
+  // failed at step 29. Now that one mesh is made at the current angle.
+  const fs::path out = scratch();
+  const Result r = run_case(kCasesDir / "tue_validation_long_leaflet.toml", out, {"time.end=0.12"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const History h = read_history(out, "remeshes.csv");
+  ASSERT_GE(h.rows.size(), 2u);
+  const int angle = h.column("theta [rad]"), after = h.column("quality_after");
+  const double steps0 = (h.rows[0][angle] - 0.48) / 0.06, steps1 = (h.rows[1][angle] - 0.48) / 0.06;
+  std::printf("[ measured ] remeshes at %.6f rad (quality after %.3f) and %.6f rad (%.3f)\n", h.rows[0][angle],
+              h.rows[0][after], h.rows[1][angle], h.rows[1][after]);
+  EXPECT_GT(std::abs(steps0 - std::round(steps0)), 0.05) << "the first mesh off the lattice";
+  EXPECT_GE(h.rows[0][after], 0.3);
+  EXPECT_EQ(h.rows[1][angle], 0.48 + 0.06 * std::round(steps1)) << "the next one on it, bit for bit";
+  EXPECT_EQ(json_number(read_text(out / "summary.json"), "off_lattice_remeshes"), 1.0);
 }

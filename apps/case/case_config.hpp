@@ -168,7 +168,7 @@ struct TimeConfig {
   int max_step_cuts = 6;     // halvings of dt before the run gives up
   int max_steps = 1000000;   // refused when end / dt exceeds it
   double until_periodic = 0;  // deg > 0: end at the first period whose cycle difference is below it
-  bool locate_impacts = false;  // end a step on a body's arrival on a stop (solver/impact_locator.hpp)
+  bool locate_impacts = false;  // end a step on a body's arrival on or departure from a stop (solver/stop_event_locator.hpp)
   bool operator==(const TimeConfig&) const = default;
 };
 

@@ -95,9 +95,14 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      },
      .omit_default = true,
      .doc = {.meaning = "A step in which a rigid body arrives on a stop is taken again, shortened so that it ends "
-                        "at the arrival (found to 1e-10 rad, in about three extra solves), and the next step "
-                        "returns to the time grid: the impact's time is then second order in Δt instead of first "
-                        "(`solver/impact_locator.hpp`). Not with a partitioned coupling."}},
+                        "at the arrival (found to 1e-10 rad, in about three extra solves); a step in which a body "
+                        "leaves a stop it pressed on is taken again with the body held there, shortened so that "
+                        "it ends where the stop's reaction falls to zero (to 1e-8 of its value at the step's "
+                        "start). The next step returns to the time grid: the events' times are then second order "
+                        "in Δt instead of first (`solver/stop_event_locator.hpp`). After an impact, the flow next "
+                        "to the body brought to rest is stopped in a step of 1e-5 s (the same at every Δt), and "
+                        "the steps after it double up to Δt (`solver/step_control.hpp`). Not with a partitioned "
+                        "coupling."}},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
      .unit = "deg",

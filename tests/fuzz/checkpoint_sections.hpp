@@ -32,7 +32,8 @@ inline const std::vector<CheckpointSection>& checkpoint_sections() {
   using solver::SectionReader;
   static const std::vector<CheckpointSection> all = {
       {"time", 3, [](SectionReader& s) { s.integer(), s.real(), s.real(), s.flag(), s.finish(); }},
-      {"step_control", 3, [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.finish(); }},
+      {"step_control", 4,
+       [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.real(), s.finish(); }},
       {"levels", 1, [](SectionReader& s) { s.vector(), s.vector(), s.finish(); }},
       {"counters", 1,
        [](SectionReader& s) {
@@ -47,9 +48,10 @@ inline const std::vector<CheckpointSection>& checkpoint_sections() {
          s.finish();
        }},
       {"flow_mesh", 1, [](SectionReader& s) { s.real(), s.finish(); }},
-      {"rigid_bodies", 2,
+      {"rigid_bodies", 3,
        [](SectionReader& s) {
          s.vector(), s.reals(), s.reals(), s.flag();
+         s.reals(), s.reals(), s.real(), s.reals(), s.integer();
          s.integer(), s.integer(), s.integer(), s.real(), s.real(), s.integer();
          s.reals(), s.finish();
        }},
