@@ -168,12 +168,16 @@ impact = tc[closing]
 before = [c for c in crossings if c < impact - 1e-3]
 after = [c for c in crossings if c >= impact - 1e-3]
 settle = np.abs(dc[tc > impact + 0.005]).max() if np.any(tc > impact + 0.005) else 0.0
+dt_closing = h["dt_s"][m][closing]
+impact_step = (f"an inelastic impact: the flow next to it is stopped in an impulse step of {dt_closing:.0e} s, "
+               "whose Δp is the impulse over that step" if dt_closing < 0.01 * np.median(h["dt_s"])
+               else "an inelastic impact stops it within one step")
 lines += ["", f"Δp(inlet − outlet), third cycle: zero at t' = " + ", ".join(f"{c:.3f}" for c in before) +
           " s (thesis: 0.88 and 2.11 s)" + (f", then {len(after)} times while it settles after the closing impact "
           f"(|Δp| ≤ {settle:.0f} Pa from 5 ms after it)" if after else "") + "; range " +
           f"{dc.min():.0f} to {dc.max():.0f} Pa, the minimum at t' = "
-          f"{tc[closing]:.3f} s where the leaflet arrives on its closed stop (an inelastic impact stops it within one "
-          f"step); without that step the range is {np.delete(dc, [closing - 1, closing, closing + 1]).min():.0f} to "
+          f"{tc[closing]:.3f} s where the leaflet arrives on its closed stop ({impact_step}); without that step "
+          f"the range is {np.delete(dc, [closing - 1, closing, closing + 1]).min():.0f} to "
           f"{dc.max():.0f} Pa (thesis plots: about ±60 Pa)."]
 if n_theta:
     lines += ["", f"Uncertainty of θ_max: {n_theta}.", f"Uncertainty of its time: {n_time}.",
