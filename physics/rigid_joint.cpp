@@ -20,6 +20,23 @@ namespace {
 constexpr double kTol = 1e-9;
 constexpr double kDensestSolid = 22590;  // kg/m^3, osmium
 
+// The byte offset of the first sequence that is not UTF-8, or npos. Debian's TinyXML 2.6.2 skips
+// a multi-byte character by its lead byte's length, past the end of the text when the file
+// ends inside one (a heap overread found by fuzz_urdf, issue 18); XML is UTF-8 unless it says
+// otherwise, and a URDF file has no reason to.
+std::size_t first_non_utf8(const std::string& s) {
+  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
+  for (std::size_t i = 0, n = s.size(); i < n;) {
+    const unsigned c = b[i];
+    const int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + len > n) return i;
+    for (int k = 1; k < len; ++k)
+      if ((b[i + k] & 0xc0) != 0x80) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
@@ -69,6 +86,8 @@ Parsed parse(const std::filesystem::path& file) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string xml = ss.str();
+  if (const std::size_t at = first_non_utf8(xml); at != std::string::npos)
+    throw std::runtime_error(f + ": byte " + std::to_string(at + 1) + " is not UTF-8 text (a URDF file is XML in UTF-8)");
 
   Parsed p;
   TiXmlDocument doc;

@@ -171,6 +171,8 @@ INSTANTIATE_TEST_SUITE_P(
                                   "has no stops"}},
         BadCase{broken("missing_collision"), "hinge", {"link 'leaflet'", "has no <collision> box"}},
         BadCase{broken("cylinder_collision"), "hinge", {"link 'leaflet'", "collision geometry is not a <box>"}},
+        // Read past its end by TinyXML (fuzz_urdf): a file that ends inside a UTF-8 character.
+        BadCase{broken("invalid_utf8"), "hinge", {"invalid_utf8.urdf: byte 141 is not UTF-8 text"}},
         BadCase{broken("initial_outside"), "hinge",
                 {"joint 'hinge'", "valvefsi_initial = 0.2 is outside the limits [0.384, 1.62]"}},
         BadCase{broken("origin_out_of_plane"), "hinge", {"joint 'hinge'", "origin is rotated out of the x-y plane"}}),

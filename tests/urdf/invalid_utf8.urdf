@@ -1,0 +1,2 @@
+<?xml bout the
+nve4" u at (0.04, 0.02), open stop 1.62 ra0 mm c-hannelame=""><linsafetk name="base"/><a><a><a><a><a><a><a><a><a><a><a><a><a>יייי<parent link="a"/>ייייייייייייייייייייייייי<a><a><a><a><a><a><a>"a"/<?>יי
