@@ -170,6 +170,91 @@ void check_realisable(const urdf::Inertial& in, const RigidJoint& r, bool revolu
                              "] rad span more than a turn (2 pi): a joint that turns round has no stops");
 }
 
+struct JointFrame {
+  double psi = 0, sign = 1;  // the origin's in-plane rotation; +1 for an axis along +z, −1 along −z
+};
+
+// Origin and axis: the joint's frame in the root's x-y plane.
+JointFrame read_frame(const urdf::Joint& j, const std::string& jn, bool revolute, RigidJoint& r) {
+  const auto& o = j.parent_to_joint_origin_transform;
+  JointFrame fr;
+  fr.psi = in_plane_angle(o.rotation, jn + ": origin");
+  if (std::abs(o.position.z) > kTol)
+    throw std::runtime_error(jn + ": origin z = " + num(o.position.z) + " is not in the x-y plane");
+  r.origin = {o.position.x, o.position.y};
+  const Eigen::Vector3d a(j.axis.x, j.axis.y, j.axis.z);
+  std::ostringstream axis_os;
+  axis_os.precision(12);
+  axis_os << '(' << a.x() << ' ' << a.y() << ' ' << a.z() << ')';
+  const std::string axis_text = axis_os.str();
+  if (a.norm() == 0) throw std::runtime_error(jn + ": axis " + axis_text + " is zero");
+  const Eigen::Vector3d u = a.normalized();
+  if (revolute) {
+    if (std::abs(u.x()) > kTol || std::abs(u.y()) > kTol)
+      throw std::runtime_error(jn + ": revolute axis " + axis_text + " is not along ±z (2D: rotation in the x-y plane)");
+    fr.sign = u.z() > 0 ? 1 : -1;
+  } else {
+    if (std::abs(u.z()) > kTol)
+      throw std::runtime_error(jn + ": prismatic axis " + axis_text + " has a z component (2D: it must lie in the x-y plane)");
+    const Eigen::Vector2d v(u.x(), u.y());
+    r.axis = Eigen::Vector2d(std::cos(fr.psi) * v.x() - std::sin(fr.psi) * v.y(),
+                             std::sin(fr.psi) * v.x() + std::cos(fr.psi) * v.y()).normalized();
+  }
+  return fr;
+}
+
+// Limits and the initial position (urdfdom itself rejects a revolute/prismatic joint without <limit>).
+void read_limits(const Parsed& p, const urdf::Joint& j, const std::string& jn, bool revolute, const JointFrame& fr,
+                 RigidJoint& r) {
+  if (!j.limits) throw std::runtime_error(jn + ": no <limit> (lower/upper give the stops)");
+  const double lo = j.limits->lower, hi = j.limits->upper;
+  if (!(lo <= hi))
+    throw std::runtime_error(jn + ": limit lower = " + num(lo) + " is greater than upper = " + num(hi));
+  double q0 = 0;
+  if (const auto it = p.initial_attr.find(j.name); it != p.initial_attr.end()) {
+    std::istringstream in(it->second);
+    in >> q0;
+    if (!in || !(in >> std::ws).eof() || !std::isfinite(q0))
+      throw std::runtime_error(jn + ": valvefsi_initial = '" + it->second + "' is not a number");
+  }
+  if (q0 < lo || q0 > hi)
+    throw std::runtime_error(jn + ": initial position valvefsi_initial = " + num(q0) + " is outside the limits [" +
+                             num(lo) + ", " + num(hi) + "]");
+  if (revolute) {
+    // θ = ψ + sign q.
+    r.lower = fr.sign > 0 ? fr.psi + lo : fr.psi - hi;
+    r.upper = fr.sign > 0 ? fr.psi + hi : fr.psi - lo;
+    r.initial = fr.psi + fr.sign * q0;
+  } else {
+    r.lower = lo, r.upper = hi, r.initial = q0;
+  }
+}
+
+// The collision box along the link's −y: length, thickness and offset.
+void read_box(const urdf::Link& child, const detail::LinkText* text, const std::string& ln, RigidJoint& r) {
+  const urdf::Box* box = nullptr;
+  if (child.collision && child.collision->geometry) box = dynamic_cast<const urdf::Box*>(child.collision->geometry.get());
+  if (!box) {
+    if (const std::string why = text ? detail::box_size_problem(*text) : ""; !why.empty())
+      throw std::runtime_error(ln + ": " + why);
+    const bool other = child.collision && child.collision->geometry;
+    throw std::runtime_error(ln + (other ? ": collision geometry is not a <box>" : " has no <collision> box") +
+                             " (the box gives length and thickness)");
+  }
+  if (child.collision_array.size() > 1)
+    throw std::runtime_error(ln + " has " + std::to_string(child.collision_array.size()) +
+                             " <collision> elements; exactly one box is expected");
+  const auto& co = child.collision->origin;
+  const double box_psi = in_plane_angle(co.rotation, ln + ": collision origin");
+  if (std::abs(box_psi) > kTol || std::abs(co.position.x) > kTol || std::abs(co.position.z) > kTol)
+    throw std::runtime_error(ln + ": collision box must be centred on the link's y axis with no rotation (origin xyz 0 −offset 0, rpy 0 0 0)");
+  if (!(box->dim.x > 0) || !(box->dim.y > 0))
+    throw std::runtime_error(ln + ": collision box size " + num(box->dim.x) + " " + num(box->dim.y) +
+                             " must be positive (thickness along x, length along y)");
+  r.box = {box->dim.y, box->dim.x};
+  r.box_offset = -co.position.y;
+}
+
 RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) {
   const std::string jn = f + ": joint '" + j.name + "'";
   RigidJoint r;
@@ -189,55 +274,7 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
   if (!child) throw std::runtime_error(jn + ": child link '" + r.child + "' not found");
   const std::string ln = f + ": link '" + r.child + "' (child of joint '" + j.name + "')";
 
-  // Origin and axis.
-  const auto& o = j.parent_to_joint_origin_transform;
-  const double psi = in_plane_angle(o.rotation, jn + ": origin");
-  if (std::abs(o.position.z) > kTol)
-    throw std::runtime_error(jn + ": origin z = " + num(o.position.z) + " is not in the x-y plane");
-  r.origin = {o.position.x, o.position.y};
-  const Eigen::Vector3d a(j.axis.x, j.axis.y, j.axis.z);
-  std::ostringstream axis_os;
-  axis_os.precision(12);
-  axis_os << '(' << a.x() << ' ' << a.y() << ' ' << a.z() << ')';
-  const std::string axis_text = axis_os.str();
-  if (a.norm() == 0) throw std::runtime_error(jn + ": axis " + axis_text + " is zero");
-  const Eigen::Vector3d u = a.normalized();
-  double sign = 1;
-  if (revolute) {
-    if (std::abs(u.x()) > kTol || std::abs(u.y()) > kTol)
-      throw std::runtime_error(jn + ": revolute axis " + axis_text + " is not along ±z (2D: rotation in the x-y plane)");
-    sign = u.z() > 0 ? 1 : -1;
-  } else {
-    if (std::abs(u.z()) > kTol)
-      throw std::runtime_error(jn + ": prismatic axis " + axis_text + " has a z component (2D: it must lie in the x-y plane)");
-    const Eigen::Vector2d v(u.x(), u.y());
-    r.axis = Eigen::Vector2d(std::cos(psi) * v.x() - std::sin(psi) * v.y(),
-                             std::sin(psi) * v.x() + std::cos(psi) * v.y()).normalized();
-  }
-
-  // Limits (urdfdom itself rejects a revolute/prismatic joint without <limit>).
-  if (!j.limits) throw std::runtime_error(jn + ": no <limit> (lower/upper give the stops)");
-  const double lo = j.limits->lower, hi = j.limits->upper;
-  if (!(lo <= hi))
-    throw std::runtime_error(jn + ": limit lower = " + num(lo) + " is greater than upper = " + num(hi));
-  double q0 = 0;
-  if (const auto it = p.initial_attr.find(j.name); it != p.initial_attr.end()) {
-    std::istringstream in(it->second);
-    in >> q0;
-    if (!in || !(in >> std::ws).eof() || !std::isfinite(q0))
-      throw std::runtime_error(jn + ": valvefsi_initial = '" + it->second + "' is not a number");
-  }
-  if (q0 < lo || q0 > hi)
-    throw std::runtime_error(jn + ": initial position valvefsi_initial = " + num(q0) + " is outside the limits [" +
-                             num(lo) + ", " + num(hi) + "]");
-  if (revolute) {
-    // θ = ψ + sign q.
-    r.lower = sign > 0 ? psi + lo : psi - hi;
-    r.upper = sign > 0 ? psi + hi : psi - lo;
-    r.initial = psi + sign * q0;
-  } else {
-    r.lower = lo, r.upper = hi, r.initial = q0;
-  }
+  read_limits(p, j, jn, revolute, read_frame(j, jn, revolute, r), r);
 
   // Inertial, per metre of depth, moved to the hinge.
   if (!child->inertial) throw std::runtime_error(ln + " has no <inertial> (mass and inertia per metre of depth)");
@@ -252,30 +289,7 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
   r.mass = in.mass;
   r.inertia = in.izz + in.mass * (cx * cx + cy * cy);
 
-  // Collision box along the link's −y.
-  const urdf::Box* box = nullptr;
-  if (child->collision && child->collision->geometry)
-    box = dynamic_cast<const urdf::Box*>(child->collision->geometry.get());
-  if (!box) {
-    if (const std::string why = text != p.links.end() ? detail::box_size_problem(text->second) : "";
-        !why.empty())
-      throw std::runtime_error(ln + ": " + why);
-    const bool other = child->collision && child->collision->geometry;
-    throw std::runtime_error(ln + (other ? ": collision geometry is not a <box>" : " has no <collision> box") +
-                             " (the box gives length and thickness)");
-  }
-  if (child->collision_array.size() > 1)
-    throw std::runtime_error(ln + " has " + std::to_string(child->collision_array.size()) +
-                             " <collision> elements; exactly one box is expected");
-  const auto& co = child->collision->origin;
-  const double box_psi = in_plane_angle(co.rotation, ln + ": collision origin");
-  if (std::abs(box_psi) > kTol || std::abs(co.position.x) > kTol || std::abs(co.position.z) > kTol)
-    throw std::runtime_error(ln + ": collision box must be centred on the link's y axis with no rotation (origin xyz 0 −offset 0, rpy 0 0 0)");
-  if (!(box->dim.x > 0) || !(box->dim.y > 0))
-    throw std::runtime_error(ln + ": collision box size " + num(box->dim.x) + " " + num(box->dim.y) +
-                             " must be positive (thickness along x, length along y)");
-  r.box = {box->dim.y, box->dim.x};
-  r.box_offset = -co.position.y;
+  read_box(*child, text != p.links.end() ? &text->second : nullptr, ln, r);
   check_realisable(in, r, revolute, ln, jn);
   return r;
 }
