@@ -171,10 +171,7 @@ StepCheck RigidBodiesProblem::check(const Eigen::VectorXd& x, const fem::NewtonR
     if (auto shorten = locate_stop_event(x)) return *shorten;
   if (c.verdict == Verdict::Accept && !held_dofs_.empty()) {
     // A held leaflet's reaction, the residual of its moment balance: the wall can only push.
-    Eigen::VectorXd F(x.size());
-    disc_->hinged().set_dirichlet(&free_bc_);
-    disc_->hinged().assemble(x, F, nullptr);
-    disc_->hinged().set_dirichlet(&bc_);
+    const Eigen::VectorXd F = unheld_residual(x);
     if (seats_.release_pulled(F, [this](int k) { return dof(k); }, held_reaction_)) return {Verdict::Redo, ""};
   }
   return c;
@@ -228,13 +225,17 @@ std::optional<StepCheck> RigidBodiesProblem::start_departure() {
   return std::nullopt;
 }
 
-double RigidBodiesProblem::held_stop_reaction(const Eigen::VectorXd& x, int k) {
-  // The residual of the held angle's moment balance, without the hold, is the stop's push.
+Eigen::VectorXd RigidBodiesProblem::unheld_residual(const Eigen::VectorXd& x) {
   Eigen::VectorXd F(x.size());
   disc_->hinged().set_dirichlet(&free_bc_);
   disc_->hinged().assemble(x, F, nullptr);
   disc_->hinged().set_dirichlet(&bc_);
-  return F[dof(k)] * stop_row_sign(k);
+  return F;
+}
+
+double RigidBodiesProblem::held_stop_reaction(const Eigen::VectorXd& x, int k) {
+  // The residual of the held angle's moment balance, without the hold, is the stop's push.
+  return unheld_residual(x)[dof(k)] * stop_row_sign(k);
 }
 
 double RigidBodiesProblem::resting_stop(int k) const {

@@ -108,6 +108,8 @@ class RigidBodiesProblem final : public TransientProblem {
   std::optional<StepCheck> start_departure();
   // The reaction of body k's stop (≥ 0: the wall pushes) when the step held it there.
   double held_stop_reaction(const Eigen::VectorXd& x, int k);
+  // The residual at x without the held angles' rows (a seat's or a departure trial's hold).
+  Eigen::VectorXd unheld_residual(const Eigen::VectorXd& x);
   double resting_stop(int k) const;  // the stop body k rests on
   double stop_row_sign(int k) const { return resting_stop(k) == bodies_.lower(k) ? 1.0 : -1.0; }
   void record_stop_reactions(const std::vector<char>& on_stop);

@@ -597,14 +597,25 @@ TEST(Restart, WithTheHeldFactorizationTooARestartRepeatsTheStraightRun) {
 // SIGTERM stops a run after the step it is taking, with a checkpoint and an "interrupted"
 // summary (exit 143), and a restart finishes it as the uninterrupted run would have. While
 // it runs, a second run into the same folder is refused (exit 2), naming the first.
-TEST(Restart, SigtermStopsCleanlyAndASecondRunIntoTheFolderIsRefused) {
-  const fs::path dir = scratch(), out = dir / "out";
+namespace {
+// The coarse 2D-3 run into `out`, its command line.
+std::vector<std::string> coarse_2d3_run(const fs::path& out) {
   std::vector<std::string> args = {"run", kCase3.string(), "--out", out.string(), "-q"};
   for (const auto& x : coarse_2d3(0.4)) args.push_back("--set"), args.push_back(x);
+  return args;
+}
+// Waits for three steps in history.csv (the run is then well inside its time loop).
+void wait_for_three_steps(const fs::path& out) {
+  for (int k = 0; k < 1200 && read_history(out).rows.size() < 3; ++k) usleep(25000);
+}
+}  // namespace
+
+TEST(Restart, SigtermStopsCleanlyAndASecondRunIntoTheFolderIsRefused) {
+  const fs::path dir = scratch(), out = dir / "out";
+  const std::vector<std::string> args = coarse_2d3_run(out);
   const auto first = start_valvefsi(args, dir / "first");
   ASSERT_GT(first.pid, 0);
-  // Wait for three steps in history.csv (the run is then well inside its time loop).
-  for (int k = 0; k < 1200 && read_history(out).rows.size() < 3; ++k) usleep(25000);
+  wait_for_three_steps(out);
   ASSERT_GE(read_history(out).rows.size(), 3u);
   const Result second = run_valvefsi(args, dir / "second");
   EXPECT_EQ(second.exit_code, 2) << second.err;
@@ -629,11 +640,9 @@ TEST(Restart, SigtermStopsCleanlyAndASecondRunIntoTheFolderIsRefused) {
 TEST(Restart, SigintStopsCleanlyWithExit130AndTheRunRestarts) {
   // Ctrl-C at a terminal: as SIGTERM, with the shell's code for SIGINT.
   const fs::path dir = scratch(), out = dir / "out";
-  std::vector<std::string> args = {"run", kCase3.string(), "--out", out.string(), "-q"};
-  for (const auto& x : coarse_2d3(0.4)) args.push_back("--set"), args.push_back(x);
-  const auto run = start_valvefsi(args, dir / "run");
+  const auto run = start_valvefsi(coarse_2d3_run(out), dir / "run");
   ASSERT_GT(run.pid, 0);
-  for (int k = 0; k < 1200 && read_history(out).rows.size() < 3; ++k) usleep(25000);
+  wait_for_three_steps(out);
   ASSERT_GE(read_history(out).rows.size(), 3u);
   kill(run.pid, SIGINT);
   const Result stopped = wait_valvefsi(run);
