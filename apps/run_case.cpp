@@ -31,6 +31,8 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
   // is the impulsive stop of the flow, the same at every Δt; long enough that Newton reaches
   // its tolerance (at 5e-9 s, ρ/τ swamped the residual's last digits).
   if (c.time.locate_impacts && c.body.present) s.impact_impulse_step = 1e-5;
+  s.adaptive = {c.time.adaptive, c.time.tolerance, c.time.dt_min > 0 ? c.time.dt_min : c.time.dt / 1000,
+                c.time.dt_max > 0 ? c.time.dt_max : 10 * c.time.dt};
   return s;
 }
 
@@ -41,6 +43,7 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
   s.set("steps", r.steps);
   s.set("end_time", r.end_time);
   s.set("step_cuts", r.step_cuts);
+  if (r.error_rejections || r.error_floor_steps) s.set("error_rejections", r.error_rejections), s.set("error_floor_steps", r.error_floor_steps);
   if (p.can_remesh()) s.set("remeshes", r.remeshes);
   for (const auto& v : p.counters()) {
     if (v.integer) s.set(v.name, static_cast<long>(v.value));

@@ -47,6 +47,11 @@ bool FlexibleLeafletProblem::needs_remesh(const TimeState& ts, const SolutionLev
   return quality_before_ < s_.remesh_quality || s_.remesh_lattice.due(predicted, reference_);
 }
 
+double FlexibleLeafletProblem::relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const {
+  const double beam = angles(e).lpNorm<Eigen::Infinity>();
+  return transferred ? beam : std::max(TransientProblem::relative_error(e, x, false), beam);
+}
+
 RemeshReport FlexibleLeafletProblem::remesh(SolutionLevels& levels) {
   RemeshReport r;
   r.quality_before = quality_before_;
@@ -62,6 +67,7 @@ RemeshReport FlexibleLeafletProblem::remesh(SolutionLevels& levels) {
   reference_ = th_mesh;
   fresh->beam().set_history(disc_->beam().history());
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now), before = fresh->transfer_from(*disc_, levels.before);
+  if (levels.older.size() > 0) levels.older = fresh->transfer_from(*disc_, levels.older);  // adaptive steps' third level
   disc_ = std::move(fresh), levels.now = std::move(now), levels.before = std::move(before);
   build_mesh_parts();
   positions_ready_ = false, remeshed_ = true, ++remeshes_;

@@ -54,6 +54,8 @@ class FlexibleLeafletProblem final : public TransientProblem {
   fem::InequalityConstraints* constraints() override;
   StepCheck check(const Eigen::VectorXd& x, const fem::NewtonReport& report) override;
   bool accept(Eigen::VectorXd& x) override;
+  // The flow's, or the beam angles' error over 1 rad, whichever is larger.
+  double relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const override;
 
   bool can_remesh() const override { return true; }
   bool needs_remesh(const TimeState& ts, const SolutionLevels& levels) override;

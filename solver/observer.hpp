@@ -27,6 +27,7 @@ struct RunStart {
   std::vector<TableSpec> tables;
   bool remeshes = false;
   std::vector<std::string> remesh_columns;
+  bool error_column = false;  // history.csv ends with the step's error estimate (adaptive steps)
 };
 
 // An accepted step (or, with step 0, the initial state: no Newton report, no values).
@@ -39,6 +40,7 @@ struct StepRecord {
   const TransientProblem& problem;
   bool remeshed = false, last = false, steady = false;
   std::string note;  // the problem's progress note
+  double error = -1;  // adaptive: the local error estimate over the tolerance (< 0: none)
 };
 
 class StepObserver {

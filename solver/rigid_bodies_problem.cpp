@@ -82,6 +82,8 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   }
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now, q_now);
   Eigen::VectorXd before = fresh->transfer_from(*disc_, levels.before, q_before);
+  if (levels.older.size() > 0)  // adaptive steps' third level, at its own configuration
+    levels.older = fresh->transfer_from(*disc_, levels.older, disc_->hinged().coordinates(levels.older));
   disc_ = std::move(fresh), levels.now = std::move(now), levels.before = std::move(before);
   mesh_q_ = q_mesh;
   build_mesh_parts();
@@ -89,6 +91,15 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   r.quality_after = disc_->quality_at(q_now);
   r.nodes_after = disc_->mesh().num_nodes();
   if (one_body()) r.coordinates = {q_mesh[0]};  // the angle the new mesh is made at
+  return r;
+}
+
+double RigidBodiesProblem::relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const {
+  double r = transferred ? 0.0 : TransientProblem::relative_error(e, x, false);
+  for (int k = 0; k < bodies_.size(); ++k) {
+    const double range = bodies_.upper(k) - bodies_.lower(k);
+    r = std::max(r, std::abs(e[dof(k)]) / (std::isfinite(range) ? range : 1.0));
+  }
   return r;
 }
 

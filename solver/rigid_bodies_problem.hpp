@@ -78,6 +78,9 @@ class RigidBodiesProblem final : public TransientProblem {
   fem::NewtonReport solve(fem::NewtonSolver& newton, Eigen::VectorXd& x) override;
   StepCheck check(const Eigen::VectorXd& x, const fem::NewtonReport& report) override;
   bool accept(Eigen::VectorXd& x) override;
+  // The flow's, or a body coordinate's error over its range between the stops (1 rad or 1 m
+  // without both), whichever is larger.
+  double relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const override;
 
   bool can_remesh() const override { return true; }
   bool needs_remesh(const TimeState& ts, const SolutionLevels& levels) override;

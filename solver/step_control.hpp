@@ -24,17 +24,41 @@
 //    early times a step of Δt cannot follow, and BDF2's step ratio stays small (a short step
 //    landing on the grid is not followed by a whole one). A step the ramp shortens lands again
 //    where it would have ended, as an event's.
+//
+// With adaptive steps (`AdaptiveSteps::on`, time.adaptive) there is no grid: after each step
+// the controller sets the next from the step's local error estimate (solver/bdf_error_estimate),
+// Δt_new = Δt · clamp(0.9 (tol / err)^{1/(p+1)}, 0.2, 2) within [dt_min, dt_max], where p is
+// the step's order; a step whose error exceeds the tolerance is taken again at that smaller
+// size (`retry`). A step without an estimate (the first ones, those after an impact) doubles;
+// one whose estimate would be a remesh's transfer error (kHoldStep) keeps its size, and one
+// whose estimate is only the bodies' (`grow` false: the flow's levels came from another mesh)
+// may shrink but not grow: steps that grew on the bodies' error alone through a fast opening
+// crossed a remesh every step, and every remesh's transfer error added up (0.09 deg at 1e-4).
+// A growth below 1.2× keeps Δt, so that the held factorization (dropped when Δt changes)
+// survives stretches of nearly constant steps. Newton's failures are cut as above; after a cut
+// the steps stay at most the size that converged until `wait` steps have succeeded. Events
+// shorten a step without a landing after it, and an impact's impulse step is the next
+// proposal, from which the steps double while they have no estimate.
 
 #include <algorithm>
 #include <cmath>
 
 namespace valvefsi::solver {
 
+struct AdaptiveSteps {
+  bool on = false;
+  double tolerance = 0;           // of the local error estimate, relative (TransientProblem::relative_error)
+  double dt_min = 0, dt_max = 0;  // s
+};
+
 class StepControl {
  public:
   static constexpr int kWait = 8, kMaxWait = 256;
+  static constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 2, kHold = 1.2;
+  static constexpr double kNoEstimate = -1, kHoldStep = -2;  // `error` of a step without an estimate
 
-  StepControl(double dt, int max_cuts) : dt_max_(dt), proposal_(dt), max_cuts_(max_cuts) {}
+  StepControl(double dt, int max_cuts, AdaptiveSteps adaptive = {})
+      : dt_max_(adaptive.on ? adaptive.dt_max : dt), proposal_(dt), max_cuts_(max_cuts), adaptive_(adaptive) {}
 
   // The size of the step from t towards `end`.
   double step_size(double t, double end) const {
@@ -49,6 +73,7 @@ class StepControl {
   // to land on).
   double take(double t, double end) {
     const double dt = step_size(t, end);
+    if (adaptive_.on) return dt;
     if (!(ramp_ > 0) || dt <= 2 * ramp_) return dt;  // a step up to twice the ramp's is taken whole:
     land_on(t + dt);                                  // no short remainder before a landing
     return ramp_;
@@ -57,7 +82,10 @@ class StepControl {
   // landing is pending.
   void land_on(double t) { target_ = std::max(target_, t); }
   // After an impact: the next step is `dt`, the ones after double from it.
-  void ramp_from(double dt) { ramp_ = dt; }
+  void ramp_from(double dt) {
+    if (adaptive_.on) proposal_ = dt;
+    else ramp_ = dt;
+  }
   // The run has reached time t: a target at or before it is done.
   void reached(double t) {
     if (target_ >= 0 && t >= target_ - 1e-9 * proposal_) target_ = -1;
@@ -69,8 +97,10 @@ class StepControl {
     dt /= 2;
     return true;
   }
-  // After a step of size dt was accepted (`was_cut`: it needed a cut).
-  void accepted(double dt, bool was_cut) {
+  // After a step of size dt was accepted (`was_cut`: it needed a cut). Adaptive: `error` is
+  // its local error over the tolerance (kNoEstimate, kHoldStep: none) and `order` its method's.
+  void accepted(double dt, bool was_cut, double error = kNoEstimate, int order = 2, bool grow = true) {
+    if (adaptive_.on) return adapt(dt, was_cut, error, order, grow);
     if (ramp_ > 0) ramp_ = dt < (1 - 1e-9) * proposal_ ? 2 * dt : 0;  // on from the step taken, to a whole Δt
     if (was_cut) proposal_ = dt;
     since_cut_ = was_cut ? 0 : since_cut_ + 1;
@@ -79,6 +109,16 @@ class StepControl {
     if (since_cut_ >= wait_ && proposal_ < dt_max_) proposal_ = std::min(dt_max_, 2 * proposal_), regrown_ = true;
   }
 
+  // Adaptive: after a step of size dt whose error over the tolerance is `error` > 1, the
+  // smaller size to take it again; false when dt is dt_min already (the step is then taken).
+  bool retry(double error, int order, double& dt) const {
+    if (dt <= adaptive_.dt_min * (1 + 1e-12)) return false;
+    dt = std::max(adaptive_.dt_min, dt * std::max(kMinFactor, kSafety * std::pow(error, -1.0 / (order + 1))));
+    return true;
+  }
+
+  bool adaptive() const { return adaptive_.on; }
+  double tolerance() const { return adaptive_.tolerance; }
   int max_cuts() const { return max_cuts_; }
   double proposal() const { return proposal_; }
   // The state a checkpoint keeps.
@@ -88,14 +128,31 @@ class StepControl {
     bool regrown;
     double target = -1;
     double ramp = 0;
+    double cap = 0;
   };
-  State state() const { return {proposal_, since_cut_, wait_, regrown_, target_, ramp_}; }
+  State state() const { return {proposal_, since_cut_, wait_, regrown_, target_, ramp_, cap_}; }
   void set_state(const State& s) {
     proposal_ = s.proposal, since_cut_ = s.since_cut, wait_ = s.wait, regrown_ = s.regrown, target_ = s.target;
-    ramp_ = s.ramp;
+    ramp_ = s.ramp, cap_ = s.cap;
   }
 
  private:
+  void adapt(double dt, bool was_cut, double error, int order, bool grow) {
+    double f = error == kHoldStep ? 1.0 : kMaxFactor;
+    if (error >= 0) f = std::clamp(kSafety * std::pow(std::max(error, 1e-12), -1.0 / (order + 1)), kMinFactor, kMaxFactor);
+    if ((f >= 1 && f < kHold) || (!grow && f > 1)) f = 1;
+    if (was_cut) cap_ = dt;
+    since_cut_ = was_cut ? 0 : since_cut_ + 1;
+    if (regrown_) wait_ = was_cut ? std::min(2 * wait_, kMaxWait) : kWait;
+    regrown_ = false;
+    double next = std::clamp(dt * f, adaptive_.dt_min, dt_max_);
+    if (cap_ > 0 && next > cap_) {
+      if (since_cut_ < wait_) next = cap_;
+      else cap_ = 0, regrown_ = true;  // the first step above the size that converged
+    }
+    proposal_ = next;
+  }
+
   double dt_max_, proposal_;
   int max_cuts_;
   int since_cut_ = 1000;  // steps accepted since the last cut
@@ -103,6 +160,8 @@ class StepControl {
   bool regrown_ = false;  // the step just taken was the first at a doubled size
   double target_ = -1;    // a time the next step lands on (-1: none)
   double ramp_ = 0;       // the next step's largest size after an impact (0: no ramp)
+  AdaptiveSteps adaptive_;
+  double cap_ = 0;        // adaptive: the size a cut step converged at, until `wait` successes (0: none)
 };
 
 }  // namespace valvefsi::solver

@@ -1,6 +1,7 @@
 #include "solver/time_stepper.hpp"
 
 #include "fem/solve_failure.hpp"
+#include "solver/bdf_error_estimate.hpp"
 #include "solver/failures.hpp"
 #include "solver/interruption.hpp"
 
@@ -14,13 +15,18 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-// The versions of the stepper's sections (time 3: with the pending second history restart;
-// step_control 4: with the ramp after an impact).
-constexpr int kTimeVersion = 3, kStepControlVersion = 4, kLevelsVersion = 1, kCountersVersion = 1;
+// The versions of the stepper's sections (time 3: with the pending second history restart,
+// 4: with the adaptive steps' history; step_control 4: with the ramp after an impact, 5: with
+// the adaptive cap; levels 2: with x^{n-2}; counters 2: with the error rejections).
+constexpr int kTimeVersion = 4, kStepControlVersion = 5, kLevelsVersion = 2, kCountersVersion = 2;
+constexpr int kFactorizationVersion = 1;
 }  // namespace
 
 TimeStepper::TimeStepper(TransientProblem& problem, StepperSettings settings)
-    : problem_(problem), s_(std::move(settings)), newton_(s_.newton), control_(s_.dt, s_.max_step_cuts) {
+    : problem_(problem),
+      s_(std::move(settings)),
+      newton_(s_.newton),
+      control_(s_.dt, s_.max_step_cuts, s_.adaptive) {
   ts_.order = s_.order;
   ts_.dt = s_.dt;
 }
@@ -41,9 +47,11 @@ RunStart TimeStepper::run_start(bool restart) const {
   r.history_columns = {"step", "time [s]", "dt [s]", "newton_iterations", "residual_norm"};
   for (const auto& c : r.columns)
     if (c.written) r.history_columns.push_back(c.name);
+  if (s_.adaptive.on) r.history_columns.push_back("error_estimate");  // over the tolerance (empty: none)
   r.tables = problem_.tables();
   r.remeshes = problem_.can_remesh();
   r.remesh_columns = problem_.remesh_columns();
+  r.error_column = s_.adaptive.on;
   return r;
 }
 
@@ -120,6 +128,7 @@ bool TimeStepper::remesh_if_needed() {
   const RemeshReport report = problem_.remesh(levels_);
   newton_.invalidate_factorization();  // a new mesh, a new pattern
   ++stats_.remeshes;
+  transferred_levels_ = 3;
   for (auto* o : observers_) o->remeshed(ts_.step + 1, ts_.time, report);
   return true;
 }
@@ -163,6 +172,7 @@ void TimeStepper::take_step() {
     problem_.constrain(x);
     const StepCheck check = attempt(x, rep);
     if (check.verdict == Verdict::Accept) {
+      if (s_.adaptive.on && reject_for_error(x)) continue;
       accept(x, rep, remeshed, cuts > 0);
       return;
     }
@@ -171,7 +181,10 @@ void TimeStepper::take_step() {
       continue;
     }
     if (check.verdict == Verdict::Shorten) {  // an event inside the step: end the step on it
-      if (!event_) event_dt_ = ts_.dt, control_.land_on(ts_.time + ts_.dt), event_ = true;
+      if (!event_) {
+        event_dt_ = ts_.dt, event_ = true;
+        if (!control_.adaptive()) control_.land_on(ts_.time + ts_.dt);  // back to the grid after it
+      }
       if (!(check.dt > 0 && check.dt <= event_dt_ * (1 + 1e-12)))
         throw std::logic_error("step " + std::to_string(ts_.step + 1) + ": an event outside the step (" + check.reason + ")");
       ts_.dt = check.dt;
@@ -198,33 +211,69 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   // own time levels x^n, x^{n-1}.
   const std::vector<double> values = problem_.observe(x);
   const double dt = ts_.dt;
+  if (s_.adaptive.on) levels_.older = std::move(levels_.before);
+  else levels_.older.resize(0);  // (a fixed-step run restarted from an adaptive one's checkpoint)
   levels_.before = std::move(levels_.now);
   levels_.now = x;
   ts_.time += dt;
   ts_.dt_previous = restart_history ? 0.0 : dt;
+  level_steps_[1] = level_steps_[0], level_steps_[0] = dt;
+  smooth_levels_ = restart_history ? 1 : smooth_levels_ + 1;
   ++ts_.step;
   stats_.steps = ts_.step;
   stats_.worst_newton_iterations = std::max(stats_.worst_newton_iterations, rep.iterations);
-  control_.accepted(dt, was_cut);
+  const double error = s_.adaptive.on ? error_ : StepControl::kNoEstimate;
+  control_.accepted(dt, was_cut, error, error_order_, transferred_levels_ == 0);
+  transferred_levels_ = std::max(0, transferred_levels_ - 1);
   control_.reached(ts_.time);
   if (impact && s_.impact_impulse_step > 0) control_.ramp_from(s_.impact_impulse_step);
   event_ = false;
   if (until_ && until_->met(ts_.time, values)) stats_.stopped_early = until_->reason();
   const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();
   const StepRecord r{ts_.step, ts_.time, dt, rep, values, x, problem_, remeshed, last, false,
-                     problem_.progress_note(values)};
+                     problem_.progress_note(values), error};
   for (auto* o : observers_) o->observed(r);
   flush_tables();
   if (s_.checkpoint_every > 0 && (ts_.step % s_.checkpoint_every == 0 || last)) write_checkpoint();
 }
 
+double TimeStepper::local_error(const Eigen::VectorXd& x, int& order) const {
+  const int method = ts_.bdf().order;
+  // (x^{n-2} is missing after a restart of a fixed-step run's checkpoint with adaptive steps.)
+  const bool older = levels_.older.size() == levels_.now.size();
+  const double h1 = smooth_levels_ >= 2 ? level_steps_[0] : 0, h2 = smooth_levels_ >= 3 && older ? level_steps_[1] : 0;
+  const BdfErrorEstimate e = bdf_error_estimate(method, ts_.dt, h1, h2);
+  order = method;
+  if (e.order == 0) return StepControl::kNoEstimate;
+  Eigen::VectorXd d = x - e.predictor[0] * levels_.now - e.predictor[1] * levels_.before;
+  if (e.order == 2) d -= e.predictor[2] * levels_.older;
+  const double r = problem_.relative_error(e.factor * d, x, transferred_levels_ > 0);
+  return r >= 0 ? r / s_.adaptive.tolerance : StepControl::kHoldStep;
+}
+
+bool TimeStepper::reject_for_error(const Eigen::VectorXd& x) {
+  error_ = local_error(x, error_order_);
+  if (!(error_ > 1) || event_) return false;  // an event's step has the event's size
+  double dt = ts_.dt;
+  if (!control_.retry(error_, error_order_, dt)) {
+    ++stats_.error_floor_steps;  // at dt_min: taken, and counted
+    return false;
+  }
+  ts_.dt = dt;
+  ++stats_.error_rejections;
+  return true;
+}
+
 void TimeStepper::write_checkpoint() const {
   CheckpointWriter w;
-  w.section("time", kTimeVersion).put(ts_.step).put(ts_.time).put(ts_.dt_previous).put(jump_in_next_step_);
+  w.section("time", kTimeVersion)
+      .put(ts_.step).put(ts_.time).put(ts_.dt_previous).put(jump_in_next_step_)
+      .put(level_steps_[0]).put(level_steps_[1]).put(smooth_levels_).put(transferred_levels_)
+      .put(error_).put(error_order_);
   const StepControl::State c = control_.state();
   w.section("step_control", kStepControlVersion)
-      .put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target).put(c.ramp);
-  w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before);
+      .put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target).put(c.ramp).put(c.cap);
+  w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before).put(levels_.older);
   const RunStatistics st = statistics();
   w.section("counters", kCountersVersion)
       .put(st.step_cuts)
@@ -236,12 +285,14 @@ void TimeStepper::write_checkpoint() const {
       .put(std::int64_t(st.newton_solves))
       .put(std::int64_t(st.factorizations))
       .put(st.wall_seconds)
-      .put(st.assembly_seconds);
+      .put(st.assembly_seconds)
+      .put(st.error_rejections)
+      .put(st.error_floor_steps);
   // The held factorization's matrix: a restart factorizes it again, so the next step's Newton
   // iterates are those of the uninterrupted run (a step on another factorization converges to
   // the same tolerance by another path, and a remesh can magnify that to another mesh).
   const bool held = newton_.holds_factorization(problem_.matrix());
-  auto& f = w.section("factorization", kLevelsVersion).put(held).put(factorized_dt_);
+  auto& f = w.section("factorization", kFactorizationVersion).put(held).put(factorized_dt_);
   if (held) f.put(problem_.matrix().values());
   problem_.save(w);
   if (until_) until_->save(w);
@@ -253,28 +304,33 @@ void TimeStepper::restore(const CheckpointReader& r) {
   auto t = r.section("time", kTimeVersion);
   ts_.step = int(t.integer()), ts_.time = t.real(), ts_.dt_previous = t.real();
   jump_in_next_step_ = t.flag();
+  level_steps_[0] = t.real(), level_steps_[1] = t.real(), smooth_levels_ = int(t.integer());
+  transferred_levels_ = int(t.integer());
+  error_ = t.real(), error_order_ = int(t.integer());
   t.finish();
   auto c = r.section("step_control", kStepControlVersion);
   StepControl::State cs;
   cs.proposal = c.real(), cs.since_cut = int(c.integer()), cs.wait = int(c.integer()), cs.regrown = c.flag();
-  cs.target = c.real(), cs.ramp = c.real();
+  cs.target = c.real(), cs.ramp = c.real(), cs.cap = c.real();
   c.finish();
   control_.set_state(cs);
   auto l = r.section("levels", kLevelsVersion);
-  levels_.now = l.vector(), levels_.before = l.vector();
+  levels_.now = l.vector(), levels_.before = l.vector(), levels_.older = l.vector();
   l.finish();
   auto n = r.section("counters", kCountersVersion);
   stats_.step_cuts = int(n.integer()), stats_.remeshes = int(n.integer()), stats_.worst_newton_iterations = int(n.integer());
   stats_.newton_iterations = n.integer(), stats_.newton_backtracks = n.integer();
   stats_.newton_fresh_retries = n.integer(), stats_.newton_solves = n.integer();
   factorizations_prior_ = n.integer(), wall_prior_ = n.real(), stats_.assembly_seconds = n.real();
+  stats_.error_rejections = int(n.integer()), stats_.error_floor_steps = int(n.integer());
   n.finish();
   stats_.steps = ts_.step;
   problem_.load(r);
   if (until_) until_->load(r);
-  if (levels_.now.size() != problem_.matrix().size() || levels_.before.size() != levels_.now.size())
+  const bool older_fits = levels_.older.size() == 0 || levels_.older.size() == levels_.now.size();
+  if (levels_.now.size() != problem_.matrix().size() || levels_.before.size() != levels_.now.size() || !older_fits)
     throw CheckpointError(r.file().string() + ": checkpoint was written for another mesh or case");
-  auto f = r.section("factorization", kLevelsVersion);
+  auto f = r.section("factorization", kFactorizationVersion);
   const bool held = f.flag();
   factorized_dt_ = f.real();
   if (held) {

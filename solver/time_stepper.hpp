@@ -12,13 +12,19 @@
 //    last two (Predictor::Linear), which starts Newton O(Δt²) from the solution instead of
 //    O(Δt); then the problem's prescribed values;
 //  - the held factorization (modified Newton) is dropped when Δt changes (a cut, a regrowth,
-//    the clip to the end), at a remesh (a new pattern), and when the problem reports that its
+//    the clip to the end, an adaptive step's new size), at a remesh (a new pattern), and when the problem reports that its
 //    operator changed; a change of BDF order at the same Δt (the first BDF2 step, a restarted
 //    history after an impact) keeps it, since Newton's contraction test refactorizes when
 //    the held matrix stops contracting;
 //  - a restarted history (an impact) makes the next two steps backward Euler: the first takes
 //    the jump of the fluid next to the body brought to rest, and the second must not reach
 //    back across that jump, as BDF2 would;
+//  - adaptive steps (settings.adaptive): after a converged attempt, the local error estimate
+//    (solver/bdf_error_estimate.hpp, sized by TransientProblem::relative_error) over the
+//    tolerance decides: above 1 the step is taken again smaller (not a step located on an
+//    event, whose size the event fixes), and either way it sets the next step (step_control).
+//    The estimate needs levels of one smooth history: none for the first steps and for the
+//    three after a restarted history (an impact), whose steps double;
 //  - a checkpoint every `checkpoint_every` steps and after the last, with every part's
 //    sections; a restart reads them back and continues as the uninterrupted run would.
 
@@ -46,6 +52,7 @@ struct StepperSettings {
   int checkpoint_every = 0;            // steps; 0: none
   // > 0: after an impact, a step this short, then steps doubling to Δt (solver/step_control.hpp) [s]
   double impact_impulse_step = 0;
+  AdaptiveSteps adaptive;              // error-controlled step sizes (solver/step_control.hpp)
   std::filesystem::path checkpoint;    // the file (needed for checkpoints and restarts)
 };
 
@@ -54,6 +61,8 @@ struct RunStatistics {
   int steps = 0, step_cuts = 0, remeshes = 0, worst_newton_iterations = 0;
   long newton_iterations = 0, newton_backtracks = 0, newton_fresh_retries = 0, newton_solves = 0;
   long factorizations = 0;
+  int error_rejections = 0;    // adaptive: steps taken again for their local error
+  int error_floor_steps = 0;   // adaptive: steps accepted at dt_min above the tolerance
   double end_time = 0, wall_seconds = 0, assembly_seconds = 0;
   fem::LuStatistics lu;  // of this process's factorizations
   std::string stopped_early;  // the stop criterion's reason, if it ended the run before its end time
@@ -84,6 +93,11 @@ class TimeStepper {
   // One attempt at the step ts_ from the levels: start, guess, solve, check.
   StepCheck attempt(Eigen::VectorXd& x, fem::NewtonReport& rep);
   void accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool remeshed, bool was_cut);
+  // Adaptive: the local error of the attempt x over the tolerance (StepControl::kNoEstimate
+  // or kHoldStep: none), and the order of the step's method.
+  double local_error(const Eigen::VectorXd& x, int& order) const;
+  // Adaptive: whether the attempt x must be taken again, smaller (ts_.dt set to the size).
+  bool reject_for_error(const Eigen::VectorXd& x);
   void write_checkpoint() const;
   [[noreturn]] void stop(int signal);
   void flush_tables();
@@ -105,6 +119,13 @@ class TimeStepper {
   bool event_ = false;         // the step being taken was shortened onto an event
   double event_dt_ = 0;        // ... from this step size
   bool jump_in_next_step_ = false;  // the step after a restarted history (see accept)
+  // Adaptive: the sizes of the last two steps (t^n − t^{n-1}, t^{n-1} − t^{n-2}), the levels
+  // of the current smooth history (x^n counts one), and the last attempt's estimate.
+  double level_steps_[2] = {0, 0};
+  int smooth_levels_ = 1;
+  int transferred_levels_ = 0;  // of the three, those a remesh carried over
+  double error_ = -1;
+  int error_order_ = 2;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

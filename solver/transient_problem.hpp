@@ -26,9 +26,11 @@
 
 namespace valvefsi::solver {
 
-// The two solution levels BDF2 needs, owned by the stepper.
+// The two solution levels BDF2 needs, owned by the stepper, and with adaptive steps the one
+// before them, for the local error estimate's predictor (solver/bdf_error_estimate.hpp).
 struct SolutionLevels {
   Eigen::VectorXd now, before;  // x^n, x^{n-1}
+  Eigen::VectorXd older;        // x^{n-2}; empty unless the steps are adaptive
 };
 
 // What check() decides about a converged (or failed) attempt.
@@ -112,11 +114,23 @@ class TransientProblem {
   // restart (an impact on a stop): the next step is then backward Euler for every unknown.
   virtual bool accept(Eigen::VectorXd& x) = 0;
 
+  // The size of the local error estimate e of a step ending at x, relative: the adaptive
+  // steps' tolerance bounds it. Unless overridden, the velocity's, |e_u| / |u| over its nodal
+  // values (the pressure, an algebraic unknown, has no error of its own to control; the max
+  // norm asked for steps far below 1e-5 s in the boundary layer growing from an impulsive
+  // stop, where Newton meets its round-off floor, with no effect on the leaflet resting on
+  // its stop). `transferred`: the
+  // levels e was computed from were carried over from another mesh, and the fields' part of e
+  // is the transfer's error, which no smaller step reduces (it grows like it over Δt): only
+  // unknowns a remesh copies count then (a body's coordinates), and -1 says there are none.
+  virtual double relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const;
+
   // ---- remeshing
   virtual bool can_remesh() const { return false; }
   // Whether the step ts, taken on this mesh, would leave it too poor.
   virtual bool needs_remesh(const TimeState& ts, const SolutionLevels& levels) { return false; }
-  // Replaces the mesh at the current configuration and carries the levels over to it.
+  // Replaces the mesh at the current configuration and carries the levels over to it (all
+  // three, when `older` is not empty).
   virtual RemeshReport remesh(SolutionLevels& levels);
   virtual std::vector<std::string> remesh_columns() const { return {}; }
 

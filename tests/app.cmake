@@ -9,3 +9,5 @@ valvefsi_test(test_inflow_waveforms SOURCES test_inflow_waveforms.cpp LIBS valve
 # The cell count estimated before meshing against Gmsh's, for the shipped cases' meshes.
 valvefsi_test(test_cell_estimate SOURCES test_cell_estimate.cpp LIBS valvefsi_app LABELS mesh)
 target_include_directories(test_cell_estimate PRIVATE ${PROJECT_SOURCE_DIR})
+# Adaptive BDF2 steps: the error estimate, the controller, and the stepper on an ODE.
+valvefsi_test(test_adaptive_steps SOURCES test_adaptive_steps.cpp LIBS valvefsi_solver LABELS verification)

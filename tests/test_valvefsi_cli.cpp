@@ -754,6 +754,7 @@ void expect_killed_run_restarts_exactly(const fs::path& case_file, const std::ve
   double worst = 0;
   for (std::size_t k = 0; k < a.rows.size(); ++k)
     for (std::size_t c = 0; c < a.columns.size(); ++c) {
+      if (std::isnan(a.rows[k][c]) && std::isnan(b.rows[k][c])) continue;  // no value in both (no error estimate)
       const double d = rel_diff(a.rows[k][c], b.rows[k][c]);
       worst = std::max(worst, std::isnan(d) ? 0.0 : d);
       EXPECT_LE(d, 1e-10) << "step " << k + 1 << ", " << a.columns[c];
@@ -769,6 +770,13 @@ void expect_killed_run_restarts_exactly(const fs::path& case_file, const std::ve
 
 TEST(Restart, AKilledValveRunRestartsExactlyThroughRemeshes) {
   expect_killed_run_restarts_exactly(kValve, {"mesh.size_scale=2", "time.end=0.3", "output.checkpoint_every=5"});
+}
+
+// With adaptive steps, whose sizes follow the error estimate from three levels carried
+// through the remeshes (and the estimate's state is in the checkpoint).
+TEST(Restart, AKilledAdaptiveValveRunRestartsExactlyThroughRemeshes) {
+  expect_killed_run_restarts_exactly(kValve, {"mesh.size_scale=2", "time.end=0.3", "output.checkpoint_every=5",
+                                              "time.adaptive=true", "time.tolerance=1e-4"});
 }
 
 TEST(Restart, AKilledBileafletRunRestartsExactlyThroughRemeshes) {

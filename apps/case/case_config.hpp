@@ -169,6 +169,11 @@ struct TimeConfig {
   int max_steps = 1000000;   // refused when end / dt exceeds it
   double until_periodic = 0;  // deg > 0: end at the first period whose cycle difference is below it
   bool locate_impacts = false;  // end a step on a body's arrival on or departure from a stop (solver/stop_event_locator.hpp)
+  // Error-controlled steps (solver/step_control.hpp): dt is then the first step.
+  bool adaptive = false;
+  double tolerance = 1e-3;   // of the local error estimate, relative
+  double dt_min = 0;         // s; 0: dt / 1000
+  double dt_max = 0;         // s; 0: 10 dt
   bool operator==(const TimeConfig&) const = default;
 };
 

@@ -104,6 +104,11 @@ void read_time(const Scope& top, CaseConfig& c) {
   TimeConfig& t = c.time;
   read_table(*ts, kTimeTable, t, c);
   if (t.end < t.dt) ts->fail("end", "must be >= time.dt (" + fmt(t.dt) + "), got " + fmt(t.end));
+  if (t.adaptive) {
+    if (t.dt_min > t.dt) ts->fail("dt_min", "must be <= time.dt (" + fmt(t.dt) + " s), got " + fmt(t.dt_min) + " s");
+    if (t.dt_max > 0 && t.dt_max < t.dt)
+      ts->fail("dt_max", "must be >= time.dt (" + fmt(t.dt) + " s), got " + fmt(t.dt_max) + " s");
+  }
   // A run of more steps than max_steps would not end in any useful time (dt = 1e-300). The key
   // blamed is the one --set changed, if only one of the two was.
   if (t.scheme != TimeScheme::Steady && t.end / t.dt > t.max_steps) {

@@ -103,6 +103,54 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "to the body brought to rest is stopped in a step of 1e-5 s (the same at every Δt), and "
                         "the steps after it double up to Δt (`solver/step_control.hpp`). Not with a partitioned "
                         "coupling."}},
+    {.name = "adaptive",
+     .field = boolean<&TimeConfig::adaptive>(),
+     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
+       return t.scheme != TimeScheme::Steady ? "" : "only for time stepping";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Error-controlled steps: after each step, its local error is estimated by comparing the "
+                        "solution with the extrapolation of the last levels (Milne's device, "
+                        "`solver/bdf_error_estimate.hpp`), on the velocity (the root mean square of its nodal values, relative to that of the velocity) and on each "
+                        "body coordinate relative to its range between the stops (a beam's angles in rad); a step "
+                        "whose error exceeds `tolerance` is taken again smaller, and the next step is sized to meet "
+                        "it, Δt · clamp(0.9 (tol/err)^(1/3), 0.2, 2) within [`dt_min`, `dt_max`] "
+                        "(`solver/step_control.hpp`). `dt` is the first step. history.csv gains the column "
+                        "`error_estimate` (error over tolerance). With `locate_impacts`, the step after an impact "
+                        "is its impulse step (1e-5 s) and the steps double from it until the estimate returns."},
+     .restart = RestartRule::Forced},
+    {.name = "tolerance",
+     .field = number<&TimeConfig::tolerance>(),
+     .range = interval(1e-8, 0.5, "[]"),
+     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
+       return t.adaptive ? "" : "only with time.adaptive = true";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Adaptive steps: the bound of a step's relative local error estimate."},
+     .restart = RestartRule::Forced},
+    {.name = "dt_min",
+     .field = number<&TimeConfig::dt_min>(),
+     .unit = "s",
+     .range = {.lo = 0, .note = "[s] (0: dt / 1000)"},
+     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
+       return t.adaptive ? "" : "only with time.adaptive = true";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Adaptive steps: the smallest step the error control takes; a step at it is accepted above "
+                        "the tolerance (`summary.json`: `error_floor_steps`). Newton's failures still halve below it.",
+             .allowed = "<= `dt`",
+             .fallback = "`dt` / 1000"},
+     .restart = RestartRule::Forced},
+    {.name = "dt_max",
+     .field = number<&TimeConfig::dt_max>(),
+     .unit = "s",
+     .range = {.lo = 0, .note = "[s] (0: 10 dt)"},
+     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
+       return t.adaptive ? "" : "only with time.adaptive = true";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Adaptive steps: the largest step.", .allowed = ">= `dt`", .fallback = "10 `dt`"},
+     .restart = RestartRule::Forced},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
      .unit = "deg",

@@ -1,6 +1,7 @@
 #include "apps/output/csv_observers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace valvefsi::app {
 
@@ -15,6 +16,7 @@ std::unique_ptr<io::CsvHistory> CsvObservers::open(const std::string& file, std:
 void CsvObservers::started(const solver::RunStart& s) {
   std::filesystem::create_directories(out_);
   for (const auto& c : s.columns) written_.push_back(c.written);
+  error_column_ = s.error_column;
   history_ = open("history.csv", s.history_columns, s);
   newton_ = open("newton.csv", {"step", "iteration", "residual_norm", "relative_residual"}, s);
   if (s.remeshes) {
@@ -32,6 +34,7 @@ void CsvObservers::observed(const solver::StepRecord& r) {
   std::vector<double> row = {double(r.step), r.time, r.dt, double(r.newton.iterations), norms.back()};
   for (std::size_t k = 0; k < r.values.size(); ++k)
     if (written_[k]) row.push_back(r.values[k]);
+  if (error_column_) row.push_back(r.error >= 0 ? r.error : NAN);  // no estimate: empty
   history_->row(row);
   for (std::size_t k = 0; k < norms.size(); ++k)
     newton_->row({double(r.step), double(k), norms[k], norms[k] / std::max(norms[0], 1e-300)});

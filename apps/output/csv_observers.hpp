@@ -28,6 +28,7 @@ class CsvObservers final : public solver::StepObserver {
                                        const solver::RunStart& s) const;
   std::filesystem::path out_;
   std::vector<char> written_;  // which of the problem's columns go to history.csv
+  bool error_column_ = false;  // the step's error estimate ends each row
   std::unique_ptr<io::CsvHistory> history_, newton_, remeshes_;
   std::vector<std::unique_ptr<io::CsvHistory>> tables_;
 };

@@ -15,7 +15,9 @@ struct BadCase {
 
 inline constexpr BadCase kBadCases[] = {
     {"syntax_error.toml", "syntax_error.toml:25:19:", "TOML syntax error: Error while parsing"},
-    {"unknown_key.toml", "key 'time.tolerance'", "unknown key"},
+    {"unknown_key.toml", "key 'time.cfl'", "unknown key"},
+    {"adaptive_steady.toml", "key 'time.adaptive'", "only for time stepping"},
+    {"adaptive_dt_min_above_dt.toml", "key 'time.dt_min'", "must be <= time.dt (0.00245 s), got 0.01 s"},
     {"unknown_table.toml", "key 'solver'", "unknown table [solver]"},
     {"misspelt_key.toml", "key 'fluid.viscosty'", "unknown key (did you mean 'viscosity'?)"},
     {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be in [1e-07, 10], got -0.001"},

@@ -31,14 +31,18 @@ struct CheckpointSection {
 inline const std::vector<CheckpointSection>& checkpoint_sections() {
   using solver::SectionReader;
   static const std::vector<CheckpointSection> all = {
-      {"time", 3, [](SectionReader& s) { s.integer(), s.real(), s.real(), s.flag(), s.finish(); }},
-      {"step_control", 4,
-       [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.real(), s.finish(); }},
-      {"levels", 1, [](SectionReader& s) { s.vector(), s.vector(), s.finish(); }},
-      {"counters", 1,
+      {"time", 4,
+       [](SectionReader& s) {
+         s.integer(), s.real(), s.real(), s.flag();
+         s.real(), s.real(), s.integer(), s.integer(), s.real(), s.integer(), s.finish();
+       }},
+      {"step_control", 5,
+       [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.real(), s.real(), s.finish(); }},
+      {"levels", 2, [](SectionReader& s) { s.vector(), s.vector(), s.vector(), s.finish(); }},
+      {"counters", 2,
        [](SectionReader& s) {
          for (int k = 0; k < 8; ++k) s.integer();
-         s.real(), s.real(), s.finish();
+         s.real(), s.real(), s.integer(), s.integer(), s.finish();
        }},
       {"factorization", 1,
        [](SectionReader& s) {
