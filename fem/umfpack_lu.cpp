@@ -4,7 +4,10 @@
 
 #include <umfpack.h>
 
+#include <malloc.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -23,7 +26,28 @@ std::string status_text(int s) {
 }
 }  // namespace
 
+namespace {
+// Every numeric factorization frees UMFPACK's Numeric object (~100 MB at 50k unknowns) and
+// allocates the next. glibc serves blocks that large by mmap and gives them back to the kernel
+// when freed, so each factorization faulted ~28 000 fresh zeroed pages in: 0.60 s a
+// factorization and 0.076 s a solve, against 0.24 s and 0.015 s with the memory kept
+// (../shared/data/peers.md, "Where ValveFSI's factorization time went"). Large blocks are
+// therefore taken from the heap, which keeps what is freed for the next factorization; the
+// peak memory is the same, the resident memory stays at it. VALVEFSI_MALLOC_DEFAULT=1 in the
+// environment keeps glibc's default, to measure the difference (README).
+void keep_freed_memory() {
+  static const bool once = [] {
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TOP_PAD, 64 << 20);
+    return true;
+  }();
+  (void)once;
+}
+}  // namespace
+
 UmfpackLu::UmfpackLu() {
+  if (!std::getenv("VALVEFSI_MALLOC_DEFAULT")) keep_freed_memory();
   static_assert(UMFPACK_CONTROL <= 20, "control array too small");
   umfpack_di_defaults(control_);
   // Taylor–Hood saddle-point patterns are structurally symmetric: the symmetric strategy
@@ -81,9 +105,11 @@ Eigen::VectorXd UmfpackLu::solve(const Eigen::VectorXd& b) {
   if (!numeric_) throw std::logic_error("UmfpackLu::solve before factorize");
   Eigen::VectorXd x(b.size());
   const auto t0 = std::chrono::steady_clock::now();
-  const int s = umfpack_di_solve(UMFPACK_A, matrix_->colptr().data(), matrix_->rowind().data(),
-                                 matrix_->values().data(), x.data(), b.data(), numeric_, control_,
-                                 nullptr);
+  const std::size_t n = b.size();
+  if (wi_.size() != n) wi_.resize(n), w_.resize(5 * n);  // 5n: enough with iterative refinement too
+  const int s = umfpack_di_wsolve(UMFPACK_A, matrix_->colptr().data(), matrix_->rowind().data(),
+                                  matrix_->values().data(), x.data(), b.data(), numeric_, control_,
+                                  nullptr, wi_.data(), w_.data());
   stats_.solve_seconds += seconds_since(t0);
   ++stats_.solves;
   if (s != UMFPACK_OK) throw SolveFailure("UMFPACK solve failed: " + status_text(s));

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <vector>
 
 namespace valvefsi::fem {
 
@@ -45,6 +46,8 @@ class UmfpackLu {
   const CscMatrix* matrix_ = nullptr;
   double control_[20];
   LuStatistics stats_;
+  std::vector<int> wi_;      // umfpack_di_wsolve's workspace, kept across solves
+  std::vector<double> w_;
 };
 
 }  // namespace valvefsi::fem
