@@ -57,8 +57,17 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
   s.set("factorizations", r.factorizations);
   s.set("wall_seconds", r.wall_seconds);
   s.set("assembly_seconds", r.assembly_seconds);
-  s.set("factorization_seconds", r.lu.factor_seconds);
-  s.set("solve_seconds", r.lu.solve_seconds);
+  s.set("factorization_seconds", r.factor_seconds);
+  s.set("solve_seconds", r.solve_seconds);
+  // The rest of the profile (with assembly, factorization and solves above; mesh motion is in
+  // the assembly): wall = their sum + other.
+  s.set("constraint_seconds", r.constraint_seconds);
+  s.set("remesh_seconds", r.remesh_seconds);
+  s.set("output_seconds", r.output_seconds);
+  s.set("checkpoint_seconds", r.checkpoint_seconds);
+  s.set("symbolic_seconds", r.symbolic_seconds);
+  s.set("other_seconds", r.wall_seconds - r.assembly_seconds - r.factor_seconds - r.solve_seconds - r.symbolic_seconds -
+                             r.constraint_seconds - r.remesh_seconds - r.output_seconds - r.checkpoint_seconds);
   s.set("lu_nonzeros", r.lu.lu_nonzeros);
   s.set("lu_flops", r.lu.flops);
   s.set("umfpack_strategy", r.lu.strategy_used);

@@ -1,6 +1,8 @@
 #include "fem/newton.hpp"
 
 #include "fem/lcp_ipopt.hpp"
+
+#include <chrono>
 #include "fem/solve_failure.hpp"
 
 #include <cmath>
@@ -178,7 +180,9 @@ NewtonIteration::Step NewtonIteration::constrained_step(const Eigen::VectorXd& d
       gs[i] = g_hat[S[i]];
       for (int j = 0; j < s; ++j) W(i, j) = row_dot(S[i], C[j]);
     }
+    const auto t0 = std::chrono::steady_clock::now();
     const LcpResult lcp = solve_lcp(W, gs);
+    rep_.constraint_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!lcp.solved && (stale || curved_)) {
       // The matrix, not the iterate, may be at fault: a held factorization from another
       // iterate, or the curvature Σλ∇²g under reactions large enough to make a contact's

@@ -41,6 +41,7 @@ struct NewtonReport {
   int backtracks = 0;                 // step halvings taken (NewtonSettings::max_backtracks)
   int fresh_retries = 0;              // iterations redone on a fresh Jacobian without the gaps' curvature
   int solves = 1;                     // Newton solves this report sums up (a partitioned step's fluid solves)
+  double constraint_seconds = 0;      // in the constraints' complementarity problems (Ipopt)
   std::string reason;                 // why it stopped, when not converged
 };
 

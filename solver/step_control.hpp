@@ -32,7 +32,9 @@
 // size (`retry`). A step without an estimate (the first ones, those after an impact) doubles;
 // one whose estimate would be a remesh's transfer error (kHoldStep) keeps its size, and one
 // whose estimate is only the bodies' (`grow` false: the flow's levels came from another mesh)
-// may shrink but not grow: steps that grew on the bodies' error alone through a fast opening
+// may shrink but not grow (a step without an estimate still doubles: the impulse step after
+// an impact on a freshly made mesh stayed 1e-5 s, where Newton meets its round-off floor):
+// steps that grew on the bodies' error alone through a fast opening
 // crossed a remesh every step, and every remesh's transfer error added up (0.09 deg at 1e-4).
 // A growth below 1.2× keeps Δt, so that the held factorization (dropped when Δt changes)
 // survives stretches of nearly constant steps. Newton's failures are cut as above; after a cut
@@ -140,7 +142,7 @@ class StepControl {
   void adapt(double dt, bool was_cut, double error, int order, bool grow) {
     double f = error == kHoldStep ? 1.0 : kMaxFactor;
     if (error >= 0) f = std::clamp(kSafety * std::pow(std::max(error, 1e-12), -1.0 / (order + 1)), kMinFactor, kMaxFactor);
-    if ((f >= 1 && f < kHold) || (!grow && f > 1)) f = 1;
+    if ((f >= 1 && f < kHold) || (!grow && error >= 0 && f > 1)) f = 1;
     if (was_cut) cap_ = dt;
     since_cut_ = was_cut ? 0 : since_cut_ + 1;
     if (regrown_) wait_ = was_cut ? std::min(2 * wait_, kMaxWait) : kWait;

@@ -17,8 +17,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 // The versions of the stepper's sections (time 3: with the pending second history restart,
 // 4: with the adaptive steps' history; step_control 4: with the ramp after an impact, 5: with
-// the adaptive cap; levels 2: with x^{n-2}; counters 2: with the error rejections).
-constexpr int kTimeVersion = 4, kStepControlVersion = 5, kLevelsVersion = 2, kCountersVersion = 2;
+// the adaptive cap; levels 2: with x^{n-2}; counters 2: with the error rejections, 3: with the
+// profile's times).
+constexpr int kTimeVersion = 4, kStepControlVersion = 5, kLevelsVersion = 2, kCountersVersion = 3;
 constexpr int kFactorizationVersion = 1;
 }  // namespace
 
@@ -124,8 +125,11 @@ void TimeStepper::begin(bool restart) {
 }
 
 bool TimeStepper::remesh_if_needed() {
-  if (!problem_.can_remesh() || !problem_.needs_remesh(ts_, levels_)) return false;
+  if (!problem_.can_remesh()) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!problem_.needs_remesh(ts_, levels_)) return stats_.remesh_seconds += seconds_since(t0), false;
   const RemeshReport report = problem_.remesh(levels_);
+  stats_.remesh_seconds += seconds_since(t0);
   newton_.invalidate_factorization();  // a new mesh, a new pattern
   ++stats_.remeshes;
   transferred_levels_ = 3;
@@ -136,7 +140,7 @@ bool TimeStepper::remesh_if_needed() {
 StepCheck TimeStepper::attempt(Eigen::VectorXd& x, fem::NewtonReport& rep) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto& lu = newton_.lu_statistics();
-  const double lu0 = lu.factor_seconds + lu.solve_seconds;
+  const double f0 = lu.factor_seconds, s0 = lu.solve_seconds, y0 = lu.symbolic_seconds;
   try {
     rep = problem_.solve(newton_, x);
   } catch (const fem::SolveFailure& e) {  // an inverted cell at an iterate, a failed factorization
@@ -144,7 +148,10 @@ StepCheck TimeStepper::attempt(Eigen::VectorXd& x, fem::NewtonReport& rep) {
     rep.converged = false, rep.reason = e.what(), rep.residual_norms = {NAN};
     newton_.invalidate_factorization();
   }
-  stats_.assembly_seconds += seconds_since(t0) - (lu.factor_seconds + lu.solve_seconds - lu0);
+  const double factor = lu.factor_seconds - f0, solve = lu.solve_seconds - s0, symbolic = lu.symbolic_seconds - y0;
+  stats_.assembly_seconds += seconds_since(t0) - factor - solve - symbolic - rep.constraint_seconds;
+  stats_.factor_seconds += factor, stats_.solve_seconds += solve, stats_.symbolic_seconds += symbolic;
+  stats_.constraint_seconds += rep.constraint_seconds;
   stats_.newton_iterations += rep.iterations, stats_.newton_backtracks += rep.backtracks;
   stats_.newton_fresh_retries += rep.fresh_retries, stats_.newton_solves += rep.solves;
   const StepCheck check = problem_.check(x, rep);
@@ -153,9 +160,11 @@ StepCheck TimeStepper::attempt(Eigen::VectorXd& x, fem::NewtonReport& rep) {
 }
 
 void TimeStepper::flush_tables() {
+  const auto t0 = std::chrono::steady_clock::now();
   const auto rows = problem_.take_table_rows();
   if (!rows.empty())
     for (auto* o : observers_) o->table_rows(rows);
+  stats_.output_seconds += seconds_since(t0);
 }
 
 void TimeStepper::take_step() {
@@ -232,9 +241,15 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();
   const StepRecord r{ts_.step, ts_.time, dt, rep, values, x, problem_, remeshed, last, false,
                      problem_.progress_note(values), error};
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto* o : observers_) o->observed(r);
+  stats_.output_seconds += seconds_since(t0);
   flush_tables();
-  if (s_.checkpoint_every > 0 && (ts_.step % s_.checkpoint_every == 0 || last)) write_checkpoint();
+  if (s_.checkpoint_every > 0 && (ts_.step % s_.checkpoint_every == 0 || last)) {
+    const auto t1 = std::chrono::steady_clock::now();
+    write_checkpoint();
+    stats_.checkpoint_seconds += seconds_since(t1);
+  }
 }
 
 double TimeStepper::local_error(const Eigen::VectorXd& x, int& order) const {
@@ -287,7 +302,14 @@ void TimeStepper::write_checkpoint() const {
       .put(st.wall_seconds)
       .put(st.assembly_seconds)
       .put(st.error_rejections)
-      .put(st.error_floor_steps);
+      .put(st.error_floor_steps)
+      .put(st.constraint_seconds)
+      .put(st.remesh_seconds)
+      .put(st.output_seconds)
+      .put(st.checkpoint_seconds)
+      .put(st.factor_seconds)
+      .put(st.solve_seconds)
+      .put(st.symbolic_seconds);
   // The held factorization's matrix: a restart factorizes it again, so the next step's Newton
   // iterates are those of the uninterrupted run (a step on another factorization converges to
   // the same tolerance by another path, and a remesh can magnify that to another mesh).
@@ -323,6 +345,9 @@ void TimeStepper::restore(const CheckpointReader& r) {
   stats_.newton_fresh_retries = n.integer(), stats_.newton_solves = n.integer();
   factorizations_prior_ = n.integer(), wall_prior_ = n.real(), stats_.assembly_seconds = n.real();
   stats_.error_rejections = int(n.integer()), stats_.error_floor_steps = int(n.integer());
+  stats_.constraint_seconds = n.real(), stats_.remesh_seconds = n.real();
+  stats_.output_seconds = n.real(), stats_.checkpoint_seconds = n.real();
+  stats_.factor_seconds = n.real(), stats_.solve_seconds = n.real(), stats_.symbolic_seconds = n.real();
   n.finish();
   stats_.steps = ts_.step;
   problem_.load(r);

@@ -64,6 +64,11 @@ struct RunStatistics {
   int error_rejections = 0;    // adaptive: steps taken again for their local error
   int error_floor_steps = 0;   // adaptive: steps accepted at dt_min above the tolerance
   double end_time = 0, wall_seconds = 0, assembly_seconds = 0;
+  // Where the rest of the wall time went (with the LU's factor and solve seconds): the
+  // constraints' complementarity problems, remeshing (with the quality checks that decide it),
+  // the observers' output, the checkpoints.
+  double constraint_seconds = 0, remesh_seconds = 0, output_seconds = 0, checkpoint_seconds = 0;
+  double factor_seconds = 0, solve_seconds = 0, symbolic_seconds = 0;  // the LU's, over the whole run
   fem::LuStatistics lu;  // of this process's factorizations
   std::string stopped_early;  // the stop criterion's reason, if it ended the run before its end time
 };

@@ -93,6 +93,16 @@ TEST(StepControl, AdaptiveStepsFollowTheErrorAndHoldNearlyConstantSizes) {
   // An impact's impulse step is the next proposal.
   c.ramp_from(1e-5);
   EXPECT_DOUBLE_EQ(c.take(0, 1), 1e-5);
+  // On levels carried over from another mesh, an estimate may shrink the step, not grow it;
+  // without an estimate (after the impulse) the step still doubles.
+  c.accepted(1e-5, false, solver::StepControl::kNoEstimate, 2, /*grow=*/false);
+  EXPECT_DOUBLE_EQ(c.proposal(), 2e-5);
+  c.accepted(2e-5, false, 1e-3, 2, /*grow=*/false);
+  EXPECT_DOUBLE_EQ(c.proposal(), 2e-5);
+  c.accepted(2e-5, false, 2, 2, /*grow=*/false);
+  EXPECT_NEAR(c.proposal(), 2e-5 * 0.9 * std::pow(2.0, -1.0 / 3), 1e-18);
+  c.accepted(1e-3, false, solver::StepControl::kHoldStep, 2);  // no estimate possible: held
+  EXPECT_DOUBLE_EQ(c.proposal(), 1e-3);
 }
 
 namespace {

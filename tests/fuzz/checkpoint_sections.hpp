@@ -39,10 +39,11 @@ inline const std::vector<CheckpointSection>& checkpoint_sections() {
       {"step_control", 5,
        [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.real(), s.real(), s.finish(); }},
       {"levels", 2, [](SectionReader& s) { s.vector(), s.vector(), s.vector(), s.finish(); }},
-      {"counters", 2,
+      {"counters", 3,
        [](SectionReader& s) {
          for (int k = 0; k < 8; ++k) s.integer();
-         s.real(), s.real(), s.integer(), s.integer(), s.finish();
+         s.real(), s.real(), s.integer(), s.integer();
+         s.real(), s.real(), s.real(), s.real(), s.real(), s.real(), s.real(), s.finish();
        }},
       {"factorization", 1,
        [](SectionReader& s) {
