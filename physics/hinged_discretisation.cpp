@@ -52,7 +52,7 @@ Eigen::VectorXd HingedDiscretisation::transfer_from(HingedDiscretisation& old, c
 }
 
 double HingedDiscretisation::quality_at(const Eigen::VectorXd& q) {
-  return motion_->min_quality_after(motion_->solve(hinged_->body_displacement(q)));
+  return motion_->min_quality_after(hinged_->mesh_displacement(q));
 }
 
 void HingedDiscretisation::set_time(double t) {

@@ -3,6 +3,7 @@
 #include "fem/differenced_columns.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -78,8 +79,32 @@ Eigen::VectorXd HingedFlow::body_displacement(const Eigen::VectorXd& q) const {
   return g;
 }
 
+Eigen::VectorXd HingedFlow::mesh_displacement(const Eigen::VectorXd& q) {
+  if (unit_motion_.empty())
+    for (const auto& b : p_) {
+      if (b.prismatic) {
+        unit_motion_.push_back(motion_.solve(motion_.rigid_motion_data(b.body_group, b.hinge, 0.0, b.axis)));
+        continue;
+      }
+      // g_c = X − c: the rotation rate's data at a quarter turn is −(X − c) (to cos(π/2) = 6e-17
+      // of g_s); g_s = e_z × (X − c), its data at 0.
+      unit_motion_.push_back(-motion_.solve(motion_.rigid_rotation_rate_data(b.body_group, b.hinge, M_PI / 2)));
+      unit_motion_.push_back(motion_.solve(motion_.rigid_rotation_rate_data(b.body_group, b.hinge, 0.0)));
+    }
+  const Eigen::VectorXd g = body_displacement(q);
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(g.size());
+  for (int k = 0, u = 0; k < bodies(); ++k) {
+    const double dq = q[k] - p_[k].reference_angle;
+    if (p_[k].prismatic) d += dq * unit_motion_[u++];
+    else d += (std::cos(dq) - 1) * unit_motion_[u] + std::sin(dq) * unit_motion_[u + 1], u += 2;
+  }
+  for (int i : motion_.moving_nodes()) d.segment<2>(2 * i) = g.segment<2>(2 * i);
+  for (int i : motion_.fixed_nodes()) d.segment<2>(2 * i).setZero();
+  return d;
+}
+
 void HingedFlow::place_mesh(const Eigen::VectorXd& q) {
-  const Eigen::VectorXd d = motion_.solve(body_displacement(q));
+  const Eigen::VectorXd d = mesh_displacement(q);
   for (int i = 0; i < mesh_.num_nodes(); ++i) mesh_.nodes[i] = reference_[i] + d.segment<2>(2 * i);
 }
 

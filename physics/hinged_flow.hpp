@@ -108,6 +108,13 @@ class HingedFlow {
   // data of the mesh-motion extension).
   Eigen::VectorXd body_displacement(const Eigen::VectorXd& q) const;
   Eigen::VectorXd body_displacement(double theta) const { return body_displacement(Eigen::VectorXd::Constant(1, theta)); }
+  // The displacement of every node at q, E g(q). E is linear, and a rotation's data is
+  // (cos Δ − 1) g_c + sin Δ g_s with g_c = X − c and g_s = e_z × (X − c) on the body's nodes
+  // (a slide's: Δ·axis), so d(q) superposes two solutions per body (one per slide), made once
+  // per mesh, in place of a pair of triangular solves at every placement of the mesh (about a
+  // fifth of a TU/e run: every Newton iterate, the difference columns, the remesh checks).
+  // The body's own nodes get g(q) exactly.
+  Eigen::VectorXd mesh_displacement(const Eigen::VectorXd& q);
   // Hydrodynamic moment about body k's hinge [N m per metre] at x (moves the mesh to x's q);
   // for a prismatic body the fluid force along the axis [N/m].
   double fluid_moment(const Eigen::VectorXd& x, int k = 0);
@@ -133,6 +140,7 @@ class HingedFlow {
   const TaylorHoodSpace& space_;
   NavierStokes& ns_;
   mesh::MeshMotion& motion_;
+  std::vector<Eigen::VectorXd> unit_motion_;  // E g_c, E g_s per hinge (E axis per slide), once made
   std::vector<HingeParameters> p_;
   int theta_;
   std::vector<std::vector<int>> body_nodes_;

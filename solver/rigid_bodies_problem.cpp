@@ -73,7 +73,15 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   r.nodes_before = disc_->mesh().num_nodes();
   const Eigen::VectorXd q_now = bodies_.coordinates(), q_before = bodies_.previous_coordinates();
   Eigen::VectorXd q_mesh = s_.remesh_lattice.mesh_at(q_now, mesh_q_);
-  auto fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
+  std::unique_ptr<physics::HingedDiscretisation> fresh;
+  if (s_.remesh_lattice.on()) {
+    const std::vector<double> point(q_mesh.data(), q_mesh.data() + q_mesh.size());
+    auto made = lattice_meshes_.find(point);
+    if (made == lattice_meshes_.end()) made = lattice_meshes_.emplace(point, s_.setup.mesh_at(q_mesh)).first;
+    fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh, made->second);
+  } else {
+    fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
+  }
   if (s_.remesh_lattice.on() && !(fresh->quality_at(q_now) >= s_.remesh_quality)) {
     // The lattice's mesh, moved to the current pose, is poor or folded (the long TU/e leaflet's
     // tip passes the floor 0.015 rad after its start): this one mesh is made where the body is.

@@ -28,6 +28,7 @@
 #include "solver/transient_problem.hpp"
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -156,6 +157,9 @@ class RigidBodiesProblem final : public TransientProblem {
 
   // Counters of the run.
   int stop_active_steps_ = 0, contact_active_steps_ = 0, remeshes_ = 0, off_lattice_remeshes_ = 0;
+  // The meshes made at lattice points, by point: a periodic run comes back to them every cycle,
+  // and Gmsh makes the same mesh from the same input (about 40 % of a remesh's time).
+  std::map<std::vector<double>, mesh::Mesh> lattice_meshes_;
   double min_quality_ = 1, min_gap_ = INFINITY;
   std::size_t next_profile_ = 0;
   std::vector<TableRow> rows_;
