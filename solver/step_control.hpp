@@ -36,8 +36,10 @@
 // an impact on a freshly made mesh stayed 1e-5 s, where Newton meets its round-off floor):
 // steps that grew on the bodies' error alone through a fast opening
 // crossed a remesh every step, and every remesh's transfer error added up (0.09 deg at 1e-4).
-// A growth below 1.2× keeps Δt, so that the held factorization (dropped when Δt changes)
-// survives stretches of nearly constant steps. Newton's failures are cut as above; after a cut
+// After an accepted step the size is kept unless the controller would grow it by 1.5× or more
+// (CVODE's fixed-step bounds [0, 1.5]): the held factorization is dropped when Δt changes, and
+// a TU/e run that followed every small change refactorized at 562 of 530 steps. A step that
+// then exceeds the tolerance is taken again smaller. Newton's failures are cut as above; after a cut
 // the steps stay at most the size that converged until `wait` steps have succeeded. Events
 // shorten a step without a landing after it, and an impact's impulse step is the next
 // proposal, from which the steps double while they have no estimate.
@@ -56,7 +58,7 @@ struct AdaptiveSteps {
 class StepControl {
  public:
   static constexpr int kWait = 8, kMaxWait = 256;
-  static constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 2, kHold = 1.2;
+  static constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 2, kHold = 1.5;
   static constexpr double kNoEstimate = -1, kHoldStep = -2;  // `error` of a step without an estimate
 
   StepControl(double dt, int max_cuts, AdaptiveSteps adaptive = {})
@@ -142,7 +144,7 @@ class StepControl {
   void adapt(double dt, bool was_cut, double error, int order, bool grow) {
     double f = error == kHoldStep ? 1.0 : kMaxFactor;
     if (error >= 0) f = std::clamp(kSafety * std::pow(std::max(error, 1e-12), -1.0 / (order + 1)), kMinFactor, kMaxFactor);
-    if ((f >= 1 && f < kHold) || (!grow && error >= 0 && f > 1)) f = 1;
+    if (f < kHold || (!grow && error >= 0)) f = 1;
     if (was_cut) cap_ = dt;
     since_cut_ = was_cut ? 0 : since_cut_ + 1;
     if (regrown_) wait_ = was_cut ? std::min(2 * wait_, kMaxWait) : kWait;

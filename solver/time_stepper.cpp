@@ -21,6 +21,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // profile's times).
 constexpr int kTimeVersion = 4, kStepControlVersion = 5, kLevelsVersion = 2, kCountersVersion = 3;
 constexpr int kFactorizationVersion = 1;
+// Adaptive steps keep a factorization made at a step size within this ratio of the step's:
+// its mass term a0/Δt is then off by at most a third, which the modified Newton iteration
+// absorbs, or its contraction test refactorizes.
+constexpr double kHeldStepRatio = 1.5;
 }  // namespace
 
 TimeStepper::TimeStepper(TransientProblem& problem, StepperSettings settings)
@@ -141,6 +145,7 @@ StepCheck TimeStepper::attempt(Eigen::VectorXd& x, fem::NewtonReport& rep) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto& lu = newton_.lu_statistics();
   const double f0 = lu.factor_seconds, s0 = lu.solve_seconds, y0 = lu.symbolic_seconds;
+  const int factorizations = lu.factorizations;
   try {
     rep = problem_.solve(newton_, x);
   } catch (const fem::SolveFailure& e) {  // an inverted cell at an iterate, a failed factorization
@@ -148,6 +153,7 @@ StepCheck TimeStepper::attempt(Eigen::VectorXd& x, fem::NewtonReport& rep) {
     rep.converged = false, rep.reason = e.what(), rep.residual_norms = {NAN};
     newton_.invalidate_factorization();
   }
+  if (lu.factorizations != factorizations) factorized_dt_ = ts_.dt;  // Newton refactorized: of this step's operator
   const double factor = lu.factor_seconds - f0, solve = lu.solve_seconds - s0, symbolic = lu.symbolic_seconds - y0;
   stats_.assembly_seconds += seconds_since(t0) - factor - solve - symbolic - rep.constraint_seconds;
   stats_.factor_seconds += factor, stats_.solve_seconds += solve, stats_.symbolic_seconds += symbolic;
@@ -174,7 +180,8 @@ void TimeStepper::take_step() {
   fem::NewtonReport rep;
   for (int cuts = 0;;) {
     if (problem_.start_step(ts_, levels_)) newton_.invalidate_factorization();
-    if (ts_.dt != factorized_dt_) newton_.invalidate_factorization(), factorized_dt_ = ts_.dt;
+    if (ts_.dt != factorized_dt_ && !(control_.adaptive() && near_held_step(ts_.dt)))
+      newton_.invalidate_factorization(), factorized_dt_ = ts_.dt;
     x = levels_.now;
     if (s_.predictor == Predictor::Linear && ts_.dt_previous > 0)
       x += (ts_.dt / ts_.dt_previous) * (levels_.now - levels_.before);
@@ -250,6 +257,10 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
     write_checkpoint();
     stats_.checkpoint_seconds += seconds_since(t1);
   }
+}
+
+bool TimeStepper::near_held_step(double dt) const {
+  return factorized_dt_ > 0 && dt <= kHeldStepRatio * factorized_dt_ && kHeldStepRatio * dt >= factorized_dt_;
 }
 
 double TimeStepper::local_error(const Eigen::VectorXd& x, int& order) const {

@@ -12,7 +12,7 @@
 //    last two (Predictor::Linear), which starts Newton O(Δt²) from the solution instead of
 //    O(Δt); then the problem's prescribed values;
 //  - the held factorization (modified Newton) is dropped when Δt changes (a cut, a regrowth,
-//    the clip to the end, an adaptive step's new size), at a remesh (a new pattern), and when the problem reports that its
+//    the clip to the end; adaptive steps keep it within a ratio of 1.5), at a remesh (a new pattern), and when the problem reports that its
 //    operator changed; a change of BDF order at the same Δt (the first BDF2 step, a restarted
 //    history after an impact) keeps it, since Newton's contraction test refactorizes when
 //    the held matrix stops contracting;
@@ -101,6 +101,8 @@ class TimeStepper {
   // Adaptive: the local error of the attempt x over the tolerance (StepControl::kNoEstimate
   // or kHoldStep: none), and the order of the step's method.
   double local_error(const Eigen::VectorXd& x, int& order) const;
+  // Adaptive: whether the held factorization's step size is near enough dt to keep it.
+  bool near_held_step(double dt) const;
   // Adaptive: whether the attempt x must be taken again, smaller (ts_.dt set to the size).
   bool reject_for_error(const Eigen::VectorXd& x);
   void write_checkpoint() const;

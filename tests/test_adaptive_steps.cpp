@@ -70,9 +70,11 @@ TEST(StepControl, AdaptiveStepsFollowTheErrorAndHoldNearlyConstantSizes) {
   solver::StepControl c(1e-3, 4, {true, 1e-4, 1e-5, 1e-2});
   c.accepted(1e-3, false, -1, 2);  // no estimate: doubles
   EXPECT_DOUBLE_EQ(c.proposal(), 2e-3);
-  c.accepted(2e-3, false, 0.8, 2);  // 0.9 · 0.8^{-1/3} = 0.97: smaller
-  EXPECT_NEAR(c.proposal(), 2e-3 * 0.9 * std::pow(0.8, -1.0 / 3), 1e-15);
-  c.accepted(1e-3, false, 0.5, 2);  // 1.13: within the hold band, the size stays
+  c.accepted(2e-3, false, 0.8, 2);  // 0.9 · 0.8^{-1/3} = 0.97: accepted, the size stays
+  EXPECT_DOUBLE_EQ(c.proposal(), 2e-3);
+  c.accepted(1e-3, false, 0.2, 2);  // 1.54: grows
+  EXPECT_NEAR(c.proposal(), 1e-3 * 0.9 * std::pow(0.2, -1.0 / 3), 1e-15);
+  c.accepted(1e-3, false, 0.25, 2);  // 1.43: below 1.5, the size stays
   EXPECT_DOUBLE_EQ(c.proposal(), 1e-3);
   c.accepted(1e-3, false, 1e-6, 2);  // at most twice, at most dt_max
   EXPECT_DOUBLE_EQ(c.proposal(), 2e-3);
@@ -99,8 +101,9 @@ TEST(StepControl, AdaptiveStepsFollowTheErrorAndHoldNearlyConstantSizes) {
   EXPECT_DOUBLE_EQ(c.proposal(), 2e-5);
   c.accepted(2e-5, false, 1e-3, 2, /*grow=*/false);
   EXPECT_DOUBLE_EQ(c.proposal(), 2e-5);
-  c.accepted(2e-5, false, 2, 2, /*grow=*/false);
-  EXPECT_NEAR(c.proposal(), 2e-5 * 0.9 * std::pow(2.0, -1.0 / 3), 1e-18);
+  double shrunk = 2e-5;
+  ASSERT_TRUE(c.retry(2, 2, shrunk));  // above the tolerance: taken again smaller
+  EXPECT_NEAR(shrunk, 2e-5 * 0.9 * std::pow(2.0, -1.0 / 3), 1e-18);
   c.accepted(1e-3, false, solver::StepControl::kHoldStep, 2);  // no estimate possible: held
   EXPECT_DOUBLE_EQ(c.proposal(), 1e-3);
 }
