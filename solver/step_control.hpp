@@ -40,9 +40,10 @@
 // (CVODE's fixed-step bounds [0, 1.5]): the held factorization is dropped when Δt changes, and
 // a TU/e run that followed every small change refactorized at 562 of 530 steps. A step that
 // then exceeds the tolerance is taken again smaller. Newton's failures are cut as above; after a cut
-// the steps stay at most the size that converged until `wait` steps have succeeded. Events
-// shorten a step without a landing after it, and an impact's impulse step is the next
-// proposal, from which the steps double while they have no estimate.
+// the steps stay at most the size that converged until `wait` steps have succeeded. After a
+// step an event shortened, the next ends where it would have ended (as on the grid), except
+// after an impact: its impulse step is the next proposal, from which the steps double while
+// they have no estimate.
 
 #include <algorithm>
 #include <cmath>
@@ -87,7 +88,7 @@ class StepControl {
   void land_on(double t) { target_ = std::max(target_, t); }
   // After an impact: the next step is `dt`, the ones after double from it.
   void ramp_from(double dt) {
-    if (adaptive_.on) proposal_ = dt;
+    if (adaptive_.on) proposal_ = dt, target_ = -1;  // the impulse step first; the steps then grow from it
     else ramp_ = dt;
   }
   // The run has reached time t: a target at or before it is done.

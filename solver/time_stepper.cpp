@@ -197,10 +197,10 @@ void TimeStepper::take_step() {
       continue;
     }
     if (check.verdict == Verdict::Shorten) {  // an event inside the step: end the step on it
-      if (!event_) {
-        event_dt_ = ts_.dt, event_ = true;
-        if (!control_.adaptive()) control_.land_on(ts_.time + ts_.dt);  // back to the grid after it
-      }
+      // After the event the next step ends where this one would have: on the grid, or with
+      // adaptive steps where the controller had sized it (a departure located 2.5e-6 s into a
+      // step left the next steps at 5e-6 s, where Newton meets its round-off floor).
+      if (!event_) event_dt_ = ts_.dt, control_.land_on(ts_.time + ts_.dt), event_ = true;
       if (!(check.dt > 0 && check.dt <= event_dt_ * (1 + 1e-12)))
         throw std::logic_error("step " + std::to_string(ts_.step + 1) + ": an event outside the step (" + check.reason + ")");
       ts_.dt = check.dt;

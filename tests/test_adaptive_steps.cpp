@@ -106,6 +106,16 @@ TEST(StepControl, AdaptiveStepsFollowTheErrorAndHoldNearlyConstantSizes) {
   EXPECT_NEAR(shrunk, 2e-5 * 0.9 * std::pow(2.0, -1.0 / 3), 1e-18);
   c.accepted(1e-3, false, solver::StepControl::kHoldStep, 2);  // no estimate possible: held
   EXPECT_DOUBLE_EQ(c.proposal(), 1e-3);
+  // After a step an event shortened (a departure 2.5e-6 s into a step of 1e-3 s), the next
+  // ends where the shortened one would have, whatever the tiny step's estimate says...
+  c.land_on(1e-3);
+  c.accepted(2.5e-6, false, 1e-8, 2);
+  c.reached(2.5e-6);
+  EXPECT_NEAR(c.take(2.5e-6, 1), 1e-3 - 2.5e-6, 1e-18);
+  // ... except after an impact, whose impulse step comes first.
+  c.land_on(1e-3);
+  c.ramp_from(1e-5);
+  EXPECT_DOUBLE_EQ(c.take(2.5e-6, 1), 1e-5);
 }
 
 namespace {
