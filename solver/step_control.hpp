@@ -28,22 +28,23 @@
 // With adaptive steps (`AdaptiveSteps::on`, time.adaptive) there is no grid: after each step
 // the controller sets the next from the step's local error estimate (solver/bdf_error_estimate),
 // Δt_new = Δt · clamp(0.9 (tol / err)^{1/(p+1)}, 0.2, 2) within [dt_min, dt_max], where p is
-// the step's order; a step whose error exceeds the tolerance is taken again at that smaller
-// size (`retry`). A step without an estimate (the first ones, those after an impact) doubles;
-// one whose estimate would be a remesh's transfer error (kHoldStep) keeps its size, and one
-// whose estimate is only the bodies' (`grow` false: the flow's levels came from another mesh)
-// may shrink but not grow (a step without an estimate still doubles: the impulse step after
-// an impact on a freshly made mesh stayed 1e-5 s, where Newton meets its round-off floor):
-// steps that grew on the bodies' error alone through a fast opening
-// crossed a remesh every step, and every remesh's transfer error added up (0.09 deg at 1e-4).
-// After an accepted step the size is kept unless the controller would grow it by 1.5× or more
-// (CVODE's fixed-step bounds [0, 1.5]): the held factorization is dropped when Δt changes, and
-// a TU/e run that followed every small change refactorized at 562 of 530 steps. A step that
-// then exceeds the tolerance is taken again smaller. Newton's failures are cut as above; after a cut
-// the steps stay at most the size that converged until `wait` steps have succeeded. After a
-// step an event shortened, the next ends where it would have ended (as on the grid), except
-// after an impact: its impulse step is the next proposal, from which the steps double while
-// they have no estimate.
+// the step's order, and a step whose error exceeds the tolerance is taken again at that
+// smaller size (`retry`). Besides:
+//  - an accepted step keeps its size unless the controller would grow it by 1.5× or more
+//    (CVODE's fixed-step bounds [0, 1.5]); shrinking is left to the rejected steps. The held
+//    factorization goes when Δt changes much, and a TU/e run that followed every small change
+//    refactorized at 562 of its 530 steps;
+//  - a step without an estimate (the first ones, those after an impact) doubles; one whose
+//    estimate would only be a remesh's transfer error (kHoldStep) keeps its size; one whose
+//    estimate is only the bodies' (`grow` false: the flow's levels came from another mesh) may
+//    not grow: steps that grew on the bodies' error alone through a fast opening crossed a
+//    remesh every step, and the remeshes' transfer errors added up (0.09 deg at tol 1e-4);
+//  - Newton's failures are cut as above; after a cut the steps stay at most the size that
+//    converged until `wait` steps have succeeded;
+//  - after a step an event shortened, the next ends where it would have ended, as on the grid
+//    (a departure located 2.5e-6 s into a step otherwise left steps of 5e-6 s, where Newton
+//    meets its round-off floor), except after an impact: its impulse step comes first, and the
+//    steps double from it while they have no estimate.
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +124,6 @@ class StepControl {
   }
 
   bool adaptive() const { return adaptive_.on; }
-  double tolerance() const { return adaptive_.tolerance; }
   int max_cuts() const { return max_cuts_; }
   double proposal() const { return proposal_; }
   // The state a checkpoint keeps.

@@ -114,8 +114,8 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "`solver/bdf_error_estimate.hpp`), on the velocity (the root mean square of its nodal values, relative to that of the velocity) and on each "
                         "body coordinate relative to its range between the stops (a beam's angles in rad); a step "
                         "whose error exceeds `tolerance` is taken again smaller, and the next step is sized to meet "
-                        "it, Δt · clamp(0.9 (tol/err)^(1/3), 0.2, 2) within [`dt_min`, `dt_max`] "
-                        "(`solver/step_control.hpp`). `dt` is the first step. history.csv gains the column "
+                        "it, Δt · clamp(0.9 (tol/err)^(1/3), 0.2, 2) within [`dt_min`, `dt_max`], kept unless that "
+                        "grows it 1.5 times (`solver/step_control.hpp`). `dt` is the first step. history.csv gains the column "
                         "`error_estimate` (error over tolerance). With `locate_impacts`, the step after an impact "
                         "is its impulse step (1e-5 s) and the steps double from it until the estimate returns."},
      .restart = RestartRule::Forced},
