@@ -37,13 +37,13 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
 }
 
 namespace {
-void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver::RunStatistics& r) {
+void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver::RunStatistics& r, bool adaptive) {
   s.set("dofs", p.matrix().size());
   s.set("cells", p.space().mesh().num_cells());
   s.set("steps", r.steps);
   s.set("end_time", r.end_time);
   s.set("step_cuts", r.step_cuts);
-  if (r.error_rejections || r.error_floor_steps) s.set("error_rejections", r.error_rejections), s.set("error_floor_steps", r.error_floor_steps);
+  if (adaptive) s.set("error_rejections", r.error_rejections), s.set("error_floor_steps", r.error_floor_steps);
   if (p.can_remesh()) s.set("remeshes", r.remeshes);
   for (const auto& v : p.counters()) {
     if (v.integer) s.set(v.name, static_cast<long>(v.value));
@@ -100,7 +100,7 @@ void run_problem(solver::TransientProblem& problem, const solver::StepperSetting
   auto record = [&](const char* status, const std::exception& e) {
     summary.set("status", status);
     summary.set("error", std::string(e.what()));
-    set_counters(summary, problem, stepper.statistics());
+    set_counters(summary, problem, stepper.statistics(), settings.adaptive.on);
     summary.write(options.out / "summary.json");
   };
   try {
@@ -114,7 +114,7 @@ void run_problem(solver::TransientProblem& problem, const solver::StepperSetting
   }
   summary.set("status", "completed");
   const solver::RunStatistics statistics = stepper.statistics();
-  set_counters(summary, problem, statistics);
+  set_counters(summary, problem, statistics, settings.adaptive.on);
   if (!statistics.stopped_early.empty()) summary.set("stopped_early", statistics.stopped_early);
   summarise(summary, series, statistics);
   summary.write(options.out / "summary.json");

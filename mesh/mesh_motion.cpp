@@ -153,10 +153,13 @@ Eigen::VectorXd MeshMotion::solve(const Eigen::VectorXd& g) {
     for (int i : moving_) b.segment<2>(2 * i) = g.segment<2>(2 * i);
     d = lu_->solve(b);
   }
-  // Exact boundary values (the LU solve reproduces identity rows only to rounding).
+  impose_boundary(d, g);
+  return d;
+}
+
+void MeshMotion::impose_boundary(Eigen::VectorXd& d, const Eigen::VectorXd& g) const {
   for (int i : moving_) d.segment<2>(2 * i) = g.segment<2>(2 * i);
   for (int i : fixed_) d.segment<2>(2 * i).setZero();
-  return d;
 }
 
 int MeshMotion::moving_group_tag(const std::string& group) const {

@@ -58,6 +58,9 @@ class MeshMotion {
   // d = E g. g has 2 entries per node (node-major: g[2i], g[2i+1]); only the entries at
   // moving nodes are read. Returns the displacement of every node (same layout).
   Eigen::VectorXd solve(const Eigen::VectorXd& boundary_displacement);
+  // Writes the boundary values of g into a displacement d exactly (g at moving nodes, zero at
+  // fixed ones): an LU solve, or a superposition of solves, reproduces them only to rounding.
+  void impose_boundary(Eigen::VectorXd& d, const Eigen::VectorXd& g) const;
 
   // Boundary data of a rigid motion of one moving group: for its nodes X,
   //   g = c + R(angle)(X - c) + translation - X;   zero elsewhere.

@@ -98,8 +98,7 @@ Eigen::VectorXd HingedFlow::mesh_displacement(const Eigen::VectorXd& q) {
     if (p_[k].prismatic) d += dq * unit_motion_[u++];
     else d += (std::cos(dq) - 1) * unit_motion_[u] + std::sin(dq) * unit_motion_[u + 1], u += 2;
   }
-  for (int i : motion_.moving_nodes()) d.segment<2>(2 * i) = g.segment<2>(2 * i);
-  for (int i : motion_.fixed_nodes()) d.segment<2>(2 * i).setZero();
+  motion_.impose_boundary(d, g);
   return d;
 }
 

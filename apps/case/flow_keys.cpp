@@ -55,6 +55,11 @@ constexpr Group<FluidConfig> kFluidGroups[] = {{"", kFluidKeys}};
 
 // ---------------------------------------------------------------- [time]
 
+// The adaptive steps' own keys.
+std::string only_adaptive(const TimeConfig& t, const CaseConfig&) {
+  return t.adaptive ? "" : "only with time.adaptive = true";
+}
+
 constexpr Key<TimeConfig> kTimeKeys[] = {
     {.name = "scheme",
      .field = choice<&TimeConfig::scheme, kTimeSchemes>(),
@@ -122,9 +127,7 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
     {.name = "tolerance",
      .field = number<&TimeConfig::tolerance>(),
      .range = interval(1e-8, 0.5, "[]"),
-     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
-       return t.adaptive ? "" : "only with time.adaptive = true";
-     },
+     .applies = only_adaptive,
      .omit_default = true,
      .doc = {.meaning = "Adaptive steps: the bound of a step's relative local error estimate."},
      .restart = RestartRule::Forced},
@@ -132,9 +135,7 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      .field = number<&TimeConfig::dt_min>(),
      .unit = "s",
      .range = {.lo = 0, .note = "[s] (0: dt / 1000)"},
-     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
-       return t.adaptive ? "" : "only with time.adaptive = true";
-     },
+     .applies = only_adaptive,
      .omit_default = true,
      .doc = {.meaning = "Adaptive steps: the smallest step the error control takes; a step at it is accepted above "
                         "the tolerance (`summary.json`: `error_floor_steps`). Newton's failures still halve below it.",
@@ -145,9 +146,7 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      .field = number<&TimeConfig::dt_max>(),
      .unit = "s",
      .range = {.lo = 0, .note = "[s] (0: 10 dt)"},
-     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
-       return t.adaptive ? "" : "only with time.adaptive = true";
-     },
+     .applies = only_adaptive,
      .omit_default = true,
      .doc = {.meaning = "Adaptive steps: the largest step.", .allowed = ">= `dt`", .fallback = "10 `dt`"},
      .restart = RestartRule::Forced},
