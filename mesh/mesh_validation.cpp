@@ -158,9 +158,13 @@ void check_no_volume_elements(const std::string& what) {
   std::string where;
   for (int k = 0; k < count && !tags.empty(); ++k) {
     std::vector<double> x, param;
-    gmsh::model::mesh::getNode(nodes[k], x, param);
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s(%.6g, %.6g, %.6g)", k ? " " : "", x[0], x[1], x[2]);
+    try {  // a node the file never defines: Gmsh throws a std::string (a fuzzer's finding)
+      gmsh::model::mesh::getNode(nodes[k], x, param);
+      std::snprintf(buf, sizeof buf, "%s(%.6g, %.6g, %.6g)", k ? " " : "", x[0], x[1], x[2]);
+    } catch (...) {
+      std::snprintf(buf, sizeof buf, "%s%zu (not in the file)", k ? " " : "", nodes[k]);
+    }
     where += buf;
   }
   fail(what, "element " + std::to_string(tags.empty() ? 0 : tags[0]) + " is a 3D " + name + " (nodes " + where +

@@ -503,6 +503,10 @@ TEST(ReadMsh, BrokenMeshesAreRefusedNamingTheFirstOffendingCell) {
       {"duplicate_triangle.msh", ": cell 8 (0.5, 0) (1, 0) (1, 0.5) duplicates cell 2"},
       {"tetrahedron.msh", ": element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1)); "
                           "a 2D case takes triangles (and their boundary lines) only"},
+      // A fuzzer's finding (MSH 2.2 with a second header after $EndElements): Gmsh keeps the
+      // tetrahedron and drops its nodes, and threw a std::string when asked for them.
+      {"undefined_node_tetrahedron.msh", ": element 1 is a 3D Tetrahedron 4 (nodes 1 (not in the file) 2 (not in the "
+                                         "file) 3 (not in the file) 4 (not in the file)); a 2D case takes"},
   };
   for (const auto& [name, reason] : broken) {
     SCOPED_TRACE(name);
