@@ -18,6 +18,7 @@ macro(valvefsi_require found package)
   endif()
 endmacro()
 
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 valvefsi_require(Eigen3_FOUND libeigen3-dev)
 find_package(UMFPACK QUIET)

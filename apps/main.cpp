@@ -16,6 +16,7 @@
 #include "apps/io/folder_lock.hpp"
 #include "solver/interruption.hpp"
 #include "fem/block_layout.hpp"
+#include "fem/threads.hpp"
 #include "physics/taylor_hood_space.hpp"
 
 #include <CLI/CLI.hpp>
@@ -83,6 +84,11 @@ int main(int argc, char** argv) {
                 "with --restart: continue although the checkpoint was written by another version, or with another "
                 "time step or Newton settings (other keys may not change: cases/KEYS.md, Restarts)");
   run->add_flag("--quiet,-q", quiet, "no progress lines");
+  int threads = 0;
+  run->add_option("--threads", threads,
+                  "threads of the element assembly (default: OMP_NUM_THREADS, else all cores); the results are the "
+                  "same to the last bit with any number")
+      ->check(CLI::Range(1, 1024));
 
   auto* study = cli.add_subcommand("study", "run a convergence study (mesh / time-step families) and report orders, "
                                            "Richardson extrapolation and GCI");
@@ -91,6 +97,8 @@ int main(int argc, char** argv) {
   study->add_option("study", study_file, "study file (TOML)")->required();
   study->add_option("--out,-o", out_dir, "study folder (rerun to resume)")->required();
   study->add_option("--jobs,-j", jobs, "runs at a time (default: study.jobs, else the number of cores)");
+  study->add_option("--threads", threads, "threads per run (default: the cores shared among the runs at a time)")
+      ->check(CLI::Range(1, 1024));
   study->add_flag("--quiet,-q", quiet, "no progress lines");
 
   auto* chk = cli.add_subcommand("check", "validate a case (and its mesh) without running it");
@@ -106,7 +114,9 @@ int main(int argc, char** argv) {
 
   try {
     if (chk->parsed()) return check(case_file, sets);
-    if (study->parsed()) return app::run_study(app::read_study(study_file), out_dir, jobs, quiet) == 0 ? 0 : 3;
+    if (study->parsed())
+      return app::run_study(app::read_study(study_file), out_dir, jobs, threads, quiet) == 0 ? 0 : 3;
+    fem::set_thread_count(threads);
     const auto config = cases::read_case(case_file, sets);
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);

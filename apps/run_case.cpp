@@ -5,6 +5,7 @@
 #include "apps/output/csv_observers.hpp"
 #include "apps/output/field_observer.hpp"
 #include "apps/output/progress_observer.hpp"
+#include "fem/threads.hpp"
 #include "solver/interruption.hpp"
 
 #include <fstream>
@@ -56,6 +57,7 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
   s.set("fluid_solves", r.newton_solves);
   s.set("factorizations", r.factorizations);
   s.set("wall_seconds", r.wall_seconds);
+  s.set("threads", fem::thread_count());  // of the assembly (--threads); the results do not depend on it
   s.set("assembly_seconds", r.assembly_seconds);
   s.set("factorization_seconds", r.factor_seconds);
   s.set("solve_seconds", r.solve_seconds);

@@ -34,3 +34,7 @@ target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_sol
 
 add_executable(valvefsi ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(valvefsi PRIVATE valvefsi_app CLI11::CLI11 valvefsi_warnings)
+
+# A benchmark of the element assembly on 1 and N threads (prints figures; not a test).
+add_executable(valvefsi_bench_assembly ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_assembly.cpp)
+target_link_libraries(valvefsi_bench_assembly PRIVATE valvefsi_app valvefsi_warnings)

@@ -7,7 +7,9 @@ add_library(valvefsi_fem
   newton.cpp
   lcp_ipopt.cpp
   slaved_rows.cpp
+  threads.cpp
+  cell_partition.cpp
   differenced_columns.cpp
 )
 target_include_directories(valvefsi_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen PRIVATE UMFPACK::UMFPACK PkgConfig::IPOPT valvefsi_warnings)
+target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen Threads::Threads PRIVATE UMFPACK::UMFPACK PkgConfig::IPOPT valvefsi_warnings)

@@ -9,29 +9,38 @@ namespace valvefsi::fem {
 
 CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& groups,
                                     const std::vector<std::pair<int, int>>& entries) {
-  // Column lists first, then sort and deduplicate each column.
-  std::vector<std::vector<int>> cols(n);
-  for (int i = 0; i < n; ++i) cols[i].push_back(i);
+  // The groups of every unknown (compressed), then each column's rows gathered from its
+  // groups with a marker, so that only the distinct rows (a few dozen) are sorted, not every
+  // pair of every group (a P2/P1 column has each row from up to six cells).
+  std::vector<int> start(n + 2, 0);
   for (const auto& g : groups)
-    for (int c : g) {
-      if (c < 0) continue;
-      for (int r : g)
-        if (r >= 0) cols[c].push_back(r);
-    }
-  for (const auto& [r, c] : entries) cols[c].push_back(r);
+    for (int c : g)
+      if (c >= 0) ++start[c + 2];
+  for (int c = 0; c < n; ++c) start[c + 2] += start[c + 1];
+  std::vector<int> of(start[n + 1]);
+  for (int gi = 0; gi < static_cast<int>(groups.size()); ++gi)
+    for (int c : groups[gi])
+      if (c >= 0) of[start[c + 1]++] = gi;
+  // start[c] .. start[c + 1]: the groups of unknown c.
+  std::vector<std::vector<int>> extra(n);
+  for (const auto& [r, c] : entries) extra[c].push_back(r);
+
   CscMatrix m;
   m.n_ = n;
   m.col_.assign(n + 1, 0);
+  std::vector<int> mark(n, -1), rows;
   for (int c = 0; c < n; ++c) {
-    auto& v = cols[c];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    m.col_[c + 1] = m.col_[c] + static_cast<int>(v.size());
-  }
-  m.row_.reserve(m.col_[n]);
-  for (auto& v : cols) {
-    m.row_.insert(m.row_.end(), v.begin(), v.end());
-    std::vector<int>().swap(v);
+    rows.clear();
+    const auto take = [&](int r) {
+      if (r >= 0 && mark[r] != c) mark[r] = c, rows.push_back(r);
+    };
+    take(c);
+    for (int k = start[c]; k < start[c + 1]; ++k)
+      for (int r : groups[of[k]]) take(r);
+    for (int r : extra[c]) take(r);
+    std::sort(rows.begin(), rows.end());
+    m.row_.insert(m.row_.end(), rows.begin(), rows.end());
+    m.col_[c + 1] = static_cast<int>(m.row_.size());
   }
   m.val_.assign(m.row_.size(), 0.0);
 
@@ -52,13 +61,18 @@ CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& 
   return m;
 }
 
-int CscMatrix::position(int row, int col) const {
+int CscMatrix::find(int row, int col) const {
   const auto first = row_.begin() + col_[col], last = row_.begin() + col_[col + 1];
   const auto it = std::lower_bound(first, last, row);
-  if (it == last || *it != row)
+  return it == last || *it != row ? -1 : static_cast<int>(it - row_.begin());
+}
+
+int CscMatrix::position(int row, int col) const {
+  const int p = find(row, col);
+  if (p < 0)
     throw std::logic_error("CscMatrix: entry (" + std::to_string(row) + ", " + std::to_string(col) +
                            ") is not in the sparsity pattern");
-  return static_cast<int>(it - row_.begin());
+  return p;
 }
 
 void CscMatrix::set_identity_row(int r) {

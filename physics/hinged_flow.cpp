@@ -36,14 +36,17 @@ fem::CscMatrix HingedFlow::make_matrix() const {
   std::vector<std::vector<int>> groups;
   ns_.add_couplings(groups);
   const int K = bodies(), n = theta_ + K;
-  const fem::CscMatrix fluid = fem::CscMatrix::from_couplings(n, groups);
   std::vector<std::pair<int, int>> entries;
   for (int k = 0; k < K; ++k) {
-    // Body row: every column the fluid rows of its nodes reach; q column: every row.
+    // Body row: every column the fluid rows of its nodes reach (every unknown of a cell with
+    // one of its velocity unknowns); q column: every row.
+    std::vector<char> on_body(n, 0);
+    for (int node : body_nodes_[k]) on_body[space_.velocity(node, 0)] = on_body[space_.velocity(node, 1)] = 1;
     std::set<int> reach;
-    for (int node : body_nodes_[k])
-      for (int i = 0; i < 2; ++i)
-        fluid.for_each_in_row(space_.velocity(node, i), [&](int c, double) { reach.insert(c); });
+    for (const auto& g : groups)
+      if (std::any_of(g.begin(), g.end(), [&](int d) { return d >= 0 && on_body[d]; }))
+        for (int d : g)
+          if (d >= 0) reach.insert(d);
     for (int c : reach) entries.emplace_back(theta_ + k, c);
     for (int j = 0; j < K; ++j) entries.emplace_back(theta_ + k, theta_ + j);
     for (int r = 0; r < n; ++r) entries.emplace_back(r, theta_ + k);

@@ -1,5 +1,6 @@
 #include "physics/navier_stokes.hpp"
 
+#include "fem/cell_partition.hpp"
 #include "fem/cell_values.hpp"
 #include "fem/solve_failure.hpp"
 
@@ -11,141 +12,191 @@ namespace valvefsi::physics {
 
 using fem::P2Triangle;
 
+namespace {
+constexpr int nu = P2Triangle::num_nodes, np = P2Triangle::num_vertices;
+constexpr int nd = TaylorHoodSpace::cell_dofs;
+}  // namespace
+
+// One thread's buffers for the integrals of a cell.
+struct NavierStokes::CellWork {
+  CellWork(int degree, bool supg) : cv(degree, supg) {}
+  fem::CellValues<P2Triangle> cv;
+  std::array<int, nd> dofs;
+  Eigen::Matrix<double, nu, 2> X, U, Uhist, Uprev, W = Eigen::Matrix<double, nu, 2>::Zero();
+  Eigen::Matrix<double, np, 1> P;
+  Eigen::Matrix<double, nd, 1> Fe;
+  Eigen::Matrix<double, nd, nd> Ke;
+  double h_supg = 0;  // SUPG's element length
+};
+
+// The fields of one quadrature point.
+struct NavierStokes::PointValues {
+  Eigen::Vector2d u, uw;  // u and the convective velocity u − w
+  Eigen::Matrix2d gu;     // (∇u)_ij = ∂u_i/∂x_j
+  Eigen::Vector2d acc;    // ρ (∂t u + (∇u)(u − w)) − f
+  Eigen::Matrix<double, nu, 1> sd;  // SUPG's weight τ β · ∇N_a
+};
+
 NavierStokes::NavierStokes(const TaylorHoodSpace& space, FluidProperties fluid, int quadrature_degree)
-    : space_(space), fluid_(fluid), degree_(quadrature_degree) {}
+    : space_(space), fluid_(fluid), degree_(quadrature_degree),
+      partition_(space.mesh().cells, space.mesh().nodes) {}
 
 void NavierStokes::add_couplings(std::vector<std::vector<int>>& groups) const {
   auto g = space_.couplings();
   groups.insert(groups.end(), std::make_move_iterator(g.begin()), std::make_move_iterator(g.end()));
 }
 
+bool NavierStokes::supg() const { return fluid_.streamline_stabilisation && !levels_.steady && levels_.previous; }
+
 void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
-  constexpr int nu = P2Triangle::num_nodes, np = P2Triangle::num_vertices;
-  constexpr int nd = TaylorHoodSpace::cell_dofs;
+  // The node of each local unknown: velocity 2a+i at node a, pressure 2nu+b at vertex b.
+  static constexpr auto node_of = [] {
+    std::array<int, nd> n{};
+    for (int k = 0; k < nd; ++k) n[k] = k < 2 * nu ? k / 2 : k - 2 * nu;
+    return n;
+  }();
+  // Every entry but the pressure-pressure block, which is zero and not in the pattern.
+  const auto needed = [](int i, int j) { return i < 2 * nu || j < 2 * nu; };
+  if (J) positions_.update(*J, space_.mesh().num_cells(), nd, [this](int c) { return space_.cell(c); }, needed);
+  double* values = J ? J->values().data() : nullptr;
+  fem::for_each_owned_cell(
+      partition_.get(), [this] { return CellWork(degree_, supg()); },
+      [&](CellWork& w, int c, std::uint32_t owned) {
+        gather(c, x, w);
+        integrate(w, J != nullptr);
+        for (int k = 0; k < nd; ++k)
+          if (owned >> node_of[k] & 1u) F[w.dofs[k]] += w.Fe[k];
+        if (!J) return;
+        const auto p = positions_.of(c);
+        for (int j = 0; j < nd; ++j)
+          for (int i = 0; i < nd; ++i)
+            if (needed(i, j) && owned >> node_of[i] & 1u) values[p[j * nd + i]] += w.Ke(i, j);
+      });
+}
+
+void NavierStokes::gather(int c, const Eigen::VectorXd& x, CellWork& w) const {
   const mesh::Mesh& mesh = space_.mesh();
-  const double rho = fluid_.density, mu = fluid_.viscosity;
+  const auto& nodes = mesh.cells[c];
   const bool transient = !levels_.steady;
-  const double a0dt = transient ? levels_.bdf.a[0] / levels_.dt : 0.0;
+  w.dofs = space_.cell(c);
+  const auto& dofs = w.dofs;
+  for (int a = 0; a < nu; ++a) {
+    w.X.row(a) = mesh.nodes[nodes[a]].transpose();
+    if (mesh_velocity_) w.W.row(a) = mesh_velocity_->segment<2>(2 * nodes[a]).transpose();
+    for (int i = 0; i < 2; ++i) {
+      w.U(a, i) = x[dofs[2 * a + i]];
+      if (transient) {
+        // Σ_k a_k u^{n+1-k} for k ≥ 1: the known part of the time derivative.
+        double h = levels_.bdf.a[1] * (*levels_.previous)[dofs[2 * a + i]];
+        if (levels_.bdf.order == 2) h += levels_.bdf.a[2] * (*levels_.before_previous)[dofs[2 * a + i]];
+        w.Uhist(a, i) = h;
+        w.Uprev(a, i) = (*levels_.previous)[dofs[2 * a + i]];
+      }
+    }
+  }
+  for (int b = 0; b < np; ++b) w.P[b] = x[dofs[2 * nu + b]];
+  if (!w.cv.reinit(w.X))
+    throw fem::SolveFailure("Navier–Stokes assembly: cell " + std::to_string(c) +
+                             " is inverted or degenerate (det J <= 0)");
+  w.h_supg = 0;
+  if (supg()) {
+    // Half the side of the equilateral triangle of this area.
+    double area = 0;
+    for (int q = 0; q < w.cv.num_points(); ++q) area += w.cv.jxw(q);
+    w.h_supg = 0.5 * std::sqrt(4 * area / std::sqrt(3.0));
+  }
+}
 
-  const bool supg = fluid_.streamline_stabilisation && transient && levels_.previous;
-  fem::CellValues<P2Triangle> cv(degree_, supg);
-  Eigen::Matrix<double, nu, 2> X, U, Uhist, Uprev, W = Eigen::Matrix<double, nu, 2>::Zero();
-  Eigen::Matrix<double, np, 1> P;
-  Eigen::Matrix<double, nd, 1> Fe;
-  Eigen::Matrix<double, nd, nd> Ke;
+void NavierStokes::integrate(CellWork& w, bool jacobian) const {
+  w.Fe.setZero();
+  if (jacobian) w.Ke.setZero();
+  for (int q = 0; q < w.cv.num_points(); ++q) {
+    const PointValues pv = point_residual(w, q);
+    if (jacobian) point_jacobian(w, q, pv);
+  }
+}
 
-  for (int c = 0; c < mesh.num_cells(); ++c) {
-    const auto& nodes = mesh.cells[c];
-    const auto dofs = space_.cell(c);
-    for (int a = 0; a < nu; ++a) {
-      X.row(a) = mesh.nodes[nodes[a]].transpose();
-      if (mesh_velocity_) W.row(a) = mesh_velocity_->segment<2>(2 * nodes[a]).transpose();
+NavierStokes::PointValues NavierStokes::point_residual(CellWork& w, int q) const {
+  const double rho = fluid_.density, mu = fluid_.viscosity;
+  const auto& cv = w.cv;
+  const auto& N = cv.n(q);
+  const auto& G = cv.grad(q);  // row a = ∇N_a
+  const auto& psi = cv.psi(q);
+  const double jxw = cv.jxw(q);
+  PointValues pv;
+  pv.u = w.U.transpose() * N;
+  pv.uw = pv.u - w.W.transpose() * N;
+  pv.gu = w.U.transpose() * G;
+  const double p = psi.dot(w.P);
+  const double divu = pv.gu.trace();
+  pv.acc.setZero();
+  if (!levels_.steady) pv.acc += rho * (levels_.bdf.a[0] * pv.u + w.Uhist.transpose() * N) / levels_.dt;
+  if (convection_) pv.acc += rho * pv.gu * pv.uw;
+  if (force_) pv.acc -= force_(cv.x(q), levels_.time);
+
+  for (int a = 0; a < nu; ++a)
+    for (int i = 0; i < 2; ++i)
+      w.Fe[2 * a + i] += jxw * (pv.acc[i] * N[a] + mu * pv.gu.row(i).dot(G.row(a)) - p * G(a, i));
+  for (int b = 0; b < np; ++b) w.Fe[2 * nu + b] -= jxw * psi[b] * divu;
+  if (!supg()) return pv;
+
+  // SUPG: weight τ (β · ∇N_a) on the strong residual r.
+  const Eigen::Vector2d beta = (w.Uprev - w.W).transpose() * N;
+  const double nu_k = mu / rho, bn = beta.norm(), h = w.h_supg, h2 = h * h;
+  const double tau =
+      1.0 / std::sqrt(std::pow(2 / levels_.dt, 2) + std::pow(2 * bn / h, 2) + 9 * std::pow(4 * nu_k / h2, 2));
+  pv.sd = tau * (G * beta);
+  const Eigen::Vector2d r = pv.acc + cv.grad_psi(q).transpose() * w.P - mu * (w.U.transpose() * cv.laplacian(q));
+  for (int a = 0; a < nu; ++a)
+    for (int i = 0; i < 2; ++i) w.Fe[2 * a + i] += jxw * pv.sd[a] * r[i];
+  return pv;
+}
+
+void NavierStokes::point_jacobian(CellWork& w, int q, const PointValues& pv) const {
+  const double rho = fluid_.density, mu = fluid_.viscosity;
+  const double a0dt = levels_.steady ? 0.0 : levels_.bdf.a[0] / levels_.dt;
+  const auto& cv = w.cv;
+  const auto& N = cv.n(q);
+  const auto& G = cv.grad(q);
+  const auto& psi = cv.psi(q);
+  const double jxw = cv.jxw(q);
+  auto& Ke = w.Ke;
+  const Eigen::Matrix<double, nu, 1> conv = G * pv.uw;  // (u − w) · ∇N_c
+  for (int a = 0; a < nu; ++a) {
+    for (int cnode = 0; cnode < nu; ++cnode) {
+      const double mass = rho * a0dt * N[cnode] * N[a];
+      const double visc = mu * G.row(cnode).dot(G.row(a));
+      const double adv = convection_ ? rho * conv[cnode] * N[a] : 0.0;
       for (int i = 0; i < 2; ++i) {
-        U(a, i) = x[dofs[2 * a + i]];
-        if (transient) {
-          // Σ_k a_k u^{n+1-k} for k ≥ 1: the known part of the time derivative.
-          double h = levels_.bdf.a[1] * (*levels_.previous)[dofs[2 * a + i]];
-          if (levels_.bdf.order == 2) h += levels_.bdf.a[2] * (*levels_.before_previous)[dofs[2 * a + i]];
-          Uhist(a, i) = h;
-          Uprev(a, i) = (*levels_.previous)[dofs[2 * a + i]];
-        }
+        Ke(2 * a + i, 2 * cnode + i) += jxw * (mass + visc + adv);
+        if (convection_)
+          for (int k = 0; k < 2; ++k) Ke(2 * a + i, 2 * cnode + k) += jxw * rho * pv.gu(i, k) * N[cnode] * N[a];
       }
     }
-    for (int b = 0; b < np; ++b) P[b] = x[dofs[2 * nu + b]];
-    if (!cv.reinit(X))
-      throw fem::SolveFailure("Navier–Stokes assembly: cell " + std::to_string(c) +
-                               " is inverted or degenerate (det J <= 0)");
-
-    Fe.setZero();
-    if (J) Ke.setZero();
-    // SUPG's element length: half the side of the equilateral triangle of this area.
-    double h_supg = 0;
-    if (supg) {
-      double area = 0;
-      for (int q = 0; q < cv.num_points(); ++q) area += cv.jxw(q);
-      h_supg = 0.5 * std::sqrt(4 * area / std::sqrt(3.0));
-    }
-    for (int q = 0; q < cv.num_points(); ++q) {
-      const auto& N = cv.n(q);
-      const auto& G = cv.grad(q);  // row a = ∇N_a
-      const auto& psi = cv.psi(q);
-      const double w = cv.jxw(q);
-      const Eigen::Vector2d u = U.transpose() * N;
-      const Eigen::Vector2d uw = u - W.transpose() * N;  // convective velocity u − w
-      const Eigen::Matrix2d gu = U.transpose() * G;  // (∇u)_ij = ∂u_i/∂x_j
-      const double p = psi.dot(P);
-      const double divu = gu.trace();
-      Eigen::Vector2d acc = Eigen::Vector2d::Zero();  // ρ (∂t u + (∇u)(u − w)) − f
-      if (transient) acc += rho * (levels_.bdf.a[0] * u + Uhist.transpose() * N) / levels_.dt;
-      if (convection_) acc += rho * gu * uw;
-      if (force_) acc -= force_(cv.x(q), levels_.time);
-
-      for (int a = 0; a < nu; ++a) {
-        for (int i = 0; i < 2; ++i)
-          Fe[2 * a + i] += w * (acc[i] * N[a] + mu * gu.row(i).dot(G.row(a)) - p * G(a, i));
+    for (int b = 0; b < np; ++b)
+      for (int i = 0; i < 2; ++i) {
+        const double v = -jxw * psi[b] * G(a, i);
+        Ke(2 * a + i, 2 * nu + b) += v;
+        Ke(2 * nu + b, 2 * a + i) += v;
       }
-      for (int b = 0; b < np; ++b) Fe[2 * nu + b] -= w * psi[b] * divu;
-
-      // SUPG: weight τ (β · ∇N_a) on the strong residual r.
-      Eigen::Matrix<double, nu, 1> sd;  // τ β · ∇N_a
-      if (supg) {
-        const Eigen::Vector2d beta = (Uprev - W).transpose() * N;
-        const double nu_k = mu / rho, bn = beta.norm(), h2 = h_supg * h_supg;
-        const double tau = 1.0 / std::sqrt(std::pow(2 / levels_.dt, 2) + std::pow(2 * bn / h_supg, 2) +
-                                           9 * std::pow(4 * nu_k / h2, 2));
-        sd = tau * (G * beta);
-        const Eigen::Vector2d r = acc + cv.grad_psi(q).transpose() * P - mu * (U.transpose() * cv.laplacian(q));
-        for (int a = 0; a < nu; ++a)
-          for (int i = 0; i < 2; ++i) Fe[2 * a + i] += w * sd[a] * r[i];
-      }
-
-      if (!J) continue;
-      const Eigen::Matrix<double, nu, 1> conv = G * uw;  // (u − w) · ∇N_c
-      for (int a = 0; a < nu; ++a) {
-        for (int cnode = 0; cnode < nu; ++cnode) {
-          const double mass = rho * a0dt * N[cnode] * N[a];
-          const double visc = mu * G.row(cnode).dot(G.row(a));
-          const double adv = convection_ ? rho * conv[cnode] * N[a] : 0.0;
-          for (int i = 0; i < 2; ++i) {
-            Ke(2 * a + i, 2 * cnode + i) += w * (mass + visc + adv);
-            if (convection_)
-              for (int k = 0; k < 2; ++k)
-                Ke(2 * a + i, 2 * cnode + k) += w * rho * gu(i, k) * N[cnode] * N[a];
-          }
-        }
-        for (int b = 0; b < np; ++b)
-          for (int i = 0; i < 2; ++i) {
-            const double v = -w * psi[b] * G(a, i);
-            Ke(2 * a + i, 2 * nu + b) += v;
-            Ke(2 * nu + b, 2 * a + i) += v;
-          }
-      }
-      if (supg) {
-        const auto& lap = cv.laplacian(q);
-        const auto& gpsi = cv.grad_psi(q);
-        // ∂r_i/∂u_c,k = (ρ a0/Δt N_c + ρ (u − w)·∇N_c − μ ΔN_c) δ_ik + ρ (∇u)_ik N_c
-        Eigen::Matrix<double, nu, 1> diag = rho * a0dt * N - mu * lap;
-        if (convection_) diag += rho * conv;
-        for (int a = 0; a < nu; ++a) {
-          const double s_a = w * sd[a];
-          for (int cnode = 0; cnode < nu; ++cnode) {
-            for (int i = 0; i < 2; ++i) {
-              Ke(2 * a + i, 2 * cnode + i) += s_a * diag[cnode];
-              if (convection_)
-                for (int k = 0; k < 2; ++k) Ke(2 * a + i, 2 * cnode + k) += s_a * rho * gu(i, k) * N[cnode];
-            }
-          }
-          for (int b = 0; b < np; ++b)
-            for (int i = 0; i < 2; ++i) Ke(2 * a + i, 2 * nu + b) += s_a * gpsi(b, i);
-        }
+  }
+  if (!supg()) return;
+  const auto& lap = cv.laplacian(q);
+  const auto& gpsi = cv.grad_psi(q);
+  // ∂r_i/∂u_c,k = (ρ a0/Δt N_c + ρ (u − w)·∇N_c − μ ΔN_c) δ_ik + ρ (∇u)_ik N_c
+  Eigen::Matrix<double, nu, 1> diag = rho * a0dt * N - mu * lap;
+  if (convection_) diag += rho * conv;
+  for (int a = 0; a < nu; ++a) {
+    const double s_a = jxw * pv.sd[a];
+    for (int cnode = 0; cnode < nu; ++cnode) {
+      for (int i = 0; i < 2; ++i) {
+        Ke(2 * a + i, 2 * cnode + i) += s_a * diag[cnode];
+        if (convection_)
+          for (int k = 0; k < 2; ++k) Ke(2 * a + i, 2 * cnode + k) += s_a * rho * pv.gu(i, k) * N[cnode];
       }
     }
-    for (int k = 0; k < nd; ++k) F[dofs[k]] += Fe[k];
-    if (J) {
-      // Every entry but the pressure-pressure block, which is zero and not in the pattern.
-      for (int j = 0; j < nd; ++j)
-        for (int i = 0; i < (j < 2 * nu ? nd : 2 * nu); ++i) J->add(dofs[i], dofs[j], Ke(i, j));
-    }
+    for (int b = 0; b < np; ++b)
+      for (int i = 0; i < 2; ++i) Ke(2 * a + i, 2 * nu + b) += s_a * gpsi(b, i);
   }
 }
 

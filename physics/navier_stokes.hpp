@@ -30,6 +30,8 @@
 // reaction: the force of the fluid on a boundary Γ is F = −Σ_{i∈Γ} R_u,i.
 
 #include "fem/bdf.hpp"
+#include "fem/cell_matrix_positions.hpp"
+#include "fem/cell_partition.hpp"
 #include "fem/residual_model.hpp"
 #include "physics/taylor_hood_space.hpp"
 
@@ -83,9 +85,22 @@ class NavierStokes final : public fem::ResidualModel {
   void set_convection(bool on) { convection_ = on; }
 
   void add_couplings(std::vector<std::vector<int>>& groups) const override;
+  // On fem::thread_count() threads (fem/cell_partition): the same sums to the last bit as on
+  // one thread.
   void add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const override;
 
  private:
+  struct CellWork;
+  struct PointValues;
+  bool supg() const;
+  // Cell c's nodes, unknowns and history into w, its map evaluated (throws fem::SolveFailure
+  // for an inverted cell).
+  void gather(int c, const Eigen::VectorXd& x, CellWork& w) const;
+  // w.Fe (and w.Ke): the element kernel, apart from the global loop.
+  void integrate(CellWork& w, bool jacobian) const;
+  PointValues point_residual(CellWork& w, int q) const;
+  void point_jacobian(CellWork& w, int q, const PointValues& pv) const;
+
   const TaylorHoodSpace& space_;
   FluidProperties fluid_;
   int degree_;
@@ -93,6 +108,8 @@ class NavierStokes final : public fem::ResidualModel {
   BodyForce force_;
   bool convection_ = true;
   const Eigen::VectorXd* mesh_velocity_ = nullptr;
+  fem::CellPartitionCache<mesh::Mesh::nodes_per_cell> partition_;
+  mutable fem::CellMatrixPositions positions_;  // of the last Jacobian's pattern
 };
 
 }  // namespace valvefsi::physics

@@ -1,4 +1,5 @@
 valvefsi_test(test_navier_stokes SOURCES test_navier_stokes.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_threaded_assembly SOURCES test_threaded_assembly.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_remesh_bdf2 SOURCES test_remesh_bdf2.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_ale SOURCES test_ale.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_solution_transfer SOURCES test_solution_transfer.cpp LIBS valvefsi_physics LABELS unit)

@@ -221,6 +221,8 @@ TEST(MeshValidationCli, BrokenMeshFilesAreRefusedNamingTheFirstOffendingCell) {
       {"tetrahedron.msh", "element 17 is a 3D Tetrahedron 4 (nodes (0, 0, 0) (0.5, 0, 0) (0, 0.5, 0) (0.5, 0.5, 1))"},
       // Was "mesh: cell 4 is inverted (det J = nan at xi=0, eta=0)" (scripts/mutation_campaign.py).
       {"nan_node.msh", "a node's coordinates are not finite: (nan, 0.5, 0)"},
+      // Was an abort (Gmsh threw a std::string for the nodes it had dropped; fuzz_msh's finding).
+      {"undefined_node_tetrahedron.msh", "element 1 is a 3D Tetrahedron 4 (nodes 1 (not in the file)"},
   };
   for (const auto& [name, reason] : broken) {
     SCOPED_TRACE(name);
@@ -450,6 +452,33 @@ TEST(NewtonFailureCli, LaterStepFailsAndHistoryKeepsTheStepsBefore) {
     EXPECT_EQ(h.rows[k][0], double(k + 1));
     EXPECT_EQ(h.raw_rows[k], before.raw_rows[k]);
   }
+}
+
+// ------------------------------------------------------------------ threads
+
+TEST(Threads, AValveRunOnTwoThreadsWritesTheSameHistoryToTheLastBit) {
+  const fs::path valve = kCasesDir / "tue_validation.toml";
+  // The shipped mesh (2 726 cells: two threads' worth), through its first remeshes, with the
+  // case's modified Newton: every column of history.csv and remeshes.csv byte for byte.
+  const fs::path dir = scratch(), one = dir / "one", two = dir / "two";
+  const std::vector<std::string> sets = {"time.end=0.2", "output.fields_every=0"};
+  std::vector<std::string> args1 = {"run", valve.string(), "--out", one.string(), "-q", "--threads", "1"};
+  std::vector<std::string> args2 = {"run", valve.string(), "--out", two.string(), "-q", "--threads", "2"};
+  for (const auto& s : sets) args1.insert(args1.end(), {"--set", s}), args2.insert(args2.end(), {"--set", s});
+  const Result r1 = run_valvefsi(args1, dir / "one_log");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const Result r2 = run_valvefsi(args2, dir / "two_log");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  ASSERT_GE(Summary(one).number("remeshes"), 1);
+  EXPECT_EQ(read_text(one / "history.csv"), read_text(two / "history.csv"));
+  EXPECT_EQ(read_text(one / "remeshes.csv"), read_text(two / "remeshes.csv"));
+}
+
+TEST(Threads, ABadThreadCountIsBadInput) {
+  const fs::path dir = scratch();
+  const Result r = run_valvefsi({"run", (kCasesDir / "tue_validation.toml").string(), "--out", (dir / "out").string(), "--threads", "0"}, dir / "log");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "--threads")) << r.err;
 }
 
 #else  // VALVEFSI_CLI_RESTART_TESTS

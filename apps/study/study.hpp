@@ -50,7 +50,8 @@ struct StudyConfig {
 // Throws cases::CaseError naming the study file and key.
 StudyConfig read_study(const std::filesystem::path& file);
 
-// Runs what is not yet done, then analyses and reports. Returns the number of failed runs.
-int run_study(const StudyConfig& study, const std::filesystem::path& out, int jobs, bool quiet);
+// Runs what is not yet done, `jobs` at a time with `threads` each (0: the cores shared among
+// the jobs), then analyses and reports. Returns the number of failed runs.
+int run_study(const StudyConfig& study, const std::filesystem::path& out, int jobs, int threads, bool quiet);
 
 }  // namespace valvefsi::app

@@ -82,10 +82,11 @@ bool completed(const fs::path& dir) {
 }
 
 // Starts `exe run CASE --out DIR --set ... -q [--restart]` with output to DIR/run.log.
-pid_t start(const fs::path& exe, const fs::path& case_file, Run& r) {
+pid_t start(const fs::path& exe, const fs::path& case_file, Run& r, int threads) {
   fs::create_directories(r.dir);
   const bool restart = fs::exists(r.dir / "checkpoint.bin");
-  std::vector<std::string> args = {exe.string(), "run", case_file.string(), "--out", r.dir.string(), "-q"};
+  std::vector<std::string> args = {exe.string(), "run", case_file.string(), "--out", r.dir.string(), "-q",
+                                   "--threads", std::to_string(threads)};
   for (const auto& s : r.sets) args.push_back("--set"), args.push_back(s);
   if (restart) args.push_back("--restart");
   std::vector<char*> argv;
@@ -203,7 +204,7 @@ Plan plan_runs(const StudyConfig& study, const fs::path& out) {
 
 // Runs what is not completed, `jobs` at a time, as processes of this program; returns how
 // many runs are not completed afterwards.
-int run_pending(const StudyConfig& study, std::vector<Run>& runs, int jobs, bool quiet) {
+int run_pending(const StudyConfig& study, std::vector<Run>& runs, int jobs, int threads, bool quiet) {
   const fs::path exe = fs::read_symlink("/proc/self/exe");
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < runs.size(); ++i)
@@ -218,7 +219,7 @@ int run_pending(const StudyConfig& study, std::vector<Run>& runs, int jobs, bool
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && int(running.size()) < jobs) {
       Run& r = runs[todo[next++]];
-      const pid_t pid = start(exe, study.case_file, r);
+      const pid_t pid = start(exe, study.case_file, r, threads);
       running[pid] = {&r - runs.data(), std::chrono::steady_clock::now()};
       if (!quiet) std::printf("  started  %-28s %s\n", r.label.c_str(), r.dir.string().c_str()), std::fflush(stdout);
     }
@@ -351,11 +352,14 @@ std::string write_convergence(const StudyConfig& study, const Plan& plan, const 
 
 }  // namespace
 
-int run_study(const StudyConfig& study, const fs::path& out, int jobs, bool quiet) {
-  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+int run_study(const StudyConfig& study, const fs::path& out, int jobs, int threads, bool quiet) {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : cores;
+  // The cores shared among the runs at a time: two runs on two cores take one thread each.
+  if (threads <= 0) threads = std::max(1, cores / jobs);
   Plan plan = plan_runs(study, out);
   fs::create_directories(out / "runs");
-  const int failed = run_pending(study, plan.runs, jobs, quiet);
+  const int failed = run_pending(study, plan.runs, jobs, threads, quiet);
   write_levels(study, plan, out);
   const std::string md = write_convergence(study, plan, out);
   if (!quiet) std::printf("%s", md.c_str());
