@@ -19,7 +19,6 @@
 #include <exception>
 #include <memory>
 #include <span>
-#include <thread>
 #include <vector>
 
 namespace valvefsi::fem {
@@ -94,13 +93,7 @@ void for_each_owned_cell(const CellPartition& partition, MakeState&& make_state,
       failed_cell[t] = i < cells.size() ? cells[i] : -1;
     }
   };
-  if (parts == 1) {
-    work(0);
-  } else {
-    std::vector<std::jthread> others;
-    for (int t = 1; t < parts; ++t) others.emplace_back(work, t);
-    work(0);
-  }
+  run_parts(parts, work);
   int first = 0;
   for (int t = 1; t < parts; ++t)
     if (failed_cell[t] < failed_cell[first]) first = t;

@@ -1,6 +1,7 @@
 #include "mesh/galerkin_transfer.hpp"
 
 #include "fem/lagrange_triangle.hpp"
+#include "fem/threads.hpp"
 #include "fem/quadrature.hpp"
 #include "mesh/point_locator.hpp"
 #include "mesh/quality.hpp"
@@ -8,6 +9,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -122,13 +124,30 @@ Eigen::SparseMatrix<double> p2_mass_matrix(const Mesh& m) {
 
 GalerkinTransfer::GalerkinTransfer(const Mesh& from, const Mesh& to) : mass_(p2_mass_matrix(to)) {
   const PointLocator locator(from);
+  // The new cells in consecutive ranges, one per thread, each with its own triplets, joined in
+  // cell order: the matrix (and its sums of duplicates) of the one-thread loop.
+  const int parts = std::max(1, std::min(fem::thread_count(), to.num_cells() / 200));
+  std::vector<Triplets> part(parts);
+  std::vector<double> located_area(to.num_cells(), 0.0);
+  std::vector<int> pairs(parts, 0), located(parts, 0);
+  fem::for_each_range(to.num_cells(), parts, [&](int p, int begin, int end) {
+    part[p].reserve(static_cast<std::size_t>(end - begin) * 36 * 8);
+    for (int c = begin; c < end; ++c) {
+      if (straight(cell_nodes(to, c)) && add_intersections(locator, from, to, c, part[p], pairs[p])) continue;
+      located_area[c] = add_located(locator, from, to, c, part[p]);
+      ++located[p];
+    }
+  });
   Triplets t;
-  t.reserve(static_cast<std::size_t>(to.num_cells()) * 36 * 8);
-  for (int c = 0; c < to.num_cells(); ++c) {
-    if (straight(cell_nodes(to, c)) && add_intersections(locator, from, to, c, t, stats_.cell_pairs)) continue;
-    stats_.located_area += add_located(locator, from, to, c, t);
-    ++stats_.located_cells;
+  std::size_t total = 0;
+  for (const auto& tp : part) total += tp.size();
+  t.reserve(total);
+  for (int p = 0; p < parts; ++p) {
+    t.insert(t.end(), part[p].begin(), part[p].end());
+    Triplets().swap(part[p]);
+    stats_.cell_pairs += pairs[p], stats_.located_cells += located[p];
   }
+  for (double a : located_area) stats_.located_area += a;
   mixed_.resize(to.num_nodes(), from.num_nodes());
   mixed_.setFromTriplets(t.begin(), t.end());
   solver_.compute(mass_);

@@ -51,6 +51,12 @@ class HingedDiscretisation {
   fem::CscMatrix& matrix() { return J_; }
   fem::DirichletConditions& walls() { return walls_; }
   int size() const { return layout_.total(); }
+  // An estimate of the memory held [bytes], for a cache's budget: the matrix (values, rows and
+  // the row index, 20 bytes an entry), the element-matrix positions (0.9 kB a cell) and, as
+  // much again as the matrix, the mesh-motion factorization and the rest.
+  std::size_t memory_bytes() const {
+    return std::size_t(40) * std::size_t(J_.nonzeros()) + std::size_t(900) * std::size_t(mesh_->num_cells());
+  }
   const Eigen::VectorXd& reference() const { return q_ref_; }
   double reference_angle() const { return q_ref_[0]; }
 

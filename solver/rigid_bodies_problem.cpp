@@ -33,7 +33,7 @@ RigidBodiesProblem::RigidBodiesProblem(RigidBodiesSetup setup)
   if (s_.contact && int(s_.contact->shapes.size()) != bodies_.size())
     throw std::invalid_argument("RigidBodiesProblem: one contact shape per body");
   s_.remesh_lattice.origin = s_.initial;
-  disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_);
+  disc_ = std::make_shared<physics::HingedDiscretisation>(s_.setup, mesh_q_);
   build_mesh_parts();
   int tables = 0;
   if (one_body() && s_.leaflet_length > 0 && !s_.wss_profile_times.empty()) profile_table_ = tables++;
@@ -73,20 +73,26 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   r.nodes_before = disc_->mesh().num_nodes();
   const Eigen::VectorXd q_now = bodies_.coordinates(), q_before = bodies_.previous_coordinates();
   Eigen::VectorXd q_mesh = s_.remesh_lattice.mesh_at(q_now, mesh_q_);
-  std::unique_ptr<physics::HingedDiscretisation> fresh;
+  std::shared_ptr<physics::HingedDiscretisation> fresh;
   if (s_.remesh_lattice.on()) {
     const std::vector<double> point(q_mesh.data(), q_mesh.data() + q_mesh.size());
-    auto made = lattice_meshes_.find(point);
-    if (made == lattice_meshes_.end()) made = lattice_meshes_.emplace(point, s_.setup.mesh_at(q_mesh)).first;
-    fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh, made->second);
+    fresh = lattice_.get(
+        point,
+        [&] {
+          const mesh::Mesh& m = lattice_.mesh(point, [&] { return s_.setup.mesh_at(q_mesh); });
+          return std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh, m);
+        },
+        disc_.get());
+    // A quality remesh back onto the point in use: a new copy, not the one the levels are on.
+    if (fresh == disc_) fresh = std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh, fresh->motion().reference());
   } else {
-    fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
+    fresh = std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh);
   }
   if (s_.remesh_lattice.on() && !(fresh->quality_at(q_now) >= s_.remesh_quality)) {
     // The lattice's mesh, moved to the current pose, is poor or folded (the long TU/e leaflet's
     // tip passes the floor 0.015 rad after its start): this one mesh is made where the body is.
     q_mesh = q_now, ++off_lattice_remeshes_;
-    fresh = std::make_unique<physics::HingedDiscretisation>(s_.setup, q_mesh);
+    fresh = std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh);
   }
   Eigen::VectorXd now = fresh->transfer_from(*disc_, levels.now, q_now);
   Eigen::VectorXd before = fresh->transfer_from(*disc_, levels.before, q_before);
@@ -361,7 +367,7 @@ void RigidBodiesProblem::load(const CheckpointReader& r) {
   if (mesh_q_.size() != bodies_.size() || int(reaction_.size()) != bodies_.size() ||
       int(reaction_before_.size()) != bodies_.size() || int(rest_steps_.size()) != bodies_.size())
     s.corrupt("another number of bodies");
-  disc_ = std::make_unique<physics::HingedDiscretisation>(s_.setup, mesh_q_, load_mesh_section(r));
+  disc_ = std::make_shared<physics::HingedDiscretisation>(s_.setup, mesh_q_, load_mesh_section(r));
   build_mesh_parts();
   try {
     if (parts_->contact) parts_->contact->set.set_memory(contact_memory);

@@ -23,6 +23,7 @@
 #include "physics/partitioned_coupling.hpp"
 #include "physics/rigid_body_set.hpp"
 #include "physics/wall_shear_stress.hpp"
+#include "solver/lattice_discretisations.hpp"
 #include "solver/stop_event_locator.hpp"
 #include "solver/remesh_lattice.hpp"
 #include "solver/transient_problem.hpp"
@@ -125,7 +126,7 @@ class RigidBodiesProblem final : public TransientProblem {
   RigidBodiesSetup s_;
   physics::RigidBodySet bodies_;
   physics::LeafletSeats seats_;
-  std::unique_ptr<physics::HingedDiscretisation> disc_;
+  std::shared_ptr<physics::HingedDiscretisation> disc_;
   std::unique_ptr<MeshParts> parts_;
   Eigen::VectorXd mesh_q_;  // the coordinates the mesh in use was made at
   StopEventLocator events_;  // an arrival on or departure from a stop being located in the step
@@ -157,9 +158,10 @@ class RigidBodiesProblem final : public TransientProblem {
 
   // Counters of the run.
   int stop_active_steps_ = 0, contact_active_steps_ = 0, remeshes_ = 0, off_lattice_remeshes_ = 0;
-  // The meshes made at lattice points, by point: a periodic run comes back to them every cycle,
-  // and Gmsh makes the same mesh from the same input (about 40 % of a remesh's time).
-  std::map<std::vector<double>, mesh::Mesh> lattice_meshes_;
+  // The meshes and discretisations made at lattice points (solver/lattice_discretisations):
+  // 1 GiB holds the TU/e case's 21 (about 20 MB each).
+  static constexpr std::size_t kLatticeBudgetBytes = std::size_t(1) << 30;
+  LatticeDiscretisations<physics::HingedDiscretisation, mesh::Mesh> lattice_{kLatticeBudgetBytes};
   double min_quality_ = 1, min_gap_ = INFINITY;
   std::size_t next_profile_ = 0;
   std::vector<TableRow> rows_;

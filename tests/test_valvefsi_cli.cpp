@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <chrono>
 #include <csignal>
 
@@ -806,6 +808,41 @@ TEST(Restart, AKilledValveRunRestartsExactlyThroughRemeshes) {
 TEST(Restart, AKilledAdaptiveValveRunRestartsExactlyThroughRemeshes) {
   expect_killed_run_restarts_exactly(kValve, {"mesh.size_scale=2", "time.end=0.3", "output.checkpoint_every=5",
                                               "time.adaptive=true", "time.tolerance=1e-4"});
+}
+
+// Closing, the leaflet passes the lattice points it passed opening, and the run takes up the
+// discretisations it made there (solver/lattice_discretisations). A restart in the closing
+// phase makes them anew: it must repeat the straight run to round-off all the same.
+TEST(Restart, AValveRunBackOnItsLatticeReusesItsDiscretisationsAndARestartRepeatsIt) {
+  const fs::path dir = scratch(), a = dir / "straight", b = dir / "restarted";
+  // Fixed steps: a run to 1.12 s then ends on a step of the longer one.
+  const std::vector<std::string> common = {"mesh.size_scale=3", "time.dt=0.005", "output.checkpoint_every=5",
+                                           "output.fields_every=0"};
+  const auto until = [&](const char* end) {
+    auto sets = common;
+    sets.push_back(std::string("time.end=") + end);
+    return sets;
+  };
+  ASSERT_EQ(run_case(kValve, a, until("1.3")).exit_code, 0);
+  // The straight run comes back to a lattice angle it was remeshed at before.
+  const History remeshes = read_history(a, "remeshes.csv");
+  std::map<double, int> visits;
+  int revisits_after = 0;
+  for (const auto& row : remeshes.rows)
+    if (visits[row.at(remeshes.column("theta [rad]"))]++ > 0 && row.at(remeshes.column("time [s]")) > 1.12)
+      ++revisits_after;
+  ASSERT_GE(revisits_after, 1) << "no lattice point revisited after the restart";
+  const Result b1 = run_case(kValve, b, until("1.12"));
+  ASSERT_EQ(b1.exit_code, 0) << b1.err;
+  const Result b2 = run_case(kValve, b, until("1.3"), /*restart=*/true);
+  ASSERT_EQ(b2.exit_code, 0) << b2.err;
+  const History ha = read_history(a), hb = read_history(b);
+  ASSERT_EQ(ha.rows.size(), hb.rows.size());
+  for (std::size_t k = 0; k < ha.rows.size(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k + 1));
+    expect_rows_equal(hb.rows[k], ha.rows[k], hb, 1e-10);
+  }
+  EXPECT_EQ(read_text(b / "remeshes.csv"), read_text(a / "remeshes.csv"));
 }
 
 TEST(Restart, AKilledBileafletRunRestartsExactlyThroughRemeshes) {
