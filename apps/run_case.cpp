@@ -14,8 +14,11 @@ namespace valvefsi::app {
 namespace fs = std::filesystem;
 
 fem::NewtonSettings newton_settings(const cases::CaseConfig& c) {
-  return {c.newton.rtol, c.newton.atol, c.newton.max_iterations, 1e8, c.newton.reuse_factorization,
-          c.newton.reuse_contraction, c.newton.max_backtracks};
+  fem::NewtonSettings s{c.newton.rtol, c.newton.atol, c.newton.max_iterations, 1e8, c.newton.reuse_factorization,
+                        c.newton.reuse_contraction};
+  s.acceleration_depth = c.newton.anderson_depth;
+  s.max_backtracks = c.newton.max_backtracks;
+  return s;
 }
 
 solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOptions& opt, solver::Predictor predictor) {

@@ -46,8 +46,8 @@ class CellPartition {
   int shared_ = 0;
 };
 
-// Below this many cells per thread a loop runs on fewer threads: starting a thread would
-// cost more than it saves.
+// Below this many cells per thread a loop runs on fewer threads: handing a thread its part
+// would cost more than it saves.
 inline constexpr int kMinCellsPerThread = 200;
 
 // The partition of one mesh's cells for the loops of its assembly: for thread_count()

@@ -5,6 +5,8 @@
 #include <chrono>
 #include "fem/solve_failure.hpp"
 
+#include <Eigen/QR>
+
 #include <cmath>
 #include <cstdio>
 
@@ -49,6 +51,10 @@ class NewtonIteration {
   // Halves a step from x_before that did not reduce ||F|| (NewtonSettings::max_backtracks).
   void backtrack(const Eigen::VectorXd& x_before, const Eigen::VectorXd& lambda_before, double f_prev);
   void fail(const std::string& reason) { rep_.reason = reason, factorized_ = 0; }
+  // x ← x − d0, or on a held factorization with acceleration_depth > 0 the Anderson mixture of
+  // the last steps (the plain step where the mixture would violate a constraint).
+  void take_step(const Eigen::VectorXd& d0, bool stale);
+  void forget_steps() { dx_.clear(), df_.clear(), have_previous_ = false; }
 
   const NewtonSettings& s_;
   UmfpackLu& lu_;
@@ -67,7 +73,39 @@ class NewtonIteration {
   bool curved_ = false, curvature_failed_ = false;
   bool jacobian_current_ = false;
   double f0_ = 0, f_ = 0, target_ = 0;
+  // Anderson's history on the factorization held: differences of iterates and of their steps.
+  std::vector<Eigen::VectorXd> dx_, df_;
+  Eigen::VectorXd x_previous_, f_previous_, plain_;  // plain_: the last step unmixed
+  bool have_previous_ = false, accelerated_ = false;  // accelerated_: the last step was mixed
 };
+
+void NewtonIteration::take_step(const Eigen::VectorXd& d0, bool stale) {
+  const int depth = s_.acceleration_depth;
+  accelerated_ = false;
+  if (depth <= 0) {
+    x_ -= d0;
+    return;
+  }
+  const Eigen::VectorXd f = -d0;  // the fixed-point residual of x ↦ x − M⁻¹F(x)
+  if (have_previous_ && stale) {
+    dx_.push_back(x_ - x_previous_), df_.push_back(f - f_previous_);
+    if (static_cast<int>(dx_.size()) > depth) dx_.erase(dx_.begin()), df_.erase(df_.begin());
+  }
+  x_previous_ = x_, f_previous_ = f, have_previous_ = true;
+  Eigen::VectorXd next = x_ + f;
+  if (stale && !df_.empty()) {
+    Eigen::MatrixXd A(f.size(), static_cast<Eigen::Index>(df_.size()));
+    for (std::size_t j = 0; j < df_.size(); ++j) A.col(static_cast<Eigen::Index>(j)) = df_[j];
+    const Eigen::VectorXd gamma = A.colPivHouseholderQr().solve(f);
+    Eigen::VectorXd mixed = next;
+    for (std::size_t j = 0; j < df_.size(); ++j) mixed -= gamma[static_cast<Eigen::Index>(j)] * (dx_[j] + df_[j]);
+    bool feasible = mixed.allFinite();
+    for (int i = 0; i < m_ && feasible; ++i) feasible = c_->value(i, mixed) >= 0 || c_->value(i, mixed) >= c_->value(i, next);
+    if (feasible) plain_ = std::move(next), next = std::move(mixed), accelerated_ = true;
+    else dx_.clear(), df_.clear();
+  }
+  x_ = std::move(next);
+}
 
 double NewtonIteration::evaluate(bool with_jacobian) {
   assemble_(x_, F_, with_jacobian ? &J_ : nullptr);
@@ -137,6 +175,7 @@ bool NewtonIteration::refactorize() {
 }
 
 bool NewtonIteration::factorize_jacobian() {
+  forget_steps();  // a new M: a new fixed-point map
   // Only once the active set has settled (the same at the last two iterates): with a set
   // still changing, the last reactions are the wrong ones to curve the matrix with.
   curved_ = m_ > 0 && c_->curvature && settled_ && !curvature_failed_;
@@ -215,7 +254,12 @@ NewtonIteration::Step NewtonIteration::constrained_step(const Eigen::VectorXd& d
     settled_ = settled_ && now == active_[i];
     active_[i] = now;
   }
-  x_ += -d0 + dx;
+  if (S.empty()) {
+    take_step(d0, stale);  // nothing pressed: the unconstrained step, accelerated as any
+  } else {
+    forget_steps();  // a reaction changes the map the history was of
+    x_ += -d0 + dx;
+  }
   return Step::Taken;
 }
 
@@ -265,7 +309,7 @@ void NewtonIteration::iterate() {
     const bool settled_before = settled_;
     const Eigen::VectorXd d0 = lu_.solve(F_);  // the unconstrained step is −d0
     if (m_ == 0) {
-      x_ -= d0;
+      take_step(d0, stale);
     } else {
       const Step taken = constrained_step(d0, stale);
       if (taken == Step::Retry) continue;
@@ -277,7 +321,14 @@ void NewtonIteration::iterate() {
     // and a fresh Jacobian only when the held factorization stops contracting.
     jacobian_current_ = !s_.reuse_factorization;
     f_ = evaluate(jacobian_current_);
+    if (stale && accelerated_ && !(f_ <= f_prev)) {
+      // Anderson's mixture minimises the linearised step, not ||F||: the plain step first.
+      forget_steps();
+      x_ = plain_;
+      f_ = evaluate(false);
+    }
     if (stale && !(f_ <= f_prev)) {
+      forget_steps();
       x_ = x_before, lambda_ = lambda_before, active_ = active_before, settled_ = settled_before;
       f_ = evaluate(true);
       jacobian_current_ = true;

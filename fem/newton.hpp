@@ -26,6 +26,12 @@ struct NewtonSettings {
   // Modified Newton: keep the factorization while ||F_k+1|| <= reuse_contraction ||F_k||.
   bool reuse_factorization = false;
   double reuse_contraction = 0.2;
+  // Anderson acceleration of the iterations on a held factorization (reuse_factorization):
+  // each step mixes the last `acceleration_depth` steps' (x, M⁻¹F) pairs so as to minimise the
+  // linearised step (Walker & Ni 2011, type II; on a linear problem it is GMRES preconditioned
+  // by the held M). 0: the plain modified-Newton step. The convergence test is unchanged, so
+  // the converged solution is the same to the tolerance; only the iterations change.
+  int acceleration_depth = 0;
   // Backtracking: a step on a fresh Jacobian that does not reduce ||F|| is halved, up to
   // this many times, and the halving with the smallest ||F|| is kept (0: full steps only).
   // The Jacobian is exact, so such a step means the iterate is outside Newton's region of

@@ -18,9 +18,9 @@ void set_thread_count(int n);
 int default_thread_count();
 
 // Runs work(p) for p in [0, parts) at once: p = 0 on the caller's thread, the others on
-// worker threads kept for the process (started when first needed, asleep between calls: a
-// thread started and ended per call cost a TLB flush and a cold cache at every assembly). work
-// must not throw; a call from inside another's work runs its parts one after the other.
+// worker threads kept for the process (started when first needed, asleep on a condition
+// variable between calls, rather than started and joined at every assembly, ~30 µs each).
+// work must not throw; a call from inside another's work runs its parts one after the other.
 void run_parts(int parts, const std::function<void(int)>& work);
 
 // Runs f(part, begin, end) on `parts` consecutive ranges of [0, n) at once, part p on thread p

@@ -327,6 +327,59 @@ TEST(Newton, BacktrackingConvergesWhereFullStepsDiverge) {
     EXPECT_LT(rep.residual_norms[k], rep.residual_norms[k - 1]);  // monotone, unlike full steps
 }
 
+namespace {
+// F(x) = A x + 0.05 x³ − b on a 1D Laplacian-like chain of n unknowns, and the number of
+// iterations Newton takes on a held factorization of a stale matrix (the operator of another
+// time step: A with 1.25 times its diagonal), with and without Anderson acceleration.
+struct HeldSolve {
+  int iterations = 0, factorizations = 0;
+  Eigen::VectorXd x;
+};
+HeldSolve solve_on_held(int depth) {
+  constexpr int n = 40;
+  std::vector<std::vector<int>> groups;
+  for (int i = 0; i + 1 < n; ++i) groups.push_back({i, i + 1});
+  CscMatrix J = CscMatrix::from_couplings(n, groups);
+  const auto fill = [&](CscMatrix& M, double diagonal_scale, const Eigen::VectorXd& x) {
+    M.set_zero();
+    for (int i = 0; i < n; ++i) {
+      M.add(i, i, diagonal_scale * 2.0 + 0.15 * x[i] * x[i]);
+      if (i > 0) M.add(i, i - 1, -0.9);
+      if (i + 1 < n) M.add(i, i + 1, -0.9);
+    }
+  };
+  const AssembleFn assemble = [&](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* Jx) {
+    F.resize(n);
+    for (int i = 0; i < n; ++i)
+      F[i] = 2.0 * x[i] - 0.9 * ((i > 0 ? x[i - 1] : 0.0) + (i + 1 < n ? x[i + 1] : 0.0)) + 0.05 * std::pow(x[i], 3) -
+             std::sin(0.3 * i);
+    if (Jx) fill(*Jx, 1.0, x);
+  };
+  NewtonSettings s{1e-12, 1e-14, 60, 1e8, /*reuse_factorization=*/true, /*reuse_contraction=*/0.9};
+  s.acceleration_depth = depth;
+  NewtonSolver newton(s);
+  fill(J, 1.25, Eigen::VectorXd::Zero(n));
+  newton.hold_factorization(J);
+  HeldSolve r;
+  r.x = Eigen::VectorXd::Zero(n);
+  const auto rep = newton.solve(r.x, J, assemble);
+  EXPECT_TRUE(rep.converged) << rep.reason;
+  r.iterations = rep.iterations;
+  r.factorizations = newton.lu_statistics().factorizations;
+  return r;
+}
+}  // namespace
+
+TEST(Newton, AndersonAccelerationOnAHeldFactorizationNeedsFewerIterations) {
+  const HeldSolve plain = solve_on_held(0), mixed = solve_on_held(5);
+  std::printf("[ measured ] on a stale factorization: %d iterations plain, %d with Anderson(5)\n", plain.iterations,
+              mixed.iterations);
+  EXPECT_GE(plain.iterations, 20);  // contraction about 0.3 an iteration (28 measured)
+  EXPECT_LE(mixed.iterations, 0.65 * plain.iterations);  // 16 measured
+  EXPECT_EQ(mixed.factorizations, plain.factorizations);  // the held one throughout: contraction < 0.9
+  EXPECT_LT((mixed.x - plain.x).cwiseAbs().maxCoeff(), 1e-10);
+}
+
 TEST(Lcp, SingleContactClosesExactly) {
   const auto r = solve_lcp(Eigen::MatrixXd::Constant(1, 1, 2.0), Eigen::VectorXd::Constant(1, -1.0));
   ASSERT_TRUE(r.solved) << r.message;

@@ -9,6 +9,7 @@
 #include "fem/block_layout.hpp"
 #include "fem/csc_matrix.hpp"
 #include "fem/threads.hpp"
+#include "fem/umfpack_lu.hpp"
 #include "physics/navier_stokes.hpp"
 
 #include <chrono>
@@ -113,6 +114,30 @@ int main(int argc, char** argv) {
       r.residual_ms = std::min(r.residual_ms, t->residual_ms), r.jacobian_ms = std::min(r.jacobian_ms, t->jacobian_ms);
       *t = std::move(r);
     }
+  // A modified-Newton iteration: a residual, then a solve on a held factorization, both timed.
+  // Does a residual on N threads make the solve after it slower (caches, clock)?
+  {
+    fem::CscMatrix K = J;
+    for (int i = 0; i < n; ++i) K.add(i, i, 1e3 * (1 + std::abs(K.values()[K.position(i, i)])));
+    fem::UmfpackLu lu;
+    lu.factorize(K);
+    Eigen::VectorXd F(n);
+    for (int t : {1, threads, 1, threads}) {
+      fem::set_thread_count(t);
+      double assembly = 0, solve = 0;
+      const int reps = 200;
+      for (int r = 0; r < reps; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        F.setZero();
+        ns.add(x, F, nullptr);
+        const auto t1 = std::chrono::steady_clock::now();
+        const Eigen::VectorXd d = lu.solve(F);
+        const auto t2 = std::chrono::steady_clock::now();
+        assembly += std::chrono::duration<double>(t1 - t0).count(), solve += std::chrono::duration<double>(t2 - t1).count();
+      }
+      std::printf("residual on %d thread(s) then a solve: %.3f ms + %.3f ms\n", t, 1e3 * assembly / reps, 1e3 * solve / reps);
+    }
+  }
   const bool same_F = one.F.size() == many.F.size() && std::memcmp(one.F.data(), many.F.data(), sizeof(double) * n) == 0;
   const bool same_J = one.J == many.J;
   std::printf("| threads | residual [ms] | residual + Jacobian [ms] |\n|---|---|---|\n");

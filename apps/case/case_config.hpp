@@ -186,6 +186,8 @@ struct NewtonConfig {
   // it does not. The converged solution is the same (the test is on the residual).
   bool reuse_factorization = false;
   double reuse_contraction = 0.2;
+  // Anderson acceleration of the iterations on a held factorization (fem/newton.hpp); 0 = off.
+  int anderson_depth = 0;
   // Halvings of a fresh-Jacobian step that does not reduce ||F|| (fem/newton.hpp); 0 = none.
   int max_backtracks = 0;
   bool operator==(const NewtonConfig&) const = default;

@@ -204,6 +204,15 @@ constexpr Key<NewtonConfig> kNewtonKeys[] = {
      .doc = {.meaning = "With `reuse_factorization`: the residual ratio \\|F_k+1\\| / \\|F_k\\| above which the "
                         "factorization is refreshed."},
      .restart = RestartRule::Forced},
+    {.name = "anderson_depth",
+     .field = integer<&NewtonConfig::anderson_depth>(),
+     .range = interval(0, 10, "[]"),
+     .doc = {.meaning = "With `reuse_factorization`: Anderson acceleration of the iterations on a held "
+                        "factorization, mixing the last `anderson_depth` steps (on a linear problem it is GMRES "
+                        "preconditioned by the held LU); a step that would move a stop or contact the wrong way "
+                        "is taken plain. `0` takes the plain modified-Newton step. The convergence test is "
+                        "unchanged, so the converged solution is the same to the tolerance."},
+     .restart = RestartRule::Forced},
     {.name = "max_backtracks",
      .field = integer<&NewtonConfig::max_backtracks>(),
      .range = interval(0, 20, "[]"),
