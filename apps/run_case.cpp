@@ -17,6 +17,7 @@ fem::NewtonSettings newton_settings(const cases::CaseConfig& c) {
   fem::NewtonSettings s{c.newton.rtol, c.newton.atol, c.newton.max_iterations, 1e8, c.newton.reuse_factorization,
                         c.newton.reuse_contraction};
   s.acceleration_depth = c.newton.anderson_depth;
+  s.refactorization_cost = c.newton.refactorization_cost;
   s.max_backtracks = c.newton.max_backtracks;
   return s;
 }

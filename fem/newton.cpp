@@ -55,6 +55,13 @@ class NewtonIteration {
   // the last steps (the plain step where the mixture would violate a constraint).
   void take_step(const Eigen::VectorXd& d0, bool stale);
   void forget_steps() { dx_.clear(), df_.clear(), have_previous_ = false; }
+  // Whether the held factorization, contracting by f_ / f_prev, still reaches the target in
+  // fewer iterations than a fresh one costs (NewtonSettings::refactorization_cost).
+  bool worth_keeping(double f_prev) const {
+    if (!(s_.refactorization_cost > 0) || !(f_ < f_prev)) return false;
+    const double needed = std::log(target_ / f_) / std::log(f_ / f_prev);
+    return needed <= s_.refactorization_cost && rep_.iterations + needed <= s_.max_iterations;
+  }
 
   const NewtonSettings& s_;
   UmfpackLu& lu_;
@@ -336,7 +343,7 @@ void NewtonIteration::iterate() {
       continue;
     }
     if (may_backtrack && !(f_ < f_prev)) backtrack(x_before, lambda_before, f_prev);
-    if (s_.reuse_factorization && f_ > s_.reuse_contraction * f_prev && f_ > target_) {
+    if (s_.reuse_factorization && f_ > s_.reuse_contraction * f_prev && f_ > target_ && !worth_keeping(f_prev)) {
       assemble_(x_, F_, &J_);
       jacobian_current_ = true;
     }

@@ -32,6 +32,11 @@ struct NewtonSettings {
   // by the held M). 0: the plain modified-Newton step. The convergence test is unchanged, so
   // the converged solution is the same to the tolerance; only the iterations change.
   int acceleration_depth = 0;
+  // The price of a fresh Jacobian and its factorization, in iterations on the held one. With it
+  // (> 0), an iteration that contracts by less than reuse_contraction keeps the factorization
+  // while the iterations its measured contraction still needs to reach the tolerance cost less
+  // than that price; 0: a fresh Jacobian at once. Deterministic (a count, not a timing).
+  double refactorization_cost = 0;
   // Backtracking: a step on a fresh Jacobian that does not reduce ||F|| is halved, up to
   // this many times, and the halving with the smallest ||F|| is kept (0: full steps only).
   // The Jacobian is exact, so such a step means the iterate is outside Newton's region of

@@ -335,7 +335,7 @@ struct HeldSolve {
   int iterations = 0, factorizations = 0;
   Eigen::VectorXd x;
 };
-HeldSolve solve_on_held(int depth) {
+HeldSolve solve_on_held(int depth, double contraction = 0.9, double refactorization_cost = 0) {
   constexpr int n = 40;
   std::vector<std::vector<int>> groups;
   for (int i = 0; i + 1 < n; ++i) groups.push_back({i, i + 1});
@@ -355,8 +355,9 @@ HeldSolve solve_on_held(int depth) {
              std::sin(0.3 * i);
     if (Jx) fill(*Jx, 1.0, x);
   };
-  NewtonSettings s{1e-12, 1e-14, 60, 1e8, /*reuse_factorization=*/true, /*reuse_contraction=*/0.9};
+  NewtonSettings s{1e-12, 1e-14, 60, 1e8, /*reuse_factorization=*/true, contraction};
   s.acceleration_depth = depth;
+  s.refactorization_cost = refactorization_cost;
   NewtonSolver newton(s);
   fill(J, 1.25, Eigen::VectorXd::Zero(n));
   newton.hold_factorization(J);
@@ -378,6 +379,21 @@ TEST(Newton, AndersonAccelerationOnAHeldFactorizationNeedsFewerIterations) {
   EXPECT_LE(mixed.iterations, 0.65 * plain.iterations);  // 16 measured
   EXPECT_EQ(mixed.factorizations, plain.factorizations);  // the held one throughout: contraction < 0.9
   EXPECT_LT((mixed.x - plain.x).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+TEST(Newton, AReusePolicyOnMeasuredContractionKeepsAFactorizationThatStillPays) {
+  // The held factorization contracts by 0.56 at the first iteration and about 0.3 after, above
+  // reuse_contraction 0.2: a fresh Jacobian at once (quadratic from there), or, priced at 50
+  // iterations, the held one to the end (the first ratio asks for 46 more to 1e-12).
+  const HeldSolve at_once = solve_on_held(0, 0.2, 0), priced = solve_on_held(0, 0.2, 50);
+  std::printf("[ measured ] contraction 0.3 on a held factorization: %d iterations, %d factorizations at once; %d, %d "
+              "priced at 50\n", at_once.iterations, at_once.factorizations, priced.iterations, priced.factorizations);
+  EXPECT_EQ(priced.factorizations, 1);  // the held one only
+  EXPECT_GE(at_once.factorizations, 2);
+  EXPECT_LT(at_once.iterations, priced.iterations);
+  EXPECT_LT((at_once.x - priced.x).cwiseAbs().maxCoeff(), 1e-10);
+  // Priced below what the contraction still needs, it refreshes as before.
+  EXPECT_EQ(solve_on_held(0, 0.2, 2).factorizations, at_once.factorizations);
 }
 
 TEST(Lcp, SingleContactClosesExactly) {

@@ -188,6 +188,8 @@ struct NewtonConfig {
   double reuse_contraction = 0.2;
   // Anderson acceleration of the iterations on a held factorization (fem/newton.hpp); 0 = off.
   int anderson_depth = 0;
+  // The price of a refactorization in held-factorization iterations (fem/newton.hpp); 0 = off.
+  double refactorization_cost = 0;
   // Halvings of a fresh-Jacobian step that does not reduce ||F|| (fem/newton.hpp); 0 = none.
   int max_backtracks = 0;
   bool operator==(const NewtonConfig&) const = default;

@@ -213,6 +213,17 @@ constexpr Key<NewtonConfig> kNewtonKeys[] = {
                         "is taken plain. `0` takes the plain modified-Newton step. The convergence test is "
                         "unchanged, so the converged solution is the same to the tolerance."},
      .restart = RestartRule::Forced},
+    {.name = "refactorization_cost",
+     .field = number<&NewtonConfig::refactorization_cost>(),
+     .range = interval(0, 100, "[]"),
+     .doc = {.meaning = "With `reuse_factorization`: the price of a fresh Jacobian and its factorization, in "
+                        "iterations on the held one. An iteration that contracts by less than `reuse_contraction` "
+                        "then keeps the factorization while the iterations its measured contraction still needs "
+                        "to reach the tolerance are fewer. `0` refreshes at once. The converged solution is the "
+                        "same to the tolerance.",
+             .allowed = "a factorization of the TU/e Jacobian cost about as much as 8 iterations on it (43 ms "
+                        "against 5 ms, 2026-12-18)"},
+     .restart = RestartRule::Forced},
     {.name = "max_backtracks",
      .field = integer<&NewtonConfig::max_backtracks>(),
      .range = interval(0, 20, "[]"),
