@@ -61,18 +61,13 @@ CscMatrix CscMatrix::from_couplings(int n, const std::vector<std::vector<int>>& 
   return m;
 }
 
-int CscMatrix::find(int row, int col) const {
+int CscMatrix::position(int row, int col) const {
   const auto first = row_.begin() + col_[col], last = row_.begin() + col_[col + 1];
   const auto it = std::lower_bound(first, last, row);
-  return it == last || *it != row ? -1 : static_cast<int>(it - row_.begin());
-}
-
-int CscMatrix::position(int row, int col) const {
-  const int p = find(row, col);
-  if (p < 0)
+  if (it == last || *it != row)
     throw std::logic_error("CscMatrix: entry (" + std::to_string(row) + ", " + std::to_string(col) +
                            ") is not in the sparsity pattern");
-  return p;
+  return static_cast<int>(it - row_.begin());
 }
 
 void CscMatrix::set_identity_row(int r) {

@@ -29,8 +29,6 @@ class CscMatrix {
   void set_zero() { std::fill(val_.begin(), val_.end(), 0.0); }
   // Position of (row, col) in the value array; the entry must be in the pattern.
   int position(int row, int col) const;
-  // The same, or −1 when the entry is not in the pattern.
-  int find(int row, int col) const;
   void add(int row, int col, double v) { val_[position(row, col)] += v; }
   // Adds a dense block K(i,j) at (dofs[i], dofs[j]); dofs < 0 are skipped.
   template <class Block>

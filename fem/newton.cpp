@@ -7,6 +7,7 @@
 
 #include <Eigen/QR>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -107,7 +108,8 @@ void NewtonIteration::take_step(const Eigen::VectorXd& d0, bool stale) {
     Eigen::VectorXd mixed = next;
     for (std::size_t j = 0; j < df_.size(); ++j) mixed -= gamma[static_cast<Eigen::Index>(j)] * (dx_[j] + df_[j]);
     bool feasible = mixed.allFinite();
-    for (int i = 0; i < m_ && feasible; ++i) feasible = c_->value(i, mixed) >= 0 || c_->value(i, mixed) >= c_->value(i, next);
+    // Not where it violates a constraint the plain step meets, or violates it more.
+    for (int i = 0; i < m_ && feasible; ++i) feasible = c_->value(i, mixed) >= std::min(0.0, c_->value(i, next));
     if (feasible) plain_ = std::move(next), next = std::move(mixed), accelerated_ = true;
     else dx_.clear(), df_.clear();
   }

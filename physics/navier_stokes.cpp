@@ -19,7 +19,8 @@ constexpr int nd = TaylorHoodSpace::cell_dofs;
 
 // One thread's buffers for the integrals of a cell.
 struct NavierStokes::CellWork {
-  CellWork(int degree, bool supg) : cv(degree, supg) {}
+  CellWork(int degree, bool supg) : supg(supg), cv(degree, supg) {}
+  bool supg;  // NavierStokes::supg() for this assembly
   fem::CellValues<P2Triangle> cv;
   std::array<int, nd> dofs;
   Eigen::Matrix<double, nu, 2> X, U, Uhist, Uprev, W = Eigen::Matrix<double, nu, 2>::Zero();
@@ -99,7 +100,7 @@ void NavierStokes::gather(int c, const Eigen::VectorXd& x, CellWork& w) const {
     throw fem::SolveFailure("Navier–Stokes assembly: cell " + std::to_string(c) +
                              " is inverted or degenerate (det J <= 0)");
   w.h_supg = 0;
-  if (supg()) {
+  if (w.supg) {
     // Half the side of the equilateral triangle of this area.
     double area = 0;
     for (int q = 0; q < w.cv.num_points(); ++q) area += w.cv.jxw(q);
@@ -138,7 +139,7 @@ NavierStokes::PointValues NavierStokes::point_residual(CellWork& w, int q) const
     for (int i = 0; i < 2; ++i)
       w.Fe[2 * a + i] += jxw * (pv.acc[i] * N[a] + mu * pv.gu.row(i).dot(G.row(a)) - p * G(a, i));
   for (int b = 0; b < np; ++b) w.Fe[2 * nu + b] -= jxw * psi[b] * divu;
-  if (!supg()) return pv;
+  if (!w.supg) return pv;
 
   // SUPG: weight τ (β · ∇N_a) on the strong residual r.
   const Eigen::Vector2d beta = (w.Uprev - w.W).transpose() * N;
@@ -180,7 +181,7 @@ void NavierStokes::point_jacobian(CellWork& w, int q, const PointValues& pv) con
         Ke(2 * nu + b, 2 * a + i) += v;
       }
   }
-  if (!supg()) return;
+  if (!w.supg) return;
   const auto& lap = cv.laplacian(q);
   const auto& gpsi = cv.grad_psi(q);
   // ∂r_i/∂u_c,k = (ρ a0/Δt N_c + ρ (u − w)·∇N_c − μ ΔN_c) δ_ik + ρ (∇u)_ik N_c

@@ -76,15 +76,13 @@ RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {
   std::shared_ptr<physics::HingedDiscretisation> fresh;
   if (s_.remesh_lattice.on()) {
     const std::vector<double> point(q_mesh.data(), q_mesh.data() + q_mesh.size());
-    fresh = lattice_.get(
-        point,
-        [&] {
-          const mesh::Mesh& m = lattice_.mesh(point, [&] { return s_.setup.mesh_at(q_mesh); });
-          return std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh, m);
-        },
-        disc_.get());
+    const auto make = [&] {
+      const mesh::Mesh& m = lattice_.mesh(point, [&] { return s_.setup.mesh_at(q_mesh); });
+      return std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh, m);
+    };
+    fresh = lattice_.get(point, make, disc_.get());
     // A quality remesh back onto the point in use: a new copy, not the one the levels are on.
-    if (fresh == disc_) fresh = std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh, fresh->motion().reference());
+    if (fresh == disc_) fresh = make();
   } else {
     fresh = std::make_shared<physics::HingedDiscretisation>(s_.setup, q_mesh);
   }

@@ -4,6 +4,8 @@
 #include "apps/study/grid_convergence.hpp"
 #include "apps/study/study.hpp"
 
+#include "fem/threads.hpp"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <fcntl.h>
@@ -353,10 +355,10 @@ std::string write_convergence(const StudyConfig& study, const Plan& plan, const 
 }  // namespace
 
 int run_study(const StudyConfig& study, const fs::path& out, int jobs, int threads, bool quiet) {
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : cores;
-  // The cores shared among the runs at a time: two runs on two cores take one thread each.
-  if (threads <= 0) threads = std::max(1, cores / jobs);
+  if (jobs <= 0) jobs = study.jobs > 0 ? study.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  // The threads one run would take (OMP_NUM_THREADS, else the cores) shared among the runs at
+  // a time: two runs on two cores take one thread each.
+  if (threads <= 0) threads = std::max(1, fem::default_thread_count() / jobs);
   Plan plan = plan_runs(study, out);
   fs::create_directories(out / "runs");
   const int failed = run_pending(study, plan.runs, jobs, threads, quiet);
