@@ -32,13 +32,13 @@ if REUSE:
     sys.argv.remove("--reuse")
 
 
-def run(case, out, sets, restart=False, check=True):
+def run(case, out, sets, restart=False, check=True, flags=()):
     """valvefsi run CASE --out OUT -q --set ...; returns (exit code, error) and exits on failure
     if check. With --reuse on the command line, a run whose summary.json exists is not repeated."""
     if REUSE and not restart and (Path(out) / "summary.json").exists():
         s = summary(out)
         return (0, "") if s.get("status") == "completed" else (3, s.get("error", ""))
-    cmd = [exe, "run", str(case), "--out", str(out), "-q"] + (["--restart"] if restart else [])
+    cmd = [exe, "run", str(case), "--out", str(out), "-q"] + (["--restart"] if restart else []) + list(flags)
     for s in sets:
         cmd += ["--set", s]
     r = subprocess.run(cmd, capture_output=True, text=True)
