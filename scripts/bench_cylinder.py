@@ -50,20 +50,10 @@ def time_v(stderr):
     return rss / 1024, sec, usr + sys_
 
 
-def valvefsi_cmd(exe, case, out, sets, threads):
-    cmd = ["/usr/bin/time", "-v", str(exe), "run", str(case), "-o", str(out), "-q", "--threads", str(threads)]
-    for s in sets:
-        cmd += ["--set", s]
-    return cmd
-
-
-def valvefsi_result(p, cmd, out):
-    if p.returncode != 0:
-        sys.stderr.write(p.stdout + p.stderr)
-        raise SystemExit(f"bench: run failed: {' '.join(cmd)}")
-    s = json.loads((out / "summary.json").read_text())
-    (out / "time.txt").write_text(p.stderr)
-    s["peak_mib"], s["process_seconds"], s["cpu_seconds"] = time_v(p.stderr)
+def with_time_v(summary_json, time_text):
+    """A run's summary with peak memory, wall and CPU from its /usr/bin/time -v output."""
+    s = json.loads(summary_json.read_text())
+    s["peak_mib"], s["process_seconds"], s["cpu_seconds"] = time_v(time_text)
     return s
 
 
@@ -71,12 +61,16 @@ REPORT_ONLY = False  # --report-only: the tables of the run folders already in O
 
 
 def timed_run(exe, case, out, sets, threads=1):
-    if REPORT_ONLY:
-        s = json.loads((out / "summary.json").read_text())
-        s["peak_mib"], s["process_seconds"], s["cpu_seconds"] = time_v((out / "time.txt").read_text())
-        return s
-    cmd = valvefsi_cmd(exe, case, out, sets, threads)
-    return valvefsi_result(subprocess.run(cmd, capture_output=True, text=True), cmd, out)
+    if not REPORT_ONLY:
+        cmd = ["/usr/bin/time", "-v", str(exe), "run", str(case), "-o", str(out), "-q", "--threads", str(threads)]
+        for x in sets:
+            cmd += ["--set", x]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            sys.stderr.write(p.stdout + p.stderr)
+            raise SystemExit(f"bench: run failed: {' '.join(cmd)}")
+        (out / "time.txt").write_text(p.stderr)
+    return with_time_v(out / "summary.json", (out / "time.txt").read_text())
 
 
 def table(head, rows):
@@ -95,14 +89,14 @@ def start_peer(py, out, h, steps):
 
 
 def peer_result(proc, cmd, out):
-    _, err = proc.communicate()
-    (out / "peer_time.txt").write_text(err)
-    if proc.returncode != 0:
-        sys.stderr.write(err[-3000:])
-        raise SystemExit(f"bench: peer failed: {' '.join(cmd)}")
-    s = json.loads((out / "peer.json").read_text())
-    s["peak_mib"], s["process_seconds"], s["cpu_seconds"] = time_v(err)
-    return s
+    """Waits for the peer started by start_peer (proc None: reads the folder, --report-only)."""
+    if proc:
+        _, err = proc.communicate()
+        (out / "peer_time.txt").write_text(err)
+        if proc.returncode != 0:
+            sys.stderr.write(err[-3000:])
+            raise SystemExit(f"bench: peer failed: {' '.join(cmd)}")
+    return with_time_v(out / "peer.json", (out / "peer_time.txt").read_text())
 
 
 def rel_err(x, ref):
@@ -148,7 +142,7 @@ def bench_2d3(exe, py, outroot, steps, meshes, with_peer):
     rows, per_step = [], {"ValveFSI full Newton": [], "ValveFSI reuse": [], "FEniCSx (MUMPS)": []}
     for h in meshes:
         peer_out = outroot / f"2d3_h{h}_peer"
-        proc = start_peer(py, peer_out, h, steps) if with_peer and not REPORT_ONLY else None
+        proc, cmd = start_peer(py, peer_out, h, steps) if with_peer and not REPORT_ONLY else (None, None)
         ours = []
         for mode, reuse in (("full Newton", "false"), ("reuse", "true")):
             out = outroot / f"2d3_h{h}_{'full' if reuse == 'false' else 'reuse'}"
@@ -157,14 +151,10 @@ def bench_2d3(exe, py, outroot, steps, meshes, with_peer):
                 f"mesh.file={MESHES}/cyl_h{h}.msh", f"time.dt={DT}", f"time.end={steps * DT:.10g}",
                 f"newton.reuse_factorization={reuse}"])))
         peer = None
-        if REPORT_ONLY and with_peer:
-            peer = json.loads((peer_out / "peer.json").read_text())
-            peer["peak_mib"], peer["process_seconds"], peer["cpu_seconds"] = time_v((peer_out / "peer_time.txt").read_text())
-            rows.append(peer_row(peer, h))
-            per_step["FEniCSx (MUMPS)"].append((peer["dofs"], peer["t_per_step"]))
-        elif proc:
-            print(f"  2D-3 cyl_h{h}: waiting for the peer ...", flush=True)
-            peer = peer_result(*proc, peer_out)
+        if with_peer:
+            if proc:
+                print(f"  2D-3 cyl_h{h}: waiting for the peer ...", flush=True)
+            peer = peer_result(proc, cmd, peer_out)
             rows.append(peer_row(peer, h))
             per_step["FEniCSx (MUMPS)"].append((peer["dofs"], peer["t_per_step"]))
         for mode, s in ours:
