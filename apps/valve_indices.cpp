@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
 namespace valvefsi::app {
 
@@ -15,18 +16,58 @@ ValveRunSeries valve_run_series(const SeriesRecorder& r, std::vector<bool> close
   return s;
 }
 
-void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, const cases::IndicesConfig& cfg,
-                    const ValveRunSeries& s) {
-  if (s.time.size() < 2) return;
-  const double t_end = s.time.back(), t0 = std::max(s.time.front(), t_end - cfg.period);
+namespace {
+
+// The steps of [t0, t1] (to round-off) of a run's series.
+physics::ValveSeries window(const cases::IndicesConfig& cfg, const ValveRunSeries& s, double t0, double t1) {
   physics::ValveSeries v;
   v.depth = cfg.depth;
   v.geometric_orifice_area = cfg.geometric_orifice;
   for (std::size_t k = 0; k < s.time.size(); ++k) {
-    if (s.time[k] < t0 - 1e-12) continue;
+    if (s.time[k] < t0 - 1e-12 || s.time[k] > t1 + 1e-12) continue;
     v.time.push_back(s.time[k]), v.flow.push_back(s.flow_in[k]), v.pressure_drop.push_back(s.pressure_drop[k]);
     v.orifice_velocity.push_back(s.orifice_velocity[k]), v.closed.push_back(s.closed.at(k));
   }
+  return v;
+}
+
+// OUT/indices_cycles.csv: the indices of every full cycle [cT, (c + 1)T] of the run, so that
+// their cycle-to-cycle spread can be read (the summary keeps the last cycle's); the end of
+// forward flow and the closure counted from the cycle's start (−1: not closed). A cycle the
+// indices cannot be computed for (no forward flow) gets a row of NaN.
+void write_cycle_table(const std::filesystem::path& out, const cases::IndicesConfig& cfg, const ValveRunSeries& s) {
+  std::ofstream csv(out / "indices_cycles.csv");
+  csv << "cycle,start_s,end_s,eoa_continuity_cm2,eoa_gorlin_cm2,dp_mean_forward_mmHg,dp_max_mmHg,doppler_max_mmHg,"
+         "doppler_mean_forward_mmHg,vti_cm,stroke_volume_ml,closing_volume_ml,leakage_volume_ml,"
+         "regurgitation_percent,end_forward_flow_in_cycle_s,closure_in_cycle_s\n";
+  csv.precision(17);
+  const int cycles = int(std::floor(s.time.back() / cfg.period + 1e-9));
+  for (int c = 0; c < cycles; ++c) {
+    const double t0 = c * cfg.period, t1 = (c + 1) * cfg.period;
+    if (t0 < s.time.front() - 1e-12) continue;
+    csv << c + 1 << ',' << t0 << ',' << t1;
+    try {
+      const auto h = physics::haemodynamic_indices(window(cfg, s, t0, t1));
+      for (double x : {h.eoa_continuity_cm2, h.eoa_gorlin_cm2, h.dp_mean_forward_mmHg, h.dp_max_mmHg,
+                       h.doppler_max_mmHg, h.doppler_mean_forward_mmHg, h.vti_cm, h.stroke_volume_ml,
+                       h.closing_volume_ml, h.leakage_volume_ml, h.regurgitation_percent, h.end_forward_s - t0,
+                       h.closure_s < 0 ? -1.0 : h.closure_s - t0})
+        csv << ',' << x;
+    } catch (const std::invalid_argument&) {
+      for (int k = 0; k < 13; ++k) csv << ",nan";
+    }
+    csv << '\n';
+  }
+}
+
+}  // namespace
+
+void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, const cases::IndicesConfig& cfg,
+                    const ValveRunSeries& s) {
+  if (s.time.size() < 2) return;
+  write_cycle_table(out, cfg, s);
+  const double t_end = s.time.back(), t0 = std::max(s.time.front(), t_end - cfg.period);
+  const physics::ValveSeries v = window(cfg, s, t0, t_end);
   physics::HaemodynamicIndices h;
   try {
     h = physics::haemodynamic_indices(v);

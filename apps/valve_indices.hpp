@@ -28,7 +28,8 @@ ValveRunSeries valve_run_series(const SeriesRecorder& r, std::vector<bool> close
 // dp_max_mmHg, doppler_max_mmHg, doppler_mean_forward_mmHg, vti_cm, stroke_volume_ml,
 // closing_volume_ml, leakage_volume_ml, regurgitation_percent, performance_index (with a
 // geometric orifice), end_forward_flow_s, closure_time_s, indices_depth_m, indices_window_s;
-// and OUT/indices.md.
+// OUT/indices.md, and OUT/indices_cycles.csv with the same indices for every full cycle
+// [cT, (c + 1)T] of the run.
 void report_indices(io::SummaryJson& summary, const std::filesystem::path& out, const cases::IndicesConfig& cfg,
                     const ValveRunSeries& s);
 
