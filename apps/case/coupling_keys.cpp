@@ -196,7 +196,9 @@ They go into `summary.json` (`eoa_continuity_cm2`, `eoa_gorlin_cm2`, `dp_mean_fo
 `dp_max_mmHg`, `doppler_max_mmHg`, `doppler_mean_forward_mmHg`, `vti_cm`, `stroke_volume_ml`,
 `closing_volume_ml`, `leakage_volume_ml`, `regurgitation_percent`, `performance_index`,
 `end_forward_flow_s`, `closure_time_s`, `indices_depth_m`, `indices_window_s`) and into
-`indices.md`. A 2D model is
+`indices.md`, all of the run's last cycle; `indices_cycles.csv` has the same indices for every
+full cycle [cT, (c + 1)T] of the run (the end of forward flow and the closure counted from
+the cycle's start), for their cycle-to-cycle spread. A 2D model is
 per metre of depth, and `depth` turns its flows into volumes and its lengths into areas.
 )md",
                                                 .groups = kIndicesGroups};
