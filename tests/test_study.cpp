@@ -93,25 +93,35 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& f) {
 
 TEST(StudyCli, TimeStepFamiliesShowSecondOrderForBdf2AndFirstForBackwardEuler) {
   // The TU/e case on a coarse mesh over the first 0.12 s of opening (no stop, no remesh),
-  // Δt = 10, 5, 2.5 ms for each scheme; the whole θ(t) curve and θ_max are compared.
+  // Δt = 10, 5, 2.5 ms for each scheme; the whole θ(t) and θ̇(t) curves and θ_max are compared.
   const fs::path dir = scratch(), out = dir / "study";
   const fs::path study = dir / "study.toml";
   std::ofstream(study) << "[study]\ncase = \"" << (kCasesDir / "tue_validation.toml").string() << "\"\n"
                        << "outputs = [\"theta_max_deg\", \"pressure_difference_max\"]\n"
                        << "set = [\"mesh.size_scale=3\", \"time.end=0.12\", \"output.fields_every=0\"]\n"
-                       << "curve = \"theta [deg]\"\njobs = 2\n"
+                       << "curve = [\"theta [deg]\", \"theta_dot [rad/s]\"]\n"
+                       << "curve_window = [[0, 0.12], [0.03, 0.12]]\njobs = 2\n"
                        << "[[family]]\nname = \"bdf2\"\nparameter = \"time.dt\"\nvalues = [0.0025, 0.005, 0.01]\n"
                        << "[[family]]\nname = \"backward_euler\"\nparameter = \"time.dt\"\nvalues = [0.0025, 0.005, 0.01]\n"
                        << "set = [\"time.scheme=backward_euler\"]\n";
   const Result r = run_valvefsi({"study", study.string(), "--out", out.string()}, dir / "first");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("6 runs (0 already completed)"), std::string::npos) << r.out;
-  std::map<std::string, double> curve_order;
-  for (const auto& row : read_csv(out / "curve_orders.csv")) curve_order[row.at("family")] = std::stod(row.at("order"));
-  std::printf("[ measured ] whole-curve order of theta(t): BDF2 %.3f, backward Euler %.3f\n", curve_order["bdf2"],
-              curve_order["backward_euler"]);
+  // Orders of θ(t) over the whole run, and of θ̇(t) after the start (its first steps, from
+  // rest with a backward Euler start, converge at order 1.5 over [0, 0.12] s).
+  std::map<std::string, double> curve_order, rate_order;
+  for (const auto& row : read_csv(out / "curve_orders.csv")) {
+    const bool whole = std::stod(row.at("t0")) == 0;
+    if (row.at("column") == "theta [deg]" && whole) curve_order[row.at("family")] = std::stod(row.at("order"));
+    if (row.at("column") == "theta_dot [rad/s]" && !whole) rate_order[row.at("family")] = std::stod(row.at("order"));
+  }
+  std::printf("[ measured ] whole-curve order of theta(t): BDF2 %.3f, backward Euler %.3f; of theta_dot(t) for "
+              "t >= 0.03 s: %.3f, %.3f\n", curve_order["bdf2"], curve_order["backward_euler"], rate_order["bdf2"],
+              rate_order["backward_euler"]);
   EXPECT_GE(curve_order.at("bdf2"), 1.7);
   EXPECT_NEAR(curve_order.at("backward_euler"), 1.0, 0.15);
+  EXPECT_GE(rate_order.at("bdf2"), 1.7);
+  EXPECT_NEAR(rate_order.at("backward_euler"), 1.0, 0.15);
   std::map<std::string, double> extrapolated, gci;
   for (const auto& row : read_csv(out / "study.csv")) {
     if (row.at("output") != "theta_max_deg") continue;

@@ -16,8 +16,9 @@
 // Study file keys (errors name the file and key, one line):
 //   [study] case (req, relative to the study file), outputs (req, summary.json keys),
 //           set (overrides for every run), jobs (default: the number of cores),
-//           curve (history.csv column), curve_window ([t0, t1] s, or a list of them:
-//           one whole-curve order per window; default the whole run)
+//           curve (a history.csv column, or a list of them), curve_window ([t0, t1] s,
+//           or a list of them: one whole-curve order per column and window; default the
+//           whole run)
 //   [[family]] name (req), parameter (req, a case key), values (req, >= 3 numbers),
 //           spacing (the level size h per value; default: the values themselves),
 //           set (overrides for this family's runs), formal_order (the scheme's order in
@@ -41,7 +42,7 @@ struct StudyFamily {
 struct StudyConfig {
   std::filesystem::path file, case_file;
   std::vector<std::string> outputs, sets;
-  std::string curve;
+  std::vector<std::string> curves;  // history.csv columns compared as whole curves
   std::vector<std::array<double, 2>> curve_windows = {{-1e300, 1e300}};
   int jobs = 0;
   std::vector<StudyFamily> families;

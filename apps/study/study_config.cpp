@@ -78,7 +78,8 @@ StudyConfig read_study(const std::filesystem::path& file) {
   c.sets = r.strings(*s, "set", "study.set");
   c.jobs = int((*s)["jobs"].value<int64_t>().value_or(0));
   if (c.jobs < 0) r.fail("study.jobs", "must be >= 0 (0: the number of cores)");
-  c.curve = (*s)["curve"].value<std::string>().value_or("");
+  if (const auto one = (*s)["curve"].value<std::string>()) c.curves = {*one};
+  else if (s->contains("curve")) c.curves = r.strings(*s, "curve", "study.curve");
   if (const toml::array* w = (*s)["curve_window"].as_array()) {
     // [t0, t1] or [[t0, t1], ...]
     std::vector<const toml::array*> pairs;

@@ -267,28 +267,31 @@ void curve_orders(const StudyConfig& study, const StudyFamily& fam, const Plan& 
   std::vector<Level> sorted = plan.levels.at(fam.name);
   std::sort(sorted.begin(), sorted.end(), [](const Level& a, const Level& b) { return a.h > b.h; });
   const std::size_t n = sorted.size();
-  const Curve c = read_curve(plan.runs[sorted[n - 3].run].dir, study.curve),
-              m = read_curve(plan.runs[sorted[n - 2].run].dir, study.curve),
-              fcur = read_curve(plan.runs[sorted[n - 1].run].dir, study.curve);
-  for (const auto& w : study.curve_windows) {
-    // Both differences on the coarse level's times, so they are sampled alike.
-    const double e_cm = curve_difference(c, m, w);
-    double e_mf = 0;
-    for (std::size_t k = 0; k < c.t.size(); ++k)
-      if (c.t[k] >= w[0] && c.t[k] <= w[1]) e_mf = std::max(e_mf, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
-    const double r = sorted[n - 2].h / sorted[n - 1].h;
-    const double p = std::log(e_cm / e_mf) / std::log(r);
-    cv << fam.name << "," << study.curve << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
-       << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << "," << fmt(e_mf) << "," << fmt(p)
-       << "\n";
+  for (const std::string& column : study.curves) {
+    const Curve c = read_curve(plan.runs[sorted[n - 3].run].dir, column),
+                m = read_curve(plan.runs[sorted[n - 2].run].dir, column),
+                fcur = read_curve(plan.runs[sorted[n - 1].run].dir, column);
+    for (const auto& w : study.curve_windows) {
+      // Both differences on the coarse level's times, so they are sampled alike.
+      const double e_cm = curve_difference(c, m, w);
+      double e_mf = 0;
+      for (std::size_t k = 0; k < c.t.size(); ++k)
+        if (c.t[k] >= w[0] && c.t[k] <= w[1]) e_mf = std::max(e_mf, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
+      const double r = sorted[n - 2].h / sorted[n - 1].h;
+      const double p = std::log(e_cm / e_mf) / std::log(r);
+      cv << fam.name << "," << column << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
+         << fmt(sorted[n - 2].h) << "," << fmt(sorted[n - 1].h) << "," << fmt(e_cm) << "," << fmt(e_mf) << "," << fmt(p)
+         << "\n";
+    }
   }
 }
 
 // The table of the curve orders in study.md.
-void curve_orders_table(const StudyConfig& study, const std::string& csv, std::ostringstream& md) {
-  md << "\n## Whole-curve order of `" << study.curve << "`\n\nmax over the coarsest level's times"
+void curve_orders_table(const std::string& csv, std::ostringstream& md) {
+  md << "\n## Whole-curve orders\n\nmax over the coarsest level's times"
      << " in the window of the difference between successive levels; p = ln(e_cm / e_mf) / ln(h_mid / h_fine).\n\n"
-     << "| family | window [s] | h coarse, mid, fine | e coarse-mid | e mid-fine | p |\n|---|---|---|---|---|---|\n";
+     << "| family | column | window [s] | h coarse, mid, fine | e coarse-mid | e mid-fine | p |\n"
+     << "|---|---|---|---|---|---|---|\n";
   std::stringstream ss(csv);
   std::string line;
   std::getline(ss, line);
@@ -298,7 +301,7 @@ void curve_orders_table(const StudyConfig& study, const std::string& csv, std::o
     std::string cell;
     while (std::getline(ls, cell, ',')) c.push_back(cell);
     const bool whole = std::strtod(c[2].c_str(), nullptr) < -1e299 && std::strtod(c[3].c_str(), nullptr) > 1e299;
-    md << "| " << c[0] << " | " << (whole ? std::string("whole run") : "[" + c[2] + ", " + c[3] + "]") << " | " << c[4]
+    md << "| " << c[0] << " | " << c[1] << " | " << (whole ? std::string("whole run") : "[" + c[2] + ", " + c[3] + "]") << " | " << c[4]
        << ", " << c[5] << ", " << c[6] << " | " << c[7] << " | " << c[8] << " | "
        << fmt(std::strtod(c[9].c_str(), nullptr), "%.2f") << " |\n";
   }
@@ -341,12 +344,12 @@ std::string write_convergence(const StudyConfig& study, const Plan& plan, const 
          << " | " << fmt(g.extrapolated) << " | " << (std::isnan(g.gci_fine) ? std::string("none") : fmt(100 * g.gci_fine, "%.3g") + " %") << " | " << fmt(g.change_finest, "%.3g")
          << " | " << g.verdict << " |\n";
     }
-    if (!study.curve.empty()) curve_orders(study, fam, plan, cv);
+    if (!study.curves.empty()) curve_orders(study, fam, plan, cv);
   }
   io::write_file_atomically(out / "study.csv", csv.str());
-  if (!study.curve.empty()) {
+  if (!study.curves.empty()) {
     io::write_file_atomically(out / "curve_orders.csv", cv.str());
-    curve_orders_table(study, cv.str(), md);
+    curve_orders_table(cv.str(), md);
   }
   io::write_file_atomically(out / "study.md", md.str());
   return md.str();
