@@ -83,6 +83,7 @@ solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
   p.contact->settings.restitution = cfg.contact.restitution;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
   p.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
+  p.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
   p.locate_impacts = cfg.time.locate_impacts;
   for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
   if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};

@@ -181,6 +181,7 @@ solver::RigidBodiesSetup valve_setup(const CaseConfig& cfg, const physics::Rigid
   s.lower = Eigen::VectorXd::Constant(1, joint.lower), s.upper = Eigen::VectorXd::Constant(1, joint.upper);
   s.remesh_quality = cfg.mesh_motion.remesh_quality;
   s.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
+  s.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
   s.locate_impacts = cfg.time.locate_impacts;
   for (const auto& pt : cfg.forces.pressure_points) s.pressure_points.emplace_back(pt[0], pt[1]);
   if (cfg.indices.present) s.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};

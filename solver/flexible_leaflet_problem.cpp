@@ -44,7 +44,13 @@ bool FlexibleLeafletProblem::needs_remesh(const TimeState& ts, const SolutionLev
   remeshed_ = false;
   const Eigen::VectorXd predicted = angles(levels.now) + ts.dt * disc_->beam().history().rate_n;
   quality_before_ = disc_->quality_at(predicted);
-  return quality_before_ < s_.remesh_quality || s_.remesh_lattice.due(predicted, reference_);
+  if (quality_before_ < s_.remesh_quality) return true;  // the safety net, at any step
+  const RemeshLattice& lattice = s_.remesh_lattice;
+  if (!lattice.considered_at(ts.time, ts.dt)) return false;
+  // At a remesh time: due if the mesh would fall below the trigger, or be a lattice step away,
+  // before the next one.
+  const Eigen::VectorXd ahead = angles(levels.now) + lattice.horizon(ts.dt) * disc_->beam().history().rate_n;
+  return lattice.due(ahead, reference_) || (lattice.time_step > 0 && disc_->quality_at(ahead) < s_.remesh_quality);
 }
 
 double FlexibleLeafletProblem::relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const {

@@ -16,8 +16,22 @@ namespace valvefsi::solver {
 struct RemeshLattice {
   double step = 0;          // [rad]; 0: remesh on quality alone, at the current coordinates
   Eigen::VectorXd origin;   // the lattice's point 0 (the bodies at t = 0); empty: the old mesh's
+  // [s] > 0: a lattice remesh is only considered at multiples of this time, so that every
+  // level of a time-step family (whose steps divide it) remeshes at the same times, onto the
+  // same meshes. With the angle lattice alone each level remeshes at the first of its own
+  // steps past the due angle, up to a step apart, and the transfer's error then enters the
+  // levels at times that differ by O(Δt): a first-order term in their difference. Whether it
+  // is due is then decided on the coordinates predicted one such time ahead, where the mesh
+  // must also stay above the quality trigger (which remains a safety net at every step).
+  double time_step = 0;
 
   bool on() const { return step > 0; }
+  // A lattice remesh may be made at time t (a step of dt starts there).
+  bool considered_at(double t, double dt) const {
+    return !(time_step > 0) || std::abs(t - time_step * std::round(t / time_step)) <= 1e-9 * dt;
+  }
+  // How far ahead the coordinates are predicted for `due`: the next step, or the next remesh time.
+  double horizon(double dt) const { return time_step > 0 ? time_step : dt; }
   // The predicted coordinates have moved a step (or more) from the mesh's.
   bool due(const Eigen::VectorXd& predicted, const Eigen::VectorXd& mesh) const {
     return on() && (predicted - mesh).cwiseAbs().maxCoeff() >= step;

@@ -64,7 +64,13 @@ bool RigidBodiesProblem::needs_remesh(const TimeState& ts, const SolutionLevels&
   remeshed_ = false;
   const Eigen::VectorXd predicted = bodies_.predicted(ts.dt);
   quality_before_ = disc_->quality_at(predicted);
-  return quality_before_ < s_.remesh_quality || s_.remesh_lattice.due(predicted, mesh_q_);
+  if (quality_before_ < s_.remesh_quality) return true;  // the safety net, at any step
+  const RemeshLattice& lattice = s_.remesh_lattice;
+  if (!lattice.considered_at(ts.time, ts.dt)) return false;
+  // At a remesh time: due if the mesh would fall below the trigger, or be a lattice step away,
+  // before the next one.
+  const Eigen::VectorXd ahead = bodies_.predicted(lattice.horizon(ts.dt));
+  return lattice.due(ahead, mesh_q_) || (lattice.time_step > 0 && disc_->quality_at(ahead) < s_.remesh_quality);
 }
 
 RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {

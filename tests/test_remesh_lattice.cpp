@@ -79,6 +79,51 @@ TEST(RemeshLattice, TwoTimeStepsOfTheValveCaseRemeshAtTheSameAnglesOntoTheSameMe
   std::printf("[ measured ] %zu remeshes at the same lattice angles for both Δt\n", angles[0].size());
 }
 
+TEST(RemeshLattice, ARemeshTimeStepIsConsideredOnlyAtItsMultiples) {
+  const RemeshLattice any{0.05, {}}, grid{0.05, {}, 0.01};
+  EXPECT_TRUE(any.considered_at(0.0123, 0.001));
+  EXPECT_EQ(any.horizon(0.001), 0.001);
+  EXPECT_TRUE(grid.considered_at(0.03, 0.001));
+  EXPECT_TRUE(grid.considered_at(0.001 * 30 * (1 + 1e-14), 0.001));  // a time summed from steps
+  EXPECT_FALSE(grid.considered_at(0.031, 0.001));
+  EXPECT_EQ(grid.horizon(0.001), 0.01);
+}
+
+TEST(RemeshLattice, WithARemeshTimeStepTwoTimeStepsRemeshAtTheSameTimes) {
+  // The TU/e leaflet on a coarse mesh, Δt 5 and 2.5 ms: on the angle lattice alone the two
+  // levels remesh up to a step apart (0.1225 and 0.12495 s at Δt 4.9 and 2.45 ms); with
+  // mesh_motion.remesh_time_step = 0.01 s at the same times, each a multiple of 0.01 s, onto
+  // the same meshes.
+  const fs::path dir = scratch();
+  std::vector<std::vector<double>> times, nodes;
+  for (const char* dt : {"0.005", "0.0025"}) {
+    const fs::path out = dir / dt;
+    const Result r = run_case(kCasesDir / "tue_validation.toml", out,
+                              {"mesh.size_scale=3", "time.end=0.3", std::string("time.dt=") + dt,
+                               "mesh_motion.remesh_time_step=0.01", "output.fields_every=0"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const History h = read_history(out, "remeshes.csv");
+    std::vector<double> t, n;
+    for (const auto& row : h.rows) t.push_back(row[h.column("time [s]")]), n.push_back(row[h.column("nodes_after")]);
+    times.push_back(t), nodes.push_back(n);
+  }
+  ASSERT_GE(times[0].size(), 3u);
+  ASSERT_EQ(times[0].size(), times[1].size());
+  EXPECT_EQ(nodes[0], nodes[1]);
+  for (std::size_t k = 0; k < times[0].size(); ++k) {
+    EXPECT_NEAR(times[0][k], times[1][k], 1e-12) << "remesh " << k;
+    EXPECT_NEAR(times[0][k] / 0.01, std::round(times[0][k] / 0.01), 1e-9) << "remesh " << k;
+  }
+  std::printf("[ measured ] %zu remeshes at the same times for both Δt, the first at %.4f s\n", times[0].size(),
+              times[0][0]);
+  // The key's rules, each a one-line error naming it.
+  const Result bad = run_case(kCasesDir / "tue_validation.toml", dir / "bad",
+                              {"mesh.size_scale=3", "time.end=0.01", "mesh_motion.remesh_time_step=0.003"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("mesh_motion.remesh_time_step"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("multiple of time.dt"), std::string::npos) << bad.err;
+}
+
 TEST(RemeshLattice, AMeshTheLatticeWouldFoldIsMadeAtTheCurrentAngleAndTheNextOnTheLatticeAgain) {
   // The long TU/e leaflet falls below the quality trigger 0.015 rad after its start (0.48 rad),
   // where the lattice's next angle, 0.54 rad, carried back to 0.495 rad folds a cell: that run

@@ -239,6 +239,7 @@ struct MeshMotionConfig {
   double remesh_quality = 0.3;  // remesh when the min radius ratio at the next angle falls below
   mesh::TransferMethod transfer = mesh::TransferMethod::Interpolation;  // the velocity onto a new mesh
   double remesh_angle_step = 0;  // [rad] > 0: new meshes only at the initial angles + multiples of it
+  double remesh_time_step = 0;   // [s] > 0: lattice remeshes only at multiples of it (a multiple of dt)
   bool operator==(const MeshMotionConfig&) const = default;
 };
 

@@ -240,6 +240,13 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     throw CaseError(name, "body.integrator",
                     "the (alpha, beta, gamma) family runs with a backward-Euler fluid, as in the thesis: set time.scheme = "
                     "\"backward_euler\"");
+  if (const double T = c.mesh_motion.remesh_time_step; T > 0) {
+    const std::string key = "mesh_motion.remesh_time_step";
+    if (c.time.adaptive) throw CaseError(name, key, "only with fixed steps (time.adaptive = false)");
+    const double k = T / c.time.dt;
+    if (std::abs(k - std::round(k)) > 1e-6 * k)
+      throw CaseError(name, key, "must be a multiple of time.dt (" + fmt(c.time.dt) + " s), got " + fmt(T) + " s");
+  }
   read_newton(top, c);
   read_forces(top, c);
   read_indices(top, c);

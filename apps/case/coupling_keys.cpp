@@ -36,6 +36,21 @@ constexpr Key<MM> kMeshMotionKeys[] = {
                         "step, and a remesh is due when the predicted angle is a step from the mesh's (the "
                         "quality trigger stays as a safety net), so every run of a time-step study makes the same "
                         "meshes (solver/remesh_lattice.hpp). 0: remesh on quality alone, at the current angle."}},
+    {.name = "remesh_time_step",
+     .field = number<&MM::remesh_time_step>(),
+     .unit = "s",
+     .range = {.lo = 0, .note = "[s] (0: at any step)"},
+     .applies = [](const MM& m, const CaseConfig&) -> std::string {
+       // Its rules on [time] (fixed steps, a multiple of dt): case_reader.cpp, after [time].
+       return m.remesh_angle_step > 0 ? "" : "only with mesh_motion.remesh_angle_step > 0";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Greater than 0: a lattice remesh (`remesh_angle_step`) is only made at multiples of this "
+                        "time, due when the angle predicted this time ahead is a lattice step from the mesh's, so "
+                        "that every level of a time-step study whose steps divide it remeshes at the same times "
+                        "onto the same meshes (the quality trigger stays as a safety net, at any step). 0: a "
+                        "lattice remesh at the first step it is due, which differs by up to a step between levels.",
+             .allowed = "a multiple of `time.dt`, with `remesh_angle_step` > 0 and fixed steps"}},
     {.name = "transfer",
      .field = choice<&MM::transfer, kTransferMethods>(),
      .doc = {.meaning = "How the velocity (both BDF levels, each at its own pose) moves to a new mesh: "
