@@ -6,13 +6,13 @@ cases and writes their figures into validation/README.md, between the lines
     /usr/bin/python3 validation/converged.py [--report-only]
 
 Runs, each resumed where it stopped and skipped when complete (two processes at a time on
-the machine's two cores; the longest, the bileaflet's six cycles, about 2 h):
+the machine's two cores; the longest, the bileaflet's cycles on two meshes, about 2 h):
   TU/e      validation/tue/run.sh (both readings, three cycles) and report.py against
             validation/tue/study_events.toml (3 meshes x 3 BDF2 steps, three cycles each);
             validation/tue/study_first_cycle.toml (the first cycle, 3 + 4 BDF2 steps);
             the shipped case to periodicity (time.until_periodic = 0.05 deg, at most 10 cycles)
   flexible  validation/flexible/study.toml (3 meshes x 3 steps, to 0.45 s)
-  bileaflet validation/bileaflet/periodicity.py (six cycles on two meshes)
+  bileaflet validation/bileaflet/periodicity.py (3 cycles at mesh.size_scale 1.5, 5 at 2.25)
 --report-only writes the section from the output folders as they are.
 Environment: VALVEFSI (default <repo>/build/apps/valvefsi).
 """
@@ -126,7 +126,7 @@ def section():
     lines += ["", "**Flexible leaflet of chapter XI to 0.45 s** (`validation/flexible/study.toml`; opening "
               "0–0.12 s, open 0.12–0.25 s, closing 0.25–0.45 s; tip positions in m):", ""]
     lines += study_table(fl) + [""] + curve_table(fl)
-    lines += ["", "**Bileaflet straight conduit, six cycles on two meshes** (`validation/bileaflet/periodicity.py`; "
+    lines += ["", "**Bileaflet straight conduit, 3 and 5 cycles on two meshes** (`validation/bileaflet/periodicity.py`; "
               "its `out_periodic/periodicity.md` has every cycle's indices):", ""]
     md = BILEAFLET_OUT / "periodicity.md"
     if md.exists():

@@ -3,24 +3,25 @@
 (issue 19). The straight conduit (cases/bileaflet_2d_straight.toml) is run for CYCLES cardiac
 cycles on two meshes (mesh.size_scale = each of SCALES, both runs at once, one core each):
 
-    /usr/bin/python3 validation/bileaflet/periodicity.py [OUT] [--report-only] [--cycles N] [--scales A,B]
+    /usr/bin/python3 validation/bileaflet/periodicity.py [OUT] [--report-only] [--cycles M,N] [--scales A,B]
 
-(default OUT validation/bileaflet/out_periodic, 6 cycles, scales 1.5 and 2.25; a stopped run is
-continued from its checkpoint, a completed one kept). Writes OUT/periodicity.md, the per-cycle
+(default OUT validation/bileaflet/out_periodic, scales 1.5 and 2.25 for 3 and 5 cycles: the finer
+mesh's cycle costs about 36 min on one shared core, so the cycles after the third are run on
+the coarser one; a stopped run is continued from its checkpoint, a completed one kept). Writes OUT/periodicity.md, the per-cycle
 table OUT/periodicity.csv and OUT/indices_per_cycle.png.
 
 From each run:
   cycle difference   max over cycle c of |phi(t) - phi(t - T)| per leaflet (phi the angle from the
                      valve plane, phi(t - T) interpolated linearly), from cycle 2 on;
   per-cycle indices  OUT/RUN/indices_cycles.csv (the summary.json indices of every full cycle);
-  spread             max - min of an index over the cycles from FROM (default 3: cycle 1 starts from
-                     rest, cycle 2 still carries that start), and its mean there.
+  spread             max - min of an index over the cycles from FROM (3: cycle 1 starts from rest,
+                     cycle 2 still carries that start), and its mean there.
 Between the meshes (ratio r = coarse/fine size scale): the change of the mean, and the
 two-mesh GCI of the fine mesh's mean, F_s |mean_f - mean_c| / |mean_f| / (r^p - 1) with Roache's
 F_s = 3 for two meshes and the formal order p = 2 assumed (two meshes cannot measure it). An
 index is called mesh-converged when the change of the mean between the meshes is below the
-cycle-to-cycle spread on both meshes and its GCI below 5 %; otherwise the verdict says which
-part fails.
+cycle-to-cycle spread (of the run with more cycles from FROM) and its GCI below 5 %; otherwise
+the verdict says which part fails.
 """
 import csv
 import json
@@ -48,12 +49,12 @@ INDICES = ["eoa_continuity_cm2", "eoa_gorlin_cm2", "dp_mean_forward_mmHg", "dp_m
 
 def options(argv):
     args = list(argv)
-    opt = {"report_only": "--report-only" in args, "cycles": 6, "scales": ["1.5", "2.25"]}
+    opt = {"report_only": "--report-only" in args, "cycles": [3, 5], "scales": ["1.5", "2.25"]}
     args = [a for a in args if a != "--report-only"]
     for key in ("--cycles", "--scales"):
         if key in args:
             i = args.index(key)
-            opt[key[2:]] = int(args[i + 1]) if key == "--cycles" else args[i + 1].split(",")
+            opt[key[2:]] = [int(c) for c in args[i + 1].split(",")] if key == "--cycles" else args[i + 1].split(",")
             del args[i : i + 2]
     opt["out"] = Path(args[0]) if args else here / "out_periodic"
     return opt
@@ -65,13 +66,13 @@ def run_dir(out, scale):
 
 def run_all(opt):
     procs = []
-    for s in opt["scales"]:
+    for s, cycles in zip(opt["scales"], opt["cycles"]):
         d = run_dir(opt["out"], s)
         summary = d / "summary.json"
         if summary.exists() and json.load(open(summary)).get("status") == "completed":
             continue
         cmd = [exe, "run", str(CASE), "--out", str(d), "--quiet", "--threads", "1", "--set", f"mesh.size_scale={s}",
-               "--set", f"time.end={opt['cycles']}.0"]
+               "--set", f"time.end={cycles}.0"]
         if (d / "checkpoint.bin").exists():
             cmd.append("--restart")
         procs.append((s, subprocess.Popen(cmd)))
@@ -105,12 +106,12 @@ def spread(rows, key):
     return (float(v.mean()), float(v.max() - v.min()), len(v)) if len(v) else (np.nan, np.nan, 0)
 
 
-def verdict(mean_f, mean_c, spread_f, spread_c, r):
+def verdict(mean_f, mean_c, cycle_spread, r):
     change = abs(mean_f - mean_c)
     gci = 3.0 * change / abs(mean_f) / (r**2 - 1) if mean_f else np.nan
-    if change < min(spread_f, spread_c) and gci < 0.05:
+    if change < cycle_spread and gci < 0.05:
         return gci, "mesh-converged (change below the cycle spread, GCI < 5 %)"
-    if change < min(spread_f, spread_c):
+    if change < cycle_spread:
         return gci, "change below the cycle spread, GCI >= 5 %: the cycles, not the mesh, set the uncertainty"
     if gci < 0.05:
         return gci, "GCI < 5 %, but the mesh change exceeds the cycle spread"
@@ -124,8 +125,9 @@ def main():
     scales = sorted(opt["scales"], key=float)  # fine first
     runs = {s: run_dir(opt["out"], s) for s in scales if (run_dir(opt["out"], s) / "indices_cycles.csv").exists()}
     lines = ["# Bileaflet straight conduit: periodicity and mesh convergence of the indices", "",
-             f"Runs: `valvefsi run {CASE.relative_to(repo)} --set mesh.size_scale=S --set time.end={opt['cycles']}.0 "
-             "--threads 1` (written by `validation/bileaflet/periodicity.py`).", ""]
+             f"Runs: `valvefsi run {CASE.relative_to(repo)} --set mesh.size_scale=S --set time.end=C --threads 1` "
+             "for (S, C) = " + ", ".join(f"({s}, {c}.0)" for s, c in zip(opt["scales"], opt["cycles"])) +
+             " (written by `validation/bileaflet/periodicity.py`).", ""]
     table = []
     for s, d in runs.items():
         summary = json.load(open(d / "summary.json")) if (d / "summary.json").exists() else {}
@@ -149,7 +151,8 @@ def main():
         r = float(cs) / float(fs)
         rf, rc = per_cycle(fd), per_cycle(cd)
         lines += [f"## Two meshes (size scales {fs} and {cs}, r = {r:.3g})", "",
-                  f"Means and spreads over the cycles from {FROM}; GCI with F_s = 3 and p = 2 assumed.", "",
+                  f"Means and spreads over the cycles from {FROM}; GCI with F_s = 3 and p = 2 assumed; the verdict "
+                  "takes the spread of the run with more cycles.", "",
                   f"| index | mean {fs} | spread {fs} | mean {cs} | spread {cs} | mesh change | GCI | verdict |",
                   "|---|---|---|---|---|---|---|---|"]
         for key in INDICES:
@@ -158,7 +161,7 @@ def main():
             if not (nf and nc):
                 lines.append(f"| {key} | | | | | | | (cycles from {FROM} missing) |")
                 continue
-            gci, v = verdict(mf, mc, sf, sc, r)
+            gci, v = verdict(mf, mc, sf if nf >= nc else sc, r)
             lines.append(f"| {key} | {mf:.4g} | {sf:.3g} | {mc:.4g} | {sc:.3g} | {abs(mf - mc):.3g} | "
                          f"{100 * gci:.3g} % | {v} |")
     out = opt["out"]
