@@ -17,8 +17,10 @@
 
 namespace valvefsi::mesh {
 
-// How a solution moves to a new mesh: evaluated at the new nodes, or projected in L2.
-enum class TransferMethod { Interpolation, Projection };
+// How a solution moves to a new mesh: evaluated at the new nodes, projected in L2, or
+// projected in L2 and then onto the discretely divergence-free fields of the new mesh
+// (physics/divergence_free_projection.hpp).
+enum class TransferMethod { Interpolation, Projection, DivergenceFreeProjection };
 
 struct GalerkinTransferStats {
   int cell_pairs = 0;     // intersection polygons integrated

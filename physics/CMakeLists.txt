@@ -6,6 +6,7 @@ add_library(valvefsi_physics
   field_errors.cpp
   flow_functionals.cpp
   solution_transfer.cpp
+  divergence_free_projection.cpp
   body_time_integrator.cpp
   hinged_flow.cpp
   hinged_discretisation.cpp

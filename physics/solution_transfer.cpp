@@ -1,6 +1,7 @@
 #include "physics/solution_transfer.hpp"
 
 #include "mesh/point_locator.hpp"
+#include "physics/divergence_free_projection.hpp"
 #include "physics/flow_functionals.hpp"
 
 #include <algorithm>
@@ -26,8 +27,14 @@ Eigen::VectorXd projected(const TaylorHoodSpace& from, const Eigen::VectorXd& x_
 }  // namespace
 
 Eigen::VectorXd transfer_velocity(const TaylorHoodSpace& from, const Eigen::VectorXd& x_from, const TaylorHoodSpace& to,
-                                  int to_size, mesh::TransferMethod method, TransferReport* report) {
+                                  int to_size, mesh::TransferMethod method, TransferReport* report,
+                                  const std::vector<std::string>& open_groups) {
   if (method == mesh::TransferMethod::Projection) return projected(from, x_from, to, to_size, report);
+  if (method == mesh::TransferMethod::DivergenceFreeProjection) {
+    Eigen::VectorXd x = projected(from, x_from, to, to_size, report);
+    make_divergence_free(to, x, open_groups);
+    return x;
+  }
   const mesh::PointLocator locator(from.mesh());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(to_size);
   TransferReport r;

@@ -11,6 +11,9 @@
 
 #include <Eigen/Core>
 
+#include <string>
+#include <vector>
+
 namespace valvefsi::physics {
 
 struct TransferReport {
@@ -20,9 +23,12 @@ struct TransferReport {
   int located_cells = 0;            // projection: new cells integrated by point location
 };
 
-// Returns a vector laid out for `to` (pressure entries zero).
+// Returns a vector laid out for `to` (pressure entries zero). `open_groups`: the boundaries
+// where no velocity is imposed, free in the divergence-free projection (the valve cases'
+// zero-traction outlet is "outlet").
 Eigen::VectorXd transfer_velocity(const TaylorHoodSpace& from, const Eigen::VectorXd& x_from, const TaylorHoodSpace& to,
                                   int to_size, mesh::TransferMethod method = mesh::TransferMethod::Interpolation,
-                                  TransferReport* report = nullptr);
+                                  TransferReport* report = nullptr,
+                                  const std::vector<std::string>& open_groups = {"outlet"});
 
 }  // namespace valvefsi::physics

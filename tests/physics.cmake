@@ -19,3 +19,5 @@ valvefsi_test(test_boundary_pressure SOURCES test_boundary_pressure.cpp LIBS val
 target_include_directories(test_boundary_pressure PRIVATE ${PROJECT_SOURCE_DIR})
 valvefsi_test(test_bileaflet_flow SOURCES test_bileaflet_flow.cpp LIBS valvefsi_physics LABELS verification)
 valvefsi_test(test_bileaflet_contact SOURCES test_bileaflet_contact.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_divergence_free_projection SOURCES test_divergence_free_projection.cpp LIBS valvefsi_physics LABELS unit)
+target_include_directories(test_divergence_free_projection PRIVATE ${PROJECT_SOURCE_DIR})

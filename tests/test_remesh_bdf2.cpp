@@ -89,6 +89,11 @@ TEST(RemeshedBdf2, ProjectionKeepsSecondOrderWithARemeshEveryFiveSteps) {
   for (double o : orders(mesh::TransferMethod::Projection, Levels::Both, "projection")) EXPECT_GE(o, 1.85);
 }
 
+TEST(RemeshedBdf2, DivergenceFreeProjectionKeepsSecondOrderWithARemeshEveryFiveSteps) {
+  for (double o : orders(mesh::TransferMethod::DivergenceFreeProjection, Levels::Both, "divergence-free projection"))
+    EXPECT_GE(o, 1.85);
+}
+
 TEST(RemeshedBdf2, InterpolationKeepsSecondOrderWithARemeshEveryFiveSteps) {
   // Both transfers are exact for the exact solution's part; what they move is the time error.
   for (double o : orders(mesh::TransferMethod::Interpolation, Levels::Both, "interpolation")) EXPECT_GE(o, 1.85);

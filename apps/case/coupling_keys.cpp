@@ -56,7 +56,10 @@ constexpr Key<MM> kMeshMotionKeys[] = {
      .doc = {.meaning = "How the velocity (both BDF levels, each at its own pose) moves to a new mesh: "
                         "`\"interpolation\"` evaluates the old P2 field at the new nodes; `\"projection\"` is the "
                         "L2 projection over the two meshes' intersection (exact for a field the new mesh holds, "
-                        "∫u kept; mesh/galerkin_transfer.hpp)."}},
+                        "∫u kept; mesh/galerkin_transfer.hpp); `\"divergence_free_projection\"` follows it with "
+                        "the nearest discretely divergence-free field, the velocity kept on every boundary but the "
+                        "outlet (physics/divergence_free_projection.hpp; on the TU/e case it does not raise the "
+                        "time-step order through remeshes: validation/README.md)."}},
 };
 constexpr Group<MM> kMeshMotionGroups[] = {{"", kMeshMotionKeys}};
 

@@ -156,7 +156,9 @@ inline constexpr auto kTimeFunctions = std::to_array<std::pair<std::string_view,
 inline constexpr auto kMotionModels = std::to_array<std::pair<std::string_view, mesh::MotionModel>>({{"laplace", mesh::MotionModel::kLaplace},
                                             {"elasticity", mesh::MotionModel::kElasticity}});
 inline constexpr auto kTransferMethods = std::to_array<std::pair<std::string_view, mesh::TransferMethod>>(
-    {{"interpolation", mesh::TransferMethod::Interpolation}, {"projection", mesh::TransferMethod::Projection}});
+    {{"interpolation", mesh::TransferMethod::Interpolation},
+     {"projection", mesh::TransferMethod::Projection},
+     {"divergence_free_projection", mesh::TransferMethod::DivergenceFreeProjection}});
 inline constexpr auto kCouplingModes = std::to_array<std::pair<std::string_view, CouplingConfig::Mode>>(
     {{"monolithic", CouplingConfig::Mode::Monolithic},
      {"explicit", CouplingConfig::Mode::Explicit},
