@@ -103,7 +103,13 @@ def per_cycle(d):
 def spread(rows, key):
     v = np.array([r[key] for r in rows if r["cycle"] >= FROM])
     v = v[np.isfinite(v)]
-    return (float(v.mean()), float(v.max() - v.min()), len(v)) if len(v) else (np.nan, np.nan, 0)
+    if not len(v):
+        return np.nan, np.nan, 0
+    return float(v.mean()), float(v.max() - v.min()) if len(v) > 1 else np.nan, len(v)  # no spread of one cycle
+
+
+def fmt(x):
+    return "—" if not np.isfinite(x) else f"{x:.3g}"
 
 
 def verdict(mean_f, mean_c, cycle_spread, r):
@@ -142,7 +148,7 @@ def main():
                   f" | mean (cycles ≥ {FROM}) | spread |", "|---" * (len(rows) + 3) + "|"]
         for key in INDICES:
             m, sp, _ = spread(rows, key)
-            lines.append(f"| {key} | " + " | ".join(f"{r[key]:.4g}" for r in rows) + f" | {m:.4g} | {sp:.3g} |")
+            lines.append(f"| {key} | " + " | ".join(f"{r[key]:.4g}" for r in rows) + f" | {m:.4g} | {fmt(sp)} |")
             for r in rows:
                 table.append({"scale": s, "cycle": int(r["cycle"]), "index": key, "value": r[key]})
         lines.append("")
@@ -162,7 +168,7 @@ def main():
                 lines.append(f"| {key} | | | | | | | (cycles from {FROM} missing) |")
                 continue
             gci, v = verdict(mf, mc, sf if nf >= nc else sc, r)
-            lines.append(f"| {key} | {mf:.4g} | {sf:.3g} | {mc:.4g} | {sc:.3g} | {abs(mf - mc):.3g} | "
+            lines.append(f"| {key} | {mf:.4g} | {fmt(sf)} | {mc:.4g} | {fmt(sc)} | {abs(mf - mc):.3g} | "
                          f"{100 * gci:.3g} % | {v} |")
     out = opt["out"]
     open(out / "periodicity.md", "w").write("\n".join(lines) + "\n")
