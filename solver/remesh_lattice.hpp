@@ -19,10 +19,11 @@ struct RemeshLattice {
   // [s] > 0: a lattice remesh is only considered at multiples of this time, so that every
   // level of a time-step family (whose steps divide it) remeshes at the same times, onto the
   // same meshes. With the angle lattice alone each level remeshes at the first of its own
-  // steps past the due angle, up to a step apart, and the transfer's error then enters the
-  // levels at times that differ by O(Δt): a first-order term in their difference. Whether it
-  // is due is then decided on the coordinates predicted one such time ahead, where the mesh
-  // must also stay above the quality trigger (which remains a safety net at every step).
+  // steps past the due angle, up to a step apart, and the transfer's error enters the levels
+  // at times that differ by O(Δt) (on the TU/e case sharing the times raised the observed
+  // order only from 1.52 to 1.67: validation/README.md, issue 19). Whether it is due is then
+  // decided on the coordinates predicted one such time ahead, where the mesh must also stay
+  // above the quality trigger (which remains a safety net at every step).
   double time_step = 0;
 
   bool on() const { return step > 0; }
