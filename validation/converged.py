@@ -91,7 +91,7 @@ def study_table(out, outputs=None):
 
 
 def curve_table(out, scale=1.0, unit=""):
-    lines = [f"| family | column | window [s] | steps (coarse, mid, fine) | coarse − mid{unit} | mid − fine{unit} | p |",
+    lines = [f"| family | column | window [s] | levels h (coarse, mid, fine) | coarse − mid{unit} | mid − fine{unit} | p |",
              "|---|---|---|---|---|---|---|"]
     for r in rows(out / "curve_orders.csv"):
         lines.append(f"| {r['family']} | {r['column']} | [{r['t0']}, {r['t1']}] | {r['h_coarse']}, {r['h_mid']}, "
