@@ -41,8 +41,11 @@ void write_cycle_table(const std::filesystem::path& out, const cases::IndicesCon
          "doppler_mean_forward_mmHg,vti_cm,stroke_volume_ml,closing_volume_ml,leakage_volume_ml,"
          "regurgitation_percent,end_forward_flow_in_cycle_s,closure_in_cycle_s\n";
   csv.precision(17);
-  const int cycles = int(std::floor(s.time.back() / cfg.period + 1e-9));
-  for (int c = 0; c < cycles; ++c) {
+  // A period far below the run's length (the key only has to be positive) gives no table
+  // rather than an int overflow or millions of rows.
+  const double cycles = std::floor(s.time.back() / cfg.period + 1e-9);
+  if (!(cycles <= 1e5)) return;
+  for (int c = 0; c < int(cycles); ++c) {
     const double t0 = c * cfg.period, t1 = (c + 1) * cfg.period;
     if (t0 < s.time.front() - 1e-12) continue;
     csv << c + 1 << ',' << t0 << ',' << t1;
