@@ -2,6 +2,7 @@
 
 #include "physics/haemodynamic_indices.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -48,17 +49,17 @@ void write_cycle_table(const std::filesystem::path& out, const cases::IndicesCon
   for (int c = 0; c < int(cycles); ++c) {
     const double t0 = c * cfg.period, t1 = (c + 1) * cfg.period;
     if (t0 < s.time.front() - 1e-12) continue;
-    csv << c + 1 << ',' << t0 << ',' << t1;
+    std::array<double, 13> row;
+    row.fill(NAN);
     try {
       const auto h = physics::haemodynamic_indices(window(cfg, s, t0, t1));
-      for (double x : {h.eoa_continuity_cm2, h.eoa_gorlin_cm2, h.dp_mean_forward_mmHg, h.dp_max_mmHg,
-                       h.doppler_max_mmHg, h.doppler_mean_forward_mmHg, h.vti_cm, h.stroke_volume_ml,
-                       h.closing_volume_ml, h.leakage_volume_ml, h.regurgitation_percent, h.end_forward_s - t0,
-                       h.closure_s < 0 ? -1.0 : h.closure_s - t0})
-        csv << ',' << x;
+      row = {h.eoa_continuity_cm2, h.eoa_gorlin_cm2, h.dp_mean_forward_mmHg, h.dp_max_mmHg, h.doppler_max_mmHg,
+             h.doppler_mean_forward_mmHg, h.vti_cm, h.stroke_volume_ml, h.closing_volume_ml, h.leakage_volume_ml,
+             h.regurgitation_percent, h.end_forward_s - t0, h.closure_s < 0 ? -1.0 : h.closure_s - t0};
     } catch (const std::invalid_argument&) {
-      for (int k = 0; k < 13; ++k) csv << ",nan";
     }
+    csv << c + 1 << ',' << t0 << ',' << t1;
+    for (double x : row) csv << ',' << x;
     csv << '\n';
   }
 }

@@ -2,6 +2,7 @@
 
 #include "fem/lagrange_triangle.hpp"
 #include "fem/quadrature.hpp"
+#include "mesh/galerkin_transfer.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
@@ -15,27 +16,35 @@ namespace valvefsi::physics {
 namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
+using Sparse = Eigen::SparseMatrix<double>;
 using fem::P2Triangle;
 
-// Each cell's velocity mass (12 × 12, node-major as the space) and divergence (3 × 12) blocks.
-void cell_blocks(const mesh::Mesh& m, int c, Eigen::Matrix<double, 12, 12>& Mc, Eigen::Matrix<double, 3, 12>& Bc) {
-  Mc.setZero(), Bc.setZero();
-  for (const auto& q : fem::triangle_rule(6)) {
-    const auto N = P2Triangle::values(q.xi);
-    const auto G = P2Triangle::gradients(q.xi);
-    const auto L = P2Triangle::vertex_values(q.xi);
-    Eigen::Matrix2d J = Eigen::Matrix2d::Zero();  // ∂x/∂ξ
-    for (int a = 0; a < 6; ++a) J += m.nodes[m.cells[c][a]] * G.row(a);
-    const double w = q.weight * J.determinant();
-    if (!(w > 0)) throw std::runtime_error("make_divergence_free: an inverted cell");
-    const Eigen::Matrix<double, 6, 2> dN = G * J.inverse();  // ∇x N_a
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b)
-        for (int i = 0; i < 2; ++i) Mc(2 * a + i, 2 * b + i) += w * N[a] * N[b];
+// B_vj = ∫ ψ_v ∂u_j: the P1 pressures (numbered by `vertex`) against the velocity unknowns
+// 2 node + component.
+Sparse divergence_matrix(const mesh::Mesh& m, const std::vector<int>& vertex, int nv) {
+  Triplets t;
+  t.reserve(static_cast<std::size_t>(m.num_cells()) * 36);
+  for (int c = 0; c < m.num_cells(); ++c) {
+    Eigen::Matrix<double, 3, 12> Bc = Eigen::Matrix<double, 3, 12>::Zero();
+    for (const auto& q : fem::triangle_rule(6)) {
+      const auto G = P2Triangle::gradients(q.xi);
+      const auto L = P2Triangle::vertex_values(q.xi);
+      Eigen::Matrix2d J = Eigen::Matrix2d::Zero();  // ∂x/∂ξ
+      for (int a = 0; a < 6; ++a) J += m.nodes[m.cells[c][a]] * G.row(a);
+      const double w = q.weight * J.determinant();
+      if (!(w > 0)) throw std::runtime_error("make_divergence_free: an inverted cell");
+      const Eigen::Matrix<double, 6, 2> dN = G * J.inverse();  // ∇x N_a
+      for (int v = 0; v < 3; ++v)
+        for (int a = 0; a < 6; ++a)
+          for (int i = 0; i < 2; ++i) Bc(v, 2 * a + i) += w * L[v] * dN(a, i);
+    }
     for (int v = 0; v < 3; ++v)
       for (int a = 0; a < 6; ++a)
-        for (int i = 0; i < 2; ++i) Bc(v, 2 * a + i) += w * L[v] * dN(a, i);
+        for (int i = 0; i < 2; ++i) t.emplace_back(vertex[m.cells[c][v]], 2 * m.cells[c][a] + i, Bc(v, 2 * a + i));
   }
+  Sparse B(nv, 2 * m.num_nodes());
+  B.setFromTriplets(t.begin(), t.end());
+  return B;
 }
 
 }  // namespace
@@ -59,60 +68,46 @@ DivergenceFreeReport make_divergence_free(const TaylorHoodSpace& space, Eigen::V
   for (int i = 0; i < n; ++i) u0[2 * i] = x[space.velocity(i, 0)], u0[2 * i + 1] = x[space.velocity(i, 1)];
 
   // [M Bᵀ; B −δI] with the held rows replaced by the identity and their columns moved to
-  // the right-hand side; δ (1e-12 of the Schur complement's scale) takes the constant
-  // pressure, which only the held boundary fluxes see.
+  // the right-hand side; δ (1e-12 of the mass scale) takes the constant pressure, which only
+  // the held boundary fluxes see. M is the P2 mass matrix, once per velocity component.
+  const Sparse M = mesh::p2_mass_matrix(m), B = divergence_matrix(m, vertex, nv);
   Triplets t;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nu + nv);
-  Eigen::VectorXd Mu0 = Eigen::VectorXd::Zero(nu), Bu0 = Eigen::VectorXd::Zero(nv);
-  Eigen::Matrix<double, 12, 12> Mc;
-  Eigen::Matrix<double, 3, 12> Bc;
   double scale = 0;
-  for (int c = 0; c < m.num_cells(); ++c) {
-    cell_blocks(m, c, Mc, Bc);
-    int dof[12], pv[3];
-    for (int a = 0; a < 6; ++a) dof[2 * a] = 2 * m.cells[c][a], dof[2 * a + 1] = 2 * m.cells[c][a] + 1;
-    for (int v = 0; v < 3; ++v) pv[v] = vertex[m.cells[c][v]];
-    for (int r = 0; r < 12; ++r) {
-      for (int s = 0; s < 12; ++s) Mu0[dof[r]] += Mc(r, s) * u0[dof[s]];
-      scale = std::max(scale, Mc(r, r));
-      if (held[dof[r] / 2]) continue;
-      for (int s = 0; s < 12; ++s)
-        if (!held[dof[s] / 2]) t.emplace_back(dof[r], dof[s], Mc(r, s));
-        else rhs[dof[r]] -= Mc(r, s) * u0[dof[s]];
-      for (int v = 0; v < 3; ++v) t.emplace_back(dof[r], nu + pv[v], Bc(v, r));
-    }
-    for (int v = 0; v < 3; ++v)
-      for (int s = 0; s < 12; ++s) {
-        Bu0[pv[v]] += Bc(v, s) * u0[dof[s]];
-        if (held[dof[s] / 2]) rhs[nu + pv[v]] -= Bc(v, s) * u0[dof[s]];
-        else t.emplace_back(nu + pv[v], dof[s], Bc(v, s));
+  for (int k = 0; k < M.outerSize(); ++k)
+    for (Sparse::InnerIterator e(M, k); e; ++e) {
+      const int a = int(e.row()), b = int(e.col());
+      scale = std::max(scale, std::abs(e.value()));
+      if (held[a]) continue;
+      for (int i = 0; i < 2; ++i) {
+        rhs[2 * a + i] += e.value() * u0[2 * b + i];
+        if (held[b]) rhs[2 * a + i] -= e.value() * u0[2 * b + i];
+        else t.emplace_back(2 * a + i, 2 * b + i, e.value());
       }
-  }
-  for (int r = 0; r < nu; ++r) {
-    if (held[r / 2]) t.emplace_back(r, r, 1.0), rhs[r] = u0[r];
-    else rhs[r] += Mu0[r];
-  }
-  for (int v = 0; v < nv; ++v) t.emplace_back(nu + v, nu + v, -1e-12 * scale);
-  Eigen::SparseMatrix<double> K(nu + nv, nu + nv);
-  K.setFromTriplets(t.begin(), t.end());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(K);
-  if (lu.info() != Eigen::Success) throw std::runtime_error("make_divergence_free: the saddle-point system is singular");
-  const Eigen::VectorXd y = lu.solve(rhs);
-  DivergenceFreeReport r;
-  r.divergence_before = Bu0.norm();
-  Eigen::VectorXd Bu = Eigen::VectorXd::Zero(nv);
-  for (int c = 0; c < m.num_cells(); ++c) {
-    cell_blocks(m, c, Mc, Bc);
-    for (int v = 0; v < 3; ++v)
-      for (int a = 0; a < 6; ++a)
-        for (int i = 0; i < 2; ++i) Bu[vertex[m.cells[c][v]]] += Bc(v, 2 * a + i) * y[2 * m.cells[c][a] + i];
-  }
-  r.divergence_after = Bu.norm();
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 2; ++k) {
-      r.change = std::max(r.change, std::abs(y[2 * i + k] - u0[2 * i + k]));
-      x[space.velocity(i, k)] = y[2 * i + k];
     }
+  for (int k = 0; k < B.outerSize(); ++k)
+    for (Sparse::InnerIterator e(B, k); e; ++e) {
+      const int v = int(e.row()), j = int(e.col());
+      if (held[j / 2]) {
+        rhs[nu + v] -= e.value() * u0[j];
+      } else {
+        t.emplace_back(nu + v, j, e.value());
+        t.emplace_back(j, nu + v, e.value());
+      }
+    }
+  for (int j = 0; j < nu; ++j)
+    if (held[j / 2]) t.emplace_back(j, j, 1.0), rhs[j] = u0[j];
+  for (int v = 0; v < nv; ++v) t.emplace_back(nu + v, nu + v, -1e-12 * scale);
+  Sparse K(nu + nv, nu + nv);
+  K.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseLU<Sparse> lu(K);
+  if (lu.info() != Eigen::Success) throw std::runtime_error("make_divergence_free: the saddle-point system is singular");
+  const Eigen::VectorXd u = lu.solve(rhs).head(nu);
+
+  DivergenceFreeReport r;
+  r.divergence_before = (B * u0).norm(), r.divergence_after = (B * u).norm();
+  r.change = (u - u0).lpNorm<Eigen::Infinity>();
+  for (int i = 0; i < n; ++i) x[space.velocity(i, 0)] = u[2 * i], x[space.velocity(i, 1)] = u[2 * i + 1];
   return r;
 }
 

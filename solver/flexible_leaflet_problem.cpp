@@ -42,15 +42,15 @@ Eigen::VectorXd FlexibleLeafletProblem::initial_state() {
 
 bool FlexibleLeafletProblem::needs_remesh(const TimeState& ts, const SolutionLevels& levels) {
   remeshed_ = false;
-  const Eigen::VectorXd predicted = angles(levels.now) + ts.dt * disc_->beam().history().rate_n;
+  const auto predicted_in = [&](double h) -> Eigen::VectorXd {
+    return angles(levels.now) + h * disc_->beam().history().rate_n;
+  };
+  const Eigen::VectorXd predicted = predicted_in(ts.dt);
   quality_before_ = disc_->quality_at(predicted);
   if (quality_before_ < s_.remesh_quality) return true;  // the safety net, at any step
   const RemeshLattice& lattice = s_.remesh_lattice;
-  if (!lattice.considered_at(ts.time, ts.dt)) return false;
-  // At a remesh time: due if the mesh would fall below the trigger, or be a lattice step away,
-  // before the next one.
-  const Eigen::VectorXd ahead = angles(levels.now) + lattice.horizon(ts.dt) * disc_->beam().history().rate_n;
-  return lattice.due(ahead, reference_) || (lattice.time_step > 0 && disc_->quality_at(ahead) < s_.remesh_quality);
+  return lattice.due_at(ts.time, ts.dt, predicted_in(lattice.horizon(ts.dt)), reference_, s_.remesh_quality,
+                        [&](const Eigen::VectorXd& q) { return disc_->quality_at(q); });
 }
 
 double FlexibleLeafletProblem::relative_error(const Eigen::VectorXd& e, const Eigen::VectorXd& x, bool transferred) const {

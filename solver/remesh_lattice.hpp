@@ -31,8 +31,18 @@ struct RemeshLattice {
   bool considered_at(double t, double dt) const {
     return !(time_step > 0) || std::abs(t - time_step * std::round(t / time_step)) <= 1e-9 * dt;
   }
-  // How far ahead the coordinates are predicted for `due`: the next step, or the next remesh time.
+  // How far ahead the coordinates are predicted for `due_at`: the next step, or the next
+  // remesh time.
   double horizon(double dt) const { return time_step > 0 ? time_step : dt; }
+  // The lattice's decision for a step of dt from t, `ahead` being the coordinates predicted
+  // horizon(dt) ahead: due if considered at t and, before the next remesh time, the mesh would
+  // be a lattice step away or (with a remesh time step) below the quality `trigger`.
+  template <class Quality>
+  bool due_at(double t, double dt, const Eigen::VectorXd& ahead, const Eigen::VectorXd& mesh, double trigger,
+              Quality quality_at) const {
+    if (!considered_at(t, dt)) return false;
+    return due(ahead, mesh) || (time_step > 0 && quality_at(ahead) < trigger);
+  }
   // The predicted coordinates have moved a step (or more) from the mesh's.
   bool due(const Eigen::VectorXd& predicted, const Eigen::VectorXd& mesh) const {
     return on() && (predicted - mesh).cwiseAbs().maxCoeff() >= step;

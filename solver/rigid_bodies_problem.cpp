@@ -66,11 +66,9 @@ bool RigidBodiesProblem::needs_remesh(const TimeState& ts, const SolutionLevels&
   quality_before_ = disc_->quality_at(predicted);
   if (quality_before_ < s_.remesh_quality) return true;  // the safety net, at any step
   const RemeshLattice& lattice = s_.remesh_lattice;
-  if (!lattice.considered_at(ts.time, ts.dt)) return false;
-  // At a remesh time: due if the mesh would fall below the trigger, or be a lattice step away,
-  // before the next one.
-  const Eigen::VectorXd ahead = bodies_.predicted(lattice.horizon(ts.dt));
-  return lattice.due(ahead, mesh_q_) || (lattice.time_step > 0 && disc_->quality_at(ahead) < s_.remesh_quality);
+  const double ahead = lattice.horizon(ts.dt);
+  return lattice.due_at(ts.time, ts.dt, ahead == ts.dt ? predicted : bodies_.predicted(ahead), mesh_q_,
+                        s_.remesh_quality, [&](const Eigen::VectorXd& q) { return disc_->quality_at(q); });
 }
 
 RemeshReport RigidBodiesProblem::remesh(SolutionLevels& levels) {

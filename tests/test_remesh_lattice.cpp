@@ -19,6 +19,26 @@ Eigen::VectorXd v(std::initializer_list<double> x) {
   for (double a : x) r[i++] = a;
   return r;
 }
+// The TU/e leaflet on a coarse mesh over its first opening (to 0.3 s) at Δt 5 and 2.5 ms with
+// `sets`: per run, one column of remeshes.csv and the new meshes' node counts.
+struct RemeshLog {
+  std::vector<double> values, nodes;
+};
+std::vector<RemeshLog> remesh_logs(const fs::path& dir, const std::string& column, const std::vector<std::string>& sets) {
+  std::vector<RemeshLog> logs;
+  for (const char* dt : {"0.005", "0.0025"}) {
+    const fs::path out = dir / dt;
+    std::vector<std::string> all = {"mesh.size_scale=3", "time.end=0.3", std::string("time.dt=") + dt};
+    all.insert(all.end(), sets.begin(), sets.end());
+    const Result r = run_case(kCasesDir / "tue_validation.toml", out, all);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const History h = read_history(out, "remeshes.csv");
+    RemeshLog log;
+    for (const auto& row : h.rows) log.values.push_back(row[h.column(column)]), log.nodes.push_back(row[h.column("nodes_after")]);
+    logs.push_back(log);
+  }
+  return logs;
+}
 }  // namespace
 
 TEST(RemeshLattice, NewMeshesOnlyAtLatticeAnglesAndDueAStepAway) {
@@ -53,30 +73,20 @@ TEST(RemeshLattice, PointsComeFromTheOriginSoAMeshMadeOffTheLatticeReturnsToIt) 
 TEST(RemeshLattice, TwoTimeStepsOfTheValveCaseRemeshAtTheSameAnglesOntoTheSameMeshes) {
   // The TU/e leaflet on a coarse mesh over its first opening, Δt 5 and 2.5 ms, with the L2
   // projection: the same remeshes (angles on the 0.06 rad lattice, node counts).
-  const fs::path dir = scratch();
-  std::vector<std::vector<double>> angles, nodes;
-  for (const char* dt : {"0.005", "0.0025"}) {
-    const fs::path out = dir / dt;
-    const Result r = run_case(kCasesDir / "tue_validation.toml", out,
-                              {"mesh.size_scale=3", "time.end=0.3", std::string("time.dt=") + dt,
-                               "mesh_motion.remesh_angle_step=0.06", "mesh_motion.transfer=\"projection\""});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const History h = read_history(out, "remeshes.csv");
-    std::vector<double> a, n;
-    for (const auto& row : h.rows) a.push_back(row[h.column("theta [rad]")]), n.push_back(row[h.column("nodes_after")]);
-    angles.push_back(a), nodes.push_back(n);
-  }
-  ASSERT_GE(angles[0].size(), 2u);
-  EXPECT_EQ(nodes[0], nodes[1]);
-  ASSERT_EQ(angles[0].size(), angles[1].size());
-  for (std::size_t k = 0; k < angles[0].size(); ++k) {
-    EXPECT_NEAR(angles[0][k], angles[1][k], 1e-12) << "remesh " << k;
+  const auto logs = remesh_logs(scratch(), "theta [rad]",
+                                {"mesh_motion.remesh_angle_step=0.06", "mesh_motion.transfer=\"projection\""});
+  const std::vector<double>&a = logs[0].values, &b = logs[1].values;
+  ASSERT_GE(a.size(), 2u);
+  EXPECT_EQ(logs[0].nodes, logs[1].nodes);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(a[k], b[k], 1e-12) << "remesh " << k;
     if (k > 0) {
-      const double steps = (angles[0][k] - angles[0][k - 1]) / 0.06;
+      const double steps = (a[k] - a[k - 1]) / 0.06;
       EXPECT_NEAR(steps, std::round(steps), 1e-9) << "remesh " << k;
     }
   }
-  std::printf("[ measured ] %zu remeshes at the same lattice angles for both Δt\n", angles[0].size());
+  std::printf("[ measured ] %zu remeshes at the same lattice angles for both Δt\n", a.size());
 }
 
 TEST(RemeshLattice, ARemeshTimeStepIsConsideredOnlyAtItsMultiples) {
@@ -95,18 +105,8 @@ TEST(RemeshLattice, WithARemeshTimeStepTwoTimeStepsRemeshAtTheSameTimes) {
   // mesh_motion.remesh_time_step = 0.01 s at the same times, each a multiple of 0.01 s, onto
   // the same meshes.
   const fs::path dir = scratch();
-  std::vector<std::vector<double>> times, nodes;
-  for (const char* dt : {"0.005", "0.0025"}) {
-    const fs::path out = dir / dt;
-    const Result r = run_case(kCasesDir / "tue_validation.toml", out,
-                              {"mesh.size_scale=3", "time.end=0.3", std::string("time.dt=") + dt,
-                               "mesh_motion.remesh_time_step=0.01", "output.fields_every=0"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const History h = read_history(out, "remeshes.csv");
-    std::vector<double> t, n;
-    for (const auto& row : h.rows) t.push_back(row[h.column("time [s]")]), n.push_back(row[h.column("nodes_after")]);
-    times.push_back(t), nodes.push_back(n);
-  }
+  const auto logs = remesh_logs(dir, "time [s]", {"mesh_motion.remesh_time_step=0.01", "output.fields_every=0"});
+  const std::vector<std::vector<double>> times = {logs[0].values, logs[1].values}, nodes = {logs[0].nodes, logs[1].nodes};
   ASSERT_GE(times[0].size(), 3u);
   ASSERT_EQ(times[0].size(), times[1].size());
   EXPECT_EQ(nodes[0], nodes[1]);
