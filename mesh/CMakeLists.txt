@@ -10,6 +10,7 @@ add_library(valvefsi_mesh
   valve_channel.cpp
   block_channel.cpp
   bileaflet_channel.cpp
+  conduit_with_bodies.cpp
   quality.cpp
   cell_estimate.cpp
   point_locator.cpp
