@@ -157,12 +157,13 @@ void check_realisable(const urdf::Inertial& in, const RigidJoint& r, bool revolu
                              num(smallest) + " kg m^2/m): no body has it");
   const double length = r.box.x(), thickness = r.box.y();
   const double heaviest = kDensestSolid * length * thickness;
-  if (in.mass > heaviest)
+  if (!r.shape.empty()) {  // a shape file's size is the mesher's to read: only the turn is checked here
+  } else if (in.mass > heaviest)
     throw std::runtime_error(ln + ": mass = " + num(in.mass) + " kg/m is more than its collision box (" + num(length) +
                              " m x " + num(thickness) + " m) holds of the densest solid (osmium, 22590 kg/m^3): " +
                              num(heaviest) + " kg/m");
   const double izz_max = in.mass * (length * length + thickness * thickness);
-  if (revolute && in.izz > izz_max)
+  if (r.shape.empty() && revolute && in.izz > izz_max)
     throw std::runtime_error(ln + ": inertia izz = " + num(in.izz) + " kg m^2/m is more than its mass can have about "
                              "its centre inside its collision box, m (l^2 + t^2) = " + num(izz_max));
   if (revolute && r.upper - r.lower > 2 * M_PI)
@@ -230,15 +231,45 @@ void read_limits(const Parsed& p, const urdf::Joint& j, const std::string& jn, b
   }
 }
 
-// The collision box along the link's −y: length, thickness and offset.
-void read_box(const urdf::Link& child, const detail::LinkText* text, const std::string& ln, RigidJoint& r) {
+// A collision shape from a file: <mesh filename="leaflet.brep"/>, relative to the URDF's folder
+// (or absolute), placed in the link frame by the collision origin (in the plane).
+void read_shape(const std::filesystem::path& urdf, const urdf::Mesh& mesh, const urdf::Pose& origin,
+                const std::string& ln, RigidJoint& r) {
+  if (mesh.filename.rfind("package://", 0) == 0 || mesh.filename.find("://") != std::string::npos)
+    throw std::runtime_error(ln + ": collision mesh '" + mesh.filename + "' must be a file path (relative to the URDF's "
+                             "folder, or absolute), not a URL");
+  const std::filesystem::path file = std::filesystem::path(mesh.filename).is_absolute()
+                                         ? std::filesystem::path(mesh.filename)
+                                         : urdf.parent_path() / mesh.filename;
+  if (!std::filesystem::is_regular_file(file))
+    throw std::runtime_error(ln + ": collision mesh '" + mesh.filename + "' not found (" + file.string() + ")");
+  const std::string ext = file.extension().string();
+  if (ext != ".brep" && ext != ".step" && ext != ".stp")
+    throw std::runtime_error(ln + ": collision mesh '" + mesh.filename + "' is not a .brep or .step shape");
+  if (std::abs(mesh.scale.x - 1) > kTol || std::abs(mesh.scale.y - 1) > kTol || std::abs(mesh.scale.z - 1) > kTol)
+    throw std::runtime_error(ln + ": collision mesh scale must be 1 1 1 (the shape file is in metres)");
+  const double yaw = in_plane_angle(origin.rotation, ln + ": collision origin");
+  if (std::abs(origin.position.z) > kTol) throw std::runtime_error(ln + ": collision origin must lie in the plane z = 0");
+  r.shape = std::filesystem::absolute(file).lexically_normal();
+  r.shape_offset = {origin.position.x, origin.position.y};
+  r.shape_yaw = yaw;
+}
+
+// The collision box along the link's −y: length, thickness and offset; or a shape file.
+void read_box(const std::filesystem::path& urdf, const urdf::Link& child, const detail::LinkText* text,
+              const std::string& ln, RigidJoint& r) {
   const urdf::Box* box = nullptr;
   if (child.collision && child.collision->geometry) box = dynamic_cast<const urdf::Box*>(child.collision->geometry.get());
+  const auto* mesh = child.collision && child.collision->geometry
+                         ? dynamic_cast<const urdf::Mesh*>(child.collision->geometry.get())
+                         : nullptr;
+  if (mesh && child.collision_array.size() <= 1) return read_shape(urdf, *mesh, child.collision->origin, ln, r);
   if (!box) {
     if (const std::string why = text ? detail::box_size_problem(*text) : ""; !why.empty())
       throw std::runtime_error(ln + ": " + why);
     const bool other = child.collision && child.collision->geometry;
-    throw std::runtime_error(ln + (other ? ": collision geometry is not a <box>" : " has no <collision> box") +
+    throw std::runtime_error(ln + (other ? ": collision geometry is not a <box> or a <mesh> shape file"
+                                         : " has no <collision> shape (a <box>, or a <mesh filename=...> .brep/.step)") +
                              " (the box gives length and thickness)");
   }
   if (child.collision_array.size() > 1)
@@ -289,7 +320,7 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
   r.mass = in.mass;
   r.inertia = in.izz + in.mass * (cx * cx + cy * cy);
 
-  read_box(*child, text != p.links.end() ? &text->second : nullptr, ln, r);
+  read_box(f, *child, text != p.links.end() ? &text->second : nullptr, ln, r);
   check_realisable(in, r, revolute, ln, jn);
   return r;
 }

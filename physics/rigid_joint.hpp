@@ -30,6 +30,11 @@
 // coordinates q; urdfdom ignores unknown attributes); 0 when absent. It must lie in
 // [lower, upper].
 //
+// Collision shape from a file: <mesh filename="F"/> with F a .brep or .step file (relative to
+// the URDF's folder, or absolute; not a package:// URL), scale 1 1 1, and an in-plane collision
+// origin; the shape is the mesher's (mesh/conduit_with_bodies.hpp) and the box-based density
+// and izz checks below do not apply to it.
+//
 // Mass and inertia are PER METRE OF DEPTH: mass in kg/m, inertia in kg m²/m (2D models use a
 // reference depth of 1 m, REFERENCE.md). The URDF's <inertial> gives the mass and izz about
 // the centre of mass at the inertial origin (c_x, c_y) in the child link frame; ixx … iyz
@@ -78,6 +83,12 @@ struct RigidJoint {
   double inertia = 0;           // [kg m²/m] about the joint axis at the hinge (parallel axis)
   Eigen::Vector2d box = Eigen::Vector2d::Zero();  // (length along the link's −y, thickness) [m]
   double box_offset = 0;  // distance from the joint origin to the box centre along the link's −y [m]
+  // Or the body's shape as a file (<collision><geometry><mesh filename="leaflet.brep"/>):
+  // absolute; its frame placed in the link frame at shape_offset [m], turned by shape_yaw [rad]
+  // (the collision origin). Empty for a box (then box, box_offset hold).
+  std::filesystem::path shape;
+  Eigen::Vector2d shape_offset = Eigen::Vector2d::Zero();
+  double shape_yaw = 0;
 };
 
 // Every joint of the file, in urdfdom's (name) order. Every joint must be revolute or

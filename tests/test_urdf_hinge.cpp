@@ -58,6 +58,22 @@ TEST(UrdfHinge, TueLeafletHasTheDocumentedNumbers) {
   EXPECT_DOUBLE_EQ(all[0].inertia, j.inertia);
 }
 
+// A shape file instead of a box: resolved against the URDF's folder; the joint and the mass
+// properties as with the box.
+TEST(UrdfHinge, ACollisionMeshGivesTheShapeFile) {
+  const RigidJoint box = read_joint(kTue, "hinge");
+  const RigidJoint j = read_joint(kSource / "cases/urdf/tue_leaflet_geometry.urdf", "hinge");
+  EXPECT_EQ(j.shape, (kSource / "cases/geometry/tue_leaflet.brep").lexically_normal());
+  EXPECT_EQ(j.shape_offset, Eigen::Vector2d::Zero());
+  EXPECT_EQ(j.shape_yaw, 0.0);
+  EXPECT_EQ(j.box, Eigen::Vector2d::Zero());
+  EXPECT_EQ(j.origin, box.origin);
+  EXPECT_EQ(j.inertia, box.inertia);
+  EXPECT_EQ(j.lower, box.lower);
+  EXPECT_EQ(j.upper, box.upper);
+  EXPECT_TRUE(box.shape.empty());
+}
+
 TEST(UrdfHinge, MinusZAxisAndTurnedOriginGiveRightHandedAngles) {
   // θ = ψ − q with ψ = 0.1: q ∈ [−0.5, 0.2] → θ ∈ [−0.1, 0.6], q0 = −0.3 → θ0 = 0.4.
   const RigidJoint j = read_joint(broken("hinge_minus_z"), "pivot");
@@ -169,8 +185,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{broken("huge_limit"), "hinge",
                 {"joint 'hinge'", ": limits [0.384, 1e+300] rad span more than a turn (2 pi): a joint that turns round "
                                   "has no stops"}},
-        BadCase{broken("missing_collision"), "hinge", {"link 'leaflet'", "has no <collision> box"}},
-        BadCase{broken("cylinder_collision"), "hinge", {"link 'leaflet'", "collision geometry is not a <box>"}},
+        BadCase{broken("missing_collision"), "hinge", {"link 'leaflet'", "has no <collision> shape"}},
+        BadCase{broken("cylinder_collision"), "hinge", {"link 'leaflet'", "collision geometry is not a <box> or a <mesh>"}},
+        BadCase{broken("missing_shape"), "hinge", {"link 'leaflet'", "collision mesh 'no_such_leaflet.brep' not found"}},
+        BadCase{broken("url_shape"), "hinge", {"link 'leaflet'", "must be a file path", "not a URL"}},
+        BadCase{broken("stl_shape"), "hinge", {"link 'leaflet'", "is not a .brep or .step shape"}},
         // Read past its end by TinyXML (fuzz_urdf): a file that ends inside a UTF-8 character.
         BadCase{broken("invalid_utf8"), "hinge", {"invalid_utf8.urdf: byte 141 is not UTF-8 text"}},
         BadCase{broken("initial_outside"), "hinge",
