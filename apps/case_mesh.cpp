@@ -1,6 +1,7 @@
 #include "apps/case_mesh.hpp"
 
 #include "mesh/channel_cylinder.hpp"
+#include "mesh/conduit_with_bodies.hpp"
 #include "mesh/msh_reader.hpp"
 #include "mesh/point_locator.hpp"
 #include "mesh/quality.hpp"
@@ -28,6 +29,7 @@ std::string sizes_key(const cases::MeshConfig& m) {
     case S::ValveChannel: return "mesh.valve_channel";
     case S::BlockChannel: return "mesh.block_channel";
     case S::BileafletChannel: return "mesh.bileaflet_channel";
+    case S::Geometry: return "mesh.geometry";
     case S::File: break;
   }
   return "mesh";
@@ -94,6 +96,7 @@ void check_profiles(const cases::CaseConfig& config, const mesh::Mesh& m) {
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   const std::string file = config.file.string();
   const bool from_file = config.mesh.source == cases::MeshSource::File;
+  const bool geometry = config.mesh.source == cases::MeshSource::Geometry;
   mesh::Mesh m;
   try {
     if (config.mesh.source == cases::MeshSource::File)
@@ -104,15 +107,20 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
       m = mesh::mesh_block_channel(scaled_block_channel(config.mesh));
     else if (config.mesh.source == cases::MeshSource::BileafletChannel)
       m = mesh::mesh_bileaflet_channel(scaled_bileaflet_channel(config.mesh));
+    else if (geometry)
+      m = mesh::mesh_conduit_with_bodies(cases::scaled_geometry(config.mesh));
     else
       m = mesh::mesh_channel_cylinder(scaled_channel_cylinder(config.mesh));
   } catch (const mesh::InvertedCellError& e) {
     throw cases::CaseError(file, from_file ? "mesh.file" : sizes_key(config.mesh), e.what() + std::string(kTooCoarse));
   } catch (const std::exception& e) {
-    throw cases::CaseError(file, from_file ? "mesh.file" : "mesh", e.what());
+    throw cases::CaseError(file, from_file ? "mesh.file" : geometry ? "mesh.geometry" : "mesh", e.what());
   }
-  if (from_file && m.num_cells() > config.mesh.max_cells)  // a generated mesh's estimate is checked on reading
-    throw cases::CaseError(file, "mesh.file", config.mesh.file.string() + " has " + std::to_string(m.num_cells()) +
+  // A generated mesh's estimate is checked on reading; a file's or a geometry's cells here.
+  if ((from_file || geometry) && m.num_cells() > config.mesh.max_cells)
+    throw cases::CaseError(file, from_file ? "mesh.file" : "mesh.geometry",
+                           (from_file ? config.mesh.file : config.mesh.geometry.conduit).string() + " has " +
+                               std::to_string(m.num_cells()) +
                                                    " cells, more than mesh.max_cells = " +
                                                    std::to_string(config.mesh.max_cells));
   if (config.mesh.order == 1) straighten(m);

@@ -8,6 +8,8 @@
 #include "apps/valve_indices.hpp"
 #include "physics/rigid_joint.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <optional>
 #include <cmath>
@@ -15,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 namespace valvefsi::app {
 namespace fs = std::filesystem;
@@ -127,6 +130,16 @@ std::function<mesh::Mesh(const Eigen::VectorXd&)> mesh_at(const CaseConfig& cfg,
       return build_case_mesh(at);
     };
   }
+  if (cfg.mesh.source == cases::MeshSource::Geometry) {
+    const mesh::ConduitWithBodies geometry = cases::scaled_geometry(cfg.mesh);
+    return [geometry, &cfg](const Eigen::VectorXd& q) {
+      cases::CaseConfig at = cfg;
+      at.mesh.geometry = geometry;
+      at.mesh.geometry.bodies[0].angle = q[0];
+      at.mesh.size_scale = 1.0;  // already scaled
+      return build_case_mesh(at);
+    };
+  }
   const mesh::ValveChannelGeometry geometry = scaled_valve_channel(cfg.mesh);
   return [geometry, &cfg](const Eigen::VectorXd& q) {
     mesh::ValveChannelGeometry g = geometry;
@@ -136,6 +149,19 @@ std::function<mesh::Mesh(const Eigen::VectorXd&)> mesh_at(const CaseConfig& cfg,
     at.mesh.size_scale = 1.0;  // already scaled
     return build_case_mesh(at);
   };
+}
+
+// A leaflet from a shape file, as the wall-shear profiles see it: a plate from the hinge along
+// the link's −y, as long as the outline reaches and as thick as it is across (the extent of
+// the body's boundary nodes in the link frame at the initial angle).
+std::pair<double, double> plate_of(const mesh::Mesh& m, const std::string& group, const Eigen::Vector2d& hinge, double theta) {
+  const Eigen::Rotation2Dd to_link(-theta);
+  double length = 0, x_lo = 1e300, x_hi = -1e300;
+  for (int node : m.nodes_on(m.tag(group))) {
+    const Eigen::Vector2d p = to_link * (m.nodes[node] - hinge);
+    length = std::max(length, -p.y()), x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
+  }
+  return {length, x_hi - x_lo};
 }
 
 physics::PartitionedCouplingSettings coupling_settings(const cases::CouplingConfig& k) {
@@ -161,7 +187,11 @@ solver::RigidBodiesSetup valve_setup(const CaseConfig& cfg, const physics::Rigid
   auto& h = s.setup.hinge();
   h.hinge = joint.origin, h.inertia = block ? joint.mass : joint.inertia, h.body_group = cfg.body.surface;
   h.prismatic = block, h.axis = block ? joint.axis : Eigen::Vector2d::UnitX();
-  if (!block) {
+  if (!block && cfg.mesh.source == cases::MeshSource::Geometry) {
+    std::tie(s.leaflet_length, s.leaflet_thickness) =
+        plate_of(s.setup.mesh_at(Eigen::VectorXd::Constant(1, joint.initial)), cfg.body.surface, joint.origin, joint.initial);
+    s.wss_profile_times = cfg.output.wss_profile_times;
+  } else if (!block) {
     s.leaflet_length = cfg.mesh.valve_channel.leaflet_length, s.leaflet_thickness = cfg.mesh.valve_channel.leaflet_thickness;
     s.wss_profile_times = cfg.output.wss_profile_times;
   }

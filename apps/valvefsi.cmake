@@ -38,3 +38,7 @@ target_link_libraries(valvefsi PRIVATE valvefsi_app CLI11::CLI11 valvefsi_warnin
 # A benchmark of the element assembly on 1 and N threads (prints figures; not a test).
 add_executable(valvefsi_bench_assembly ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_assembly.cpp)
 target_link_libraries(valvefsi_bench_assembly PRIVATE valvefsi_app valvefsi_warnings)
+
+# A benchmark of remeshing a hinged leaflet: the generator against geometry files (prints figures).
+add_executable(valvefsi_bench_remesh ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_remesh.cpp)
+target_link_libraries(valvefsi_bench_remesh PRIVATE valvefsi_app valvefsi_warnings)

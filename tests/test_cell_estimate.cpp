@@ -26,7 +26,8 @@ mesh::CellEstimate estimate_of(const cases::CaseConfig& c) {
     case S::ValveChannel: return mesh::estimate_cells(cases::scaled_valve_channel(c.mesh));
     case S::BlockChannel: return mesh::estimate_cells(cases::scaled_block_channel(c.mesh));
     case S::BileafletChannel: return mesh::estimate_cells(cases::scaled_bileaflet_channel(c.mesh));
-    case S::File: break;
+    case S::File:
+    case S::Geometry: break;  // counted once meshed
   }
   return {};
 }

@@ -168,6 +168,33 @@ TEST(BadInputCli, BoundaryTheGeneratedMeshLacks) {
                    scratch());
 }
 
+// Issue 21: a geometry-file case whose files are wrong is refused when its mesh is made, by
+// `check` and `run`, in one line naming the case, the key and the file at fault.
+TEST(BadInputCli, BadGeometryFilesAreRefusedNamingTheFile) {
+  const fs::path f = kCasesDir / "tue_validation_geometry.toml";
+  const std::string geometry = (kSourceDir / "tests/geometry").string(), shape = (kCasesDir / "geometry/tue_leaflet.brep").string();
+  struct Bad {
+    const char* what;
+    std::vector<std::string> sets, fragments;
+  };
+  const Bad bad[] = {
+      {"misspelt group", {"mesh.geometry.conduit=\"../tests/geometry/misspelt_outlet.geo\""},
+       {"key 'boundary.outlet'", "the mesh has no boundary of that name (it has: inlet, leaflet, outlett, wall)"}},
+      {"unreadable file", {"mesh.geometry.conduit=\"../tests/geometry/broken.geo\""},
+       {"key 'mesh.geometry'", geometry + "/broken.geo: Gmsh cannot read it", "syntax error"}},
+      {"body through a wall", {"body.urdf=\"../tests/geometry/low_hinge.urdf\""},
+       {"key 'mesh.geometry'", shape + ": body 'leaflet' crosses the conduit's boundary"}},
+      {"gap below min_gap", {"mesh.geometry.min_gap=0.002"},
+       {"key 'mesh.geometry'", shape + ": body 'leaflet' at angle 0.384", "below min_gap 2 mm"}},
+      {"link without a shape file", {"body.urdf=\"urdf/tue_leaflet.urdf\""},
+       {"key 'body.urdf'", "has a collision box, not a shape file"}},
+  };
+  for (const auto& b : bad) {
+    SCOPED_TRACE(b.what);
+    expect_bad_input(f, b.sets, concat({kErr + f.string()}, b.fragments), scratch(b.what));
+  }
+}
+
 // Issue 18, items 5 and 6: each of these aborted inside Gmsh, hung, or grew to gigabytes
 // within 30 s (a mesh or a run without end); now `check` and `run` refuse them at once, naming
 // the key.

@@ -89,7 +89,8 @@ void read_boundaries(const Scope& top, CaseConfig& c) {
   const Scope& s = *bs;
   if (s.table().empty()) top.fail("boundary", need);
   const MeshSource source = c.mesh.source;
-  const bool generated = source != MeshSource::File;
+  // A file's and a geometry's boundary names are the mesh's: checked when it is made (case_mesh.cpp).
+  const bool generated = source != MeshSource::File && source != MeshSource::Geometry;
   const bool valve = source == MeshSource::ValveChannel || source == MeshSource::BlockChannel ||
                      source == MeshSource::BileafletChannel;
   std::vector<std::string_view> names(kChannelCylinderBoundaries.begin(), kChannelCylinderBoundaries.end());
@@ -100,7 +101,8 @@ void read_boundaries(const Scope& top, CaseConfig& c) {
   c.boundaries.clear();
   for (auto&& [k, node] : s.table()) {
     std::string name(k.str());
-    if (valve && (name == "leaflet" || name == "block" || name == "leaflet_upper" || name == "leaflet_lower"))
+    const bool body_surface = source == MeshSource::Geometry && c.body.present && name == c.body.surface;
+    if (body_surface || (valve && (name == "leaflet" || name == "block" || name == "leaflet_upper" || name == "leaflet_lower")))
       s.fail(name, "is the body's surface ([body]): its velocity is the body's, it takes no [boundary] table");
     if (generated && std::find(names.begin(), names.end(), name) == names.end())
       s.fail(name, "unknown boundary: the " + mesh_name + " mesh has " + listed + did_you_mean(name, names));

@@ -6,6 +6,7 @@
 #include "mesh/bileaflet_channel.hpp"
 #include "mesh/block_channel.hpp"
 #include "mesh/channel_cylinder.hpp"
+#include "mesh/conduit_with_bodies.hpp"
 #include "mesh/galerkin_transfer.hpp"
 #include "mesh/mesh_motion.hpp"
 #include "mesh/valve_channel.hpp"
@@ -40,7 +41,7 @@ class CaseError : public std::runtime_error {
   std::string file_, key_;
 };
 
-enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel, BileafletChannel };
+enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel, BileafletChannel, Geometry };
 
 // Physical groups (boundary names) of the generated channel_cylinder mesh: a case on that mesh
 // must give a [boundary.NAME] for each, and no other.
@@ -71,6 +72,11 @@ using BlockChannelParams = mesh::BlockChannelGeometry;
 // [body] joints. Surfaces "leaflet_upper" and "leaflet_lower" are the bodies'.
 using BileafletChannelParams = mesh::BileafletChannelGeometry;
 
+// [mesh.geometry]: the fluid region from geometry files, a conduit (.geo) minus the [body]'s
+// shapes (its URDF <collision><mesh>) at their poses. The conduit file and the sizes are keys;
+// the bodies are filled in from [body] by the reader.
+using GeometryParams = mesh::ConduitWithBodies;
+
 struct MeshConfig {
   MeshSource source = MeshSource::ChannelCylinder;
   std::filesystem::path file;  // MeshSource::File: absolute, normalised; the TOML value is
@@ -79,6 +85,7 @@ struct MeshConfig {
   ValveChannelParams valve_channel;
   BlockChannelParams block_channel;
   BileafletChannelParams bileaflet_channel;
+  GeometryParams geometry;
   int order = 2;               // geometric order of the elements (2 = curved)
   double size_scale = 1.0;     // multiplies every element size of a generated mesh
   int max_cells = 300000;      // refused above this (a generated mesh's estimate, a file's count)

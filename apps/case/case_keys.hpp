@@ -13,6 +13,7 @@ extern const Table<ChannelCylinderParams> kChannelCylinderTable;
 extern const Table<ValveChannelParams> kValveChannelTable;
 extern const Table<BlockChannelParams> kBlockChannelTable;
 extern const Table<BileafletChannelParams> kBileafletChannelTable;
+extern const Table<GeometryParams> kGeometryTable;
 extern const Table<BodyConfig> kBodyTable;
 extern const Table<BeamConfig> kBeamTable;
 extern const Table<ContactConfig> kContactTable;

@@ -83,11 +83,14 @@ void read_mesh(const Scope& top, CaseConfig& c) {
       s.fail(table, "only allowed when mesh.source = " + quote(table));
   if (m.source == MeshSource::File) return;
   auto g = s.sub(name_of(m.source, kMeshSources));
+  if (m.source == MeshSource::Geometry && !g)
+    s.fail("geometry", "required table [mesh.geometry] is missing (it names the conduit file)");
   if (g) {
     if (m.source == MeshSource::ValveChannel) read_table(*g, kValveChannelTable, m.valve_channel, c);
     if (m.source == MeshSource::BlockChannel) read_table(*g, kBlockChannelTable, m.block_channel, c);
     if (m.source == MeshSource::BileafletChannel) read_table(*g, kBileafletChannelTable, m.bileaflet_channel, c);
     if (m.source == MeshSource::ChannelCylinder) read_table(*g, kChannelCylinderTable, m.channel_cylinder, c);
+    if (m.source == MeshSource::Geometry) read_table(*g, kGeometryTable, m.geometry, c);
   }
   check_generated_geometry(s, g ? &*g : nullptr, c);
 }
@@ -154,8 +157,9 @@ void read_indices(const Scope& top, CaseConfig& c) {
   if (!is) return;
   const Scope& s = *is;
   reject_unknown(s, kIndicesTable);
-  if (!c.body.present || (c.mesh.source != MeshSource::ValveChannel && c.mesh.source != MeshSource::BileafletChannel))
-    s.fail("depth", "[indices] need a valve: a [body] on a valve_channel or bileaflet_channel mesh");
+  if (!c.body.present || (c.mesh.source != MeshSource::ValveChannel && c.mesh.source != MeshSource::BileafletChannel &&
+                          c.mesh.source != MeshSource::Geometry))
+    s.fail("depth", "[indices] need a valve: a [body] on a valve_channel, bileaflet_channel or geometry mesh");
   IndicesConfig& k = c.indices;
   k.present = true;
   read_keys(s, kIndicesTable, k, c);

@@ -39,6 +39,12 @@ void write_generated_mesh(CaseSink& o, const CaseConfig& c) {
               fmt(g.leaflet_thickness) + ", hinge_x = " + fmt(g.hinge_x.value_or(g.inflow_length)) +
               ", hinge_offset = " + fmt(g.hinge_offset) + ", initial theta = " + fmt(g.theta) + "\n");
   }
+  if (m.source == MeshSource::Geometry) {
+    o.table(header, kGeometryTable, m.geometry, c);
+    for (const auto& b : m.geometry.bodies)
+      o.comment("# from [body]: " + b.group + " = " + b.shape.string() + " at the joint (" + fmt(b.origin.x()) + ", " +
+                fmt(b.origin.y()) + "), initial angle " + fmt(b.angle) + " rad\n");
+  }
   if (m.source == MeshSource::BlockChannel) {
     const BlockChannelParams& g = m.block_channel;
     o.table(header, kBlockChannelTable, g, c);

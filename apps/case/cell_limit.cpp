@@ -69,7 +69,8 @@ void check_cell_limit(const Scope& top, const CaseConfig& c) {
       return check_estimate(top, c, kBileafletChannelTable, "bileaflet_channel", m.bileaflet_channel,
                             scaled_bileaflet_channel(m));
     case MeshSource::File:
-      return;  // counted when read (apps/case_mesh.cpp)
+    case MeshSource::Geometry:
+      return;  // counted when read or meshed (apps/case_mesh.cpp)
   }
 }
 

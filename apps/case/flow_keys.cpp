@@ -155,7 +155,8 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      .unit = "deg",
      .range = {.lo = 0, .note = "[deg] (0: run to `end`)"},
      .applies = [](const TimeConfig&, const CaseConfig& c) -> std::string {
-       const bool rigid_valve = c.body.present && !c.beam.present && c.mesh.source == MeshSource::ValveChannel;
+       const bool rigid_valve = c.body.present && !c.beam.present &&
+                                (c.mesh.source == MeshSource::ValveChannel || c.mesh.source == MeshSource::Geometry);
        bool pulse = false;
        for (const auto& b : c.boundaries) pulse |= b.name == "inlet" && b.time_function == TimeFunction::AorticPulse;
        return rigid_valve && pulse ? "" : "only for a rigid-leaflet valve_channel case with an aortic_pulse inlet";

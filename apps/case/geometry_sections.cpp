@@ -46,6 +46,9 @@ void check_generated_geometry(const Scope& mesh_scope, const Scope* table, const
     case MeshSource::BileafletChannel:
       return check_as_given_and_scaled(mesh_scope, table, "bileaflet_channel", m.bileaflet_channel,
                                        scaled_bileaflet_channel(m), k, &mesh::check_bileaflet_conduit);
+    case MeshSource::Geometry:
+      return check_as_given_and_scaled(mesh_scope, table, "geometry", m.geometry, scaled_geometry(m), k,
+                                       &mesh::check_conduit_sizes);
     case MeshSource::File:
       return;
   }

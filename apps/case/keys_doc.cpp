@@ -69,6 +69,8 @@ benchmarks; each file's comments give the reference values.
 
 `tue_validation.toml`: the TU/e rigid-leaflet experiment (REFERENCE.md §3), three cycles;
 `tue_validation_long_leaflet.toml`: its alternative geometric reading;
+`tue_validation_geometry.toml`: the same TU/e case from geometry files (`cases/geometry/`: the
+channel as a `.geo`, the leaflet as a `.brep` its URDF names), the `[mesh.geometry]` path;
 `aortic_rigid_ch7_blood.toml`, `aortic_rigid_ch7_water.toml`: the thesis's chapter VII model.
 `flexible_leaflet_ch11.toml`: the thesis's chapter XI flexible leaflet (a [beam]), two cycles of an
 analytic physiological pulse; its header lists the choices made where the thesis gives none.
@@ -200,6 +202,7 @@ std::string keys_markdown() {
   write_section(o, kValveChannelTable);
   write_section(o, kBlockChannelTable);
   write_section(o, kBileafletChannelTable);
+  write_section(o, kGeometryTable);
   write_section(o, kBodyTable);
   write_section(o, kBeamTable);
   write_section(o, kContactTable);
@@ -214,7 +217,7 @@ std::string keys_markdown() {
   write_section(o, kForcesTable);
   write_section(o, kOutputTable);
   write_restarts(o, kCaseTable, kMeshTable, kChannelCylinderTable, kValveChannelTable, kBlockChannelTable,
-                 kBileafletChannelTable, kBodyTable, kBeamTable, kContactTable, kMeshMotionTable, kCouplingTable,
+                 kBileafletChannelTable, kGeometryTable, kBodyTable, kBeamTable, kContactTable, kMeshMotionTable, kCouplingTable,
                  kFluidTable, kIndicesTable, kBoundaryTable, kClosedPhaseTable, kTimeTable, kNewtonTable, kForcesTable,
                  kOutputTable);
   paragraph(o, kValveOutput);

@@ -20,8 +20,9 @@ constexpr Key<MeshConfig> kMeshKeys[] = {
      .field = choice<&MeshConfig::source, kMeshSources>(),
      .doc = {.meaning = "Generate the benchmark mesh, read one, generate the 2D aortic-valve channel with a hinged "
                         "leaflet (needs a [body]), the channel with a sliding block of the finite-element gap test "
-                        "(needs a [body]), or the bileaflet mechanical valve in its conduit (needs a [body] with two "
-                        "joints and [contact])."}},
+                        "(needs a [body]), the bileaflet mechanical valve in its conduit (needs a [body] with two "
+                        "joints and [contact]), or mesh a conduit from a geometry file minus the [body]'s shape from its "
+                        "URDF ([mesh.geometry])."}},
     {.name = "file",
      .field = path<&MeshConfig::file>("mesh file"),
      .missing = "required when mesh.source = \"file\"",
@@ -54,7 +55,7 @@ constexpr Key<MeshConfig> kMeshKeys[] = {
 };
 constexpr Group<MeshConfig> kMeshGroups[] = {{"", kMeshKeys}};
 constexpr std::string_view kMeshTables[] = {"channel_cylinder", "valve_channel", "block_channel",
-                                            "bileaflet_channel"};
+                                            "bileaflet_channel", "geometry"};
 
 // Every length of a generated mesh: OpenCASCADE, Gmsh's geometry kernel, resolves 1e-7 m, and
 // no channel here is near 100 m; coordinates near 1e300 make Gmsh abort the process ([mesh]'s
@@ -184,6 +185,40 @@ constexpr Refusal kBileafletChannelRefused[] = {
     {"leaflet_chord", kFromLeafletsUrdf}, {"leaflet_thickness", kFromLeafletsUrdf}, {"pivot_offset", kFromLeafletsUrdf},
     {"pivot_y", kFromLeafletsUrdf},       {"phi_upper", kFromLeafletsUrdf},         {"phi_lower", kFromLeafletsUrdf}};
 
+// ---------------------------------------------------------------- [mesh.geometry]
+
+using GP = GeometryParams;
+constexpr Range kArcAngle = interval(1e-3, 1, "(]");
+constexpr Key<GP> kGeometryKeys[] = {
+    {.name = "conduit",
+     .field = path<&GP::conduit>("conduit file"),
+     .missing = "required key is missing (the conduit's geometry file, a .geo on the OpenCASCADE kernel)",
+     .doc = {.meaning = "The conduit: a Gmsh `.geo` script with `SetFactory(\"OpenCASCADE\")` (it may `Merge` a `.brep` or "
+                        "`.step`), relative to the case file's folder (or absolute). Its named physical curve groups "
+                        "(`Physical Curve(\"inlet\") = {...}`) are the boundaries the [boundary] tables name; every "
+                        "boundary curve must be in one.",
+             .allowed = "an existing file"}},
+    length<&GP::h_far>("h_far", "Element size away from the bodies."),
+    length<&GP::h_body>("h_body", "Element size on the bodies' outlines, growing to `h_far` over `refine_distance`."),
+    length<&GP::h_gap>("h_gap", "Element size at the bodies' sharp corners and across each body's narrowest gap "
+                                "(there at most gap / 3)."),
+    length<&GP::refine_distance>("refine_distance", "Distance over which sizes grow to `h_far`."),
+    length<&GP::min_gap>("min_gap", "The narrowest gap a body may leave to the walls or another body; a pose with a "
+                                    "narrower one is refused when it is meshed."),
+    {.name = "wall_arc_angle",
+     .field = number<&GP::wall_arc_angle>(),
+     .unit = "rad",
+     .range = kArcAngle,
+     .doc = {.meaning = "Angle per edge on the conduit's curved curves (size = angle × radius, growing to `h_far` over "
+                        "`refine_distance`), so the curved edges follow them."}},
+    {.name = "body_arc_angle",
+     .field = number<&GP::body_arc_angle>(),
+     .unit = "rad",
+     .range = kArcAngle,
+     .doc = {.meaning = "Angle per edge on the bodies' curved curves (a rounded root or edge), growing with slope 0.3."}},
+};
+constexpr Group<GP> kGeometryGroups[] = {{"", kGeometryKeys}};
+
 }  // namespace
 
 constexpr Table<MeshConfig> kMeshTable = {
@@ -234,6 +269,24 @@ origin, which must lie on y = height/2. `cases/gap_block.toml` is the shipped ex
 )md",
                                                           .groups = kBlockChannelGroups,
                                                           .refused = kBlockChannelRefused};
+
+constexpr Table<GeometryParams> kGeometryTable = {.heading = "### [mesh.geometry]",
+                                                  .prose = R"md(
+Only allowed when `mesh.source = "geometry"`: the fluid region from geometry files
+(`mesh/conduit_with_bodies.hpp`). The conduit is the `conduit` file; each moving body is the
+shape its URDF link names in `<collision><geometry><mesh filename="leaflet.brep"/>` (a `.brep`
+or `.step` face in the plane z = 0 of the link frame, placed by the collision `<origin>`), at
+its joint's angle, cut out of the conduit with OpenCASCADE booleans at every remesh. The
+conduit's named curve groups are the boundaries; the body's outline is the group `body.surface`
+(`"leaflet"` by default). A body may meet the walls only at its joint (within a tenth of its
+extent: a leaflet hinged on the wall); a pose whose narrowest gap is below `min_gap` is
+refused. `size_scale` multiplies `h_far`, `h_body`, `h_gap` and `wall_arc_angle` (not
+`body_arc_angle`: a hinged root's fine edges keep a sliver near the open stop meshable, as in
+the valve_channel generator). One rigid
+hinged leaflet for now (the `valve_channel` cases' physics): `cases/tue_validation_geometry.toml`
+is the TU/e case from files.
+)md",
+                                                  .groups = kGeometryGroups};
 
 constexpr Table<BileafletChannelParams> kBileafletChannelTable = {.heading = "### [mesh.bileaflet_channel]",
                                                                   .prose = R"md(

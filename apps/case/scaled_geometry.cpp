@@ -26,4 +26,11 @@ mesh::BileafletChannelGeometry scaled_bileaflet_channel(const MeshConfig& m) {
   return g;
 }
 
+mesh::ConduitWithBodies scaled_geometry(const MeshConfig& m) {
+  auto g = m.geometry;
+  g.h_far *= m.size_scale, g.h_body *= m.size_scale, g.h_gap *= m.size_scale;
+  g.wall_arc_angle *= m.size_scale;  // body_arc_angle is not scaled: see the header
+  return g;
+}
+
 }  // namespace valvefsi::cases

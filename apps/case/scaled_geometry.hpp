@@ -11,5 +11,10 @@ mesh::ChannelCylinderGeometry scaled_channel_cylinder(const MeshConfig& m);
 mesh::ValveChannelGeometry scaled_valve_channel(const MeshConfig& m);
 mesh::BlockChannelGeometry scaled_block_channel(const MeshConfig& m);
 mesh::BileafletChannelGeometry scaled_bileaflet_channel(const MeshConfig& m);
+// The sizes times size_scale: h_far, h_body, h_gap and wall_arc_angle. Not body_arc_angle: a
+// hinged leaflet's rounded root leaves, near the open stop, a sliver of fluid a few µm wide
+// between its root and the wall that only the root's own fine edges keep meshable (the
+// valve_channel generator likewise keeps its root size t/16 at every size_scale).
+mesh::ConduitWithBodies scaled_geometry(const MeshConfig& m);
 
 }  // namespace valvefsi::cases

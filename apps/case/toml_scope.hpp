@@ -140,7 +140,8 @@ inline constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, M
                                             {"file", MeshSource::File},
                                             {"valve_channel", MeshSource::ValveChannel},
                                             {"block_channel", MeshSource::BlockChannel},
-                                            {"bileaflet_channel", MeshSource::BileafletChannel}});
+                                            {"bileaflet_channel", MeshSource::BileafletChannel},
+                                            {"geometry", MeshSource::Geometry}});
 inline constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
                                                 {"velocity", BoundaryType::Velocity},
                                                 {"do_nothing", BoundaryType::DoNothing},

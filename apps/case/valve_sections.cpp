@@ -59,6 +59,21 @@ void fill_leaflet_from_joint(const Scope& s, const physics::RigidJoint& j, const
   }
 }
 
+// The body of a geometry mesh: its shape file from the URDF, placed at the joint's initial angle.
+void place_shape_from_joint(const Scope& s, const physics::RigidJoint& j, const BodyConfig& b, CaseConfig& c) {
+  if (j.type != physics::RigidJoint::Type::Revolute)
+    s.fail("joint", "joint " + quote(b.joint) + " of " + b.urdf.string() +
+                        " is prismatic; a geometry mesh takes one hinged leaflet for now");
+  if (j.shape.empty())
+    s.fail("urdf", b.urdf.string() + ": link " + quote(j.child) + " has a collision box, not a shape file: a "
+                   "geometry mesh cuts each body's <collision><geometry><mesh filename=\"....brep\"/> out of the conduit");
+  mesh::PlacedBody body;
+  body.shape = j.shape, body.group = b.surface;
+  body.shape_offset = j.shape_offset, body.shape_yaw = j.shape_yaw;
+  body.origin = j.origin, body.angle = j.initial;
+  c.mesh.geometry.bodies = {body};
+}
+
 }  // namespace
 
 void read_body(const Scope& top, CaseConfig& c) {
@@ -66,6 +81,7 @@ void read_body(const Scope& top, CaseConfig& c) {
   const bool valve = c.mesh.source == MeshSource::ValveChannel;
   const bool block = c.mesh.source == MeshSource::BlockChannel;
   const bool bileaflet = c.mesh.source == MeshSource::BileafletChannel;
+  const bool geometry = c.mesh.source == MeshSource::Geometry;
   if (!bs) {
     if (valve) top.fail("body", "required table [body] is missing: a valve_channel mesh needs the leaflet's URDF");
     if (block) top.fail("body", "required table [body] is missing: a block_channel mesh needs the block's URDF");
@@ -73,9 +89,9 @@ void read_body(const Scope& top, CaseConfig& c) {
     return;
   }
   const Scope& s = *bs;
-  if (!valve && !block && !bileaflet)
-    s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\", \"block_channel\" or \"bileaflet_channel\" (the "
-                   "meshes with a moving body)");
+  if (!valve && !block && !bileaflet && !geometry)
+    s.fail("urdf", "a [body] needs mesh.source = \"valve_channel\", \"block_channel\", \"bileaflet_channel\" or "
+                   "\"geometry\" (the meshes with a moving body)");
   BodyConfig& b = c.body;
   b.present = true;
   const std::string surface = block ? "block" : "leaflet";
@@ -94,7 +110,7 @@ void read_body(const Scope& top, CaseConfig& c) {
     fill_bileaflet_from_joints(s, up, lo, b.urdf, c.mesh.bileaflet_channel);
     return;
   }
-  if (b.surface != surface)
+  if (b.surface != surface && !geometry)
     s.fail("surface", "the " + std::string(block ? "block_channel" : "valve_channel") + " mesh's body surface is " +
                           quote(surface) + ", got " + quote(b.surface));
   check_family(s, b);
@@ -110,6 +126,7 @@ void read_body(const Scope& top, CaseConfig& c) {
     fill_block_from_joint(s, j, b.urdf, c.mesh.block_channel);
     return;
   }
+  if (geometry) return place_shape_from_joint(s, j, b, c);
   fill_leaflet_from_joint(s, j, b, c.mesh.valve_channel);
 }
 
