@@ -30,7 +30,8 @@ constexpr const char* kReference = "valvefsi_geometry_uncut";
 
 std::string where(const Vector2d& x) {
   char b[80];
-  std::snprintf(b, sizeof b, "(%.6g, %.6g)", x.x(), x.y());
+  const auto clean = [](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; };  // OpenCASCADE's 1e-19 for 0
+  std::snprintf(b, sizeof b, "(%.6g, %.6g)", clean(x.x()), clean(x.y()));
   return b;
 }
 
