@@ -1,11 +1,14 @@
 #include "apps/bileaflet_case.hpp"
 
 #include "apps/boundary_data.hpp"
+#include "apps/case/scaled_geometry.hpp"
 #include "apps/case_mesh.hpp"
 #include "apps/valve_case.hpp"
 #include "apps/valve_indices.hpp"
 #include "physics/rigid_joint.hpp"
 #include "solver/rigid_bodies_problem.hpp"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -35,17 +38,38 @@ void set_inlet(const cases::CaseConfig& cfg, solver::RigidBodiesSetup& p) {
     p.setup.backflow_groups.push_back({"inlet", beta});
 }
 
-solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
-  const std::string file = cfg.file.string();
-  const mesh::BileafletChannelGeometry geometry = scaled_bileaflet_channel(cfg.mesh);
-  physics::RigidJoint joint[2];
-  for (int k = 0; k < 2; ++k) {
-    try {
-      joint[k] = physics::read_joint(cfg.body.urdf, cfg.body.joints[k]);
-    } catch (const std::exception& e) {
-      throw cases::CaseError(file, "body.urdf", e.what());
-    }
+// What every run of bodies on contact shares: the fluid, the walls and the inlet, the contact's
+// settings, remeshing, the probes. The bodies, their mesh and their contact shapes are set.
+void set_common(const cases::CaseConfig& cfg, solver::RigidBodiesSetup& p) {
+  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
+  p.setup.motion = motion_options(cfg);
+  p.setup.transfer = cfg.mesh_motion.transfer;
+  p.setup.no_slip_groups = {"wall"};
+  if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
+    p.setup.backflow_groups = {{"outlet", beta}};
+  set_inlet(cfg, p);
+  p.contact->settings.min_gap = cfg.contact.min_gap, p.contact->settings.search_distance = cfg.contact.search_distance;
+  p.contact->settings.restitution = cfg.contact.restitution;
+  p.remesh_quality = cfg.mesh_motion.remesh_quality;
+  p.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
+  p.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
+  p.locate_impacts = cfg.time.locate_impacts;
+  for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
+  if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
+  p.end_time = cfg.time.end;
+}
+
+physics::RigidJoint case_joint(const cases::CaseConfig& cfg, const std::string& name) {
+  try {
+    return physics::read_joint(cfg.body.urdf, name);
+  } catch (const std::exception& e) {
+    throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
   }
+}
+
+solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
+  const mesh::BileafletChannelGeometry geometry = scaled_bileaflet_channel(cfg.mesh);
+  const physics::RigidJoint joint[2] = {case_joint(cfg, cfg.body.joints[0]), case_joint(cfg, cfg.body.joints[1])};
   solver::RigidBodiesSetup p;
   // θ_upper = φ_upper, θ_lower = π − φ_lower (physics/rigid_joint.hpp's angle).
   p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {
@@ -55,9 +79,6 @@ solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
     at.mesh.size_scale = 1.0;  // already scaled
     return build_case_mesh(at);
   };
-  p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
-  p.setup.motion = motion_options(cfg);
-  p.setup.transfer = cfg.mesh_motion.transfer;
   p.setup.bodies.assign(2, physics::HingeParameters{});
   const char* groups[2] = {"leaflet_upper", "leaflet_lower"};
   p.initial.resize(2), p.lower.resize(2), p.upper.resize(2);
@@ -75,20 +96,90 @@ solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
     s.length = geometry.leaflet_chord, s.thickness = geometry.leaflet_thickness, s.start = -geometry.pivot_offset;
     s.root_exclusion = 0, s.face_points = 6;
   }
-  p.setup.no_slip_groups = {"wall"};
-  if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
-    p.setup.backflow_groups = {{"outlet", beta}};
-  set_inlet(cfg, p);
-  p.contact->settings.min_gap = cfg.contact.min_gap, p.contact->settings.search_distance = cfg.contact.search_distance;
-  p.contact->settings.restitution = cfg.contact.restitution;
-  p.remesh_quality = cfg.mesh_motion.remesh_quality;
-  p.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
-  p.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
-  p.locate_impacts = cfg.time.locate_impacts;
-  for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
-  if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
-  p.end_time = cfg.time.end;
+  set_common(cfg, p);
   return p;
+}
+
+// A body from a shape file as the contact sees it: the plate its outline spans in its link
+// frame at the initial angle (along the link's −y from `start`, across x), which must be
+// centred on that axis.
+physics::RigidLeafletShape plate_shape(const cases::CaseConfig& cfg, const mesh::Mesh& m, const physics::RigidJoint& j) {
+  const Eigen::Rotation2Dd to_link(-j.initial);
+  double s_lo = INFINITY, s_hi = -INFINITY, x_lo = INFINITY, x_hi = -INFINITY;
+  for (int node : m.nodes_on(m.tag(j.child))) {
+    const Eigen::Vector2d p = to_link * (m.nodes[node] - j.origin);
+    s_lo = std::min(s_lo, -p.y()), s_hi = std::max(s_hi, -p.y()), x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
+  }
+  if (std::abs(x_lo + x_hi) > 1e-9 * (s_hi - s_lo))
+    throw cases::CaseError(cfg.file.string(), "body.joints",
+                           j.shape.string() + ": body '" + j.child + "' must be a plate centred on its link's -y axis "
+                           "for contact (its outline spans x from " + std::to_string(x_lo) + " to " + std::to_string(x_hi) + " m)");
+  physics::RigidLeafletShape s;
+  s.length = s_hi - s_lo, s.thickness = x_hi - x_lo, s.start = s_lo;
+  s.root_exclusion = 0, s.face_points = 6;
+  return s;
+}
+
+// Bodies from shape files (mesh.source = "geometry", body.joints): each cut out at its joint's
+// angle, its outline the group of its link's name, its contact shape the plate its outline
+// spans; both URDF limits are stops, and contact closes the valve where it comes first.
+solver::RigidBodiesSetup geometry_setup(const cases::CaseConfig& cfg) {
+  const mesh::ConduitWithBodies geometry = cases::scaled_geometry(cfg.mesh);
+  std::vector<physics::RigidJoint> joints;
+  for (const auto& name : cfg.body.joints) joints.push_back(case_joint(cfg, name));
+  const int n = int(joints.size());
+  solver::RigidBodiesSetup p;
+  p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {
+    cases::CaseConfig at = cfg;
+    at.mesh.geometry = geometry;
+    for (std::size_t k = 0; k < at.mesh.geometry.bodies.size(); ++k) at.mesh.geometry.bodies[k].angle = q[int(k)];
+    at.mesh.size_scale = 1.0;  // already scaled
+    return build_case_mesh(at);
+  };
+  p.setup.bodies.assign(n, physics::HingeParameters{});
+  p.initial.resize(n), p.lower.resize(n), p.upper.resize(n);
+  for (int k = 0; k < n; ++k) p.initial[k] = joints[k].initial;
+  const mesh::Mesh initial = p.setup.mesh_at(p.initial);
+  p.contact.emplace();
+  for (int k = 0; k < n; ++k) {
+    p.setup.bodies[k].hinge = joints[k].origin;
+    p.setup.bodies[k].inertia = joints[k].inertia;
+    p.setup.bodies[k].body_group = joints[k].child;
+    p.lower[k] = joints[k].lower, p.upper[k] = joints[k].upper;
+    p.contact->shapes.push_back(plate_shape(cfg, initial, joints[k]));
+  }
+  set_common(cfg, p);
+  return p;
+}
+
+// Bodies from shape files: each body's angle range (θ, physics/rigid_joint.hpp), by its link's name.
+void summarise_bodies(const cases::CaseConfig& cfg, const RunOptions& opt, io::SummaryJson& summary,
+                      const SeriesRecorder& r, const solver::RunStatistics& st) {
+  const double deg = 180 / std::numbers::pi;
+  const int n = int(cfg.body.joints.size());
+  std::string ranges;
+  for (int k = 0; k < n; ++k) {
+    std::string column = "q";  // built by appending: GCC 12 warns falsely on "a" + s + "b" (-Wrestrict)
+    column.append(std::to_string(k)).append(" [rad]");
+    const std::vector<double> q = r.column(column);
+    const auto [lo, hi] = std::minmax_element(q.begin(), q.end());
+    const std::string& link = cfg.mesh.geometry.bodies[k].group;
+    std::string key = "theta_";
+    key.append(link);
+    summary.set(key + "_min_deg", *lo * deg);
+    summary.set(key + "_max_deg", *hi * deg);
+    char text[128];
+    std::snprintf(text, sizeof text, "%s%s %.2f–%.2f deg", ranges.empty() ? "" : ", ", link.c_str(), *lo * deg, *hi * deg);
+    ranges += text;
+  }
+  if (cfg.indices.present) {  // closed when every body is seated
+    std::vector<bool> closed;
+    for (double s : r.column("seated")) closed.push_back(s == n);
+    report_indices(summary, opt.out, cfg.indices, valve_run_series(r, closed));
+  }
+  if (!opt.quiet)
+    std::printf("%s: theta %s, %d remeshes, %d steps, %.0f s\n", cfg.name.c_str(), ranges.c_str(), st.remeshes, st.steps,
+                st.wall_seconds);
 }
 
 void summarise_bileaflet(const cases::CaseConfig& cfg, const RunOptions& opt, io::SummaryJson& summary,
@@ -128,10 +219,12 @@ void run_bileaflet_case(const cases::CaseConfig& cfg, const RunOptions& opt) {
                            "the bileaflet valve's inlet is a \"velocity\" or \"pressure\" boundary");
   if (case_boundary(cfg, "outlet").type != cases::BoundaryType::DoNothing)
     throw cases::CaseError(cfg.file.string(), "boundary.outlet.type", "a valve case needs a zero-traction outlet, \"do_nothing\"");
-  solver::RigidBodiesProblem problem(bileaflet_setup(cfg));
+  solver::RigidBodiesProblem problem(cfg.mesh.source == cases::MeshSource::Geometry ? geometry_setup(cfg)
+                                                                                   : bileaflet_setup(cfg));
   run_problem(problem, stepper_settings(cfg, opt, solver::Predictor::Previous), cfg, opt,
               [&](io::SummaryJson& s, const SeriesRecorder& r, const solver::RunStatistics& st) {
-                summarise_bileaflet(cfg, opt, s, r, st);
+                if (cfg.mesh.source == cases::MeshSource::Geometry) summarise_bodies(cfg, opt, s, r, st);
+                else summarise_bileaflet(cfg, opt, s, r, st);
               });
 }
 

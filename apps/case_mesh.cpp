@@ -145,6 +145,8 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
   check_profiles(config, m);
   if (config.body.present) named.insert(config.body.surface);
   if (config.mesh.source == cases::MeshSource::BileafletChannel) named.insert("leaflet_lower");
+  if (geometry)
+    for (const auto& b : config.mesh.geometry.bodies) named.insert(b.group);
   for (const auto& [name, tag] : m.group_tags)
     if (!named.count(name) && !m.nodes_on(tag).empty())
       throw cases::CaseError(file, "boundary", "mesh boundary '" + name + "' has no [boundary." + name + "] condition");

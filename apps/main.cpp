@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     const app::RunOptions options{out_dir, restart, force, quiet};
-    if (config.mesh.source == cases::MeshSource::BileafletChannel)
+    if (cases::contact_bodies(config))
       app::run_bileaflet_case(config, options);
     else if (config.beam.present)
       app::run_flexible_case(config, options);

@@ -26,6 +26,8 @@ namespace occ = gmsh::model::occ;
 using Eigen::Vector2d;
 constexpr const char* kWhat = "geometry";
 constexpr const char* kReference = "valvefsi_geometry_uncut";
+// Local refinements grow to h_far with this slope (size per distance), as in the generators.
+constexpr double kGrowth = 0.3;
 
 
 std::string where(const Vector2d& x) {
@@ -277,9 +279,11 @@ struct Gap {
   Vector2d on_body = Vector2d::Zero(), across = Vector2d::Zero();
 };
 
-// Body `b`'s narrowest gap to every curve that is not its own, away from its junctions.
-Gap narrowest_gap(const ConduitWithBodies& g, const Classes& k, int b, int nconduit, const std::vector<Vector2d>& junction) {
-  Gap gap;
+// Body `b`'s gaps, away from its junctions: the narrowest to each curve that is not its own,
+// the narrowest of all first.
+std::vector<Gap> gaps_across(const ConduitWithBodies& g, const Classes& k, int b, int nconduit,
+                             const std::vector<Vector2d>& junction) {
+  std::vector<Gap> gaps(k.curve.size());
   for (int c : curves_of(k, nconduit + b)) {
     double length = 0;
     occ::getMass(1, c, length);
@@ -295,19 +299,24 @@ Gap narrowest_gap(const ConduitWithBodies& g, const Classes& k, int b, int ncond
         const double d = (samples[s] - q).norm();
         double r = std::numeric_limits<double>::infinity();
         for (const auto& j : junction) r = std::min(r, (samples[s] - j).norm());
-        if (d < 0.5 * r && d < gap.width) gap = {d, samples[s], q};
+        if (d < 0.5 * r && d < gaps[i].width) gaps[i] = {d, samples[s], q};
       }
     }
   }
-  return gap;
+  std::erase_if(gaps, [](const Gap& x) { return !std::isfinite(x.width); });
+  std::sort(gaps.begin(), gaps.end(), [](const Gap& x, const Gap& y) { return x.width < y.width; });
+  return gaps;
 }
 
 // The vertices where two of the curves meet at an angle (turning by more than 30°): a body's
 // corners, where the flow separates (a leaflet's tip).
-std::vector<Vector2d> sharp_corners(const std::vector<int>& curves) {
+std::vector<std::pair<Vector2d, double>> sharp_corners(const std::vector<int>& curves) {
   std::map<int, std::vector<Vector2d>> tangents;  // vertex tag -> unit tangents of the curves there
   std::map<int, Vector2d> position;
+  std::map<int, double> edge;  // vertex tag -> the shortest curve ending there [m]
   for (int c : curves) {
+    double length = 0;
+    occ::getMass(1, c, length);
     gmsh::vectorpair ends;
     gmsh::model::getBoundary({{1, c}}, ends, false, false, false);
     std::vector<double> lo, hi;
@@ -320,11 +329,12 @@ std::vector<Vector2d> sharp_corners(const std::vector<int>& curves) {
       const int v = std::abs(ends[e].second);
       tangents[v].push_back(Vector2d(d[0], d[1]).normalized());
       position[v] = Vector2d(xyz[0], xyz[1]);
+      edge[v] = edge.count(v) ? std::min(edge[v], length) : length;
     }
   }
-  std::vector<Vector2d> out;
+  std::vector<std::pair<Vector2d, double>> out;
   for (const auto& [v, t] : tangents)
-    if (t.size() == 2 && std::abs(t[0].dot(t[1])) < std::cos(M_PI / 6)) out.push_back(position[v]);
+    if (t.size() == 2 && std::abs(t[0].dot(t[1])) < std::cos(M_PI / 6)) out.emplace_back(position[v], edge[v]);
   return out;
 }
 
@@ -357,7 +367,7 @@ void add_arc_sizes(const std::vector<int>& curves, double angle, double base, do
   }
 }
 
-void set_sizes(const ConduitWithBodies& g, const Classes& k, int nconduit, const std::vector<Gap>& gaps) {
+void set_sizes(const ConduitWithBodies& g, const Classes& k, int nconduit, const std::vector<std::vector<Gap>>& gaps) {
   namespace field = gmsh::model::mesh::field;
   std::vector<double> fields;
   std::vector<int> conduit;
@@ -368,13 +378,16 @@ void set_sizes(const ConduitWithBodies& g, const Classes& k, int nconduit, const
     const std::vector<int> own = curves_of(k, nconduit + int(b));
     fields.push_back(threshold_field(distance_to_curves(own, g.h_body), g.h_body, g.h_far, 0, g.refine_distance));
     add_arc_sizes(own, g.body_arc_angle, g.h_body, g.h_far, 0, fields);
-    const double r_corner = g.refine_distance / 5 + g.h_gap;
-    for (const auto& corner : sharp_corners(own))
-      fields.push_back(threshold_field(distance_to_point_field(corner), g.h_gap, g.h_far, r_corner, r_corner + g.refine_distance));
-    if (!std::isfinite(gaps[b].width)) continue;
-    const double h = std::min(g.h_gap, gaps[b].width / 3);
-    const double r = std::min(gaps[b].width, g.refine_distance / 5) + h;
-    fields.push_back(threshold_field(distance_to_point_field(gaps[b].on_body), h, g.h_far, r, r + g.refine_distance));
+    for (const auto& [corner, edge] : sharp_corners(own)) {
+      const double r = std::min(g.refine_distance / 5, edge) + g.h_gap;
+      fields.push_back(threshold_field(distance_to_point_field(corner), g.h_gap, g.h_far, r, r + (g.h_far - g.h_gap) / kGrowth));
+    }
+    // Every gap that h_body would cross with fewer than three cells: three across it.
+    for (const Gap& gap : gaps[b]) {
+      if (gap.width >= 3 * g.h_body) break;
+      const double h = gap.width / 3, r = std::min(gap.width, g.refine_distance / 5) + h;
+      fields.push_back(threshold_field(distance_to_point_field(gap.on_body), h, g.h_far, r, r + (g.h_far - h) / kGrowth));
+    }
   }
   const int min = field::add("Min");
   field::setNumbers(min, "FieldsList", fields);
@@ -428,17 +441,18 @@ void build(const ConduitWithBodies& g) {
   fs::remove(u.shapes);
   const Classes k = classify(g, u, boundary_curves(fluid), fluid_model);
   const int nconduit = int(u.group_names.size());
-  std::vector<Gap> gaps;
+  std::vector<std::vector<Gap>> gaps;
   for (std::size_t b = 0; b < g.bodies.size(); ++b) {
     if (curves_of(k, nconduit + int(b)).empty())
       fail(g.bodies[b].shape, "body '" + g.bodies[b].group + "' at " + where(g.bodies[b].origin) +
                                   " lies outside the conduit " + g.conduit.filename().string());
-    const Gap gap = narrowest_gap(g, k, int(b), nconduit, junctions(g, k, int(b), nconduit));
+    std::vector<Gap> across = gaps_across(g, k, int(b), nconduit, junctions(g, k, int(b), nconduit));
+    const Gap gap = across.empty() ? Gap{} : across.front();
     if (gap.width < g.min_gap)
       fail(g.bodies[b].shape, "body '" + g.bodies[b].group + "' at angle " + std::to_string(g.bodies[b].angle) +
                                   " rad leaves a gap of " + mm(gap.width) + " between " + where(gap.on_body) + " and " +
                                   where(gap.across) + ", below min_gap " + mm(g.min_gap));
-    gaps.push_back(gap);
+    gaps.push_back(std::move(across));
   }
   for (int o = 0; o < k.groups; ++o) {
     const std::string name = o < nconduit ? u.group_names[o] : g.bodies[o - nconduit].group;

@@ -18,9 +18,12 @@
 //  * a curved curve of curvature k gets arc_angle / k (wall_arc_angle on the conduit, growing
 //    over refine_distance; body_arc_angle on a body, growing with slope 0.3): the same angle
 //    per edge, so the P2 edges follow the curve;
-//  * each body's narrowest gap g to the other boundaries (a wall or another body) gets
-//    min(h_gap, g / 3) (three cells across) within min(g, refine_distance / 5) + that size
-//    of the gap's point on the body.
+//  * each body's sharp corners (its outline turning by more than 30°: a leaflet's tip) get
+//    h_gap within e + h_gap, e the shorter curve ending there (the tip's edge, about the
+//    thickness) or refine_distance / 5 if less, growing with slope 0.3;
+//  * every gap narrower than 3 h_body between a body and the other boundaries (a wall or
+//    another body) gets g / 3, three cells across, within min(g, refine_distance / 5) + g / 3
+//    of the gap's point on the body, growing with slope 0.3.
 // A body may meet the conduit's boundary only near its joint (a leaflet hinged on the wall):
 // within a tenth of its extent from the joint origin. The gap is measured away from such
 // junctions (a point whose distance to the other boundary is less than half its distance

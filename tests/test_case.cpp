@@ -316,7 +316,7 @@ TEST(Overrides, CannotDescendIntoAValue) {
 // it does not apply here, and the resolved case leaves it out.
 TEST(KeysApply, AKeyWhereItDoesNotApplyIsRejectedWithTheReason) {
   std::string m = error_of(kCases / "tue_validation.toml", {"body.joints=[\"a\", \"b\"]"});
-  EXPECT_NE(m.find("key 'body.joints': only for a bileaflet_channel mesh"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'body.joints': only for a bileaflet_channel or geometry mesh"), std::string::npos) << m;
   m = error_of(kCases / "bileaflet_2d_straight.toml", {"body.alpha=0.5"});
   EXPECT_NE(m.find("key 'body.alpha': only with integrator = \"family\""), std::string::npos) << m;
   m = error_of(kCases / "flexible_leaflet_back_pressure.toml", {"boundary.inlet.closed_phase.start=0.5"});

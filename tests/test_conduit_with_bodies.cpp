@@ -3,6 +3,7 @@
 // (mesh/valve_channel), at several angles; and each kind of bad geometry refused with one
 // line naming the file.
 
+#include "mesh/bileaflet_channel.hpp"
 #include "mesh/conduit_with_bodies.hpp"
 #include "mesh/measure.hpp"
 #include "mesh/quality.hpp"
@@ -76,6 +77,36 @@ TEST(ConduitWithBodies, TheTueChannelFromFilesIsTheGeneratorsAtEveryAngle) {
           << group << " at " << theta;
     EXPECT_NEAR(double(files.num_cells()) / code.num_cells(), 1, 0.15) << theta;
     EXPECT_GT(min_quality(files), 0.6 * min_quality(code)) << theta;
+  }
+}
+
+// The ATS bileaflet section: two leaflets from one shape file, mirrored through their joints'
+// angles (upper θ = φ, lower θ = π − φ), against the generator from closed to open.
+TEST(ConduitWithBodies, TheAtsBileafletFromFilesIsTheGeneratorsAtEveryAngle) {
+  for (double phi_deg : {25.53, 50.0, 85.0}) {
+    const double phi = phi_deg * M_PI / 180;
+    ConduitWithBodies g;
+    g.conduit = kCases + "ats22_conduit_straight.geo";
+    g.h_far = 0.001, g.h_body = 0.0002, g.h_gap = 0.0001, g.min_gap = 5e-5;
+    PlacedBody up, lo;
+    up.shape = lo.shape = kCases + "ats22_leaflet.brep";
+    up.group = "leaflet_upper", lo.group = "leaflet_lower";
+    up.origin = {0.05, 0.008389468}, lo.origin = {0.05, -0.008389468};
+    up.angle = phi, lo.angle = M_PI - phi;
+    g.bodies = {up, lo};
+    BileafletChannelGeometry b;
+    b.phi_upper = b.phi_lower = phi;
+    const Mesh files = mesh_conduit_with_bodies(g), code = mesh_bileaflet_channel(b);
+    const double a_files = p2_area(files), a_code = p2_area(code);
+    std::printf("phi %.2f deg: area %.10e / %.10e (rel %.2e), cells %d / %d, min quality %.3f / %.3f\n", phi_deg,
+                a_files, a_code, std::abs(a_files / a_code - 1), files.num_cells(), code.num_cells(),
+                min_quality(files), min_quality(code));
+    EXPECT_NEAR(a_files / a_code, 1, 1e-10) << phi_deg;
+    for (const char* group : {"inlet", "outlet", "wall", "leaflet_upper", "leaflet_lower"})
+      EXPECT_NEAR(group_length(files, group), group_length(code, group), 1e-9 * group_length(code, group))
+          << group << " at " << phi_deg;
+    EXPECT_NEAR(double(files.num_cells()) / code.num_cells(), 1, 0.25) << phi_deg;
+    EXPECT_GT(min_quality(files), 0.6 * min_quality(code)) << phi_deg;
   }
 }
 

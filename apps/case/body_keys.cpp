@@ -58,31 +58,39 @@ constexpr Key<BodyConfig> kBodyKeys[] = {
      .field = path<&BodyConfig::urdf>("URDF file"),
      .missing = "required key is missing (the URDF file of the body's joint)",
      .doc = {.meaning = "URDF file, relative to the case file's folder (or absolute).", .allowed = "an existing file"}},
-    {.name = "joint",
-     .field = string<&BodyConfig::joint>(),
-     .missing = "required key is missing (the name of the URDF joint)",
-     .applies = [](const BodyConfig&, const CaseConfig& c) {
-       return one_body("a bileaflet valve has two: joints = [\"upper\", \"lower\"]", c);
-     },
-     .doc = {.meaning = "The leaflet's hinge, or the block's slide.",
-             .allowed = "a revolute joint of the file (prismatic for a block channel); not for a bileaflet channel"}},
     {.name = "joints",
      .field = strings<&BodyConfig::joints>(),
-     .missing = "required: the upper and the lower leaflet's joint names, joints = [\"upper\", \"lower\"]",
      .applies = [](const BodyConfig&, const CaseConfig& c) -> std::string {
-       return bileaflet(c) ? "" : "only for a bileaflet_channel mesh (one body takes joint = \"NAME\")";
+       return bileaflet(c) || c.mesh.source == MeshSource::Geometry
+                  ? ""
+                  : "only for a bileaflet_channel or geometry mesh (one body takes joint = \"NAME\")";
      },
-     .check = [](const BodyConfig& b, const CaseConfig&) -> std::string {
+     .check = [](const BodyConfig& b, const CaseConfig& c) -> std::string {
+       if (!bileaflet(c)) return b.joints.empty() ? "needs at least one joint name" : "";
        return b.joints.size() == 2 ? ""
                                    : "required: the upper and the lower leaflet's joint names, joints = [\"upper\", "
                                      "\"lower\"]";
      },
-     .doc = {.meaning = "The upper and the lower leaflet's pivots.",
-             .allowed = "two revolute joints of the file; a bileaflet channel only",
-             .type = "[string, string]"}},
+     .doc = {.meaning = "The upper and the lower leaflet's pivots (bileaflet channel, required); on a geometry mesh, "
+                        "the bodies that close on [contact], each cut out of the conduit as its link's shape file, "
+                        "its outline the group named after its link.",
+             .allowed = "two revolute joints of the file for a bileaflet channel; one or more for a geometry mesh",
+             .type = "[string, ...]"}},
+    {.name = "joint",
+     .field = string<&BodyConfig::joint>(),
+     .missing = "required key is missing (the name of the URDF joint)",
+     .applies = [](const BodyConfig& b, const CaseConfig& c) -> std::string {
+       if (c.mesh.source == MeshSource::Geometry && !b.joints.empty())
+         return "not with joints (bodies that close on [contact] take joints; one hinged leaflet with stops, joint)";
+       return one_body("a bileaflet valve has two: joints = [\"upper\", \"lower\"]", c);
+     },
+     .doc = {.meaning = "The leaflet's hinge, or the block's slide.",
+             .allowed = "a revolute joint of the file (prismatic for a block channel); not for a bileaflet channel"}},
     {.name = "surface",
      .field = string<&BodyConfig::surface>(),
-     .applies = [](const BodyConfig&, const CaseConfig& c) {
+     .applies = [](const BodyConfig& b, const CaseConfig& c) -> std::string {
+       if (c.mesh.source == MeshSource::Geometry && !b.joints.empty())
+         return "not with joints: each body's outline is the group named after its URDF link";
        return one_body("the bileaflet_channel mesh's surfaces are \"leaflet_upper\" and \"leaflet_lower\"", c);
      },
      .doc = {.meaning = "Mesh boundary of the body.",

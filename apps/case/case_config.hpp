@@ -224,7 +224,8 @@ struct BodyConfig {
   bool present = false;
   std::filesystem::path urdf;   // absolute, normalised (the TOML value is relative to the case file)
   std::string joint;            // URDF joint name
-  std::vector<std::string> joints;  // bileaflet_channel: the upper and the lower leaflet's joints
+  std::vector<std::string> joints;  // bileaflet_channel: the upper and the lower leaflet's joints;
+                                    // geometry: the bodies that close on contact
   std::string surface = "leaflet";  // mesh boundary group of the body
   // Length of the leaflet as meshed [m], when a case reads the geometry differently from the
   // URDF's collision box (the 22 mm / 22° / 20 mm inconsistency); 0: the box length.
@@ -319,6 +320,12 @@ struct CaseConfig {
   IndicesConfig indices;
   bool operator==(const CaseConfig&) const = default;
 };
+
+// Rigid bodies that close on contact (solver/rigid_bodies_problem.hpp with [contact]): the
+// bileaflet generator's two leaflets, or a geometry mesh's [body] joints = [...].
+inline bool contact_bodies(const CaseConfig& c) {
+  return c.mesh.source == MeshSource::BileafletChannel || (c.mesh.source == MeshSource::Geometry && !c.body.joints.empty());
+}
 
 // Reads and validates a case file. `overrides` are "dotted.key=value" strings from --set;
 // each replaces (or adds) that key before validation, with the value parsed as TOML.

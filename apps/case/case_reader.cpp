@@ -224,18 +224,21 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   read_coupling(top, c);
   read_beam(top, c);
   read_contact(top, c);
-  if (c.mesh.source == MeshSource::BileafletChannel && !c.contact.present)
-    throw CaseError(name, "contact", "required: the bileaflet valve closes on contact (a [contact] table with min_gap)");
+  if (contact_bodies(c) && !c.contact.present)
+    throw CaseError(name, "contact", c.mesh.source == MeshSource::BileafletChannel
+                                         ? "required: the bileaflet valve closes on contact (a [contact] table with min_gap)"
+                                         : "required: bodies given as joints = [...] close on contact (a [contact] "
+                                           "table with min_gap)");
   read_fluid(top, c);
   read_boundaries(top, c);
-  if (c.body.present && !c.beam.present && c.mesh.source != MeshSource::BileafletChannel)
+  if (c.body.present && !c.beam.present && !contact_bodies(c))
     for (const auto& b : c.boundaries)
       if (b.type == BoundaryType::Pressure)
         throw CaseError(name, "boundary." + b.name + ".type",
                         "a pressure boundary is for [beam] leaflets and the bileaflet valve so far; a rigid leaflet's "
                         "run takes a velocity inlet");
   for (const auto& b : c.boundaries)
-    if (b.closed_phase.present && c.mesh.source != MeshSource::BileafletChannel)
+    if (b.closed_phase.present && !contact_bodies(c))
       throw CaseError(name, "boundary." + b.name + ".closed_phase", "a closed phase is for the bileaflet valve's inlet so far");
   read_time(top, c);
   if (c.body.present && c.time.scheme == TimeScheme::Steady)

@@ -82,7 +82,7 @@ constexpr Key<CouplingConfig> kCouplingKeys[] = {
     {.name = "mode",
      .field = choice<&CouplingConfig::mode, kCouplingModes>(),
      .check = [](const CouplingConfig& k, const CaseConfig& c) -> std::string {
-       const bool bileaflet = c.mesh.source == MeshSource::BileafletChannel;
+       const bool bileaflet = contact_bodies(c);
        return bileaflet && k.mode != Mode::Monolithic ? "the bileaflet valve is solved monolithically only" : "";
      },
      .doc = {.meaning = "`\"explicit\"`: one fluid solve per step at the predictor θ̈ⁿ, then θ̈ⁿ⁺¹ = M/I (Tables "

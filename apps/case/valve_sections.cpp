@@ -59,19 +59,36 @@ void fill_leaflet_from_joint(const Scope& s, const physics::RigidJoint& j, const
   }
 }
 
-// The body of a geometry mesh: its shape file from the URDF, placed at the joint's initial angle.
-void place_shape_from_joint(const Scope& s, const physics::RigidJoint& j, const BodyConfig& b, CaseConfig& c) {
+// A body of a geometry mesh: its shape file from the URDF, placed at the joint's initial angle,
+// its outline the group `group`.
+mesh::PlacedBody placed_shape(const Scope& s, const char* key, const physics::RigidJoint& j, const BodyConfig& b,
+                              const std::string& group) {
   if (j.type != physics::RigidJoint::Type::Revolute)
-    s.fail("joint", "joint " + quote(b.joint) + " of " + b.urdf.string() +
-                        " is prismatic; a geometry mesh takes one hinged leaflet for now");
+    s.fail(key, "joint " + quote(j.name) + " of " + b.urdf.string() +
+                    " is prismatic; a geometry mesh takes hinged bodies for now");
   if (j.shape.empty())
     s.fail("urdf", b.urdf.string() + ": link " + quote(j.child) + " has a collision box, not a shape file: a "
                    "geometry mesh cuts each body's <collision><geometry><mesh filename=\"....brep\"/> out of the conduit");
   mesh::PlacedBody body;
-  body.shape = j.shape, body.group = b.surface;
+  body.shape = j.shape, body.group = group;
   body.shape_offset = j.shape_offset, body.shape_yaw = j.shape_yaw;
   body.origin = j.origin, body.angle = j.initial;
-  c.mesh.geometry.bodies = {body};
+  return body;
+}
+
+// The bodies of a geometry mesh that close on contact: one per joint, named after its link.
+void place_shapes_from_joints(const Scope& s, const BodyConfig& b, CaseConfig& c) {
+  c.mesh.geometry.bodies.clear();
+  for (const auto& name : b.joints) {
+    physics::RigidJoint j;
+    try {
+      j = physics::read_joint(b.urdf, name);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      s.fail(what.find("no joint named") != std::string::npos ? "joints" : "urdf", what);
+    }
+    c.mesh.geometry.bodies.push_back(placed_shape(s, "joints", j, b, j.child));
+  }
 }
 
 }  // namespace
@@ -97,7 +114,10 @@ void read_body(const Scope& top, CaseConfig& c) {
   const std::string surface = block ? "block" : "leaflet";
   b.surface = surface;  // the mesh's; a case that names another is rejected below
   read_table(s, kBodyTable, b, c);
+  if (geometry && !b.joints.empty()) return place_shapes_from_joints(s, b, c);
   if (bileaflet) {
+    if (b.joints.empty())
+      s.fail("joints", "required: the upper and the lower leaflet's joint names, joints = [\"upper\", \"lower\"]");
     b.surface = "leaflet_upper";
     physics::RigidJoint up, lo;
     try {
@@ -126,7 +146,10 @@ void read_body(const Scope& top, CaseConfig& c) {
     fill_block_from_joint(s, j, b.urdf, c.mesh.block_channel);
     return;
   }
-  if (geometry) return place_shape_from_joint(s, j, b, c);
+  if (geometry) {
+    c.mesh.geometry.bodies = {placed_shape(s, "joint", j, b, b.surface)};
+    return;
+  }
   fill_leaflet_from_joint(s, j, b, c.mesh.valve_channel);
 }
 
@@ -168,14 +191,17 @@ void read_contact(const Scope& top, CaseConfig& c) {
   if (!cs) return;
   const Scope& s = *cs;
   const bool bileaflet = c.mesh.source == MeshSource::BileafletChannel;
-  if (!c.beam.present && !bileaflet)
+  if (!c.beam.present && !contact_bodies(c))
     s.fail("min_gap", "[contact] is for [beam] leaflets and the bileaflet valve; a rigid leaflet stops at its URDF "
                       "joint limits");
   ContactConfig& k = c.contact;
   k.present = true;
   read_table(s, kContactTable, k, c);
-  const double mesh_gap = bileaflet ? c.mesh.bileaflet_channel.min_gap : c.mesh.valve_channel.min_gap;
-  const std::string table = bileaflet ? "bileaflet_channel" : "valve_channel";
+  const bool geometry = c.mesh.source == MeshSource::Geometry;
+  const double mesh_gap = bileaflet  ? c.mesh.bileaflet_channel.min_gap
+                          : geometry ? c.mesh.geometry.min_gap
+                                     : c.mesh.valve_channel.min_gap;
+  const std::string table = bileaflet ? "bileaflet_channel" : geometry ? "geometry" : "valve_channel";
   if (k.min_gap < mesh_gap)
     s.fail("min_gap", "must be at least mesh." + table + ".min_gap = " + fmt(mesh_gap) +
                           " m (a remesh needs that gap), got " + fmt(k.min_gap));
