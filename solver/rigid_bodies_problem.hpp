@@ -118,7 +118,10 @@ class RigidBodiesProblem final : public TransientProblem {
   double resting_stop(int k) const;  // the stop body k rests on
   double stop_row_sign(int k) const { return resting_stop(k) == bodies_.lower(k) ? 1.0 : -1.0; }
   void record_stop_reactions(const std::vector<char>& on_stop);
-  bool one_body() const { return bodies_.size() == 1; }
+  // One body without contact: the hinged valve's layout (θ and its rates, the fluid's and the
+  // stops' moment, wall shear, closed on its lower stop). Bodies on contact, also a single one
+  // (a tilting disc), write every angle, the contacts and the seats, and close on their seats.
+  bool one_body() const { return bodies_.size() == 1 && !s_.contact; }
   fem::NewtonReport solve_partitioned(fem::NewtonSolver& newton, Eigen::VectorXd& x);
   void accept_contacts(const Eigen::VectorXd& x);
   void wall_shear(const Eigen::VectorXd& x, double t, std::vector<double>& row);
