@@ -44,12 +44,16 @@ void set_common(const cases::CaseConfig& cfg, solver::RigidBodiesSetup& p) {
   p.setup.fluid = {cfg.fluid.density, cfg.fluid.viscosity, cfg.fluid.supg};
   p.setup.motion = motion_options(cfg);
   p.setup.transfer = cfg.mesh_motion.transfer;
-  p.setup.no_slip_groups = {"wall"};
+  // Every no-slip boundary is a fixed wall (a generator's only "wall"; a conduit file may have more).
+  p.setup.no_slip_groups.clear();
+  for (const auto& b : cfg.boundaries)
+    if (b.type == cases::BoundaryType::NoSlip) p.setup.no_slip_groups.push_back(b.name);
   if (const double beta = case_boundary(cfg, "outlet").backflow_stabilisation; beta > 0)
     p.setup.backflow_groups = {{"outlet", beta}};
   set_inlet(cfg, p);
   p.contact->settings.min_gap = cfg.contact.min_gap, p.contact->settings.search_distance = cfg.contact.search_distance;
   p.contact->settings.restitution = cfg.contact.restitution;
+  p.contact->groups = cfg.contact.walls;
   p.remesh_quality = cfg.mesh_motion.remesh_quality;
   p.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
   p.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;

@@ -22,7 +22,8 @@ struct LeafletsContact {
       shape.hinge = s.setup.bodies[k].hinge, shape.angle_index = d.hinged().angle_dof(int(k));
       surfaces.emplace_back(shape);
     }
-    for (auto& w : physics::wall_polylines(d.mesh(), c.group)) set.add_wall(std::move(w));
+    for (const auto& group : c.groups)
+      for (auto& w : physics::wall_polylines(d.mesh(), group)) set.add_wall(std::move(w));
     for (const auto& surface : surfaces) set.add_surface(&surface);
   }
 };

@@ -50,7 +50,7 @@ struct RigidBodiesSetup {
   struct Contact {
     std::vector<physics::RigidLeafletShape> shapes;  // per body (hinge and angle index set here)
     physics::ContactSettings settings;
-    std::string group = "wall";  // the walls the leaflets touch
+    std::vector<std::string> groups = {"wall"};  // the walls the leaflets touch
   };
   std::optional<Contact> contact;
   double remesh_quality = 0.3;

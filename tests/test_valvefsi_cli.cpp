@@ -193,6 +193,10 @@ TEST(BadInputCli, BadGeometryFilesAreRefusedNamingTheFile) {
     SCOPED_TRACE(b.what);
     expect_bad_input(f, b.sets, concat({kErr + f.string()}, b.fragments), scratch(b.what));
   }
+  const fs::path disc = kCasesDir / "tilting_disc_2d.toml";
+  expect_bad_input(disc, {"contact.walls=[\"ring\"]"},
+                   {kErr + disc.string(), "key 'contact.walls'", "\"ring\" is not a no_slip [boundary] of the case"},
+                   scratch("contact walls"));
 }
 
 // Issue 18, items 5 and 6: each of these aborted inside Gmsh, hung, or grew to gigabytes

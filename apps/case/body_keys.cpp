@@ -199,6 +199,15 @@ constexpr Key<ContactConfig> kContactKeys[] = {
      .doc = {.meaning = "Coefficient of restitution e. After an impact, the next step must leave at e times the "
                         "approach speed (the gap rate of the step before), unless the loads drive it away faster. 0: "
                         "inelastic."}},
+    {.name = "walls",
+     .field = strings<&ContactConfig::walls>(),
+     .check = [](const ContactConfig& k, const CaseConfig&) -> std::string {
+       return k.walls.empty() ? "needs at least one boundary group" : "";
+     },
+     .doc = {.meaning = "The boundary groups the bodies touch besides each other (a conduit file may name a seat "
+                        "ring or a housing apart from the wall).",
+             .allowed = "groups with a `no_slip` [boundary] table",
+             .type = "[string, ...]"}},
 };
 constexpr Group<ContactConfig> kContactGroups[] = {{"", kContactKeys}};
 

@@ -286,6 +286,7 @@ struct ContactConfig {
   double min_gap = 0;              // g_min, the fluid gap kept open [m]
   double search_distance = 2e-3;   // candidate pairs within this distance at a step's start [m]
   double restitution = 0;          // coefficient of restitution e in [0, 1] (0: inelastic)
+  std::vector<std::string> walls = {"wall"};  // the no-slip boundary groups the bodies touch
   bool operator==(const ContactConfig&) const = default;
 };
 

@@ -237,6 +237,12 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
         throw CaseError(name, "boundary." + b.name + ".type",
                         "a pressure boundary is for [beam] leaflets and the bileaflet valve so far; a rigid leaflet's "
                         "run takes a velocity inlet");
+  for (const auto& w : c.contact.walls) {
+    const auto b = std::find_if(c.boundaries.begin(), c.boundaries.end(), [&](const auto& x) { return x.name == w; });
+    if (c.contact.present && (b == c.boundaries.end() || b->type != BoundaryType::NoSlip))
+      throw CaseError(name, "contact.walls", quote(w) + " is not a no_slip [boundary] of the case (the walls the bodies "
+                                             "touch are no-slip boundary groups)");
+  }
   for (const auto& b : c.boundaries)
     if (b.closed_phase.present && !contact_bodies(c))
       throw CaseError(name, "boundary." + b.name + ".closed_phase", "a closed phase is for the bileaflet valve's inlet so far");
