@@ -83,7 +83,17 @@ void merge_file(const fs::path& f, const char* role) {
 }
 
 // The body's faces, read and moved to its pose in the current model (not yet synchronized).
-gmsh::vectorpair place_body(const PlacedBody& b) {
+// What a message about the body names: its shape file, or its URDF box.
+fs::path source_of(const PlacedBody& b) { return b.shape.empty() ? fs::path("the box of body '" + b.group + "'") : b.shape; }
+
+// The body's faces as read: its shape file, or its box.
+gmsh::vectorpair body_faces(const PlacedBody& b) {
+  if (b.shape.empty()) {
+    const double l = b.box.x(), t = b.box.y();
+    if (!(l > 0 && t > 0))
+      throw std::runtime_error("body '" + b.group + "' has neither a shape file nor a box of positive size");
+    return {{2, occ::addRectangle(-t / 2, -b.box_offset - l / 2, 0, t, l)}};
+  }
   const std::string ext = b.shape.extension().string();
   if (ext != ".brep" && ext != ".step" && ext != ".stp")
     fail(b.shape, "a body's shape is a .brep or .step file (got '" + ext + "')");
@@ -97,12 +107,17 @@ gmsh::vectorpair place_body(const PlacedBody& b) {
   for (const auto& dt : read)
     if (dt.first == 2) faces.push_back(dt);
   if (faces.empty()) fail(b.shape, "has no face: a body is a planar face in z = 0 (body '" + b.group + "')");
+  return faces;
+}
+
+gmsh::vectorpair place_body(const PlacedBody& b) {
+  const gmsh::vectorpair faces = body_faces(b);
   for (const auto& [dim, tag] : faces) {
     double x0, y0, z0, x1, y1, z1;
     occ::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
     // OpenCASCADE pads its boxes by its tolerance (1e-7 m).
     if (std::abs(z0) > 1e-6 || std::abs(z1) > 1e-6)
-      fail(b.shape, "its face spans z from " + mm(z0) + " to " + mm(z1) + ": a 2D body lies in the plane z = 0");
+      fail(source_of(b), "its face spans z from " + mm(z0) + " to " + mm(z1) + ": a 2D body lies in the plane z = 0");
   }
   occ::rotate(faces, 0, 0, 0, 0, 0, 1, b.shape_yaw);
   occ::translate(faces, b.shape_offset.x(), b.shape_offset.y(), 0);
@@ -265,7 +280,7 @@ std::vector<Vector2d> junctions(const ConduitWithBodies& g, const Classes& k, in
       if ((p - q).norm() < 1e-9 * (1 + extent)) {
         const double r = (p - g.bodies[b].origin).norm();
         if (r > 0.1 * extent)
-          fail(g.bodies[b].shape, "body '" + g.bodies[b].group + "' crosses the conduit's boundary (or another body) at " +
+          fail(source_of(g.bodies[b]), "body '" + g.bodies[b].group + "' crosses the conduit's boundary (or another body) at " +
                                       where(p) + ", " + mm(r) + " from its joint origin " + where(g.bodies[b].origin) +
                                       ": a body may meet the walls only at its joint (within a tenth of its extent, " +
                                       mm(0.1 * extent) + ")");
@@ -444,12 +459,12 @@ void build(const ConduitWithBodies& g) {
   std::vector<std::vector<Gap>> gaps;
   for (std::size_t b = 0; b < g.bodies.size(); ++b) {
     if (curves_of(k, nconduit + int(b)).empty())
-      fail(g.bodies[b].shape, "body '" + g.bodies[b].group + "' at " + where(g.bodies[b].origin) +
+      fail(source_of(g.bodies[b]), "body '" + g.bodies[b].group + "' at " + where(g.bodies[b].origin) +
                                   " lies outside the conduit " + g.conduit.filename().string());
     std::vector<Gap> across = gaps_across(g, k, int(b), nconduit, junctions(g, k, int(b), nconduit));
     const Gap gap = across.empty() ? Gap{} : across.front();
     if (gap.width < g.min_gap)
-      fail(g.bodies[b].shape, "body '" + g.bodies[b].group + "' at angle " + std::to_string(g.bodies[b].angle) +
+      fail(source_of(g.bodies[b]), "body '" + g.bodies[b].group + "' at angle " + std::to_string(g.bodies[b].angle) +
                                   " rad leaves a gap of " + mm(gap.width) + " between " + where(gap.on_body) + " and " +
                                   where(gap.across) + ", below min_gap " + mm(g.min_gap));
     gaps.push_back(std::move(across));

@@ -46,7 +46,11 @@ namespace valvefsi::mesh {
 // of the shape file. (origin, angle) is the body (URDF link) frame; (shape_offset, shape_yaw)
 // the shape's frame in it (the URDF <collision><origin>).
 struct PlacedBody {
-  std::filesystem::path shape;  // .brep, .step or .stp
+  std::filesystem::path shape;  // .brep, .step or .stp; empty: the box below (a URDF <box>)
+  // The box of a URDF link, when there is no shape file: length along the shape frame's −y,
+  // thickness along its x, its centre box_offset along −y from the origin [m].
+  Eigen::Vector2d box = Eigen::Vector2d::Zero();  // (length, thickness)
+  double box_offset = 0;
   std::string group;            // the boundary group of its outline
   Eigen::Vector2d shape_offset = Eigen::Vector2d::Zero();
   double shape_yaw = 0;

@@ -110,6 +110,26 @@ TEST(ConduitWithBodies, TheAtsBileafletFromFilesIsTheGeneratorsAtEveryAngle) {
   }
 }
 
+// A URDF <box> is a body too: the ATS leaflets as boxes give the fluid region of their shape file.
+TEST(ConduitWithBodies, ABoxBodyIsItsShapeFile) {
+  ConduitWithBodies g;
+  g.conduit = kCases + "ats22_conduit_straight.geo";
+  g.h_far = 0.002, g.h_body = 0.0004, g.h_gap = 0.0002, g.min_gap = 5e-5;
+  PlacedBody file;
+  file.shape = kCases + "ats22_leaflet.brep", file.group = "leaflet_upper";
+  file.origin = {0.05, 0.008389468}, file.angle = 0.7;
+  PlacedBody box = file;
+  box.shape.clear();
+  box.box = {0.011065961, 0.0007}, box.box_offset = 0.011065961 / 2 - 0.002;  // centre c/2 - e below the pivot
+  g.bodies = {file};
+  const Mesh a = mesh_conduit_with_bodies(g);
+  g.bodies = {box};
+  const Mesh b = mesh_conduit_with_bodies(g);
+  EXPECT_NEAR(p2_area(a), p2_area(b), 1e-14);
+  EXPECT_NEAR(group_length(a, "leaflet_upper"), group_length(b, "leaflet_upper"), 1e-13);
+  EXPECT_NEAR(group_length(a, "leaflet_upper"), 2 * (0.011065961 + 0.0007), 1e-12);
+}
+
 // Each kind of bad geometry is refused by one line that starts with the file at fault and says
 // what is wrong.
 TEST(ConduitWithBodies, BadGeometryIsRefusedNamingTheFile) {

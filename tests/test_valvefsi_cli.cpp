@@ -186,8 +186,8 @@ TEST(BadInputCli, BadGeometryFilesAreRefusedNamingTheFile) {
        {"key 'mesh.geometry'", shape + ": body 'leaflet' crosses the conduit's boundary"}},
       {"gap below min_gap", {"mesh.geometry.min_gap=0.002"},
        {"key 'mesh.geometry'", shape + ": body 'leaflet' at angle 0.384", "below min_gap 2 mm"}},
-      {"link without a shape file", {"body.urdf=\"urdf/tue_leaflet.urdf\""},
-       {"key 'body.urdf'", "has a collision box, not a shape file"}},
+      {"link without a collision shape", {"body.urdf=\"../tests/urdf/missing_collision.urdf\""},
+       {"key 'body.urdf'", "link 'leaflet'", "has no <collision> shape"}},
   };
   for (const auto& b : bad) {
     SCOPED_TRACE(b.what);

@@ -275,16 +275,20 @@ constexpr Table<GeometryParams> kGeometryTable = {.heading = "### [mesh.geometry
 Only allowed when `mesh.source = "geometry"`: the fluid region from geometry files
 (`mesh/conduit_with_bodies.hpp`). The conduit is the `conduit` file; each moving body is the
 shape its URDF link names in `<collision><geometry><mesh filename="leaflet.brep"/>` (a `.brep`
-or `.step` face in the plane z = 0 of the link frame, placed by the collision `<origin>`), at
+or `.step` face in the plane z = 0 of the link frame, placed by the collision `<origin>`), or its
+`<box>` primitive (a plate along the link's −y, as `physics/rigid_joint.hpp` reads it), at
 its joint's angle, cut out of the conduit with OpenCASCADE booleans at every remesh. The
-conduit's named curve groups are the boundaries; the body's outline is the group `body.surface`
-(`"leaflet"` by default). A body may meet the walls only at its joint (within a tenth of its
+conduit's named curve groups are the boundaries. With `body.joint`: one hinged leaflet on its
+stops (the `valve_channel` cases' physics), its outline the group `body.surface` (`"leaflet"` by
+default). With `body.joints = [...]` and [contact]: bodies that close on contact (the bileaflet
+valve's physics, `contact.walls` the groups they touch), each outline the group named after its
+URDF link. A body may meet the walls only at its joint (within a tenth of its
 extent: a leaflet hinged on the wall); a pose whose narrowest gap is below `min_gap` is
 refused. `size_scale` multiplies `h_far`, `h_body`, `h_gap` and `wall_arc_angle` (not
 `body_arc_angle`: a hinged root's fine edges keep a sliver near the open stop meshable, as in
-the valve_channel generator). One rigid
-hinged leaflet for now (the `valve_channel` cases' physics): `cases/tue_validation_geometry.toml`
-is the TU/e case from files.
+the valve_channel generator). Hinged (revolute) bodies only so far. Shipped:
+`cases/tue_validation_geometry.toml`, `cases/bileaflet_2d_straight_geometry.toml`,
+`cases/tilting_disc_2d.toml` (`validation/geometry/README.md`).
 )md",
                                                   .groups = kGeometryGroups};
 

@@ -66,11 +66,10 @@ mesh::PlacedBody placed_shape(const Scope& s, const char* key, const physics::Ri
   if (j.type != physics::RigidJoint::Type::Revolute)
     s.fail(key, "joint " + quote(j.name) + " of " + b.urdf.string() +
                     " is prismatic; a geometry mesh takes hinged bodies for now");
-  if (j.shape.empty())
-    s.fail("urdf", b.urdf.string() + ": link " + quote(j.child) + " has a collision box, not a shape file: a "
-                   "geometry mesh cuts each body's <collision><geometry><mesh filename=\"....brep\"/> out of the conduit");
+  // A shape file, or the URDF's <box> primitive (physics/rigid_joint.hpp: along the link's −y).
   mesh::PlacedBody body;
   body.shape = j.shape, body.group = group;
+  if (j.shape.empty()) body.box = j.box, body.box_offset = j.box_offset;
   body.shape_offset = j.shape_offset, body.shape_yaw = j.shape_yaw;
   body.origin = j.origin, body.angle = j.initial;
   return body;

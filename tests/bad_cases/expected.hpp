@@ -111,7 +111,6 @@ inline constexpr BadCase kBadCases[] = {
     {"mitral_a_wave_early.toml", "key 'boundary.inlet.a_start'", "the A wave must start after the E wave ends"},
     {"closed_phase_early.toml", "key 'boundary.inlet.closed_phase.start'", "where the velocity waveform has ended"},
     {"closed_phase_unknown_key.toml", "key 'boundary.inlet.closed_phase.back_presure'", "did you mean"},
-    {"geometry_box_leaflets.toml", "key 'body.urdf'", "has a collision box, not a shape file"},
     {"geometry_bodies_without_contact.toml", "key 'contact'", "required: bodies given as joints = [...] close on contact"},
     {"systolic_pulse_without_period.toml", "key 'boundary.inlet.period'", "required key is missing with time_function = \"systolic_pulse\""},
 };
