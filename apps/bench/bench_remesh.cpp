@@ -4,8 +4,8 @@
 //
 //   build/apps/valvefsi_bench_remesh cases/tue_validation.toml cases/tue_validation_geometry.toml [--angles N]
 //
-// For each case: the mean wall time per mesh over N angles evenly spread between the joint's
-// stops (the case's [body] URDF), the cells and the worst cell quality met.
+// For each case: the mean wall time per mesh over N poses evenly spread from the bodies' initial
+// angles to their opening stops (the case's [body] URDF), the cells and the worst cell quality met.
 
 #include "apps/case/case_config.hpp"
 #include "apps/case_mesh.hpp"
@@ -13,6 +13,7 @@
 #include "physics/rigid_joint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,16 +29,32 @@ struct Timing {
   long cells = 0;
 };
 
+// Each body at the same fraction of its way from its initial angle to its farther stop (the
+// opening): the range a run visits (a closing stop below the seat would overlap the leaflets).
+void pose(cases::CaseConfig& at, const std::vector<physics::RigidJoint>& joints, double fraction) {
+  std::vector<double> theta;
+  for (const auto& j : joints) {
+    const double far = std::abs(j.upper - j.initial) > std::abs(j.lower - j.initial) ? j.upper : j.lower;
+    theta.push_back(j.initial + fraction * (far - j.initial));
+  }
+  if (at.mesh.source == cases::MeshSource::Geometry) {
+    for (std::size_t b = 0; b < theta.size(); ++b) at.mesh.geometry.bodies[b].angle = theta[b];
+  } else if (at.mesh.source == cases::MeshSource::BileafletChannel) {
+    at.mesh.bileaflet_channel.phi_upper = theta[0], at.mesh.bileaflet_channel.phi_lower = M_PI - theta[1];
+  } else {
+    at.mesh.valve_channel.theta = theta[0];
+  }
+}
+
 Timing time_meshes(const cases::CaseConfig& config, int angles) {
-  const physics::RigidJoint j = physics::read_joint(config.body.urdf, config.body.joint);
+  std::vector<physics::RigidJoint> joints;
+  for (const auto& name : config.body.joints.empty() ? std::vector<std::string>{config.body.joint} : config.body.joints)
+    joints.push_back(physics::read_joint(config.body.urdf, name));
   Timing t;
   double total = 0;
   for (int k = 0; k < angles; ++k) {
-    // The stops themselves are where a run does not remesh (it meshes on arrival at most once).
-    const double theta = j.lower + (k + 0.5) / angles * (j.upper - j.lower);
     cases::CaseConfig at = config;
-    if (at.mesh.source == cases::MeshSource::Geometry) at.mesh.geometry.bodies[0].angle = theta;
-    else at.mesh.valve_channel.theta = theta;
+    pose(at, joints, (k + 0.5) / angles);
     const auto t0 = std::chrono::steady_clock::now();
     const mesh::Mesh m = app::build_case_mesh(at);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -167,6 +167,12 @@ def disc_rows():
         t_open.append(f"{opened[0] - c:.3f}–{opened[-1] - c:.3f}" if len(opened) else "never")
     rows.append("| φ range [deg] | " + " | ".join(f"{a:.3f}–{b:.3f}" for a, b in zip(lo, hi)) + " |")
     rows.append("| on the 75° stop, t − cycle start [s] | " + " | ".join(t_open) + " |")
+    dp, inflow = column(h, a, "pressure_difference [Pa]") / 133.322, column(h, a, "inflow_velocity [m/s]")
+    peaks = []
+    for c in range(int(math.ceil(t[-1] - 1e-9))):
+        m = (t >= c) & (t <= c + 1) & (inflow > 0)
+        peaks.append(f"{dp[m].max():.2f}")
+    rows.append("| peak Δp in forward flow [mmHg] | " + " | ".join(peaks) + " |")
     rows.append("")
     rows.append("| index (last cycle, `summary.json`) | value |")
     rows.append("|---|---|")
@@ -177,6 +183,9 @@ def disc_rows():
         if key in s:
             v = s[key]
             rows.append(f"| `{key}` | {v:.4g} |" if isinstance(v, float) else f"| `{key}` | {v} |")
+    rows += ["", "`dp_max_mmHg` is the largest Δp of the cycle, which is the pressure spike of the disc's arrival on",
+             "the seat (an incompressible fluid stopped by a rigid body in steps of about 1 µs): the forward-flow",
+             "peak is the row above."]
     return rows
 
 
@@ -235,7 +244,7 @@ def main():
     text += [f"Tilting disc (`cases/tilting_disc_2d.toml`), {cycles_of(out / 'tilting_disc')} cycles; the exact seat, "
              f"both ends `contact.min_gap` from the ring: φ = {exact_disc_seat_deg():.4f}°.", ""] + disc_rows() + [""]
     if not report_only:
-        text += ["Meshing one pose, mean over 20 angles between the stops (`valvefsi_bench_remesh`, in this run):", ""]
+        text += ["Meshing one pose, mean over 20 poses from the initial angles to the opening stops (`valvefsi_bench_remesh`, in this run):", ""]
         text += bench_rows() + [""]
     plots()
     text += ["![tilting disc angle](tilting_disc_angle.png)", "", "![ATS first cycle](ats_first_cycle.png)", ""]
