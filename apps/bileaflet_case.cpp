@@ -8,8 +8,6 @@
 #include "physics/rigid_joint.hpp"
 #include "solver/rigid_bodies_problem.hpp"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -54,13 +52,7 @@ void set_common(const cases::CaseConfig& cfg, solver::RigidBodiesSetup& p) {
   p.contact->settings.min_gap = cfg.contact.min_gap, p.contact->settings.search_distance = cfg.contact.search_distance;
   p.contact->settings.restitution = cfg.contact.restitution;
   p.contact->groups = cfg.contact.walls;
-  p.remesh_quality = cfg.mesh_motion.remesh_quality;
-  p.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
-  p.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
-  p.locate_impacts = cfg.time.locate_impacts;
-  for (const auto& pt : cfg.forces.pressure_points) p.pressure_points.emplace_back(pt[0], pt[1]);
-  if (cfg.indices.present) p.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
-  p.end_time = cfg.time.end;
+  set_remeshing_and_probes(cfg, p);
 }
 
 physics::RigidJoint case_joint(const cases::CaseConfig& cfg, const std::string& name) {
@@ -104,22 +96,23 @@ solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
   return p;
 }
 
+// What a message about a body's shape names: its shape file, or its URDF box.
+std::string source_name(const physics::RigidJoint& j) {
+  return j.shape.empty() ? "the collision box of link '" + j.child + "'" : j.shape.string();
+}
+
 // A body from a shape file as the contact sees it: the plate its outline spans in its link
 // frame at the initial angle (along the link's −y from `start`, across x), which must be
 // centred on that axis.
 physics::RigidLeafletShape plate_shape(const cases::CaseConfig& cfg, const mesh::Mesh& m, const physics::RigidJoint& j) {
-  const Eigen::Rotation2Dd to_link(-j.initial);
-  double s_lo = INFINITY, s_hi = -INFINITY, x_lo = INFINITY, x_hi = -INFINITY;
-  for (int node : m.nodes_on(m.tag(j.child))) {
-    const Eigen::Vector2d p = to_link * (m.nodes[node] - j.origin);
-    s_lo = std::min(s_lo, -p.y()), s_hi = std::max(s_hi, -p.y()), x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
-  }
-  if (std::abs(x_lo + x_hi) > 1e-9 * (s_hi - s_lo))
+  const LinkFrameExtent e = link_frame_extent(m, j.child, j.origin, j.initial);
+  if (std::abs(e.x_lo + e.x_hi) > 1e-9 * (e.s_hi - e.s_lo))
     throw cases::CaseError(cfg.file.string(), "body.joints",
-                           j.shape.string() + ": body '" + j.child + "' must be a plate centred on its link's -y axis "
-                           "for contact (its outline spans x from " + std::to_string(x_lo) + " to " + std::to_string(x_hi) + " m)");
+                           source_name(j) + ": body '" + j.child + "' must be a plate centred on its link's -y axis "
+                           "for contact (its outline spans x from " + std::to_string(e.x_lo) + " to " +
+                           std::to_string(e.x_hi) + " m)");
   physics::RigidLeafletShape s;
-  s.length = s_hi - s_lo, s.thickness = x_hi - x_lo, s.start = s_lo;
+  s.length = e.s_hi - e.s_lo, s.thickness = e.x_hi - e.x_lo, s.start = e.s_lo;
   s.root_exclusion = 0, s.face_points = 6;
   return s;
 }

@@ -17,7 +17,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <tuple>
 
 namespace valvefsi::app {
 namespace fs = std::filesystem;
@@ -54,6 +53,28 @@ physics::RigidJoint read_case_joint(const CaseConfig& c) {
   } catch (const std::exception& e) {
     throw cases::CaseError(c.file.string(), "body.urdf", e.what());
   }
+}
+
+void set_remeshing_and_probes(const CaseConfig& cfg, solver::RigidBodiesSetup& s) {
+  s.remesh_quality = cfg.mesh_motion.remesh_quality;
+  s.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
+  s.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
+  s.locate_impacts = cfg.time.locate_impacts;
+  for (const auto& pt : cfg.forces.pressure_points) s.pressure_points.emplace_back(pt[0], pt[1]);
+  if (cfg.indices.present) s.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
+  s.end_time = cfg.time.end;
+}
+
+LinkFrameExtent link_frame_extent(const mesh::Mesh& m, const std::string& group, const Eigen::Vector2d& origin,
+                                  double theta) {
+  const Eigen::Rotation2Dd to_link(-theta);
+  LinkFrameExtent e{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (int node : m.nodes_on(m.tag(group))) {
+    const Eigen::Vector2d p = to_link * (m.nodes[node] - origin);
+    e.s_lo = std::min(e.s_lo, -p.y()), e.s_hi = std::max(e.s_hi, -p.y());
+    e.x_lo = std::min(e.x_lo, p.x()), e.x_hi = std::max(e.x_hi, p.x());
+  }
+  return e;
 }
 
 mesh::MeshMotionOptions motion_options(const CaseConfig& c) {
@@ -151,19 +172,6 @@ std::function<mesh::Mesh(const Eigen::VectorXd&)> mesh_at(const CaseConfig& cfg,
   };
 }
 
-// A leaflet from a shape file, as the wall-shear profiles see it: a plate from the hinge along
-// the link's −y, as long as the outline reaches and as thick as it is across (the extent of
-// the body's boundary nodes in the link frame at the initial angle).
-std::pair<double, double> plate_of(const mesh::Mesh& m, const std::string& group, const Eigen::Vector2d& hinge, double theta) {
-  const Eigen::Rotation2Dd to_link(-theta);
-  double length = 0, x_lo = 1e300, x_hi = -1e300;
-  for (int node : m.nodes_on(m.tag(group))) {
-    const Eigen::Vector2d p = to_link * (m.nodes[node] - hinge);
-    length = std::max(length, -p.y()), x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
-  }
-  return {length, x_hi - x_lo};
-}
-
 physics::PartitionedCouplingSettings coupling_settings(const cases::CouplingConfig& k) {
   using M = cases::CouplingConfig::Mode;
   physics::PartitionedCouplingSettings c;
@@ -188,8 +196,10 @@ solver::RigidBodiesSetup valve_setup(const CaseConfig& cfg, const physics::Rigid
   h.hinge = joint.origin, h.inertia = block ? joint.mass : joint.inertia, h.body_group = cfg.body.surface;
   h.prismatic = block, h.axis = block ? joint.axis : Eigen::Vector2d::UnitX();
   if (!block && cfg.mesh.source == cases::MeshSource::Geometry) {
-    std::tie(s.leaflet_length, s.leaflet_thickness) =
-        plate_of(s.setup.mesh_at(Eigen::VectorXd::Constant(1, joint.initial)), cfg.body.surface, joint.origin, joint.initial);
+    // The wall-shear profiles see a plate from the hinge along the link's −y.
+    const LinkFrameExtent e = link_frame_extent(s.setup.mesh_at(Eigen::VectorXd::Constant(1, joint.initial)),
+                                                cfg.body.surface, joint.origin, joint.initial);
+    s.leaflet_length = e.s_hi, s.leaflet_thickness = e.x_hi - e.x_lo;
     s.wss_profile_times = cfg.output.wss_profile_times;
   } else if (!block) {
     s.leaflet_length = cfg.mesh.valve_channel.leaflet_length, s.leaflet_thickness = cfg.mesh.valve_channel.leaflet_thickness;
@@ -209,13 +219,7 @@ solver::RigidBodiesSetup valve_setup(const CaseConfig& cfg, const physics::Rigid
   s.coupling = coupling_settings(cfg.coupling);
   s.initial = Eigen::VectorXd::Constant(1, joint.initial);
   s.lower = Eigen::VectorXd::Constant(1, joint.lower), s.upper = Eigen::VectorXd::Constant(1, joint.upper);
-  s.remesh_quality = cfg.mesh_motion.remesh_quality;
-  s.remesh_lattice.step = cfg.mesh_motion.remesh_angle_step;
-  s.remesh_lattice.time_step = cfg.mesh_motion.remesh_time_step;
-  s.locate_impacts = cfg.time.locate_impacts;
-  for (const auto& pt : cfg.forces.pressure_points) s.pressure_points.emplace_back(pt[0], pt[1]);
-  if (cfg.indices.present) s.orifice_point = {cfg.indices.orifice_point[0], cfg.indices.orifice_point[1]};
-  s.end_time = cfg.time.end;
+  set_remeshing_and_probes(cfg, s);
   return s;
 }
 

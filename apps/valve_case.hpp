@@ -15,6 +15,12 @@
 #include "mesh/mesh_motion.hpp"
 #include "physics/rigid_joint.hpp"
 
+#include <Eigen/Core>
+
+namespace valvefsi::solver {
+struct RigidBodiesSetup;
+}
+
 namespace valvefsi::app {
 
 void run_valve_case(const cases::CaseConfig& config, const RunOptions& options);
@@ -28,5 +34,16 @@ void check_valve_case(const cases::CaseConfig& c);
 physics::RigidJoint read_case_joint(const cases::CaseConfig& c);
 // The case's mesh-motion settings (shared by the rigid and the flexible cases).
 mesh::MeshMotionOptions motion_options(const cases::CaseConfig& c);
+// What every rigid-bodies run takes from its case alike (one leaflet, a block, bodies on
+// contact): the remeshing rules, impact location, the probes and the end time.
+void set_remeshing_and_probes(const cases::CaseConfig& c, solver::RigidBodiesSetup& s);
+
+// A body from a shape file as the physics sees it: the extent of its boundary group's nodes in
+// its link frame (turned by theta about origin), along the link's −y (s) and across it (x) [m].
+struct LinkFrameExtent {
+  double s_lo = 0, s_hi = 0, x_lo = 0, x_hi = 0;
+};
+LinkFrameExtent link_frame_extent(const mesh::Mesh& m, const std::string& group, const Eigen::Vector2d& origin,
+                                  double theta);
 
 }  // namespace valvefsi::app

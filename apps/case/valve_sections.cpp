@@ -59,7 +59,7 @@ void fill_leaflet_from_joint(const Scope& s, const physics::RigidJoint& j, const
   }
 }
 
-// A body of a geometry mesh: its shape file from the URDF, placed at the joint's initial angle,
+// A body of a geometry mesh: its shape file (or box) from the URDF, placed at the joint's initial angle,
 // its outline the group `group`.
 mesh::PlacedBody placed_shape(const Scope& s, const char* key, const physics::RigidJoint& j, const BodyConfig& b,
                               const std::string& group) {

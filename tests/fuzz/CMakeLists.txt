@@ -82,7 +82,8 @@ add_library(fuzz_msh_reader STATIC
 target_link_libraries(fuzz_msh_reader PUBLIC fuzz_flags Eigen3::Eigen PRIVATE Gmsh::Gmsh)
 
 # 1. Case files: apps/case, the URDF reader for [body], and the generated geometries' checks
-# (mesh/*_channel.cpp and channel_cylinder.cpp, which also hold the Gmsh meshers: linked, never called).
+# (mesh/*_channel.cpp, channel_cylinder.cpp and conduit_with_bodies.cpp, which also hold the Gmsh
+# meshers: linked, never called).
 set(case_dir ${VALVEFSI_ROOT}/apps/case)
 add_library(fuzz_case_reader STATIC
   ${case_dir}/key.cpp ${case_dir}/flow_keys.cpp ${case_dir}/mesh_keys.cpp ${case_dir}/boundary_keys.cpp
@@ -92,6 +93,7 @@ add_library(fuzz_case_reader STATIC
   ${case_dir}/geometry_sections.cpp ${case_dir}/cell_limit.cpp ${VALVEFSI_ROOT}/mesh/cell_estimate.cpp
   ${VALVEFSI_ROOT}/mesh/valve_channel.cpp ${VALVEFSI_ROOT}/mesh/bileaflet_channel.cpp
   ${VALVEFSI_ROOT}/mesh/channel_cylinder.cpp ${VALVEFSI_ROOT}/mesh/block_channel.cpp
+  ${VALVEFSI_ROOT}/mesh/conduit_with_bodies.cpp
   ${VALVEFSI_ROOT}/mesh/gmsh_fields.cpp ${VALVEFSI_ROOT}/mesh/quality.cpp)
 target_link_libraries(fuzz_case_reader PUBLIC fuzz_flags fuzz_toml fuzz_urdf_reader fuzz_msh_reader Eigen3::Eigen
                                        PRIVATE Gmsh::Gmsh)
