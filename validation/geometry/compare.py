@@ -82,9 +82,14 @@ def summary(d):
     return json.load(open(d / "summary.json"))
 
 
-def exact_seat_deg():
+# The generator takes the pivot offset from the URDF box, whose centre is written rounded
+# (3.532980 mm below the pivot): e = c/2 - 3.532980 mm = 2.0000005 mm; the shape file draws 2 mm.
+E_GENERATOR = 0.011065961 / 2 - 0.003532980
+
+
+def exact_seat_deg(e=ATS_SEAT["e"]):
     s = ATS_SEAT
-    f = lambda p: s["y_p"] + s["e"] * math.cos(p) + s["half_t"] * math.sin(p) - (s["R_o"] - s["gap"])
+    f = lambda p: s["y_p"] + e * math.cos(p) + s["half_t"] * math.sin(p) - (s["R_o"] - s["gap"])
     lo, hi = math.radians(20), math.radians(40)
     for _ in range(200):
         m = 0.5 * (lo + hi)
@@ -128,15 +133,16 @@ def ats_rows():
         rows.append(f"| {name} leaflet: max \\|Δθ(t)\\| over the cycle | | | {np.nanmax(d):.3f}° (at t = {t[j]:.4f} s); "
                     f"mean {np.nanmean(d):.4f}° |")
     # The seat: both leaflets held on the housing at the end of the closed phase (t = 0.95 s).
-    seat = exact_seat_deg()
+    seat, seat_gen = exact_seat_deg(), exact_seat_deg(E_GENERATOR)
     for k, name in enumerate(["upper", "lower"]):
         vals = []
         for h, a in ((hg, g), (hf, f)):
             tt, q = column(h, a, "time [s]"), column(h, a, f"q{k} [rad]")
             phi = math.degrees(np.interp(0.95, tt, q))
             vals.append(phi if k == 0 else 180 - phi)
-        rows.append(f"| {name} seat φ at t = 0.95 s [deg] (exact {seat:.7f}) | {vals[0]:.7f} | {vals[1]:.7f} | "
-                    f"{vals[1] - vals[0]:+.2e}° (generator {vals[0] - seat:+.1e}, files {vals[1] - seat:+.1e} from exact) |")
+        rows.append(f"| {name} seat φ at t = 0.95 s [deg] | {vals[0]:.10f} | {vals[1]:.10f} | {vals[1] - vals[0]:+.2e}° |")
+        rows.append(f"| ... its exact geometric seat (pivot offset e = {1e3 * E_GENERATOR:.7f} / 2 mm) | {seat_gen:.10f} | "
+                    f"{seat:.10f} | each run {vals[0] - seat_gen:+.1e}° / {vals[1] - seat:+.1e}° from its own |")
     sg, sf = summary(gd), summary(fd)
     for label, key in [("stroke volume [ml]", "stroke_volume_ml"), ("closing volume [ml]", "closing_volume_ml"),
                        ("leakage volume [ml]", "leakage_volume_ml"), ("regurgitation [%]", "regurgitation_percent"),
