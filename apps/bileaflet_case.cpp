@@ -55,17 +55,9 @@ void set_common(const cases::CaseConfig& cfg, solver::RigidBodiesSetup& p) {
   set_remeshing_and_probes(cfg, p);
 }
 
-physics::RigidJoint case_joint(const cases::CaseConfig& cfg, const std::string& name) {
-  try {
-    return physics::read_joint(cfg.body.urdf, name);
-  } catch (const std::exception& e) {
-    throw cases::CaseError(cfg.file.string(), "body.urdf", e.what());
-  }
-}
-
 solver::RigidBodiesSetup bileaflet_setup(const cases::CaseConfig& cfg) {
   const mesh::BileafletChannelGeometry geometry = scaled_bileaflet_channel(cfg.mesh);
-  const physics::RigidJoint joint[2] = {case_joint(cfg, cfg.body.joints[0]), case_joint(cfg, cfg.body.joints[1])};
+  const physics::RigidJoint joint[2] = {read_case_joint(cfg, cfg.body.joints[0]), read_case_joint(cfg, cfg.body.joints[1])};
   solver::RigidBodiesSetup p;
   // θ_upper = φ_upper, θ_lower = π − φ_lower (physics/rigid_joint.hpp's angle).
   p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {
@@ -123,7 +115,7 @@ physics::RigidLeafletShape plate_shape(const cases::CaseConfig& cfg, const mesh:
 solver::RigidBodiesSetup geometry_setup(const cases::CaseConfig& cfg) {
   const mesh::ConduitWithBodies geometry = cases::scaled_geometry(cfg.mesh);
   std::vector<physics::RigidJoint> joints;
-  for (const auto& name : cfg.body.joints) joints.push_back(case_joint(cfg, name));
+  for (const auto& name : cfg.body.joints) joints.push_back(read_case_joint(cfg, name));
   const int n = int(joints.size());
   solver::RigidBodiesSetup p;
   p.setup.mesh_at = [geometry, &cfg](const Eigen::VectorXd& q) {

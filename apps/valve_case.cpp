@@ -47,9 +47,11 @@ void check_valve_case(const CaseConfig& c) {
     throw cases::CaseError(f, "boundary.wall.type", "the channel walls are \"no_slip\"");
 }
 
-physics::RigidJoint read_case_joint(const CaseConfig& c) {
+physics::RigidJoint read_case_joint(const CaseConfig& c) { return read_case_joint(c, c.body.joint); }
+
+physics::RigidJoint read_case_joint(const CaseConfig& c, const std::string& name) {
   try {
-    return physics::read_joint(c.body.urdf, c.body.joint);
+    return physics::read_joint(c.body.urdf, name);
   } catch (const std::exception& e) {
     throw cases::CaseError(c.file.string(), "body.urdf", e.what());
   }

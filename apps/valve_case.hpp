@@ -30,8 +30,10 @@ const cases::BoundaryConfig& case_boundary(const cases::CaseConfig& c, const std
 // What the valve runs support, checked before any work: a plug inflow along +x at the inlet,
 // a natural outlet, no-slip walls. Throws CaseError naming the key.
 void check_valve_case(const cases::CaseConfig& c);
-// The case's [body] joint from its URDF (CaseError on body.urdf if it cannot be read).
+// The case's [body] joint (body.joint, or the one named) from its URDF (CaseError on body.urdf
+// if it cannot be read).
 physics::RigidJoint read_case_joint(const cases::CaseConfig& c);
+physics::RigidJoint read_case_joint(const cases::CaseConfig& c, const std::string& name);
 // The case's mesh-motion settings (shared by the rigid and the flexible cases).
 mesh::MeshMotionOptions motion_options(const cases::CaseConfig& c);
 // What every rigid-bodies run takes from its case alike (one leaflet, a block, bodies on

@@ -29,7 +29,6 @@ constexpr const char* kReference = "valvefsi_geometry_uncut";
 // Local refinements grow to h_far with this slope (size per distance), as in the generators.
 constexpr double kGrowth = 0.3;
 
-
 std::string where(const Vector2d& x) {
   char b[80];
   const auto clean = [](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; };  // OpenCASCADE's 1e-19 for 0

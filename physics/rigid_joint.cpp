@@ -256,7 +256,7 @@ void read_shape(const std::filesystem::path& urdf, const urdf::Mesh& mesh, const
 }
 
 // The collision box along the link's −y: length, thickness and offset; or a shape file.
-void read_box(const std::filesystem::path& urdf, const urdf::Link& child, const detail::LinkText* text,
+void read_collision(const std::filesystem::path& urdf, const urdf::Link& child, const detail::LinkText* text,
               const std::string& ln, RigidJoint& r) {
   const urdf::Box* box = nullptr;
   if (child.collision && child.collision->geometry) box = dynamic_cast<const urdf::Box*>(child.collision->geometry.get());
@@ -320,7 +320,7 @@ RigidJoint convert(const std::string& f, const Parsed& p, const urdf::Joint& j) 
   r.mass = in.mass;
   r.inertia = in.izz + in.mass * (cx * cx + cy * cy);
 
-  read_box(f, *child, text != p.links.end() ? &text->second : nullptr, ln, r);
+  read_collision(f, *child, text != p.links.end() ? &text->second : nullptr, ln, r);
   check_realisable(in, r, revolute, ln, jn);
   return r;
 }

@@ -8,6 +8,8 @@
 #include "mesh/mesh_validation.hpp"
 #include "mesh/quality.hpp"
 
+#include "tests/support/message_of.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include <utility>
 
 using namespace valvefsi::mesh;
+using valvefsi::testsupport::message_of;
 using Eigen::Vector2d;
 
 namespace {
@@ -37,15 +40,6 @@ BileafletChannelGeometry geometry(bool expanding, double phi_upper_deg, double p
   g.phi_upper = rad(phi_upper_deg);
   g.phi_lower = rad(phi_lower_deg);
   return g;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 // The expansion's reverse curve, computed here from its definition: arcs of radius rho

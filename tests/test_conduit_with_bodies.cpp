@@ -9,6 +9,8 @@
 #include "mesh/quality.hpp"
 #include "mesh/valve_channel.hpp"
 
+#include "tests/support/message_of.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include <string>
 
 using namespace valvefsi::mesh;
+using valvefsi::testsupport::message_of;
 using Eigen::Vector2d;
 
 namespace {
@@ -47,15 +50,6 @@ double group_length(const Mesh& m, const std::string& name) { return p2_length(m
 double min_quality(const Mesh& m) {
   const auto q = cell_quality(m);
   return *std::min_element(q.begin(), q.end());
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 }  // namespace

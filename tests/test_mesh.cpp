@@ -8,6 +8,8 @@
 #include "mesh/mesh_validation.hpp"
 #include "mesh/quality.hpp"
 
+#include "tests/support/message_of.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -27,6 +29,7 @@
 
 namespace fs = std::filesystem;
 using namespace valvefsi::mesh;
+using valvefsi::testsupport::message_of;
 using Eigen::Vector2d;
 
 namespace {
@@ -74,15 +77,6 @@ fs::path write_file(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / ("valvefsi_test_mesh_" + name);
   std::ofstream(p) << text;
   return p;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 }  // namespace

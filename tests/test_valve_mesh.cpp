@@ -8,6 +8,8 @@
 #include "mesh/geometry_error.hpp"
 #include "mesh/valve_channel.hpp"
 
+#include "tests/support/message_of.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include <string>
 
 using namespace valvefsi::mesh;
+using valvefsi::testsupport::message_of;
 using Eigen::Vector2d;
 
 namespace {
@@ -49,15 +52,6 @@ Generated generate(const ValveChannelGeometry& g) {
 const Generated& base() {
   static const Generated g = generate(base_geometry());
   return g;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 // Exact area of channel + sinus + rounded corner - leaflet, for a hinge on the wall at the

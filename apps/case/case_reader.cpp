@@ -237,9 +237,9 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
         throw CaseError(name, "boundary." + b.name + ".type",
                         "a pressure boundary is for [beam] leaflets and the bileaflet valve so far; a rigid leaflet's "
                         "run takes a velocity inlet");
-  for (const auto& w : c.contact.walls) {
+  for (const auto& w : c.contact.present ? c.contact.walls : std::vector<std::string>{}) {
     const auto b = std::find_if(c.boundaries.begin(), c.boundaries.end(), [&](const auto& x) { return x.name == w; });
-    if (c.contact.present && (b == c.boundaries.end() || b->type != BoundaryType::NoSlip))
+    if (b == c.boundaries.end() || b->type != BoundaryType::NoSlip)
       throw CaseError(name, "contact.walls", quote(w) + " is not a no_slip [boundary] of the case (the walls the bodies "
                                              "touch are no-slip boundary groups)");
   }

@@ -42,7 +42,8 @@ void write_generated_mesh(CaseSink& o, const CaseConfig& c) {
   if (m.source == MeshSource::Geometry) {
     o.table(header, kGeometryTable, m.geometry, c);
     for (const auto& b : m.geometry.bodies)
-      o.comment("# from [body]: " + b.group + " = " + b.shape.string() + " at the joint (" + fmt(b.origin.x()) + ", " +
+      o.comment("# from [body]: " + b.group + " = " + (b.shape.empty() ? std::string("its URDF box") : b.shape.string()) +
+                " at the joint (" + fmt(b.origin.x()) + ", " +
                 fmt(b.origin.y()) + "), initial angle " + fmt(b.angle) + " rad\n");
   }
   if (m.source == MeshSource::BlockChannel) {

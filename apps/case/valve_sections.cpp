@@ -59,6 +59,17 @@ void fill_leaflet_from_joint(const Scope& s, const physics::RigidJoint& j, const
   }
 }
 
+// The URDF joint `name`; a joint the file does not have is the fault of `key`, any other
+// problem of body.urdf.
+physics::RigidJoint joint_named(const Scope& s, const BodyConfig& b, const std::string& name, const char* key) {
+  try {
+    return physics::read_joint(b.urdf, name);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    s.fail(what.find("no joint named") != std::string::npos ? key : "urdf", what);
+  }
+}
+
 // A body of a geometry mesh: its shape file (or box) from the URDF, placed at the joint's initial angle,
 // its outline the group `group`.
 mesh::PlacedBody placed_shape(const Scope& s, const char* key, const physics::RigidJoint& j, const BodyConfig& b,
@@ -79,13 +90,7 @@ mesh::PlacedBody placed_shape(const Scope& s, const char* key, const physics::Ri
 void place_shapes_from_joints(const Scope& s, const BodyConfig& b, CaseConfig& c) {
   c.mesh.geometry.bodies.clear();
   for (const auto& name : b.joints) {
-    physics::RigidJoint j;
-    try {
-      j = physics::read_joint(b.urdf, name);
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      s.fail(what.find("no joint named") != std::string::npos ? "joints" : "urdf", what);
-    }
+    const physics::RigidJoint j = joint_named(s, b, name, "joints");
     c.mesh.geometry.bodies.push_back(placed_shape(s, "joints", j, b, j.child));
   }
 }
@@ -118,14 +123,7 @@ void read_body(const Scope& top, CaseConfig& c) {
     if (b.joints.empty())
       s.fail("joints", "required: the upper and the lower leaflet's joint names, joints = [\"upper\", \"lower\"]");
     b.surface = "leaflet_upper";
-    physics::RigidJoint up, lo;
-    try {
-      up = physics::read_joint(b.urdf, b.joints[0]);
-      lo = physics::read_joint(b.urdf, b.joints[1]);
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      s.fail(what.find("no joint named") != std::string::npos ? "joints" : "urdf", what);
-    }
+    const physics::RigidJoint up = joint_named(s, b, b.joints[0], "joints"), lo = joint_named(s, b, b.joints[1], "joints");
     fill_bileaflet_from_joints(s, up, lo, b.urdf, c.mesh.bileaflet_channel);
     return;
   }
@@ -134,13 +132,7 @@ void read_body(const Scope& top, CaseConfig& c) {
                           quote(surface) + ", got " + quote(b.surface));
   check_family(s, b);
 
-  physics::RigidJoint j;
-  try {
-    j = physics::read_joint(b.urdf, b.joint);
-  } catch (const std::exception& e) {
-    const std::string what = e.what();
-    s.fail(what.find("no joint named") != std::string::npos ? "joint" : "urdf", what);
-  }
+  const physics::RigidJoint j = joint_named(s, b, b.joint, "joint");
   if (block) {
     fill_block_from_joint(s, j, b.urdf, c.mesh.block_channel);
     return;
