@@ -14,6 +14,9 @@ packages=(
   libtomlplusplus-dev      # TOML case files
   libcli11-dev             # command line
   python3-matplotlib python3-numpy   # plots, through /usr/bin/python3
+  python3-jsonschema       # tests/schema/check_cases.py: the case files against their JSON Schema
+  python3-vtk9             # tests/vtk: the VTU/PVD output read by VTK's own readers
+  snakemake                # valvefsi study --snakefile: studies on a workstation or a cluster
   clang-14 libclang-rt-14-dev llvm-14  # fuzzing (scripts/fuzz.sh): libFuzzer, ASan/UBSan, llvm-symbolizer, llvm-cov
 )
 

@@ -2,3 +2,8 @@
 valvefsi_test(test_case SOURCES test_case.cpp LIBS valvefsi_app LABELS case)
 # cases/KEYS.md is generated from the key declarations: fails while the file in the tree is stale.
 valvefsi_test(test_keys_doc SOURCES test_keys_doc.cpp LIBS valvefsi_case LABELS case)
+# Every shipped case valid against cases/valvefsi-case.schema.json, every bad case refused by it
+# unless tests/schema/program_only.txt says why only the program can (Debian python3-jsonschema).
+add_test(NAME CaseSchema.ShippedCasesValidBadCasesRefused
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/check_cases.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(CaseSchema.ShippedCasesValidBadCasesRefused PROPERTIES LABELS case)

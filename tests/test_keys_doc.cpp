@@ -2,6 +2,7 @@
 // and the shipped cases against the page: a key changed in code cannot leave its
 // documentation behind, and every key a shipped case uses has its row.
 #include "apps/case/keys_doc.hpp"
+#include "apps/case/keys_schema.hpp"
 
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
@@ -20,6 +21,7 @@ namespace {
 
 const fs::path kSource = VALVEFSI_SOURCE_DIR;
 const fs::path kKeysMd = kSource / "cases" / "KEYS.md";
+const fs::path kSchema = kSource / "cases" / "valvefsi-case.schema.json";
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -90,6 +92,31 @@ TEST(KeysMd, IsWhatTheDeclarationsGenerate) {
       << "\n  generated: " << (i < b.size() ? b[i] : "(end of page)")
       << "\nChange the key's declaration in apps/case/*_keys.cpp, not the page, then regenerate the page:\n"
          "  cmake --build build --target valvefsi_keys && build/apps/case/valvefsi_keys > cases/KEYS.md";
+}
+
+// The JSON Schema an editor checks case files with (tests/schema/check_cases.py runs it on the
+// shipped and the bad cases) is generated from the same declarations.
+TEST(KeysSchema, IsWhatTheDeclarationsGenerate) {
+  const std::string file = read_text(kSchema), generated = valvefsi::cases::keys_schema_json();
+  const auto a = lines_of(file), b = lines_of(generated);
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  EXPECT_TRUE(file == generated) << kSchema.string() << " differs from what the key declarations generate, first at line "
+                                 << i + 1 << "; regenerate it:\n"
+                                    "  cmake --build build --target valvefsi_keys && "
+                                    "build/apps/case/valvefsi_keys --schema > cases/valvefsi-case.schema.json";
+}
+
+// Every key row of KEYS.md is a property of the schema: one key, two documents, no drift.
+TEST(KeysSchema, HasEveryKeyOfKeysMd) {
+  const std::string schema = valvefsi::cases::keys_schema_json();
+  std::size_t keys = 0;
+  for (const auto& [table, names] : documented_keys(valvefsi::cases::keys_markdown()))
+    for (const std::string& k : names) {
+      ++keys;
+      EXPECT_NE(schema.find("\"" + k + "\": {\"type\""), std::string::npos) << "[" << table << "] " << k;
+    }
+  EXPECT_GE(keys, 100u);
 }
 
 TEST(KeysMd, EveryRowHasTypeUnitDefaultAllowedAndMeaning) {

@@ -25,6 +25,15 @@ them. Do not edit it by hand: change the declaration, then regenerate it with
 The test `KeysMd.IsWhatTheDeclarationsGenerate` (`ctest -L case`) fails while this file and the
 declarations differ.
 
+**In an editor.** The same declarations generate `cases/valvefsi-case.schema.json` (JSON Schema
+draft-07: each key's type, unit, default, range and choices; `valvefsi_keys --schema`). The
+repository's `.taplo.toml` hands it to Taplo and to editors built on it (Even Better TOML in VS
+Code), which then complete keys and flag unknown ones, wrong types, out-of-range numbers and
+misspelt choices as a case is typed. A case elsewhere names it in its first line:
+`#:schema /path/to/valvefsi/cases/valvefsi-case.schema.json`. Rules between keys (a table that
+only one mesh source takes, a time step below the end time) and what needs the mesh, the URDF or
+the file system are the program's: `valvefsi check CASE.toml` runs them without running the case.
+
 A case is one TOML file. Every value is in **SI units** (m, s, kg, Pa); values carry no unit
 suffix (`viscosity = 0.001`, not `"1e-3 Pa s"`). Integers are accepted wherever a number is
 expected. This page lists every key; anything else is rejected with its dotted name (and a
