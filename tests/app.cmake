@@ -13,3 +13,10 @@ target_include_directories(test_cell_estimate PRIVATE ${PROJECT_SOURCE_DIR})
 valvefsi_test(test_adaptive_steps SOURCES test_adaptive_steps.cpp LIBS valvefsi_solver LABELS verification)
 valvefsi_test(test_valve_indices SOURCES test_valve_indices.cpp LIBS valvefsi_app LABELS unit)
 target_include_directories(test_valve_indices PRIVATE ${PROJECT_SOURCE_DIR})
+# The VTU/PVD files of a valve run (through five remeshes) and a cylinder run, read back by VTK's
+# own readers (Debian python3-vtk9): cell types, point counts against history.csv, field names,
+# times (tests/vtk/check_output.py).
+add_test(NAME VtkReaders.ReadEveryFileAValveAndACylinderRunWrite
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/vtk/check_output.py $<TARGET_FILE:valvefsi>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_readers)
+set_tests_properties(VtkReaders.ReadEveryFileAValveAndACylinderRunWrite PROPERTIES LABELS io)
