@@ -1,4 +1,5 @@
-// valvefsi: the one program. `run` solves a case, `check` validates it without solving.
+// valvefsi: the one program. `run` solves a case, `check` validates it without solving, `study`
+// runs a convergence study, `report` draws the figures of a run or study folder.
 // Exit codes: 0 success, 2 bad input (case file, mesh, command line, an output folder that
 // cannot be used or that another run is writing), 3 the run failed (a step after all its
 // cuts, a restart without a usable checkpoint, a file that cannot be written), 4 an internal
@@ -14,6 +15,7 @@
 #include "apps/valve_case.hpp"
 #include "apps/study/study.hpp"
 #include "apps/io/folder_lock.hpp"
+#include "apps/output/figures.hpp"
 #include "solver/interruption.hpp"
 #include "fem/block_layout.hpp"
 #include "fem/threads.hpp"
@@ -22,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -47,6 +50,17 @@ int check(const std::string& file, const std::vector<std::string>& sets) {
   return 0;
 }
 
+// `valvefsi report FOLDER`: 2 when the folder holds no run or study, 3 when the plots fail.
+int report_figures(const std::string& folder) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(fs::path(folder) / "history.csv") && !fs::exists(fs::path(folder) / "study.csv")) {
+    std::fprintf(stderr, "valvefsi: error: %s: neither history.csv (a run) nor study.csv (a study)\n",
+                 one_line(folder).c_str());
+    return 2;
+  }
+  return app::write_figures(folder, false) ? 0 : 3;
+}
+
 // SIGINT and SIGTERM ask the run to stop after its current step, with a checkpoint; a
 // second one ends it at once.
 void on_stop_signal(int signal) {
@@ -60,7 +74,7 @@ bool names_unknown_command(int argc, char** argv, const CLI::App& cli) {
   if (argc < 2 || argv[1][0] == '-') return false;
   for (const auto* sub : cli.get_subcommands({}))
     if (sub->get_name() == argv[1]) return false;
-  std::fprintf(stderr, "valvefsi: error: unknown command '%s' (commands: run, check, study; see --help)\n",
+  std::fprintf(stderr, "valvefsi: error: unknown command '%s' (commands: run, check, study, report; see --help)\n",
                one_line(argv[1]).c_str());
   return true;
 }
@@ -101,6 +115,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   study->add_flag("--quiet,-q", quiet, "no progress lines");
 
+  auto* report = cli.add_subcommand("report", "write the standard figures of a run or study folder into "
+                                             "FOLDER/figures/ (also while the run goes on)");
+  report->add_option("folder", out_dir, "run or study folder")->required();
+
   auto* chk = cli.add_subcommand("check", "validate a case (and its mesh) without running it");
   chk->add_option("case", case_file, "case file (TOML)")->required();
   chk->add_option("--set", sets, "override a case key (repeatable)");
@@ -114,6 +132,7 @@ int main(int argc, char** argv) {
 
   try {
     if (chk->parsed()) return check(case_file, sets);
+    if (report->parsed()) return report_figures(out_dir);
     if (study->parsed())
       return app::run_study(app::read_study(study_file), out_dir, jobs, threads, quiet) == 0 ? 0 : 3;
     fem::set_thread_count(threads);
@@ -129,6 +148,7 @@ int main(int argc, char** argv) {
       app::run_valve_case(config, options);
     else
       app::run_flow_case(config, options);
+    if (config.output.figures) app::write_figures(out_dir, quiet);
     return 0;
   } catch (const cases::CaseError& e) {
     std::fprintf(stderr, "valvefsi: error: %s\n", one_line(e.what()).c_str());

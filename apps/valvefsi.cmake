@@ -9,6 +9,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/output/field_observer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/progress_observer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/series_recorder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output/figures.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shedding_statistics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flexible_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_indices.cpp
@@ -26,8 +27,8 @@ if(VALVEFSI_COMMIT_FAILED OR NOT VALVEFSI_COMMIT)
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/case_identity.cpp PROPERTIES
   COMPILE_DEFINITIONS "VALVEFSI_VERSION=\"${PROJECT_VERSION} (${VALVEFSI_COMMIT})\"")
-# The study command calls scripts/plot_study.py from the source tree.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp PROPERTIES
+# The figures (valvefsi report, studies, [output] figures) call scripts/report.py from the source tree.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/output/figures.cpp PROPERTIES
   COMPILE_DEFINITIONS VALVEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(valvefsi_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_solver PRIVATE valvefsi_warnings)

@@ -19,4 +19,10 @@ target_include_directories(test_valve_indices PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME VtkReaders.ReadEveryFileAValveAndACylinderRunWrite
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/vtk/check_output.py $<TARGET_FILE:valvefsi>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_readers)
-set_tests_properties(VtkReaders.ReadEveryFileAValveAndACylinderRunWrite PROPERTIES LABELS io)
+set_tests_properties(VtkReaders.ReadEveryFileAValveAndACylinderRunWrite PROPERTIES LABELS io FIXTURES_SETUP short_runs)
+# The standard figures of those two runs: drawn by the valve run itself ([output] figures) and
+# by `valvefsi report` for the cylinder (tests/report/check_figures.py).
+add_test(NAME Report.FiguresOfAValveAndACylinderRun
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/report/check_figures.py $<TARGET_FILE:valvefsi>
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_readers)
+set_tests_properties(Report.FiguresOfAValveAndACylinderRun PROPERTIES LABELS io FIXTURES_REQUIRED short_runs)

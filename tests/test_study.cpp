@@ -135,6 +135,12 @@ TEST(StudyCli, TimeStepFamiliesShowSecondOrderForBdf2AndFirstForBackwardEuler) {
   EXPECT_LT(gci.at("bdf2"), gci.at("backward_euler"));
   EXPECT_TRUE(fs::exists(out / "study.md"));
   EXPECT_TRUE(fs::exists(out / "levels.csv"));
+  // The study's figures (scripts/report.py): each output against h, each family's curves.
+  for (const char* png : {"study_theta_max_deg.png", "study_pressure_difference_max.png", "study_curves_bdf2.png",
+                          "study_curves_backward_euler.png"}) {
+    EXPECT_TRUE(fs::exists(out / "figures" / png)) << png;
+    EXPECT_NE(read_text(out / "figures" / "README.md").find(std::string("`") + png + "`"), std::string::npos) << png;
+  }
 
   // Resume: nothing is run again, the report is the same.
   const std::string before = read_text(out / "study.csv");

@@ -116,7 +116,7 @@ TEST(BadInputCli, UnknownCommandIsNamed) {
   // Was "A subcommand is required", which hid the misspelt word.
   const Result r = run_valvefsi({"frobnicate", "cases/tue_validation.toml"}, scratch());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(one_error_line(r, kErr), kErr + "unknown command 'frobnicate' (commands: run, check, study; see --help)");
+  EXPECT_EQ(one_error_line(r, kErr), kErr + "unknown command 'frobnicate' (commands: run, check, study, report; see --help)");
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 

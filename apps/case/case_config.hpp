@@ -216,6 +216,7 @@ struct OutputConfig {
   int progress_every = 1;    // progress line every N steps
   int checkpoint_every = 50; // restart checkpoint every N steps
   std::vector<double> wss_profile_times;  // [beam] cases: wall shear stress along the faces at these times [s]
+  bool figures = false;      // OUT/figures/ at the end of the run (scripts/report.py)
   bool operator==(const OutputConfig&) const = default;
 };
 

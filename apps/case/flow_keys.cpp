@@ -295,6 +295,13 @@ constexpr Key<OutputConfig> kOutputKeys[] = {
                         "ventricular / 1 aortic, s from the hinge, wss).",
              .allowed = ">= 0, increasing",
              .type = "[t, ...]"}},
+    {.name = "figures",
+     .field = boolean<&OutputConfig::figures>(),
+     .omit_default = true,
+     .doc = {.meaning = "At the end of the run, the standard figures of its kind in `OUT/figures/` with an index "
+                        "(`README.md`): what `valvefsi report OUT` writes at any time (valves: angles with the "
+                        "stops, Δp and Q, contact force, wall shear stress, cycles overlaid; cylinders: c_D, c_L)."},
+     .restart = RestartRule::Free},
 };
 constexpr Group<OutputConfig> kOutputGroups[] = {{"", kOutputKeys}};
 

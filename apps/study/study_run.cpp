@@ -1,6 +1,7 @@
 // Running a study's levels in parallel (resumably) and reporting their convergence.
 #include "apps/case/case_config.hpp"
 #include "apps/io/atomic_file.hpp"
+#include "apps/output/figures.hpp"
 #include "apps/study/grid_convergence.hpp"
 #include "apps/study/study.hpp"
 
@@ -368,11 +369,7 @@ int run_study(const StudyConfig& study, const fs::path& out, int jobs, int threa
   write_levels(study, plan, out);
   const std::string md = write_convergence(study, plan, out);
   if (!quiet) std::printf("%s", md.c_str());
-  // Plots (matplotlib is Debian's, behind /usr/bin/python3): a failure is reported, not fatal.
-  const char* py = std::getenv("PYTHON");
-  const std::string cmd = std::string(py ? py : "/usr/bin/python3") + " '" VALVEFSI_SOURCE_DIR "/scripts/plot_study.py' '" +
-                          out.string() + "'" + (quiet ? " > /dev/null" : "");
-  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "valvefsi study: warning: the plots failed (%s)\n", cmd.c_str());
+  write_figures(out, quiet);  // OUT/figures/: a failure is reported, not fatal (the table is written)
   return failed;
 }
 

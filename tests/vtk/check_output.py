@@ -25,7 +25,7 @@ from vtk.util.numpy_support import vtk_to_numpy
 RUNS = {
     # name: (case, overrides, end time): a TU/e valve run through five remeshes, and the
     # Schäfer–Turek 2D-3 cylinder on a coarser mesh for a few steps.
-    "valve": ("cases/tue_validation.toml", ["time.end=0.3", "output.fields_every=10"], 0.3),
+    "valve": ("cases/tue_validation.toml", ["time.end=0.3", "output.fields_every=10", "output.figures=true"], 0.3),
     "cylinder": ("cases/cylinder_2d3.toml",
                  ["mesh.size_scale=3", "time.dt=0.01", "time.end=0.08", "output.fields_every=2"], 0.08),
 }
