@@ -14,6 +14,7 @@
 #include "apps/flexible_case.hpp"
 #include "apps/valve_case.hpp"
 #include "apps/study/study.hpp"
+#include "apps/study/study_snakefile.hpp"
 #include "apps/io/folder_lock.hpp"
 #include "apps/output/figures.hpp"
 #include "solver/interruption.hpp"
@@ -59,6 +60,16 @@ int report_figures(const std::string& folder) {
     return 2;
   }
   return app::write_figures(folder, false) ? 0 : 3;
+}
+
+// `valvefsi study STUDY --out OUT --snakefile DIR`: the workflow, and how to run it.
+int write_workflow(const std::string& study_file, const std::string& out, const std::string& dir) {
+  const int runs = app::write_snakefile(app::read_study(study_file), out, dir);
+  const std::string snakefile = (std::filesystem::path(dir) / "Snakefile").string();
+  std::printf("wrote %s: %d runs into %s/runs, then the study's table and figures\n"
+              "run it with: snakemake -j 2 -s %s -d %s   (a cluster: add --slurm or --profile PROFILE)\n",
+              snakefile.c_str(), runs, out.c_str(), snakefile.c_str(), dir.c_str());
+  return 0;
 }
 
 // SIGINT and SIGTERM ask the run to stop after its current step, with a checkpoint; a
@@ -114,6 +125,10 @@ int main(int argc, char** argv) {
   study->add_option("--threads", threads, "threads per run (default: the cores shared among the runs at a time)")
       ->check(CLI::Range(1, 1024));
   study->add_flag("--quiet,-q", quiet, "no progress lines");
+  std::string snakefile_dir;
+  study->add_option("--snakefile", snakefile_dir,
+                    "write the study as a Snakemake workflow DIR/Snakefile instead of running it (then: snakemake -j 2 "
+                    "-s DIR/Snakefile -d DIR, or on a cluster with a profile)");
 
   auto* report = cli.add_subcommand("report", "write the standard figures of a run or study folder into "
                                              "FOLDER/figures/ (also while the run goes on)");
@@ -133,6 +148,7 @@ int main(int argc, char** argv) {
   try {
     if (chk->parsed()) return check(case_file, sets);
     if (report->parsed()) return report_figures(out_dir);
+    if (study->parsed() && !snakefile_dir.empty()) return write_workflow(study_file, out_dir, snakefile_dir);
     if (study->parsed())
       return app::run_study(app::read_study(study_file), out_dir, jobs, threads, quiet) == 0 ? 0 : 3;
     fem::set_thread_count(threads);

@@ -17,7 +17,9 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/grid_convergence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/study_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/study_snakefile.cpp
 )
 # The version a checkpoint records: the project's, and the commit the build was configured at.
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD OUTPUT_VARIABLE VALVEFSI_COMMIT

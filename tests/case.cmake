@@ -7,3 +7,9 @@ valvefsi_test(test_keys_doc SOURCES test_keys_doc.cpp LIBS valvefsi_case LABELS 
 add_test(NAME CaseSchema.ShippedCasesValidBadCasesRefused
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/check_cases.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(CaseSchema.ShippedCasesValidBadCasesRefused PROPERTIES LABELS case)
+# A 4-run study by the built-in driver and by the Snakemake workflow `valvefsi study --snakefile`
+# writes, run with snakemake -j 2: the same study.csv and curve_orders.csv (Debian snakemake).
+add_test(NAME StudySnakemake.TheWorkflowGivesTheBuiltInDriversTable
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/study/check_snakemake.py $<TARGET_FILE:valvefsi>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/study_snakemake)
+set_tests_properties(StudySnakemake.TheWorkflowGivesTheBuiltInDriversTable PROPERTIES LABELS verification)

@@ -3,7 +3,7 @@
 // of levels — each family varies one case key (mesh.size_scale, time.dt, ...) over at least
 // three values — in parallel on the available cores, then, per family and chosen summary
 // output, the observed order, the Richardson-extrapolated value and the GCI are reported
-// (study.csv, study.md) and plotted (scripts/plot_study.py: study_*.png). For time-step
+// (study.csv, study.md) and plotted (scripts/report.py: figures/study_*.png). For time-step
 // families a history column (e.g. "theta [deg]") can be compared as a whole curve, giving
 // the observed temporal order of the solution itself (curve_orders.csv).
 //
