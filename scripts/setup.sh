@@ -3,7 +3,7 @@
 #   bash scripts/setup.sh main   install what is missing, build, run the main job
 #   bash scripts/setup.sh test   install what is missing, build, run the whole test suite,
 #                                then fuzz the input readers for 45 s each
-# The build goes to build/ (Release); the main job writes out/cylinder_2d1/.
+# The build goes to build/ (Release); the main job writes out/tue/.
 set -euo pipefail
 mode="${1:-main}"
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -16,9 +16,14 @@ echo "setup: built build/apps/valvefsi (log: build.log)"
 
 case "$mode" in
   main)
-    # The main job: Schäfer–Turek 2D-1, compared with the FEATFLOW reference values.
-    ./build/apps/valvefsi run cases/cylinder_2d1.toml --out out/cylinder_2d1
-    /usr/bin/python3 validation/schaefer_turek/compare.py out/cylinder_2d1
+    # The main job: the TU/e rigid-leaflet validation (REFERENCE.md §3), the shipped case's three
+    # cardiac cycles with adaptive BDF2 steps (time.tolerance = 1e-3: about 100 s on 2 cores
+    # instead of the fixed 2.45 ms steps' 230 s; theta_max within 0.03 deg of them), beside the
+    # TU/e CCD experiment and the thesis. Writes out/tue/report.md, out/tue/angle.png and the
+    # run's standard figures (out/tue/tue_validation/figures/).
+    ./build/apps/valvefsi run cases/tue_validation.toml --out out/tue/tue_validation \
+      --set time.adaptive=true --set time.tolerance=1e-3 --set output.figures=true
+    /usr/bin/python3 validation/tue/report.py out/tue
     ;;
   test)
     (cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900)

@@ -218,7 +218,9 @@ if study_rows:
         for r in csv.DictReader(open(study_dir / "curve_orders.csv")):
             lines.append(f"| {r['family']} | [{r['t0']}, {r['t1']}] | {float(r['difference_coarse_mid']):.3g} | "
                          f"{float(r['difference_mid_fine']):.3g} | {float(r['order']):.2f} |")
-    lines += ["", "Full tables and plots: `" + str(study_dir / "study.md") + "`, `study_*.png`."]
+    lines += ["", "Full tables and plots: `" + str(study_dir / "study.md") + "`, `" + str(study_dir / "figures") + "/`."]
 open(out / "report.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
-print(f"\nplot: {out / 'angle.png'}")
+print(f"\nreport: {out / 'report.md'}\nplot:   {out / 'angle.png'}")
+if (primary / "figures" / "README.md").exists():
+    print(f"figures of the run: {primary / 'figures'}/ (index: README.md)")
