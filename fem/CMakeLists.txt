@@ -1,7 +1,7 @@
 # fem: quadrature, shape functions, sparse matrices, UMFPACK, Newton, time formulas.
 # Knows nothing of physics.
 add_library(valvefsi_fem
-  quadrature.cpp
+  quadrature.cpp tetrahedron_quadrature.cpp
   csc_matrix.cpp
   umfpack_lu.cpp
   newton.cpp

@@ -3,18 +3,29 @@
 // quadrature rule: the geometry is mapped with the same quadratic functions as the
 // velocity, so curved boundary cells are integrated on the curved shape.
 
+#include "fem/lagrange_tetrahedron.hpp"
 #include "fem/lagrange_triangle.hpp"
 #include "fem/quadrature.hpp"
+#include "fem/tetrahedron_quadrature.hpp"
 
 #include <Eigen/LU>
 
 #include <array>
-
 #include <stdexcept>
+#include <type_traits>
 #include <string>
 #include <vector>
 
 namespace valvefsi::fem {
+
+// The quadrature rule of a cell's reference simplex: a triangle's or a tetrahedron's.
+template <int dim>
+const auto& simplex_rule(int degree) {
+  if constexpr (dim == 2)
+    return triangle_rule(degree);
+  else
+    return tetrahedron_rule(degree);
+}
 
 template <class Cell>
 class CellValues {
@@ -27,7 +38,7 @@ class CellValues {
   // With second_derivatives, reinit also maps the Laplacians of the shape functions and the
   // pressure functions' gradients (what a strong residual needs: SUPG).
   explicit CellValues(int degree, bool second_derivatives = false)
-      : rule_(triangle_rule(degree)), second_(second_derivatives) {
+      : rule_(simplex_rule<dim>(degree)), second_(second_derivatives) {
     const int nq = static_cast<int>(rule_.size());
     if (second_) lap_.resize(nq), grad_psi_.resize(nq);
     ref_n_.resize(nq);
@@ -88,7 +99,7 @@ class CellValues {
   const typename Cell::VertexGradients& grad_psi(int q) const { return grad_psi_[q]; }
 
  private:
-  const std::vector<QuadraturePoint>& rule_;
+  const std::remove_cvref_t<decltype(simplex_rule<dim>(1))>& rule_;
   std::vector<typename Cell::Values> ref_n_;
   std::vector<typename Cell::Gradients> ref_grad_;
   std::vector<typename Cell::VertexValues> ref_p_;

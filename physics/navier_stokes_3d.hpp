@@ -1,0 +1,55 @@
+#pragma once
+// Incompressible Navier–Stokes, Taylor–Hood P2/P1 on isoparametric 10-node tetrahedra: the
+// weak form of NavierStokes (physics/navier_stokes.hpp), in 3D, on a fixed mesh:
+//   R_u(v) = ∫ ρ (∂t u + (∇u) u) · v + μ ∇u : ∇v − p ∇·v − f · v  dΩ
+//   R_p(q) = − ∫ q ∇·u dΩ
+// with ∂t u the BDF formula of the nodal values, or absent when steady; the boundary term
+// dropped (the do-nothing outflow wherever no Dirichlet row replaces the momentum equation),
+// so the unreduced momentum residual at a boundary node is the consistent reaction: the force
+// of the fluid on a boundary Γ is F = −Σ_{i∈Γ} R_u,i. Exact Jacobian.
+//
+// This is the first step of 3D (issue 22): no mesh motion, no SUPG, one thread. The 2D kernel's
+// ALE terms and threaded assembly carry over when the two are made one template on the cell.
+
+#include "fem/cell_matrix_positions.hpp"
+#include "fem/residual_model.hpp"
+#include "physics/navier_stokes.hpp"
+#include "physics/taylor_hood_space_3d.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+
+namespace valvefsi::physics {
+
+using BodyForce3 = std::function<Eigen::Vector3d(const Eigen::Vector3d& x, double t)>;
+
+class NavierStokes3 final : public fem::ResidualModel {
+ public:
+  // Degree 4 integrates the P2 mass and convection terms of straight cells exactly up to
+  // degree 4 (the convective term is degree 5: one order below it, as in 2D's default of 5 on
+  // triangles, which costs 7 points there and 64 here).
+  NavierStokes3(const TaylorHoodSpace3& space, FluidProperties fluid, int quadrature_degree = 4);
+
+  void set_time_levels(const TimeLevels& levels) { levels_ = levels; }
+  void set_body_force(BodyForce3 f) { force_ = std::move(f); }
+  void set_convection(bool on) { convection_ = on; }
+
+  void add_couplings(std::vector<std::vector<int>>& groups) const override;
+  void add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const override;
+
+ private:
+  struct CellWork;
+  void gather(int c, const Eigen::VectorXd& x, CellWork& w) const;
+  void integrate(CellWork& w, bool jacobian) const;
+
+  const TaylorHoodSpace3& space_;
+  FluidProperties fluid_;
+  int degree_;
+  TimeLevels levels_;
+  BodyForce3 force_;
+  bool convection_ = true;
+  mutable fem::CellMatrixPositions positions_;
+};
+
+}  // namespace valvefsi::physics
