@@ -133,12 +133,30 @@ def tip_figure(figs, t, h):
     figs.save(fig, "angle.png", "the beam leaflet's tip position x(t), y(t) [mm] (a flexible leaflet has no one angle)")
 
 
+def robust_limits(values):
+    """The y range of the bulk of a series (1st to 99th percentile, padded), and whether it clips:
+    an impact on a stop or a seat is an impulse over one short step, its Δp far beyond the flow's."""
+    lo, hi = np.percentile(values, [1, 99])
+    pad = 0.25 * max(hi - lo, 1e-12)
+    lo, hi = lo - pad, hi + pad
+    return (lo, hi), bool(values.min() < lo or values.max() > hi)
+
+
 def flow_figure(figs, h, t, case):
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.2), sharex=True)
-    a1.plot(t, h["pressure_difference [Pa]"] / MMHG, lw=1)
-    a1.set_ylabel("Δp [mmHg]")
+    dp = h["pressure_difference [Pa]"]
+    in_mmhg = np.percentile(np.abs(dp), 99) > 5 * MMHG  # a valve's mmHg, a model's Pa
+    shown = dp / MMHG if in_mmhg else dp
+    unit = "mmHg" if in_mmhg else "Pa"
+    a1.plot(t, shown, lw=1)
+    (lo, hi), clipped = robust_limits(shown)
     points = case.get("forces", {}).get("pressure_points")
-    a1.set_title(f"p at {points[0]} − p at {points[1]} [m]" if points and len(points) == 2 else "Δp", fontsize=9)
+    title = f"p at {points[0]} − p at {points[1]} [m]" if points and len(points) == 2 else "Δp"
+    if clipped:
+        a1.set_ylim(lo, hi)
+        title += f"; clipped: impact steps reach {shown.min():.0f} to {shown.max():.0f} {unit}"
+    a1.set_ylabel(f"Δp [{unit}]")
+    a1.set_title(title, fontsize=9)
     depth = case.get("indices", {}).get("depth")
     if "flow_in [m2/s]" in h and depth:
         a2.plot(t, 1e6 * depth * h["flow_in [m2/s]"], lw=1)
@@ -152,7 +170,8 @@ def flow_figure(figs, h, t, case):
     for a in (a1, a2):
         a.grid(alpha=0.3)
         a.axhline(0, color="k", lw=0.5)
-    figs.save(fig, "flow.png", f"Δp(t) [mmHg] between the two pressure probes, and {what}")
+    figs.save(fig, "flow.png", f"Δp(t) [{unit}] between the two pressure probes (impact spikes clipped, their "
+              f"range in the title), and {what}")
 
 
 def contact_figure(figs, h, t):
@@ -182,18 +201,23 @@ def wss_figure(figs, h, t):
     figs.save(fig, "wss.png", "the wall shear stress on the leaflet's ventricular and aortic faces, maximum and mean [Pa]")
 
 
-def cycles_figure(figs, t, label, value, period):
+def cycles_figure(figs, t, curves, period):
+    """curves: [(label, values)], one line style each; the cycles are the colours."""
     cycles = int(math.floor(t[-1] / period + 1e-9))
     fig, ax = plt.subplots(figsize=(9, 3.8))
-    for c in range(cycles + 1):
-        sel = (t >= c * period - 1e-12) & (t <= (c + 1) * period + 1e-12)
-        if np.count_nonzero(sel) > 1:
-            ax.plot(t[sel] - c * period, value[sel], lw=1, label=f"cycle {c + 1}" + ("" if c < cycles else " (part)"))
+    for k, (label, value) in enumerate(curves):
+        for c in range(cycles + 1):
+            sel = (t >= c * period - 1e-12) & (t <= (c + 1) * period + 1e-12)
+            if np.count_nonzero(sel) > 1:
+                part = "" if c < cycles else " (part)"
+                ax.plot(t[sel] - c * period, value[sel], color=f"C{c}", ls=("-", "--", ":")[k % 3], lw=1,
+                        label=f"{label}, cycle {c + 1}{part}")
     ax.set_xlabel(f"t − (cycle − 1) T [s], T = {period:g} s")
-    ax.set_ylabel(label)
+    ax.set_ylabel(" / ".join(label for label, _ in curves))
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    figs.save(fig, "cycles.png", f"{label} over each cycle's own time, the cycles overlaid (how close to periodic)")
+    ax.legend(fontsize=7, ncol=len(curves))
+    names = " and ".join(label for label, _ in curves)
+    figs.save(fig, "cycles.png", f"{names} over each cycle's own time, the cycles overlaid (how close to periodic)")
 
 
 def valve_report(out, figs, h):
@@ -215,8 +239,8 @@ def valve_report(out, figs, h):
                      "record it only for a single hinged leaflet or a beam leaflet)")
     period = period_of(case)
     if period and t[-1] > period:
-        label, value = (f"θ {angles[0][0]} [deg]", angles[0][1]) if angles else ("tip y [mm]", 1e3 * h["tip_y [m]"])
-        cycles_figure(figs, t, label, value, period)
+        curves = [(f"θ {name} [deg]", theta) for name, theta, _ in angles] or [("tip y [mm]", 1e3 * h["tip_y [m]"])]
+        cycles_figure(figs, t, curves, period)
     else:
         notes.append("no cycles.png: the run is shorter than one cycle")
     return notes
@@ -270,21 +294,28 @@ def column(d, col):
 
 
 def study_curve_figures(out, figs, levels):
+    """One figure per family: a panel per compared column, every level's curve, the observed
+    whole-curve order of each window in the panel's title."""
+    by_family = {}
     for c in csv.DictReader(open(out / "curve_orders.csv")):
-        fam, col = c["family"], c["column"]
-        fig, ax = plt.subplots(figsize=(9, 4))
-        for lv in sorted((lv for lv in levels if lv["family"] == fam), key=lambda lv: -float(lv["spacing"])):
-            run = out / lv["run"] / "history.csv"
-            if not run.exists():
-                continue
-            d = np.genfromtxt(run, delimiter=",", names=True)
-            ax.plot(d["time_s"], column(d, col), lw=1, label=f"{lv['parameter']} = {lv['value']}")
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel(col)
-        ax.set_title(f"{fam}: whole-curve order p = {float(c['order']):.2f}", fontsize=9)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        figs.save(fig, f"study_curves_{fam}.png", f"{col} of every level of {fam}, over time")
+        by_family.setdefault(c["family"], {}).setdefault(c["column"], []).append(c)
+    for fam, columns in by_family.items():
+        fig, axes = plt.subplots(len(columns), 1, figsize=(9, 3.4 * len(columns)), squeeze=False, sharex=True)
+        for ax, (col, windows) in zip(axes[:, 0], columns.items()):
+            for lv in sorted((lv for lv in levels if lv["family"] == fam), key=lambda lv: -float(lv["spacing"])):
+                run = out / lv["run"] / "history.csv"
+                if run.exists():
+                    d = np.genfromtxt(run, delimiter=",", names=True)
+                    ax.plot(d["time_s"], column(d, col), lw=1, label=f"{lv['parameter']} = {lv['value']}")
+            orders = ", ".join(f"p = {float(w['order']):.2f} on [{float(w['t0']):.3g}, {float(w['t1']):.3g}] s"
+                               for w in windows)
+            ax.set_ylabel(col)
+            ax.set_title(f"{fam}: whole-curve order {orders}", fontsize=8)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+        axes[-1, 0].set_xlabel("time [s]")
+        figs.save(fig, f"study_curves_{fam}.png", f"{', '.join(columns)} of every level of {fam} over time, with "
+                  "the whole curve's observed order per window")
 
 
 def study_report(out, figs):
@@ -312,7 +343,10 @@ def main():
     else:
         sys.exit(f"report: {out}: neither history.csv (a run) nor study.csv (a study)")
     summary = out / "summary.json"
-    status = json.loads(summary.read_text()).get("status", "?") if summary.exists() else "no summary.json yet"
+    if kind == "study":
+        status = f"{len(list(csv.DictReader(open(out / 'levels.csv'))))} levels"
+    else:
+        status = json.loads(summary.read_text()).get("status", "?") if summary.exists() else "no summary.json yet"
     figs.write_index(f"Figures of {out.name} ({kind}, {status})", notes)
     print(f"report: {len(figs.index)} figures of the {kind} run in {figs.dir}/ (index: {figs.dir / 'README.md'})")
 
