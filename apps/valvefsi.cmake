@@ -45,3 +45,7 @@ target_link_libraries(valvefsi_bench_assembly PRIVATE valvefsi_app valvefsi_warn
 # A benchmark of remeshing a hinged leaflet: the generator against geometry files (prints figures).
 add_executable(valvefsi_bench_remesh ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_remesh.cpp)
 target_link_libraries(valvefsi_bench_remesh PRIVATE valvefsi_app valvefsi_warnings)
+
+# The Schäfer–Turek 3D-1Z benchmark on P2/P1 tetrahedra (prints c_D, c_L, dp, cost; not a test).
+add_executable(valvefsi_bench_cylinder_3d ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_cylinder_3d.cpp)
+target_link_libraries(valvefsi_bench_cylinder_3d PRIVATE valvefsi_app valvefsi_warnings)

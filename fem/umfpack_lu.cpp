@@ -10,8 +10,10 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace valvefsi::fem {
+static_assert(std::is_same_v<SuiteSparse_long, std::int64_t>, "umfpack_dl_* indices are held as std::int64_t");
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -62,38 +64,68 @@ UmfpackLu::~UmfpackLu() {
 }
 
 void UmfpackLu::free_numeric() {
-  if (numeric_) umfpack_di_free_numeric(&numeric_);
+  if (numeric_) wide_ ? umfpack_dl_free_numeric(&numeric_) : umfpack_di_free_numeric(&numeric_);
   numeric_ = nullptr;
 }
 void UmfpackLu::free_symbolic() {
-  if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+  if (symbolic_) wide_ ? umfpack_dl_free_symbolic(&symbolic_) : umfpack_di_free_symbolic(&symbolic_);
   symbolic_ = nullptr;
 }
 
-void UmfpackLu::factorize(const CscMatrix& A) {
+void UmfpackLu::analyse(const CscMatrix& A) {
   const int n = A.size();
-  if (!symbolic_ || pattern_id_ != A.pattern_id()) {
-    free_numeric();
-    free_symbolic();
-    const auto t0 = std::chrono::steady_clock::now();
-    double info[UMFPACK_INFO];
-    const int s = umfpack_di_symbolic(n, n, A.colptr().data(), A.rowind().data(), A.values().data(),
-                                      &symbolic_, control_, info);
-    stats_.strategy_used = static_cast<int>(info[UMFPACK_STRATEGY_USED]);
-    if (s != UMFPACK_OK) throw SolveFailure("UMFPACK symbolic analysis failed: " + status_text(s));
-    pattern_id_ = A.pattern_id();
-    ++stats_.symbolic_analyses;
-    stats_.symbolic_seconds += seconds_since(t0);
-  }
-  free_numeric();
   const auto t0 = std::chrono::steady_clock::now();
   double info[UMFPACK_INFO];
-  const int s = umfpack_di_numeric(A.colptr().data(), A.rowind().data(), A.values().data(), symbolic_,
-                                   &numeric_, control_, info);
+  int s;
+  if (wide_) {
+    colptr64_.assign(A.colptr().begin(), A.colptr().end());
+    rowind64_.assign(A.rowind().begin(), A.rowind().end());
+    s = static_cast<int>(umfpack_dl_symbolic(n, n, colptr64_.data(), rowind64_.data(), A.values().data(), &symbolic_,
+                                             control_, info));
+  } else {
+    s = umfpack_di_symbolic(n, n, A.colptr().data(), A.rowind().data(), A.values().data(), &symbolic_, control_, info);
+  }
+  stats_.strategy_used = static_cast<int>(info[UMFPACK_STRATEGY_USED]);
+  if (s != UMFPACK_OK) throw SolveFailure("UMFPACK symbolic analysis failed: " + status_text(s));
+  pattern_id_ = A.pattern_id();
+  ++stats_.symbolic_analyses;
+  stats_.symbolic_seconds += seconds_since(t0);
+}
+
+int UmfpackLu::numeric(const CscMatrix& A) {
+  const auto t0 = std::chrono::steady_clock::now();
+  double info[UMFPACK_INFO];
+  const int s = wide_ ? static_cast<int>(umfpack_dl_numeric(colptr64_.data(), rowind64_.data(), A.values().data(),
+                                                            symbolic_, &numeric_, control_, info))
+                      : umfpack_di_numeric(A.colptr().data(), A.rowind().data(), A.values().data(), symbolic_,
+                                           &numeric_, control_, info);
   stats_.lu_nonzeros = info[UMFPACK_LNZ] + info[UMFPACK_UNZ];
   stats_.flops = info[UMFPACK_FLOPS];
   stats_.factor_seconds += seconds_since(t0);
   ++stats_.factorizations;
+  return s;
+}
+
+void UmfpackLu::factorize(const CscMatrix& A) {
+  if (!symbolic_ || pattern_id_ != A.pattern_id()) {
+    free_numeric();
+    free_symbolic();
+    wide_ = false;
+    analyse(A);
+  }
+  free_numeric();
+  int s = numeric(A);
+  if (s == UMFPACK_ERROR_out_of_memory && !wide_) {
+    // The int version addresses its Numeric object with int offsets, which a 3D factorization of
+    // ~10^5 unknowns outgrows long before the machine's memory (146 669 P2/P1 unknowns failed at
+    // 2.5 GB): analyse and factorize again with 64-bit indices, for this pattern from now on.
+    // The 2D cases never get here, so their factorizations stay the int version's to the bit.
+    free_numeric();
+    free_symbolic();
+    wide_ = true;
+    analyse(A);
+    s = numeric(A);
+  }
   if (s != UMFPACK_OK) {
     free_numeric();
     throw SolveFailure("UMFPACK factorization failed: " + status_text(s));
@@ -106,10 +138,15 @@ Eigen::VectorXd UmfpackLu::solve(const Eigen::VectorXd& b) {
   Eigen::VectorXd x(b.size());
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = b.size();
-  if (wi_.size() != n) wi_.resize(n), w_.resize(5 * n);  // 5n: enough with iterative refinement too
-  const int s = umfpack_di_wsolve(UMFPACK_A, matrix_->colptr().data(), matrix_->rowind().data(),
-                                  matrix_->values().data(), x.data(), b.data(), numeric_, control_,
-                                  nullptr, wi_.data(), w_.data());
+  if (w_.size() != 5 * n) w_.resize(5 * n);  // 5n: enough with iterative refinement too
+  if (!wide_ && wi_.size() != n) wi_.resize(n);
+  if (wide_ && wi64_.size() != n) wi64_.resize(n);
+  const int s = wide_ ? static_cast<int>(umfpack_dl_wsolve(UMFPACK_A, colptr64_.data(), rowind64_.data(),
+                                                           matrix_->values().data(), x.data(), b.data(), numeric_,
+                                                           control_, nullptr, wi64_.data(), w_.data()))
+                      : umfpack_di_wsolve(UMFPACK_A, matrix_->colptr().data(), matrix_->rowind().data(),
+                                          matrix_->values().data(), x.data(), b.data(), numeric_, control_, nullptr,
+                                          wi_.data(), w_.data());
   stats_.solve_seconds += seconds_since(t0);
   ++stats_.solves;
   if (s != UMFPACK_OK) throw SolveFailure("UMFPACK solve failed: " + status_text(s));

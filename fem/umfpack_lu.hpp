@@ -39,6 +39,8 @@ class UmfpackLu {
  private:
   void free_numeric();
   void free_symbolic();
+  void analyse(const CscMatrix& A);
+  int numeric(const CscMatrix& A);  // UMFPACK's status
 
   void* symbolic_ = nullptr;
   void* numeric_ = nullptr;
@@ -48,6 +50,10 @@ class UmfpackLu {
   LuStatistics stats_;
   std::vector<int> wi_;      // umfpack_di_wsolve's workspace, kept across solves
   std::vector<double> w_;
+  // 64-bit indices (umfpack_dl_*) for the pattern in use, once the int version ran out of the
+  // addresses of its Numeric object (large 3D factorizations).
+  bool wide_ = false;
+  std::vector<std::int64_t> colptr64_, rowind64_, wi64_;
 };
 
 }  // namespace valvefsi::fem

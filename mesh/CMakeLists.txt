@@ -1,6 +1,6 @@
 # mesh: geometry and meshing with Gmsh, .msh reading, quality checks.
 add_library(valvefsi_mesh
-  mesh.cpp tet_mesh.cpp
+  mesh.cpp tet_mesh.cpp tet_mesh_gmsh.cpp
   gmsh_session.cpp
   gmsh_fields.cpp
   msh_reader.cpp

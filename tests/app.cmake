@@ -15,10 +15,10 @@ valvefsi_test(test_valve_indices SOURCES test_valve_indices.cpp LIBS valvefsi_ap
 target_include_directories(test_valve_indices PRIVATE ${PROJECT_SOURCE_DIR})
 # The VTU/PVD files of a valve run (through five remeshes) and a cylinder run, read back by VTK's
 # own readers (Debian python3-vtk9): cell types, point counts against history.csv, field names,
-# times (tests/vtk/check_output.py).
+# times; and a 3D file of quadratic tetrahedra, VTK's mid-node order (tests/vtk/check_output.py).
 add_test(NAME VtkReaders.ReadEveryFileAValveAndACylinderRunWrite
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/vtk/check_output.py $<TARGET_FILE:valvefsi>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_readers)
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_readers $<TARGET_FILE:valvefsi_bench_cylinder_3d>)
 set_tests_properties(VtkReaders.ReadEveryFileAValveAndACylinderRunWrite PROPERTIES LABELS io FIXTURES_SETUP short_runs)
 # The standard figures of those two runs: drawn by the valve run itself ([output] figures) and
 # by `valvefsi report` for the cylinder (tests/report/check_figures.py).

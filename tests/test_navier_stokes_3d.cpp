@@ -6,6 +6,8 @@
 #include "fem/dirichlet.hpp"
 #include "fem/newton.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "mesh/tet_mesh_gmsh.hpp"
+#include "physics/flow_functionals_3d.hpp"
 #include "physics/navier_stokes_3d.hpp"
 #include "fem/cell_values.hpp"
 
@@ -13,7 +15,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <set>
 
 using namespace valvefsi;
 using Eigen::Matrix3d;
@@ -313,6 +317,104 @@ TEST(NavierStokes3, Bdf2SecondOrderInTime) {
     std::printf("3D BDF2: steps %d  max nodal |u - u_h| %.3e  order %.2f\n", 80 << k, err[k], o);
     EXPECT_GE(o, 1.85) << "level " << k;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The Schäfer–Turek 3D channel from Gmsh, coarse: the fluid volume is the box's less the
+// cylinder's (the curved P2 cells follow the cylinder), the groups' areas are the faces', every
+// cell is positive and every straight edge's mid node in its middle (Gmsh's node order).
+TEST(ChannelCylinder3d, FillsTheChannelAroundTheCylinderWithCurvedCells) {
+  mesh::ChannelCylinder3dGeometry g;
+  g.h_far = 0.15, g.h_cylinder = 0.04, g.refine_distance = 0.1;
+  const auto m = mesh::channel_cylinder_3d(g);
+  fem::CellValues<fem::P2Tetrahedron> cv(4);
+  double volume = 0;
+  int straight = 0;
+  for (const auto& c : m.cells) {
+    Eigen::Matrix<double, 10, 3> X;
+    for (int a = 0; a < 10; ++a) X.row(a) = m.nodes[c[a]].transpose();
+    ASSERT_TRUE(cv.reinit(X));
+    for (int q = 0; q < cv.num_points(); ++q) volume += cv.jxw(q);
+    for (int e = 0; e < 6; ++e) {
+      const auto& [i, j] = fem::P2Tetrahedron::kEdges[e];
+      const Eigen::Vector3d mid = 0.5 * (m.nodes[c[i]] + m.nodes[c[j]]);
+      const double r = std::hypot(mid[0] - g.center[0], mid[1] - g.center[1]);
+      if (r > g.radius + 0.02) {  // away from the cylinder every edge is straight
+        EXPECT_LT((m.nodes[c[4 + e]] - mid).norm(), 1e-12);
+        ++straight;
+      }
+    }
+  }
+  const double exact = g.length * g.height * g.height - pi * g.radius * g.radius * g.height;
+  std::printf("3D channel: %d cells, %d nodes; volume %.9f against %.9f (%.1e)\n", m.num_cells(), m.num_nodes(), volume,
+              exact, volume / exact - 1);
+  EXPECT_NEAR(volume / exact, 1.0, 1e-5);
+  EXPECT_GT(straight, 1000);
+  std::map<std::string, double> area;
+  for (std::size_t f = 0; f < m.facets.size(); ++f) {
+    const auto& t = m.facets[f];
+    const double a = 0.5 * (m.nodes[t[1]] - m.nodes[t[0]]).cross(m.nodes[t[2]] - m.nodes[t[0]]).norm();
+    for (const auto& [name, tag] : m.group_tags)
+      if (tag == m.facet_group[f]) area[name] += a;
+  }
+  EXPECT_NEAR(area["inlet"], g.height * g.height, 1e-12);
+  EXPECT_NEAR(area["outlet"], g.height * g.height, 1e-12);
+  EXPECT_NEAR(area["walls"], 4 * g.length * g.height - 2 * pi * g.radius * g.radius, 2e-3);
+  EXPECT_NEAR(area["cylinder"] / (2 * pi * g.radius * g.height), 1.0, 0.02);  // flat triangles on a curve
+}
+
+TEST(ReadTetMsh, RefusesA2dMeshAndAMissingFileNamingTheFile) {
+  const std::string flat = std::string(VALVEFSI_SOURCE_DIR) + "/tests/fuzz/corpus/msh/sq_v41_order2.msh";
+  try {
+    mesh::read_tet_msh(flat);
+    ADD_FAILURE() << "a 2D mesh was read as 3D";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), flat + ": the mesh has no tetrahedra (a 2D mesh?)");
+  }
+  EXPECT_THROW(mesh::read_tet_msh("/no/such.msh"), std::runtime_error);
+}
+
+// Summed over every boundary node, the reactions balance the body force: the residual tested
+// with a constant field is ∫ ρ(∇u)u − f (the viscous and pressure terms vanish), and the interior
+// rows are zero at the solution. For Stokes flow the reactions −Σ R_u,i are ∫ f (the walls hold
+// the fluid against the body force), to the solver's tolerance.
+TEST(NavierStokes3, BoundaryReactionsBalanceTheBodyForce) {
+  const physics::FluidProperties fluid{1.0, 0.05};
+  BoxFlow bf(3, fluid);
+  bf.ns.set_convection(false);
+  // The manufactured force (its integral over the box vanishes) plus a uniform one, which the
+  // walls must then hold.
+  const auto force = [&](const Vector3d& x) -> Vector3d {
+    return 3 * pi * pi * fluid.viscosity * u_exact(x) + grad_p_exact(x) + Vector3d(1, 2, 3);
+  };
+  bf.ns.set_body_force([&](const Vector3d& x, double) { return force(x); });
+  bf.set_dirichlet(u_exact, p_exact);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(bf.layout.total());
+  fem::NewtonSolver newton({1e-13, 1e-13, 5});
+  ASSERT_TRUE(newton.solve(x, bf.J, bf.assembler()).converged);
+  Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
+  bf.ns.add(x, R, nullptr);
+  // Every boundary node once (the groups share the box's edges).
+  std::set<int> boundary;
+  for (const auto& [name, tag] : bf.mesh.group_tags)
+    for (int n : bf.mesh.nodes_on(tag)) boundary.insert(n);
+  Vector3d reaction = Vector3d::Zero();
+  for (int n : boundary)
+    for (int i = 0; i < 3; ++i) reaction[i] -= R[bf.space.velocity(n, i)];
+  fem::CellValues<fem::P2Tetrahedron> cv(4);  // the assembly's own rule
+  Vector3d f_total = Vector3d::Zero();
+  for (const auto& c : bf.mesh.cells) {
+    Eigen::Matrix<double, 10, 3> X;
+    for (int a = 0; a < 10; ++a) X.row(a) = bf.mesh.nodes[c[a]].transpose();
+    cv.reinit(X);
+    for (int q = 0; q < cv.num_points(); ++q) f_total += cv.jxw(q) * force(cv.x(q));
+  }
+  EXPECT_LT((reaction - f_total).norm(), 1e-10 * f_total.norm()) << reaction.transpose() << " / " << f_total.transpose();
+  // One face's reaction, through physics::boundary_reaction, is part of it.
+  EXPECT_TRUE(physics::boundary_reaction(bf.space, R, bf.mesh.tag("x0")).allFinite());
 }
 
 }  // namespace

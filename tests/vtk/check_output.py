@@ -10,7 +10,12 @@ else the same in every file (the cylinder); the fields are `velocity` (3 compone
 `pressure` (1), finite, one value per point; the PVD's time is history.csv's time of the step
 in the file's name, increasing, the last one the case's end.
 
-usage: /usr/bin/python3 tests/vtk/check_output.py VALVEFSI SOURCE_DIR WORK_DIR
+And a 3D file: the Schäfer–Turek 3D-1Z solution valvefsi_bench_cylinder_3d writes on a coarse
+mesh, whose every cell must be VTK's quadratic tetrahedron (type 24) with its mid nodes in VTK's
+order: points 4-9 in the middle of the edges 0-1, 1-2, 2-0, 0-3, 1-3, 2-3 (checked on the straight
+cells, away from the cylinder).
+
+usage: /usr/bin/python3 tests/vtk/check_output.py VALVEFSI SOURCE_DIR WORK_DIR [BENCH_CYLINDER_3D]
 """
 import csv
 import math
@@ -19,6 +24,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
@@ -107,6 +113,43 @@ def check_run(folder, end, fail):
     return len(datasets), counts
 
 
+VTK_TETRA_EDGES = [(0, 1), (1, 2), (2, 0), (0, 3), (1, 3), (2, 3)]
+
+
+def check_tetrahedra(bench, work, fail):
+    """The 3D VTU: its cell type, VTK's mid-node order, its fields; returns (cells, points)."""
+    path = work / "cylinder_3d.vtu"
+    run = subprocess.run([str(bench), "0.3", "0.08", str(path)], capture_output=True, text=True)
+    if run.returncode != 0 or not path.exists():
+        fail(f"cylinder_3d: {bench} exited {run.returncode}: {run.stderr.strip()[-300:]}")
+        return 0, 0
+    grid = read_vtu(path)
+    cells, points = grid.GetNumberOfCells(), grid.GetNumberOfPoints()
+    types = {grid.GetCellType(i) for i in range(cells)}
+    if types != {vtk.VTK_QUADRATIC_TETRA}:
+        fail(f"cylinder_3d.vtu: cell types {sorted(types)}, expected only {vtk.VTK_QUADRATIC_TETRA}")
+    conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(cells, 10)
+    xyz = vtk_to_numpy(grid.GetPoints().GetData())
+    straight = 0
+    for c in conn:
+        mids = [0.5 * (xyz[c[i]] + xyz[c[j]]) for i, j in VTK_TETRA_EDGES]
+        if min(math.hypot(m[0] - 0.5, m[1] - 0.2) for m in mids) < 0.05 + 0.1:
+            continue  # near the cylinder an edge may be curved
+        straight += 1
+        for k, m in enumerate(mids):
+            if np.linalg.norm(xyz[c[4 + k]] - m) > 1e-12:
+                fail(f"cylinder_3d.vtu: point {4 + k} of a cell is not in the middle of its VTK edge "
+                     f"{VTK_TETRA_EDGES[k]}")
+                return cells, points
+    if straight < 100:
+        fail(f"cylinder_3d.vtu: only {straight} straight cells checked")
+    data = grid.GetPointData()
+    comps = {data.GetArrayName(i): data.GetArray(i).GetNumberOfComponents() for i in range(data.GetNumberOfArrays())}
+    if comps != {"velocity": 3, "pressure": 1}:
+        fail(f"cylinder_3d.vtu: fields {comps}, expected velocity (3) and pressure (1)")
+    return cells, points
+
+
 def main():
     valvefsi, source, work = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
     failures = []
@@ -124,6 +167,10 @@ def main():
         if not fixed_mesh and len(counts) < 2:
             failures.append(f"{name}: one point count {sorted(counts)} through the remeshes")
         print(f"vtk: {name}: {n} data sets read by vtkXMLUnstructuredGridReader, point counts {sorted(counts)}")
+    if len(sys.argv) > 4:
+        cells, points = check_tetrahedra(pathlib.Path(sys.argv[4]).resolve(), work,
+                                         lambda m: failures.append(f"3D: {m}"))
+        print(f"vtk: cylinder_3d: {cells} quadratic tetrahedra, {points} points read by vtkXMLUnstructuredGridReader")
     for f in failures:
         print("FAIL " + f)
     return 1 if failures else 0

@@ -1,0 +1,101 @@
+// valvefsi_bench_cylinder_3d: the Schäfer–Turek 3D-1Z benchmark (steady, U_m = 0.45, Re 20) on
+// P2/P1 tetrahedra, solved by Newton with UMFPACK; prints c_D, c_L and Δp beside the reference
+// values, with the unknowns, the wall time and the peak memory. A benchmark, not a test:
+//   build/apps/valvefsi_bench_cylinder_3d [H_FAR H_CYLINDER [FIELDS.vtu]]   (defaults 0.04, 0.01 m)
+// FIELDS.vtu: velocity and pressure on the quadratic tetrahedra, for ParaView.
+#include "apps/io/vtu_writer.hpp"
+#include "fem/dirichlet.hpp"
+#include "fem/newton.hpp"
+#include "mesh/tet_mesh_gmsh.hpp"
+#include "physics/flow_functionals_3d.hpp"
+#include "physics/navier_stokes_3d.hpp"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <string>
+
+using namespace valvefsi;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double peak_memory_gb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0 / 1024.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mesh::ChannelCylinder3dGeometry g;
+  if (argc > 1) g.h_far = std::atof(argv[1]);
+  if (argc > 2) g.h_cylinder = std::atof(argv[2]);
+  const auto t0 = std::chrono::steady_clock::now();
+  const mesh::TetMesh m = mesh::channel_cylinder_3d(g);
+  const double t_mesh = seconds_since(t0);
+  fem::BlockLayout layout;
+  physics::TaylorHoodSpace3 space(m, layout);
+  const physics::FluidProperties fluid{1.0, 1e-3};
+  physics::NavierStokes3 ns(space, fluid);
+  std::vector<std::vector<int>> groups;
+  ns.add_couplings(groups);
+  fem::CscMatrix J = fem::CscMatrix::from_couplings(layout.total(), groups);
+
+  // Inflow 16 U_m y z (H − y)(H − z) / H⁴; no slip on the walls and the cylinder.
+  const double Um = 0.45, H = g.height;
+  fem::DirichletConditions bc;
+  for (const char* wall : {"walls", "cylinder"})
+    for (int node : m.nodes_on(m.tag(wall)))
+      for (int i = 0; i < 3; ++i) bc.add(space.velocity(node, i), 0.0);
+  for (int node : m.nodes_on(m.tag("inlet"))) {
+    const double y = m.nodes[node][1], z = m.nodes[node][2];
+    bc.add(space.velocity(node, 0), 16 * Um * y * z * (H - y) * (H - z) / std::pow(H, 4));
+    bc.add(space.velocity(node, 1), 0.0), bc.add(space.velocity(node, 2), 0.0);
+  }
+  const fem::AssembleFn assemble = [&](const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* Jm) {
+    F.setZero(x.size());
+    if (Jm) Jm->set_zero();
+    ns.add(x, F, Jm);
+    bc.apply(x, F, Jm);
+  };
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(layout.total());
+  fem::NewtonSolver newton({1e-10, 1e-10, 20});
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto rep = newton.solve(x, J, assemble);
+  const double t_solve = seconds_since(t1);
+
+  Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
+  ns.add(x, R, nullptr);  // unreduced: the reactions at the Dirichlet rows
+  const Eigen::Vector3d f = physics::boundary_reaction(space, R, m.tag("cylinder"));
+  const double Ubar = 4 * Um / 9, scale = 2 / (fluid.density * Ubar * Ubar * 2 * g.radius * H);
+  const auto pa = physics::pressure_at(space, x, {0.45, 0.2, 0.205}), pb = physics::pressure_at(space, x, {0.55, 0.2, 0.205});
+  const double dp = pa && pb ? *pa - *pb : NAN;
+  const double cd = scale * f[0], cl = scale * f[1];
+  std::printf("Schäfer-Turek 3D-1Z, P2/P1 tetrahedra, h_far %g, h_cylinder %g: %d cells, %d nodes, %d unknowns\n",
+              g.h_far, g.h_cylinder, m.num_cells(), m.num_nodes(), layout.total());
+  std::printf("  Newton: %s in %d iterations, |F| %.2e%s%s\n", rep.converged ? "converged" : "NOT converged",
+              rep.iterations, rep.residual_norms.back(), rep.converged ? "" : ": ", rep.reason.c_str());
+  std::printf("  c_D = %.5f  (featflow 6.18533: %+.3f %%; 1996 interval [6.05, 6.25])\n", cd, 100 * (cd / 6.18533 - 1));
+  std::printf("  c_L = %.6f (featflow 0.009401: %+.1f %%; 1996 interval [0.008, 0.010])\n", cl, 100 * (cl / 0.009401 - 1));
+  std::printf("  dp  = %.5f  (1996 interval [0.165, 0.175])\n", dp);
+  std::printf("  wall: meshing %.1f s, Newton %.1f s (UMFPACK: %.1f s factorizing); peak memory %.2f GB\n", t_mesh,
+              t_solve, newton.lu_statistics().factor_seconds, peak_memory_gb());
+  if (argc > 3) {
+    std::vector<double> u(3 * m.nodes.size()), p(m.nodes.size(), 0.0);
+    for (int n = 0; n < m.num_nodes(); ++n) {
+      for (int i = 0; i < 3; ++i) u[3 * n + i] = x[space.velocity(n, i)];
+      if (space.is_vertex(n)) p[n] = x[space.pressure(n)];
+    }
+    io::write_vtu(argv[3], m, {{"velocity", 3, u}, {"pressure", 1, io::interpolate_vertex_field_to_mid_nodes(m, p)}});
+    std::printf("  fields: %s\n", argv[3]);
+  }
+  return rep.converged ? 0 : 3;
+}
