@@ -13,3 +13,19 @@ add_library(valvefsi_fem
 )
 target_include_directories(valvefsi_fem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen Threads::Threads PRIVATE UMFPACK::UMFPACK PkgConfig::IPOPT valvefsi_warnings)
+
+# PETSc (Debian libpetsc-real-dev, with MUMPS and hypre), where the machine has it: the
+# Jacobian solved by any KSP/PC (fem/petsc_solver). Without it the build is UMFPACK's alone.
+pkg_check_modules(PETSC IMPORTED_TARGET petsc)
+if(PETSC_FOUND)
+  find_package(MPI COMPONENTS CXX)  # petsc.h includes mpi.h
+  target_sources(valvefsi_fem PRIVATE petsc_solver.cpp)
+  target_compile_definitions(valvefsi_fem PUBLIC VALVEFSI_HAVE_PETSC=1)
+  target_link_libraries(valvefsi_fem PRIVATE PkgConfig::PETSC)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(valvefsi_fem PRIVATE MPI::MPI_CXX)
+  endif()
+  message(STATUS "PETSc ${PETSC_VERSION}: the petsc linear solver is built")
+else()
+  message(STATUS "PETSc not found: UMFPACK only")
+endif()

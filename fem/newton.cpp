@@ -18,7 +18,7 @@ namespace {
 // the method (NewtonSolver::solve runs it).
 class NewtonIteration {
  public:
-  NewtonIteration(const NewtonSettings& s, UmfpackLu& lu, std::uint64_t& factorized, Eigen::VectorXd& x, CscMatrix& J,
+  NewtonIteration(const NewtonSettings& s, SparseSolver& lu, std::uint64_t& factorized, Eigen::VectorXd& x, CscMatrix& J,
                   const AssembleFn& assemble, InequalityConstraints* c)
       : s_(s), lu_(lu), factorized_(factorized), x_(x), J_(J), assemble_(assemble), c_(c), m_(c ? c->size() : 0),
         F_(x.size()), lambda_(Eigen::VectorXd::Zero(m_)), active_(m_, 0) {}
@@ -65,7 +65,7 @@ class NewtonIteration {
   }
 
   const NewtonSettings& s_;
-  UmfpackLu& lu_;
+  SparseSolver& lu_;
   std::uint64_t& factorized_;  // the pattern of the factorization held, 0 = none
   Eigen::VectorXd& x_;
   CscMatrix& J_;
@@ -357,7 +357,7 @@ void NewtonIteration::iterate() {
 
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble,
                                  InequalityConstraints* constraints) {
-  return NewtonIteration(settings_, lu_, factorized_pattern_, x, J, assemble, constraints).run();
+  return NewtonIteration(settings_, *lu_, factorized_pattern_, x, J, assemble, constraints).run();
 }
 
 }  // namespace valvefsi::fem

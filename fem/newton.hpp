@@ -12,6 +12,7 @@
 #include <functional>
 #include <limits>
 #include <utility>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -98,7 +99,12 @@ using AssembleFn = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd&
 
 class NewtonSolver {
  public:
-  explicit NewtonSolver(NewtonSettings settings) : settings_(settings) {}
+  explicit NewtonSolver(NewtonSettings settings) : settings_(settings), lu_(std::make_unique<UmfpackLu>()) {}
+  // The linear solver of the Jacobians from now on (UMFPACK by default); drops what is held.
+  void set_linear_solver(std::unique_ptr<SparseSolver> solver) {
+    lu_ = std::move(solver);
+    factorized_pattern_ = 0;
+  }
   // Iterates from x (updated in place). Never throws for non-convergence, nor for a
   // fem::SolveFailure of the assembly or the factorization (an element inverted at an
   // iterate): the report says so and the caller (a time stepper) decides whether to cut the
@@ -106,7 +112,7 @@ class NewtonSolver {
   NewtonReport solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble,
                      InequalityConstraints* constraints = nullptr);
 
-  const LuStatistics& lu_statistics() const { return lu_.statistics(); }
+  const LuStatistics& lu_statistics() const { return lu_->statistics(); }
   // Forces a fresh Jacobian at the next solve (the operator changed, e.g. a new Δt).
   void invalidate_factorization() { factorized_pattern_ = 0; }
   // Whether a factorization of J's pattern is held for the next solve (modified Newton); J's
@@ -116,14 +122,14 @@ class NewtonSolver {
   }
   // Factorizes J and holds it, as a solve would have (a restart rebuilding what it held).
   void hold_factorization(const CscMatrix& J) {
-    lu_.factorize(J);
+    lu_->factorize(J);
     factorized_pattern_ = J.pattern_id();
   }
   const NewtonSettings& settings() const { return settings_; }
 
  private:
   NewtonSettings settings_;
-  UmfpackLu lu_;
+  std::unique_ptr<SparseSolver> lu_;
   std::uint64_t factorized_pattern_ = 0;  // pattern of the factorization held, 0 = none
 };
 

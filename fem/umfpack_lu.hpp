@@ -3,25 +3,14 @@
 // reused for every later factorization of a matrix with the same pattern_id, which is
 // the common case: the pattern only changes when the mesh does.
 
-#include "fem/csc_matrix.hpp"
-
-#include <Eigen/Core>
+#include "fem/sparse_solver.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace valvefsi::fem {
 
-struct LuStatistics {
-  int symbolic_analyses = 0;
-  int factorizations = 0;
-  int solves = 0;
-  double symbolic_seconds = 0, factor_seconds = 0, solve_seconds = 0;
-  double lu_nonzeros = 0, flops = 0;  // of the last numeric factorization
-  int strategy_used = 0;              // UMFPACK_STRATEGY_USED of the last analysis
-};
-
-class UmfpackLu {
+class UmfpackLu final : public SparseSolver {
  public:
   UmfpackLu();
   ~UmfpackLu();
@@ -30,11 +19,11 @@ class UmfpackLu {
 
   // Numeric factorization (symbolic analysis first if the pattern is new).
   // Throws std::runtime_error if the matrix is singular or UMFPACK fails.
-  void factorize(const CscMatrix& A);
+  void factorize(const CscMatrix& A) override;
   // Solves A x = b with the last factorization (with iterative refinement off).
-  Eigen::VectorXd solve(const Eigen::VectorXd& b);
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) override;
 
-  const LuStatistics& statistics() const { return stats_; }
+  const LuStatistics& statistics() const override { return stats_; }
 
  private:
   void free_numeric();

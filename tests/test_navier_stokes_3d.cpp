@@ -418,3 +418,50 @@ TEST(NavierStokes3, BoundaryReactionsBalanceTheBodyForce) {
 }
 
 }  // namespace
+
+#ifdef VALVEFSI_HAVE_PETSC
+#include "fem/petsc_solver.hpp"
+
+namespace {
+
+// The same Newton solve with UMFPACK, with PETSc's MUMPS and with PETSc's GMRES on Taylor–Hood's
+// blocks (a Schur-complement field split found from the zero pressure diagonal): the same
+// solution to the Newton tolerance.
+TEST(PetscSolver, MumpsAndFieldsplitGmresGiveUmfpacksSolution) {
+  const physics::FluidProperties fluid{1.0, 0.05};
+  const auto solve_with = [&](std::unique_ptr<fem::SparseSolver> solver, fem::LuStatistics* stats) {
+    BoxFlow bf(3, fluid);
+    bf.ns.set_body_force([&](const Vector3d& x, double) -> Vector3d {
+      return 3 * pi * pi * fluid.viscosity * u_exact(x) + grad_p_exact(x) + fluid.density * grad_u_exact(x) * u_exact(x);
+    });
+    bf.set_dirichlet(u_exact, p_exact);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(bf.layout.total());
+    fem::NewtonSolver newton({1e-12, 1e-12, 20});
+    if (solver) newton.set_linear_solver(std::move(solver));
+    const auto rep = newton.solve(x, bf.J, bf.assembler());
+    EXPECT_TRUE(rep.converged) << rep.reason;
+    if (stats) *stats = newton.lu_statistics();
+    return x;
+  };
+  const Eigen::VectorXd umfpack = solve_with(nullptr, nullptr);
+  fem::LuStatistics mumps_stats, gmres_stats;
+  const Eigen::VectorXd mumps = solve_with(
+      std::make_unique<fem::PetscSolver>("-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"), &mumps_stats);
+  const Eigen::VectorXd gmres = solve_with(
+      std::make_unique<fem::PetscSolver>(
+          "-ksp_type fgmres -ksp_rtol 1e-13 -ksp_atol 1e-15 -ksp_max_it 500 -pc_type fieldsplit "
+          "-pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur -pc_fieldsplit_schur_fact_type full "
+          "-pc_fieldsplit_schur_precondition selfp -fieldsplit_0_ksp_type preonly -fieldsplit_0_pc_type lu "
+          "-fieldsplit_1_ksp_type gmres -fieldsplit_1_ksp_rtol 1e-10 -fieldsplit_1_pc_type jacobi"),
+      &gmres_stats);
+  const double scale = umfpack.cwiseAbs().maxCoeff();
+  std::printf("PETSc: MUMPS %.1e, fieldsplit GMRES %.1e from UMFPACK (max abs, relative); GMRES %d iterations in %d solves\n",
+              (mumps - umfpack).cwiseAbs().maxCoeff() / scale, (gmres - umfpack).cwiseAbs().maxCoeff() / scale,
+              gmres_stats.iterations, gmres_stats.solves);
+  EXPECT_LT((mumps - umfpack).cwiseAbs().maxCoeff(), 1e-10 * scale);
+  EXPECT_LT((gmres - umfpack).cwiseAbs().maxCoeff(), 1e-8 * scale);
+  EXPECT_GT(gmres_stats.iterations, 0);
+}
+
+}  // namespace
+#endif

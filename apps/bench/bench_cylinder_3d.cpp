@@ -1,11 +1,16 @@
 // valvefsi_bench_cylinder_3d: the Schäfer–Turek 3D-1Z benchmark (steady, U_m = 0.45, Re 20) on
 // P2/P1 tetrahedra, solved by Newton with UMFPACK; prints c_D, c_L and Δp beside the reference
 // values, with the unknowns, the wall time and the peak memory. A benchmark, not a test:
-//   build/apps/valvefsi_bench_cylinder_3d [H_FAR H_CYLINDER [FIELDS.vtu]]   (defaults 0.04, 0.01 m)
-// FIELDS.vtu: velocity and pressure on the quadratic tetrahedra, for ParaView.
+//   build/apps/valvefsi_bench_cylinder_3d [H_FAR H_CYLINDER [FIELDS.vtu]] [--petsc "OPTIONS"]
+// (defaults 0.04, 0.01 m). FIELDS.vtu: velocity and pressure on the quadratic tetrahedra, for
+// ParaView. --petsc: the Jacobians solved by PETSc with these options instead of UMFPACK
+// (fem/petsc_solver.hpp has two examples: MUMPS, and GMRES on a Schur field split).
 #include "apps/io/vtu_writer.hpp"
 #include "fem/dirichlet.hpp"
 #include "fem/newton.hpp"
+#ifdef VALVEFSI_HAVE_PETSC
+#include "fem/petsc_solver.hpp"
+#endif
 #include "mesh/tet_mesh_gmsh.hpp"
 #include "physics/flow_functionals_3d.hpp"
 #include "physics/navier_stokes_3d.hpp"
@@ -16,7 +21,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 using namespace valvefsi;
 
@@ -36,8 +43,14 @@ double peak_memory_gb() {
 
 int main(int argc, char** argv) {
   mesh::ChannelCylinder3dGeometry g;
-  if (argc > 1) g.h_far = std::atof(argv[1]);
-  if (argc > 2) g.h_cylinder = std::atof(argv[2]);
+  std::vector<std::string> args;
+  std::string petsc;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--petsc" && i + 1 < argc) petsc = argv[++i];
+    else args.emplace_back(argv[i]);
+  }
+  if (args.size() > 0) g.h_far = std::atof(args[0].c_str());
+  if (args.size() > 1) g.h_cylinder = std::atof(args[1].c_str());
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TetMesh m = mesh::channel_cylinder_3d(g);
   const double t_mesh = seconds_since(t0);
@@ -68,6 +81,14 @@ int main(int argc, char** argv) {
   };
   Eigen::VectorXd x = Eigen::VectorXd::Zero(layout.total());
   fem::NewtonSolver newton({1e-10, 1e-10, 20});
+  if (!petsc.empty()) {
+#ifdef VALVEFSI_HAVE_PETSC
+    newton.set_linear_solver(std::make_unique<fem::PetscSolver>(petsc));
+#else
+    std::fprintf(stderr, "valvefsi_bench_cylinder_3d: this build has no PETSc\n");
+    return 2;
+#endif
+  }
   const auto t1 = std::chrono::steady_clock::now();
   const auto rep = newton.solve(x, J, assemble);
   const double t_solve = seconds_since(t1);
@@ -86,16 +107,19 @@ int main(int argc, char** argv) {
   std::printf("  c_D = %.5f  (featflow 6.18533: %+.3f %%; 1996 interval [6.05, 6.25])\n", cd, 100 * (cd / 6.18533 - 1));
   std::printf("  c_L = %.6f (featflow 0.009401: %+.1f %%; 1996 interval [0.008, 0.010])\n", cl, 100 * (cl / 0.009401 - 1));
   std::printf("  dp  = %.5f  (1996 interval [0.165, 0.175])\n", dp);
-  std::printf("  wall: meshing %.1f s, Newton %.1f s (UMFPACK: %.1f s factorizing); peak memory %.2f GB\n", t_mesh,
-              t_solve, newton.lu_statistics().factor_seconds, peak_memory_gb());
-  if (argc > 3) {
+  const auto& lu = newton.lu_statistics();
+  std::printf("  linear solver: %s; %d factorizations (%.1f s), %d solves (%.1f s)%s\n",
+              petsc.empty() ? "UMFPACK" : ("PETSc " + petsc).c_str(), lu.factorizations, lu.factor_seconds, lu.solves,
+              lu.solve_seconds, lu.iterations ? (", " + std::to_string(lu.iterations) + " Krylov iterations").c_str() : "");
+  std::printf("  wall: meshing %.1f s, Newton %.1f s; peak memory %.2f GB\n", t_mesh, t_solve, peak_memory_gb());
+  if (args.size() > 2) {
     std::vector<double> u(3 * m.nodes.size()), p(m.nodes.size(), 0.0);
     for (int n = 0; n < m.num_nodes(); ++n) {
       for (int i = 0; i < 3; ++i) u[3 * n + i] = x[space.velocity(n, i)];
       if (space.is_vertex(n)) p[n] = x[space.pressure(n)];
     }
-    io::write_vtu(argv[3], m, {{"velocity", 3, u}, {"pressure", 1, io::interpolate_vertex_field_to_mid_nodes(m, p)}});
-    std::printf("  fields: %s\n", argv[3]);
+    io::write_vtu(args[2], m, {{"velocity", 3, u}, {"pressure", 1, io::interpolate_vertex_field_to_mid_nodes(m, p)}});
+    std::printf("  fields: %s\n", args[2].c_str());
   }
   return rep.converged ? 0 : 3;
 }
