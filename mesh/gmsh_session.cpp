@@ -107,16 +107,7 @@ void generate_curved_triangles_from_fields() {
 }
 
 Mesh mesh_with_gmsh(const std::string& what, const std::function<void()>& build) {
-  GmshSession session;
-  GmshModel model("valvefsi_" + what);
-  try {
-    build();
-  } catch (const std::runtime_error&) {
-    throw;
-  } catch (...) {
-    throw std::runtime_error(what + ": Gmsh failed (" + gmsh_error_message() + ")");
-  }
-  return mesh_from_gmsh_model(what);
+  return with_gmsh_model(what, build, [&] { return mesh_from_gmsh_model(what); });
 }
 
 }  // namespace valvefsi::mesh

@@ -5,6 +5,7 @@
 #include "mesh/mesh.hpp"
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace valvefsi::mesh {
@@ -50,13 +51,28 @@ class GmshModel {
   GmshModel& operator=(const GmshModel&) = delete;
 };
 
-// A generated mesh: `build` (geometry, physical groups, size fields, meshing) runs in a session
-// and a fresh model named "valvefsi_<what>"; std::runtime_error passes through, Gmsh's own
-// errors become "<what>: Gmsh failed (<reason>)"; the model's mesh is returned.
-Mesh mesh_with_gmsh(const std::string& what, const std::function<void()>& build);
-
 // Call only inside a catch block: the reason of the exception in flight, as one line.
 // Gmsh 4.8 throws non-std types, so this also consults Gmsh's last logged error.
 std::string gmsh_error_message();
+
+// `build` (geometry, physical groups, size fields, meshing) runs in a session and a fresh model
+// named "valvefsi_<what>"; std::runtime_error passes through, Gmsh's own errors become
+// "<what>: Gmsh failed (<reason>)"; then `extract()` reads the model's mesh out.
+template <class Extract>
+auto with_gmsh_model(const std::string& what, const std::function<void()>& build, Extract&& extract) {
+  GmshSession session;
+  GmshModel model("valvefsi_" + what);
+  try {
+    build();
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (...) {
+    throw std::runtime_error(what + ": Gmsh failed (" + gmsh_error_message() + ")");
+  }
+  return extract();
+}
+
+// A generated 2D mesh (with_gmsh_model, then mesh_from_gmsh_model).
+Mesh mesh_with_gmsh(const std::string& what, const std::function<void()>& build);
 
 }  // namespace valvefsi::mesh

@@ -1,27 +1,11 @@
 #include "mesh/mesh.hpp"
 
-#include <algorithm>
-#include <stdexcept>
+#include "mesh/boundary_groups.hpp"
 
 namespace valvefsi::mesh {
 
-int Mesh::tag(const std::string& name) const {
-  auto it = group_tags.find(name);
-  if (it == group_tags.end()) {
-    std::string known;
-    for (const auto& [n, t] : group_tags) known += (known.empty() ? "" : ", ") + n;
-    throw std::out_of_range("mesh has no boundary named '" + name + "' (it has: " + known + ")");
-  }
-  return it->second;
-}
+int Mesh::tag(const std::string& name) const { return group_tag(*this, name); }
 
-std::vector<int> Mesh::nodes_on(int t) const {
-  std::vector<int> out;
-  for (std::size_t f = 0; f < facets.size(); ++f)
-    if (facet_group[f] == t) out.insert(out.end(), facets[f].begin(), facets[f].end());
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
+std::vector<int> Mesh::nodes_on(int t) const { return group_nodes(*this, t); }
 
 }  // namespace valvefsi::mesh

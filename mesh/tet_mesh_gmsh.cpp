@@ -108,16 +108,7 @@ TetMesh tet_mesh_from_gmsh_model(const std::string& what) {
 }
 
 TetMesh tet_mesh_with_gmsh(const std::string& what, const std::function<void()>& build) {
-  GmshSession session;
-  GmshModel model("valvefsi_" + what);
-  try {
-    build();
-  } catch (const std::runtime_error&) {
-    throw;
-  } catch (...) {
-    throw std::runtime_error(what + ": Gmsh failed (" + gmsh_error_message() + ")");
-  }
-  return tet_mesh_from_gmsh_model(what);
+  return with_gmsh_model(what, build, [&] { return tet_mesh_from_gmsh_model(what); });
 }
 
 TetMesh read_tet_msh(const std::filesystem::path& file) {

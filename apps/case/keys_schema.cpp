@@ -26,24 +26,8 @@ struct Object {
   }
 };
 
-std::string json_string(std::string_view s) {
-  std::string r = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      r += '\\';
-      r += c;
-    } else if (c == '\n') {
-      r += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(c));
-      r += buf;
-    } else {
-      r += c;
-    }
-  }
-  return r + "\"";
-}
+// A JSON string: TOML's basic-string escapes (\", \\, \u00XX for control characters) are JSON's.
+std::string json_string(std::string_view s) { return quote(s); }
 
 // An object on one line: {"type": "number", "minimum": 0}.
 std::string inline_object(const Object& o) {
