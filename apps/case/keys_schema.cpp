@@ -5,6 +5,8 @@
 
 #include "apps/case/case_keys.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <sstream>
 
@@ -51,11 +53,15 @@ void print(std::ostream& out, const Object& o, int indent) {
   out << std::string(static_cast<std::size_t>(indent), ' ') << "}";
 }
 
+// The shortest text that reads back as v: "1e-06", not "9.9999999999999995e-07", which some
+// schema readers (Taplo 0.9) round to a neighbour of the bound and then refuse the bound itself.
 std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
 }
 
 // The TOML text of a default as JSON, or "" where JSON cannot say it (inf, nan) or there is none.
