@@ -19,6 +19,8 @@ fem::NewtonSettings newton_settings(const cases::CaseConfig& c) {
   s.acceleration_depth = c.newton.anderson_depth;
   s.refactorization_cost = c.newton.refactorization_cost;
   s.max_backtracks = c.newton.max_backtracks;
+  s.petsc = c.linear_solver.type == cases::LinearSolverType::Petsc;
+  s.petsc_options = c.linear_solver.petsc_options;
   return s;
 }
 

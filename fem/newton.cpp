@@ -1,5 +1,9 @@
 #include "fem/newton.hpp"
 
+#ifdef VALVEFSI_HAVE_PETSC
+#include "fem/petsc_solver.hpp"
+#endif
+
 #include "fem/lcp_ipopt.hpp"
 
 #include <chrono>
@@ -354,6 +358,20 @@ void NewtonIteration::iterate() {
 }
 
 }  // namespace
+
+NewtonSolver::NewtonSolver(NewtonSettings settings) : settings_(std::move(settings)) {
+  if (!settings_.petsc) {
+    lu_ = std::make_unique<UmfpackLu>();
+    return;
+  }
+#ifdef VALVEFSI_HAVE_PETSC
+  lu_ = std::make_unique<PetscSolver>(settings_.petsc_options.empty()
+                                          ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
+                                          : settings_.petsc_options);
+#else
+  throw std::runtime_error("this build has no PETSc: the linear solver must be UMFPACK");
+#endif
+}
 
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& x, CscMatrix& J, const AssembleFn& assemble,
                                  InequalityConstraints* constraints) {

@@ -44,6 +44,10 @@ struct NewtonSettings {
   // quadratic convergence, where a full step can throw a near-singular mode (a leakage jet
   // in a closed valve's gap) far out and diverge; the converged solution is unchanged.
   int max_backtracks = 0;
+  // The Jacobians through PETSc with these options (fem/petsc_solver.hpp) when petsc is set; UMFPACK
+  // otherwise. An empty option string with petsc: MUMPS.
+  bool petsc = false;
+  std::string petsc_options = {};
 };
 
 struct NewtonReport {
@@ -99,7 +103,8 @@ using AssembleFn = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd&
 
 class NewtonSolver {
  public:
-  explicit NewtonSolver(NewtonSettings settings) : settings_(settings), lu_(std::make_unique<UmfpackLu>()) {}
+  // Throws std::runtime_error for settings.petsc in a build without PETSc.
+  explicit NewtonSolver(NewtonSettings settings);
   // The linear solver of the Jacobians from now on (UMFPACK by default); drops what is held.
   void set_linear_solver(std::unique_ptr<SparseSolver> solver) {
     lu_ = std::move(solver);

@@ -62,7 +62,8 @@ void PetscSolver::factorize(const CscMatrix& A) {
   const auto& ri = A.rowind();
   if (s_->pattern != A.pattern_id()) {
     // The CSR of the pattern, columns sorted in each row (the CSC is walked column by column).
-    if (s_->A) MatDestroy(&s_->A), VecDestroy(&s_->b), VecDestroy(&s_->x);
+    // A new pattern (a remesh) may change the size: the KSP forgets the old operator first.
+    if (s_->A) KSPReset(s_->ksp), MatDestroy(&s_->A), VecDestroy(&s_->b), VecDestroy(&s_->x);
     s_->rowptr.assign(static_cast<std::size_t>(n) + 1, 0);
     for (int k = 0; k < cp[n]; ++k) ++s_->rowptr[static_cast<std::size_t>(ri[k]) + 1];
     for (int i = 0; i < n; ++i) s_->rowptr[i + 1] += s_->rowptr[i];

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <map>
 
 #include <chrono>
@@ -505,6 +507,53 @@ TEST(Threads, AValveRunOnTwoThreadsWritesTheSameHistoryToTheLastBit) {
   ASSERT_GE(Summary(one).number("remeshes"), 1);
   EXPECT_EQ(read_text(one / "history.csv"), read_text(two / "history.csv"));
   EXPECT_EQ(read_text(one / "remeshes.csv"), read_text(two / "remeshes.csv"));
+}
+
+namespace {
+// One column of a history.csv, by its header name.
+std::vector<double> history_column(const fs::path& file, const std::string& name) {
+  std::istringstream in(read_text(file));
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream head(line);
+  int index = -1;
+  for (int k = 0; std::getline(head, cell, ','); ++k)
+    if (cell == name) index = k;
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int k = 0; std::getline(row, cell, ','); ++k)
+      if (k == index) out.push_back(std::stod(cell));
+  }
+  return out;
+}
+}  // namespace
+
+// [linear_solver] type = "petsc" (MUMPS by default) on the TU/e case through its first remeshes:
+// the same steps, remeshes and angles as UMFPACK's, to the Newton tolerance.
+TEST(LinearSolverCli, PetscMumpsGivesUmfpacksValveRun) {
+  const fs::path valve = kCasesDir / "tue_validation.toml";
+  const fs::path dir = scratch(), umf = dir / "umfpack", pet = dir / "petsc";
+  const Result has = run_valvefsi({"check", valve.string(), "--set", "linear_solver.type=petsc"}, dir / "check");
+  if (has.err.find("this build has no PETSc") != std::string::npos) GTEST_SKIP() << "a build without PETSc";
+  ASSERT_EQ(has.exit_code, 0) << has.err;
+  const Result a = run_valvefsi({"run", valve.string(), "--out", umf.string(), "-q", "--set", "time.end=0.2",
+                                 "--set", "output.fields_every=0"}, dir / "a");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const Result b = run_valvefsi({"run", valve.string(), "--out", pet.string(), "-q", "--set", "time.end=0.2",
+                                 "--set", "output.fields_every=0", "--set", "linear_solver.type=petsc"}, dir / "b");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto ta = history_column(umf / "history.csv", "theta [deg]"), tb = history_column(pet / "history.csv", "theta [deg]");
+  ASSERT_EQ(ta.size(), tb.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < ta.size(); ++k) worst = std::max(worst, std::abs(ta[k] - tb[k]));
+  std::printf("[ measured ] %zu steps, %g remeshes: max |theta_petsc - theta_umfpack| = %.2e deg\n", ta.size(),
+              Summary(umf).number("remeshes"), worst);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_EQ(Summary(umf).number("remeshes"), Summary(pet).number("remeshes"));
+  EXPECT_GE(Summary(umf).number("remeshes"), 1);
+  EXPECT_NE(read_text(pet / "case.toml").find("[linear_solver]"), std::string::npos);
+  EXPECT_EQ(read_text(umf / "case.toml").find("[linear_solver]"), std::string::npos);
 }
 
 TEST(Threads, ABadThreadCountIsBadInput) {

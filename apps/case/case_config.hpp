@@ -184,6 +184,14 @@ struct TimeConfig {
   bool operator==(const TimeConfig&) const = default;
 };
 
+// [linear_solver]: what factorizes Newton's Jacobians (fem/sparse_solver.hpp).
+enum class LinearSolverType { Umfpack, Petsc };
+struct LinearSolverConfig {
+  LinearSolverType type = LinearSolverType::Umfpack;
+  std::string petsc_options;  // PETSc's own option syntax; "" with petsc: MUMPS
+  bool operator==(const LinearSolverConfig&) const = default;
+};
+
 struct NewtonConfig {
   double rtol = 1e-10;       // ||F|| <= rtol ||F_0||  or
   double atol = 1e-10;       // ||F|| <= atol
@@ -312,6 +320,7 @@ struct CaseConfig {
   std::vector<BoundaryConfig> boundaries;  // sorted by name
   TimeConfig time;
   NewtonConfig newton;
+  LinearSolverConfig linear_solver;
   ForcesConfig forces;
   OutputConfig output;
   BodyConfig body;

@@ -25,6 +25,7 @@ extern const Table<BoundaryConfig> kBoundaryTable;
 extern const Table<ClosedPhaseConfig> kClosedPhaseTable;
 extern const Table<TimeConfig> kTimeTable;
 extern const Table<NewtonConfig> kNewtonTable;
+extern const Table<LinearSolverConfig> kLinearSolverTable;
 extern const Table<ForcesConfig> kForcesTable;
 extern const Table<OutputConfig> kOutputTable;
 

@@ -125,6 +125,7 @@ void read_time(const Scope& top, CaseConfig& c) {
 
 void read_newton(const Scope& top, CaseConfig& c) {
   if (auto ns = top.sub("newton")) read_table(*ns, kNewtonTable, c.newton, c);
+  if (auto ls = top.sub("linear_solver")) read_table(*ls, kLinearSolverTable, c.linear_solver, c);
 }
 
 void read_forces(const Scope& top, CaseConfig& c) {
@@ -211,7 +212,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   c.file = file;
   c.name = file.stem().string();
   const Scope top(name, overridden, root, "");
-  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "forces", "output", "body", "mesh_motion", "coupling", "beam", "contact", "indices"});
+  top.only({}, {"case", "mesh", "fluid", "boundary", "time", "newton", "linear_solver", "forces", "output", "body", "mesh_motion", "coupling", "beam", "contact", "indices"});
   for (auto&& [k, node] : root)  // every top-level entry is a table
     if (!node.is_table())
       top.fail(k.str(), "expected a table [" + std::string(k.str()) + "], got " +

@@ -83,6 +83,8 @@ void write_case(CaseSink& o, const CaseConfig& c) {
   }
   o.table("time", kTimeTable, c.time, c);
   o.table("newton", kNewtonTable, c.newton, c);
+  // Left out at its default, so that the resolved case of a UMFPACK run reads as it always did.
+  if (!(c.linear_solver == LinearSolverConfig{})) o.table("linear_solver", kLinearSolverTable, c.linear_solver, c);
   o.table("forces", kForcesTable, c.forces, c);
   o.table("output", kOutputTable, c.output, c);
   write_body_tables(o, c);

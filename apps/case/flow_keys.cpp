@@ -1,4 +1,4 @@
-// The keys of [case], [fluid], [time], [newton], [forces] and [output], with their sections
+// The keys of [case], [fluid], [time], [newton], [linear_solver], [forces] and [output], with their sections
 // of cases/KEYS.md. Rules between keys: case_reader.cpp.
 #include "apps/case/case_keys.hpp"
 #include "apps/case/key_fields.hpp"
@@ -171,6 +171,40 @@ constexpr Group<TimeConfig> kTimeGroups[] = {{"", kTimeKeys}};
 
 // ---------------------------------------------------------------- [newton]
 
+// ---------------------------------------------------------------- [linear_solver]
+
+constexpr Names<LinearSolverType, 2> kLinearSolvers = {{{"umfpack", LinearSolverType::Umfpack},
+                                                         {"petsc", LinearSolverType::Petsc}}};
+
+constexpr Key<LinearSolverConfig> kLinearSolverKeys[] = {
+    {.name = "type",
+     .field = choice<&LinearSolverConfig::type, kLinearSolvers>(),
+     .check = [](const LinearSolverConfig& l, const CaseConfig&) -> std::string {
+#ifndef VALVEFSI_HAVE_PETSC
+       if (l.type == LinearSolverType::Petsc) return "this build has no PETSc (install libpetsc-real-dev, then cmake again)";
+#endif
+       (void)l;
+       return "";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "UMFPACK's sparse LU (`fem/umfpack_lu`), or PETSc (`fem/petsc_solver`: any KSP/PC, "
+                        "`petsc_options`). The solution is the same to the Newton tolerance.",
+             .allowed = "petsc: a build that found PETSc"},
+     .restart = RestartRule::Forced},
+    {.name = "petsc_options",
+     .field = string<&LinearSolverConfig::petsc_options>(),
+     .applies = [](const LinearSolverConfig& l, const CaseConfig&) -> std::string {
+       return l.type == LinearSolverType::Petsc ? "" : "only with type = \"petsc\"";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "PETSc's options, as PETSc users write them: `\"-ksp_type preonly -pc_type lu "
+                        "-pc_factor_mat_solver_type mumps\"` (the default when empty: MUMPS), or a Krylov "
+                        "method and preconditioner (`fem/petsc_solver.hpp` has a field-split example).",
+             .fallback = "MUMPS"},
+     .restart = RestartRule::Forced},
+};
+constexpr Group<LinearSolverConfig> kLinearSolverGroups[] = {{"", kLinearSolverKeys}};
+
 constexpr Key<NewtonConfig> kNewtonKeys[] = {
     {.name = "rtol",
      .field = number<&NewtonConfig::rtol>(),
@@ -311,6 +345,8 @@ constexpr Table<CaseConfig> kCaseTable = {.heading = "## [case]", .prose = "", .
 constexpr Table<FluidConfig> kFluidTable = {.heading = "## [fluid] (req)", .prose = "", .groups = kFluidGroups};
 constexpr Table<TimeConfig> kTimeTable = {.heading = "## [time] (req)", .prose = "", .groups = kTimeGroups};
 constexpr Table<NewtonConfig> kNewtonTable = {.heading = "## [newton]", .prose = "", .groups = kNewtonGroups};
+constexpr Table<LinearSolverConfig> kLinearSolverTable = {.heading = "## [linear_solver]", .prose = "",
+                                                          .groups = kLinearSolverGroups};
 constexpr Table<ForcesConfig> kForcesTable = {.heading = "## [forces]", .prose = "", .groups = kForcesGroups};
 constexpr Table<OutputConfig> kOutputTable = {.heading = "## [output]", .prose = "", .groups = kOutputGroups};
 

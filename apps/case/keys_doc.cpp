@@ -223,11 +223,12 @@ std::string keys_markdown() {
   write_section(o, kClosedPhaseTable);
   write_section(o, kTimeTable);
   write_section(o, kNewtonTable);
+  write_section(o, kLinearSolverTable);
   write_section(o, kForcesTable);
   write_section(o, kOutputTable);
   write_restarts(o, kCaseTable, kMeshTable, kChannelCylinderTable, kValveChannelTable, kBlockChannelTable,
                  kBileafletChannelTable, kGeometryTable, kBodyTable, kBeamTable, kContactTable, kMeshMotionTable, kCouplingTable,
-                 kFluidTable, kIndicesTable, kBoundaryTable, kClosedPhaseTable, kTimeTable, kNewtonTable, kForcesTable,
+                 kFluidTable, kIndicesTable, kBoundaryTable, kClosedPhaseTable, kTimeTable, kNewtonTable, kLinearSolverTable, kForcesTable,
                  kOutputTable);
   paragraph(o, kValveOutput);
   paragraph(o, kShippedCases);

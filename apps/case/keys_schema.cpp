@@ -222,7 +222,7 @@ std::string keys_schema_json() {
                    table_schema(kBeamTable), table_schema(kContactTable), table_schema(kMeshMotionTable),
                    table_schema(kCouplingTable), table_schema(kFluidTable), table_schema(kIndicesTable),
                    table_schema(kBoundaryTable), table_schema(kClosedPhaseTable), table_schema(kTimeTable),
-                   table_schema(kNewtonTable), table_schema(kForcesTable), table_schema(kOutputTable)});
+                   table_schema(kNewtonTable), table_schema(kLinearSolverTable), table_schema(kForcesTable), table_schema(kOutputTable)});
   Object root;
   root.add("$schema", "\"http://json-schema.org/draft-07/schema#\"")
       .add("title", "\"ValveFSI case file\"");
