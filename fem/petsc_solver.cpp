@@ -60,7 +60,8 @@ void PetscSolver::factorize(const CscMatrix& A) {
   const int n = A.size();
   const auto& cp = A.colptr();
   const auto& ri = A.rowind();
-  if (s_->pattern != A.pattern_id()) {
+  const bool fresh = s_->pattern != A.pattern_id();
+  if (fresh) {
     // The CSR of the pattern, columns sorted in each row (the CSC is walked column by column).
     // A new pattern (a remesh) may change the size: the KSP forgets the old operator first.
     if (s_->A) KSPReset(s_->ksp), MatDestroy(&s_->A), VecDestroy(&s_->b), VecDestroy(&s_->x);
@@ -89,7 +90,7 @@ void PetscSolver::factorize(const CscMatrix& A) {
   check(MatAssemblyBegin(s_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(s_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   check(KSPSetOperators(s_->ksp, s_->A, s_->A), "KSPSetOperators");
-  check(KSPSetFromOptions(s_->ksp), "KSPSetFromOptions");
+  if (fresh) check(KSPSetFromOptions(s_->ksp), "KSPSetFromOptions");  // the options once per pattern
   check(KSPSetUp(s_->ksp), "KSPSetUp (the factorization or the preconditioner)");
   stats_.factor_seconds += seconds_since(t0);
   ++stats_.factorizations;

@@ -1,6 +1,9 @@
 // The words of a key's range, in the reader's messages and in KEYS.md.
 #include "apps/case/key.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace valvefsi::cases::detail {
 namespace {
 
@@ -35,6 +38,18 @@ std::string range_text(const Range& r) {
   if (r.lo && r.hi && !r.separate) return interval_text(r);
   std::string text = r.lo ? lower_bound_text(r) : "";
   if (r.hi) text += (text.empty() ? "" : ", ") + upper_bound_text(r);
+  return text;
+}
+
+std::string shortest_number(double v) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  std::string text = buf;
+  for (const char* e : {"e-0", "e+0"})
+    if (auto at = text.find(e); at != std::string::npos) text.erase(at + 2, 1);
   return text;
 }
 

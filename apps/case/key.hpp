@@ -54,6 +54,10 @@ constexpr std::string_view kLengthReason = "at most 100 m, as every length of th
 std::string range_violation(const Range& r, double v, const std::string& shown);
 // The range as KEYS.md's "allowed" column writes it ("> 0", "[0, 1)"); "" for any value.
 std::string range_text(const Range& r);
+// The shortest %g text that reads back as v, with a short exponent (0.0002 for 2e-04, 5e-5 for
+// 5e-05, 1 for 1.0): KEYS.md's numbers and the schema's bounds (a long form such as
+// 9.9999999999999995e-07 Taplo 0.9 rounds to a neighbour of the bound).
+std::string shortest_number(double v);
 
 // What the TOML value is, for KEYS.md's "type" column.
 enum class Kind { Number, Integer, Boolean, String, Path, Choice, Point, Points, Numbers, Strings };

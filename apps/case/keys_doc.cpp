@@ -102,20 +102,8 @@ void paragraph(std::ostream& o, std::string_view text) {
 
 std::string cell(std::string text) { return text.empty() ? "—" : text; }
 
-// A number as people write it, not as the resolved case does: the shortest %g text that reads
-// back the same, with a short exponent (0.0002 for 2e-04, 5e-5 for 5e-05, 1 for 1.0).
-std::string plain_number(std::string_view toml) {
-  const double v = std::strtod(std::string(toml).c_str(), nullptr);
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  std::string text = buf;
-  for (const char* e : {"e-0", "e+0"})
-    if (auto at = text.find(e); at != std::string::npos) text.erase(at + 2, 1);
-  return text;
-}
+// A number of a TOML value as people write it (key.hpp: shortest_number).
+std::string plain_number(std::string_view toml) { return shortest_number(std::strtod(std::string(toml).c_str(), nullptr)); }
 
 // Every number in a TOML value ("[1.0, 0.0]") written plainly.
 std::string plain_numbers(std::string_view toml) {

@@ -53,17 +53,6 @@ void print(std::ostream& out, const Object& o, int indent) {
   out << std::string(static_cast<std::size_t>(indent), ' ') << "}";
 }
 
-// The shortest text that reads back as v: "1e-06", not "9.9999999999999995e-07", which some
-// schema readers (Taplo 0.9) round to a neighbour of the bound and then refuse the bound itself.
-std::string number_text(double v) {
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 // The TOML text of a default as JSON, or "" where JSON cannot say it (inf, nan) or there is none.
 std::string default_json(const std::string& toml) {
   if (toml.empty() || toml.find("inf") != std::string::npos || toml.find("nan") != std::string::npos) return "";
@@ -71,8 +60,8 @@ std::string default_json(const std::string& toml) {
 }
 
 void add_range(Object& o, const Range& r) {
-  if (r.lo) o.add(r.lo_open ? "exclusiveMinimum" : "minimum", number_text(*r.lo));
-  if (r.hi) o.add(r.hi_open ? "exclusiveMaximum" : "maximum", number_text(*r.hi));
+  if (r.lo) o.add(r.lo_open ? "exclusiveMinimum" : "minimum", shortest_number(*r.lo));
+  if (r.hi) o.add(r.hi_open ? "exclusiveMaximum" : "maximum", shortest_number(*r.hi));
 }
 
 // The JSON type of a key, with its range or choices.
