@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace valvefsi::app {
 
@@ -79,6 +80,53 @@ void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSp
     bc.add(space.velocity(node, 0), v[0]);
     bc.add(space.velocity(node, 1), v[1]);
   }
+}
+
+PlaneInlet plane_inlet(const mesh::TetMesh& mesh, const std::string& boundary) {
+  const auto nodes = mesh.nodes_on(mesh.tag(boundary));
+  PlaneInlet in;
+  in.lo = in.hi = mesh.nodes[nodes.front()];
+  for (int n : nodes) in.lo = in.lo.cwiseMin(mesh.nodes[n]), in.hi = in.hi.cwiseMax(mesh.nodes[n]);
+  const Eigen::Vector3d extent = in.hi - in.lo;
+  extent.minCoeff(&in.axis);
+  if (!(extent[in.axis] <= 1e-9 * extent.maxCoeff()))
+    throw std::invalid_argument("boundary '" + boundary + "' is not a plane face normal to x, y or z (a 3D velocity "
+                                "inlet must be one)");
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& x : mesh.nodes) centroid += x;
+  centroid /= mesh.num_nodes();
+  in.inward = centroid[in.axis] > in.lo[in.axis] ? 1.0 : -1.0;
+  return in;
+}
+
+Eigen::Vector3d inflow_velocity(const cases::BoundaryConfig& b, const PlaneInlet& in, const Eigen::Vector3d& x,
+                                double t) {
+  double shape = 1.0;
+  if (b.profile == cases::Profile::Parabolic)
+    for (int k = 0; k < 3; ++k) {
+      if (k == in.axis) continue;
+      const double s = std::clamp((x[k] - in.lo[k]) / (in.hi[k] - in.lo[k]), 0.0, 1.0);
+      shape *= 4 * s * (1 - s);
+    }
+  return b.peak_velocity * shape * time_factor(b, t) * in.inward * Eigen::Vector3d::Unit(in.axis);
+}
+
+void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace3& space, double t,
+                    fem::DirichletConditions& bc) {
+  const auto& mesh = space.mesh();
+  std::map<int, Eigen::Vector3d> value;  // node -> velocity; no-slip written last, as in 2D
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& b : config.boundaries) {
+      const bool velocity = b.type == cases::BoundaryType::Velocity;
+      if ((pass == 0) != velocity || b.type != (velocity ? cases::BoundaryType::Velocity : cases::BoundaryType::NoSlip))
+        continue;
+      const PlaneInlet in = velocity ? plane_inlet(mesh, b.name) : PlaneInlet{};
+      for (int node : mesh.nodes_on(mesh.tag(b.name)))
+        value[node] = velocity ? inflow_velocity(b, in, mesh.nodes[node], t) : Eigen::Vector3d::Zero();
+    }
+  bc.clear();
+  for (const auto& [node, v] : value)
+    for (int k = 0; k < 3; ++k) bc.add(space.velocity(node, k), v[k]);
 }
 
 }  // namespace valvefsi::app

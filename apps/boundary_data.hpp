@@ -6,6 +6,7 @@
 #include "fem/dirichlet.hpp"
 #include "physics/inflow_waveforms.hpp"
 #include "physics/taylor_hood_space.hpp"
+#include "physics/taylor_hood_space_3d.hpp"
 
 #include <Eigen/Core>
 
@@ -33,6 +34,22 @@ double closed_phase_pressure(const cases::BoundaryConfig& b, double t);
 // Collects the velocity conditions of all boundaries at time t. A node on two boundaries
 // (a channel corner) takes the no-slip value: no-slip conditions are written last.
 void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace& space, double t,
+                    fem::DirichletConditions& bc);
+
+// A 3D velocity inlet is a plane face normal to a coordinate axis: the flow enters along its
+// inward normal, and a parabolic profile is 16 s (1 − s) r (1 − r) across its bounding
+// rectangle (s, r in [0, 1] along the other two axes). Throws std::invalid_argument naming the
+// boundary if its nodes do not lie in such a plane.
+struct PlaneInlet {
+  int axis = 0;                    // the normal's axis
+  double inward = 1;               // +1 or −1: the normal's sign into the fluid
+  Eigen::Vector3d lo, hi;          // the bounding box of the face's nodes
+};
+PlaneInlet plane_inlet(const mesh::TetMesh& mesh, const std::string& boundary);
+Eigen::Vector3d inflow_velocity(const cases::BoundaryConfig& b, const PlaneInlet& inlet, const Eigen::Vector3d& x, double t);
+
+// flow_dirichlet on tetrahedra.
+void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSpace3& space, double t,
                     fem::DirichletConditions& bc);
 
 }  // namespace valvefsi::app

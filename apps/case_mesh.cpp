@@ -30,6 +30,7 @@ std::string sizes_key(const cases::MeshConfig& m) {
     case S::BlockChannel: return "mesh.block_channel";
     case S::BileafletChannel: return "mesh.bileaflet_channel";
     case S::Geometry: return "mesh.geometry";
+    case S::ChannelCylinder3d: return "mesh.channel_cylinder_3d";
     case S::File: break;
   }
   return "mesh";

@@ -5,6 +5,7 @@
 #include "apps/case/case_config.hpp"
 #include "apps/case/scaled_geometry.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/tet_mesh.hpp"
 
 namespace valvefsi::app {
 
@@ -18,5 +19,9 @@ using cases::scaled_valve_channel;
 // has inverted cells, or lacks a boundary the case names; names any mesh boundary the case
 // leaves without a condition, and a pressure probe or [indices] orifice point outside it.
 mesh::Mesh build_case_mesh(const cases::CaseConfig& config);
+
+// A 3D case's mesh (cases::three_dimensional): the same checks on tetrahedra, the probes
+// forces.pressure_points_3d among them; a 2D mesh file is refused naming it.
+mesh::TetMesh build_case_tet_mesh(const cases::CaseConfig& config);
 
 }  // namespace valvefsi::app

@@ -1,5 +1,6 @@
 #pragma once
-// Runs a Navier–Stokes case on a fixed mesh (steady or time-dependent; solver/flow_problem)
+// Runs a Navier–Stokes case on a fixed mesh of triangles or tetrahedra (steady or
+// time-dependent; solver/flow_problem, solver/flow_problem_3d)
 // and writes its output folder (apps/run_case.hpp). summary.json adds, steady: drag, lift,
 // their coefficients and the pressure difference; unsteady: the coefficients' maxima and
 // their times, the final pressure difference and, under a steady inflow, the shedding

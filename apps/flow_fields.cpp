@@ -8,26 +8,35 @@
 
 namespace valvefsi::app {
 
-std::string write_flow_fields(const std::filesystem::path& dir, int step, const physics::TaylorHoodSpace& space,
-                              const Eigen::VectorXd& x) {
+namespace {
+// Either space: the velocity's components at every node, the P1 pressure (linear along each
+// edge, as VTK draws it) at the vertices and interpolated to the mid nodes.
+template <class Space>
+std::string write_fields(const std::filesystem::path& dir, int step, const Space& space, const Eigen::VectorXd& x) {
   const auto& mesh = space.mesh();
-  std::vector<double> u(2 * mesh.num_nodes()), p(mesh.num_nodes(), 0.0);
+  const int d = Space::dim;
+  std::vector<double> u(d * mesh.num_nodes()), p(mesh.num_nodes(), 0.0);
   for (int i = 0; i < mesh.num_nodes(); ++i) {
-    u[2 * i] = x[space.velocity(i, 0)];
-    u[2 * i + 1] = x[space.velocity(i, 1)];
+    for (int k = 0; k < d; ++k) u[d * i + k] = x[space.velocity(i, k)];
     if (space.is_vertex(i)) p[i] = x[space.pressure(i)];
   }
   p = io::interpolate_vertex_field_to_mid_nodes(mesh, std::move(p));
   char name[64];
   std::snprintf(name, sizeof name, "fields_%06d.vtu", step);
-  io::write_vtu(dir / name, mesh, {io::NodalField{"velocity", 2, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
+  io::write_vtu(dir / name, mesh, {io::NodalField{"velocity", d, std::move(u)}, io::NodalField{"pressure", 1, std::move(p)}});
   return name;
+}
+}  // namespace
+
+std::string write_flow_fields(const std::filesystem::path& dir, int step, const solver::FlowSpace& space,
+                              const Eigen::VectorXd& x) {
+  return std::visit([&](const auto* V) { return write_fields(dir, step, *V, x); }, space);
 }
 
 FieldSeries::FieldSeries(std::filesystem::path dir) : dir_(std::move(dir)) {}
 FieldSeries::~FieldSeries() = default;
 
-void FieldSeries::write(int step, double time, const physics::TaylorHoodSpace& space, const Eigen::VectorXd& x) {
+void FieldSeries::write(int step, double time, const solver::FlowSpace& space, const Eigen::VectorXd& x) {
   if (!pvd_) {
     pvd_ = std::make_unique<io::PvdCollection>(dir_ / "fields.pvd");
     for (const auto& [t, f] : files_) pvd_->add(t, f);

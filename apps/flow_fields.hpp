@@ -1,9 +1,9 @@
 #pragma once
 // One time step of a flow as ParaView output: DIR/fields_NNNNNN.vtu with the P2 velocity and
-// the P1 pressure (interpolated to the mid-edge nodes) on the mesh as it is now (for a
-// moving mesh: its current positions).
+// the P1 pressure (interpolated to the mid-edge nodes) on the mesh as it is now (for a moving
+// mesh: its current positions), of triangles or tetrahedra.
 
-#include "physics/taylor_hood_space.hpp"
+#include "solver/transient_problem.hpp"
 
 #include <Eigen/Core>
 
@@ -20,7 +20,7 @@ class PvdCollection;
 namespace valvefsi::app {
 
 // Returns the file name written (relative to dir), for the .pvd collection.
-std::string write_flow_fields(const std::filesystem::path& dir, int step, const physics::TaylorHoodSpace& space,
+std::string write_flow_fields(const std::filesystem::path& dir, int step, const solver::FlowSpace& space,
                               const Eigen::VectorXd& x);
 
 // The VTU files of a run and their fields.pvd, across restarts: the (time, file) list is what
@@ -31,7 +31,7 @@ class FieldSeries {
   ~FieldSeries();
   std::vector<std::pair<double, std::string>>& files() { return files_; }
   const std::vector<std::pair<double, std::string>>& files() const { return files_; }
-  void write(int step, double time, const physics::TaylorHoodSpace& space, const Eigen::VectorXd& x);
+  void write(int step, double time, const solver::FlowSpace& space, const Eigen::VectorXd& x);
 
  private:
   std::filesystem::path dir_;

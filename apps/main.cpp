@@ -19,12 +19,17 @@
 #include "apps/output/figures.hpp"
 #include "solver/interruption.hpp"
 #include "fem/block_layout.hpp"
+#include "fem/lcp_ipopt.hpp"
+#include "fem/mpi_ranks.hpp"
 #include "fem/threads.hpp"
 #include "physics/taylor_hood_space.hpp"
+#include "physics/taylor_hood_space_3d.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <csignal>
+#include <thread>
 #include <filesystem>
 #include <cstdio>
 #include <cstring>
@@ -43,11 +48,18 @@ std::string one_line(std::string s) {
 
 int check(const std::string& file, const std::vector<std::string>& sets) {
   const auto config = cases::read_case(file, sets);
-  const auto mesh = app::build_case_mesh(config);
+  auto report = [&](const auto& mesh, const auto& space, const fem::BlockLayout& layout) {
+    std::printf("%s: ok (%d cells, %d nodes, %d unknowns%s)\n", file.c_str(), mesh.num_cells(), mesh.num_nodes(),
+                layout.total(), space.dim == 3 ? ", 3D" : "");
+  };
   fem::BlockLayout layout;
-  physics::TaylorHoodSpace space(mesh, layout);
-  std::printf("%s: ok (%d cells, %d nodes, %d unknowns)\n", file.c_str(), mesh.num_cells(), mesh.num_nodes(),
-              layout.total());
+  if (cases::three_dimensional(config)) {
+    const auto mesh = app::build_case_tet_mesh(config);
+    report(mesh, physics::TaylorHoodSpace3(mesh, layout), layout);
+  } else {
+    const auto mesh = app::build_case_mesh(config);
+    report(mesh, physics::TaylorHoodSpace(mesh, layout), layout);
+  }
   return 0;
 }
 
@@ -92,7 +104,21 @@ bool names_unknown_command(int argc, char** argv, const CLI::App& cli) {
 
 }  // namespace
 
+// Under mpirun: MPI started, and only rank 0 prints (and writes: apps/run_case.cpp), so that the
+// output is a serial run's. Ended when main returns.
+struct RanksSession {
+  RanksSession(int* argc, char*** argv) {
+    if (fem::start_ranks(argc, argv).rank > 0) {
+      std::FILE* out = std::freopen("/dev/null", "w", stdout);
+      std::FILE* err = std::freopen("/dev/null", "w", stderr);
+      (void)out, (void)err;
+    }
+  }
+  ~RanksSession() { fem::stop_ranks(); }
+};
+
 int main(int argc, char** argv) {
+  const RanksSession ranks(&argc, &argv);
   CLI::App cli{"ValveFSI: monolithic finite-element fluid-structure interaction for heart valves"};
   cli.require_subcommand(1);
   cli.set_version_flag("--version", "valvefsi " + app::program_version());
@@ -151,8 +177,13 @@ int main(int argc, char** argv) {
     if (study->parsed() && !snakefile_dir.empty()) return write_workflow(study_file, out_dir, snakefile_dir);
     if (study->parsed())
       return app::run_study(app::read_study(study_file), out_dir, jobs, threads, quiet) == 0 ? 0 : 3;
+    // Ranks on one machine share its cores, unless told otherwise.
+    if (threads == 0 && fem::ranks().size > 1) threads = std::max(1, int(std::thread::hardware_concurrency()) / fem::ranks().size);
     fem::set_thread_count(threads);
     const auto config = cases::read_case(case_file, sets);
+    if (config.body.present && !fem::lcp_available())
+      throw cases::CaseError(case_file, "body", "stops and contact need Ipopt, which valvefsi-mpi is built without (Debian's "
+                                                "Ipopt brings a stand-in MPI): run a case with a [body] with valvefsi");
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     const app::RunOptions options{out_dir, restart, force, quiet};

@@ -5,6 +5,7 @@
 #include "apps/output/csv_observers.hpp"
 #include "apps/output/field_observer.hpp"
 #include "apps/output/progress_observer.hpp"
+#include "fem/mpi_ranks.hpp"
 #include "fem/threads.hpp"
 #include "solver/interruption.hpp"
 
@@ -46,7 +47,7 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
 namespace {
 void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver::RunStatistics& r, bool adaptive) {
   s.set("dofs", p.matrix().size());
-  s.set("cells", p.space().mesh().num_cells());
+  s.set("cells", solver::cells(p.flow_space()));
   s.set("steps", r.steps);
   s.set("end_time", r.end_time);
   s.set("step_cuts", r.step_cuts);
@@ -82,9 +83,28 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
 }
 }  // namespace
 
+namespace {
+// Under mpirun every rank steps the same problem and only rank 0 writes (fem/mpi_ranks.hpp):
+// the others keep no checkpoint and observe nothing but the series their summary needs.
+void run_problem_quietly(solver::TransientProblem& problem, solver::StepperSettings settings, const RunOptions& options,
+                         solver::StopCriterion* until) {
+  if (options.restart)
+    throw RunError("--restart under mpirun is not supported yet: continue the run in one process "
+                   "(valvefsi run ... --restart), from the checkpoint rank 0 wrote");
+  settings.checkpoint_every = 0;
+  solver::TimeStepper stepper(problem, settings);
+  if (until) stepper.set_stop_criterion(*until);
+  stepper.run(false);
+}
+}  // namespace
+
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
                  const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise,
                  solver::StopCriterion* until) {
+  if (fem::ranks().rank > 0) return run_problem_quietly(problem, settings, options, until);
+  if (options.restart && fem::ranks().size > 1)
+    throw RunError("--restart under mpirun is not supported yet: continue the run in one process "
+                   "(valvefsi run ... --restart), from the checkpoint rank 0 wrote");
   const io::FolderLock lock(options.out);  // one run per folder
   CaseIdentity identity(config);
   // A checkpoint of another case is refused before anything of the folder is touched.

@@ -1,5 +1,6 @@
 add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/case_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/case_mesh_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/boundary_data.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_fields.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flow_case.cpp
@@ -37,6 +38,15 @@ target_link_libraries(valvefsi_app PUBLIC valvefsi_case valvefsi_io valvefsi_sol
 
 add_executable(valvefsi ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(valvefsi PRIVATE valvefsi_app CLI11::CLI11 valvefsi_warnings)
+
+# The same program for mpirun (fem/mpi_ranks.hpp), without Ipopt (fem/lcp_none.cpp says why):
+# its solve_lcp is its own, and neither Ipopt nor the sequential MUMPS it brings (with a
+# stand-in MPI that shadows Open MPI's) is linked.
+if(VALVEFSI_PETSC_FOUND)
+  add_executable(valvefsi-mpi ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${PROJECT_SOURCE_DIR}/fem/lcp_none.cpp)
+  target_link_libraries(valvefsi-mpi PRIVATE valvefsi_app CLI11::CLI11 valvefsi_warnings)
+  set_target_properties(valvefsi-mpi PROPERTIES VALVEFSI_WITHOUT_IPOPT ON)
+endif()
 
 # A benchmark of the element assembly on 1 and N threads (prints figures; not a test).
 add_executable(valvefsi_bench_assembly ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_assembly.cpp)

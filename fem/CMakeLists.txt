@@ -10,9 +10,13 @@ add_library(valvefsi_fem
   threads.cpp
   cell_partition.cpp
   differenced_columns.cpp
+  mpi_ranks.cpp
 )
 target_include_directories(valvefsi_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen Threads::Threads PRIVATE UMFPACK::UMFPACK PkgConfig::IPOPT valvefsi_warnings)
+target_link_libraries(valvefsi_fem PUBLIC Eigen3::Eigen Threads::Threads PRIVATE UMFPACK::UMFPACK valvefsi_warnings)
+# Ipopt (lcp_ipopt.cpp), except in a program marked VALVEFSI_WITHOUT_IPOPT (valvefsi-mpi: its
+# solve_lcp is fem/lcp_none.cpp, which says why).
+target_link_libraries(valvefsi_fem PRIVATE $<$<NOT:$<BOOL:$<TARGET_PROPERTY:VALVEFSI_WITHOUT_IPOPT>>>:PkgConfig::IPOPT>)
 
 # PETSc (Debian libpetsc-real-dev, with MUMPS and hypre), where the machine has it: the
 # Jacobian solved by any KSP/PC (fem/petsc_solver). Without it the build is UMFPACK's alone.
@@ -26,6 +30,7 @@ if(PETSC_FOUND)
     target_link_libraries(valvefsi_fem PRIVATE MPI::MPI_CXX)
   endif()
   message(STATUS "PETSc ${PETSC_VERSION}: the petsc linear solver is built")
+  set(VALVEFSI_PETSC_FOUND TRUE PARENT_SCOPE)  # apps/: valvefsi-mpi
 else()
   message(STATUS "PETSc not found: UMFPACK only")
 endif()

@@ -156,6 +156,8 @@ LcpResult solve_lcp_by_basic_sets(const Eigen::MatrixXd& W, const Eigen::VectorX
   return r;
 }
 
+bool lcp_available() { return true; }
+
 LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat) {
   LcpResult r;
   const int m = static_cast<int>(g_hat.size());

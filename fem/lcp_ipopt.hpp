@@ -27,6 +27,8 @@ struct LcpResult {
 };
 
 LcpResult solve_lcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat);
+// Whether solve_lcp is this program's (false in valvefsi-mpi: fem/lcp_none.cpp).
+bool lcp_available();
 // The fallback alone: the basic active sets of at most rank(W) members (rank ≤ 4).
 LcpResult solve_lcp_by_basic_sets(const Eigen::MatrixXd& W, const Eigen::VectorXd& g_hat);
 

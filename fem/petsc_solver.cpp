@@ -1,5 +1,6 @@
 #include "fem/petsc_solver.hpp"
 
+#include "fem/mpi_ranks.hpp"
 #include "fem/solve_failure.hpp"
 
 #include <petscksp.h>
@@ -40,19 +41,57 @@ struct PetscSolver::State {
   std::vector<PetscInt> rowptr, col;
   std::vector<PetscScalar> values;
   std::vector<std::size_t> to_csr;  // CSC position k -> CSR position
+  // Under mpirun: this rank's rows [r0, r1) of a distributed matrix, and the solution gathered
+  // to every rank (each holds the whole of it, as Newton does).
+  bool distributed = false;
+  PetscInt r0 = 0, r1 = 0;
+  Vec x_all = nullptr;
+  VecScatter gather = nullptr;
+  void destroy() {
+    if (A) KSPReset(ksp), MatDestroy(&A), VecDestroy(&b), VecDestroy(&x);
+    if (gather) VecScatterDestroy(&gather), VecDestroy(&x_all);
+  }
+  void create_matrix(int n);
+  void set_values();
 };
+
+// Serial: PETSc's arrays are ours. Distributed: the owned rows, preallocated from the pattern.
+void PetscSolver::State::create_matrix(int n) {
+  if (!distributed) {
+    check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, rowptr.data(), col.data(), values.data(), &A),
+          "MatCreateSeqAIJWithArrays");
+    check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
+    return;
+  }
+  const Ranks p = ranks();
+  r0 = static_cast<PetscInt>(static_cast<long>(n) * p.rank / p.size);
+  r1 = static_cast<PetscInt>(static_cast<long>(n) * (p.rank + 1) / p.size);
+  std::vector<PetscInt> diagonal(r1 - r0, 0), off(r1 - r0, 0);
+  for (PetscInt i = r0; i < r1; ++i)
+    for (PetscInt k = rowptr[i]; k < rowptr[i + 1]; ++k) ++(col[k] >= r0 && col[k] < r1 ? diagonal : off)[i - r0];
+  check(MatCreateAIJ(PETSC_COMM_WORLD, r1 - r0, r1 - r0, n, n, 0, diagonal.data(), 0, off.data(), &A), "MatCreateAIJ");
+  check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
+  check(VecScatterCreateToAll(x, &gather, &x_all), "VecScatterCreateToAll");
+}
+
+void PetscSolver::State::set_values() {
+  if (!distributed) return;  // the arrays are the matrix's
+  for (PetscInt i = r0; i < r1; ++i)
+    check(MatSetValues(A, 1, &i, rowptr[i + 1] - rowptr[i], col.data() + rowptr[i], values.data() + rowptr[i],
+                       INSERT_VALUES),
+          "MatSetValues");
+}
 
 PetscSolver::PetscSolver(const std::string& options) : s_(std::make_unique<State>()) {
   initialize_once();
   check(PetscOptionsInsertString(nullptr, options.c_str()), "reading the options");
-  check(KSPCreate(PETSC_COMM_SELF, &s_->ksp), "KSPCreate");
+  s_->distributed = ranks().size > 1;
+  check(KSPCreate(s_->distributed ? PETSC_COMM_WORLD : PETSC_COMM_SELF, &s_->ksp), "KSPCreate");
 }
 
 PetscSolver::~PetscSolver() {
+  s_->destroy();
   if (s_->ksp) KSPDestroy(&s_->ksp);
-  if (s_->A) MatDestroy(&s_->A);
-  if (s_->b) VecDestroy(&s_->b);
-  if (s_->x) VecDestroy(&s_->x);
 }
 
 void PetscSolver::factorize(const CscMatrix& A) {
@@ -64,7 +103,7 @@ void PetscSolver::factorize(const CscMatrix& A) {
   if (fresh) {
     // The CSR of the pattern, columns sorted in each row (the CSC is walked column by column).
     // A new pattern (a remesh) may change the size: the KSP forgets the old operator first.
-    if (s_->A) KSPReset(s_->ksp), MatDestroy(&s_->A), VecDestroy(&s_->b), VecDestroy(&s_->x);
+    s_->destroy();
     s_->rowptr.assign(static_cast<std::size_t>(n) + 1, 0);
     for (int k = 0; k < cp[n]; ++k) ++s_->rowptr[static_cast<std::size_t>(ri[k]) + 1];
     for (int i = 0; i < n; ++i) s_->rowptr[i + 1] += s_->rowptr[i];
@@ -78,13 +117,12 @@ void PetscSolver::factorize(const CscMatrix& A) {
         s_->col[at] = j;
         s_->to_csr[k] = at;
       }
-    check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, s_->rowptr.data(), s_->col.data(), s_->values.data(), &s_->A),
-          "MatCreateSeqAIJWithArrays");
-    check(MatCreateVecs(s_->A, &s_->x, &s_->b), "MatCreateVecs");
+    s_->create_matrix(n);
     s_->pattern = A.pattern_id();
     ++stats_.symbolic_analyses;
   }
   for (std::size_t k = 0; k < s_->to_csr.size(); ++k) s_->values[s_->to_csr[k]] = A.values()[k];
+  s_->set_values();
   // The values changed under PETSc's arrays: an assembly marks the matrix new, so that the next
   // set-up factorizes (or sets the preconditioner up) again.
   check(MatAssemblyBegin(s_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
@@ -100,7 +138,8 @@ Eigen::VectorXd PetscSolver::solve(const Eigen::VectorXd& rhs) {
   const auto t0 = std::chrono::steady_clock::now();
   PetscScalar* p = nullptr;
   check(VecGetArray(s_->b, &p), "VecGetArray");
-  for (Eigen::Index i = 0; i < rhs.size(); ++i) p[i] = rhs[i];
+  const Eigen::Index first = s_->distributed ? s_->r0 : 0, last = s_->distributed ? s_->r1 : rhs.size();
+  for (Eigen::Index i = first; i < last; ++i) p[i - first] = rhs[i];
   check(VecRestoreArray(s_->b, &p), "VecRestoreArray");
   check(KSPSolve(s_->ksp, s_->b, s_->x), "KSPSolve");
   KSPConvergedReason reason;
@@ -109,11 +148,17 @@ Eigen::VectorXd PetscSolver::solve(const Eigen::VectorXd& rhs) {
   KSPGetIterationNumber(s_->ksp, &its);
   stats_.iterations += static_cast<int>(its);
   if (reason < 0) throw SolveFailure("PETSc: the linear solve did not converge (" + std::string(KSPConvergedReasons[reason]) + ")");
+  Vec whole = s_->x;
+  if (s_->distributed) {
+    check(VecScatterBegin(s_->gather, s_->x, s_->x_all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    check(VecScatterEnd(s_->gather, s_->x, s_->x_all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    whole = s_->x_all;
+  }
   Eigen::VectorXd out(rhs.size());
   const PetscScalar* q = nullptr;
-  check(VecGetArrayRead(s_->x, &q), "VecGetArrayRead");
+  check(VecGetArrayRead(whole, &q), "VecGetArrayRead");
   for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = q[i];
-  check(VecRestoreArrayRead(s_->x, &q), "VecRestoreArrayRead");
+  check(VecRestoreArrayRead(whole, &q), "VecRestoreArrayRead");
   stats_.solve_seconds += seconds_since(t0);
   ++stats_.solves;
   return out;

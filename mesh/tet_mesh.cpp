@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace valvefsi::mesh {
@@ -95,6 +96,33 @@ TetMesh box_tet_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const
         }
   }
   return m;
+}
+
+void check_tet_cells(const TetMesh& m, const std::string& what) {
+  using fem::P2Tetrahedron;
+  std::array<P2Tetrahedron::Point, 11> at;  // the nodes' reference points, then the centroid
+  at[0] = {0, 0, 0}, at[1] = {1, 0, 0}, at[2] = {0, 1, 0}, at[3] = {0, 0, 1};
+  for (int e = 0; e < 6; ++e) at[4 + e] = 0.5 * (at[P2Tetrahedron::kEdges[e][0]] + at[P2Tetrahedron::kEdges[e][1]]);
+  at[10] = {0.25, 0.25, 0.25};
+  for (int c = 0; c < m.num_cells(); ++c) {
+    Eigen::Matrix<double, 10, 3> X;
+    for (int a = 0; a < 10; ++a) X.row(a) = m.nodes[m.cells[c][a]].transpose();
+    for (const auto& xi : at) {
+      const double det = (X.transpose() * P2Tetrahedron::gradients(xi)).determinant();
+      if (det > 0) continue;
+      const Eigen::Vector3d& v = m.nodes[m.cells[c][0]];
+      char b[320];
+      std::snprintf(b, sizeof b, ": cell %d is inverted (det J = %.3g at its reference point (%g, %g, %g); vertex 0 at (%g, %g, %g))",
+                    c, det, xi[0], xi[1], xi[2], v[0], v[1], v[2]);
+      throw std::runtime_error(what + b);
+    }
+  }
+}
+
+void straighten(TetMesh& m) {
+  for (const auto& c : m.cells)
+    for (int e = 0; e < 6; ++e)
+      m.nodes[c[4 + e]] = 0.5 * (m.nodes[c[fem::P2Tetrahedron::kEdges[e][0]]] + m.nodes[c[fem::P2Tetrahedron::kEdges[e][1]]]);
 }
 
 }  // namespace valvefsi::mesh

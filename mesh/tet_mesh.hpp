@@ -33,6 +33,15 @@ struct TetMesh {
   std::vector<int> nodes_on(int tag) const;
 };
 
+// Throws std::runtime_error "WHAT: cell C is inverted ..." (naming the cell and its first
+// vertex) if a cell's isoparametric map has det J <= 0 at one of its ten nodes or its centroid:
+// a cell tangled by its curved edges, or whose vertices are ordered against the orientation
+// every kernel assumes.
+void check_tet_cells(const TetMesh& m, const std::string& what);
+
+// Straight-sided cells (a case's mesh.order = 1): every mid-edge node at its edge's middle.
+void straighten(TetMesh& m);
+
 // The box [lo, hi] cut into n[0] x n[1] x n[2] cubes of six tetrahedra each (Kuhn's
 // subdivision along the main diagonal: conforming, and halving the cubes halves h exactly, for
 // convergence studies); straight-sided P2 cells. Its six faces are the groups "x0", "x1", "y0",

@@ -37,7 +37,8 @@ void NavierStokes3::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMa
   if (J) positions_.update(*J, space_.mesh().num_cells(), nd, [this](int c) { return space_.cell(c); }, needed);
   CellWork w(degree_);
   double* values = J ? J->values().data() : nullptr;
-  for (int c = 0; c < space_.mesh().num_cells(); ++c) {
+  const int end = cells_end_ < 0 ? space_.mesh().num_cells() : cells_end_;
+  for (int c = cells_begin_; c < end; ++c) {
     gather(c, x, w);
     integrate(w, J != nullptr);
     for (int k = 0; k < nd; ++k) F[w.dofs[k]] += w.Fe[k];

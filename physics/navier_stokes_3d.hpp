@@ -34,6 +34,8 @@ class NavierStokes3 final : public fem::ResidualModel {
   void set_time_levels(const TimeLevels& levels) { levels_ = levels; }
   void set_body_force(BodyForce3 f) { force_ = std::move(f); }
   void set_convection(bool on) { convection_ = on; }
+  // Only the cells [begin, end) are assembled (a rank's share, fem/mpi_ranks.hpp); all by default.
+  void set_cells(int begin, int end) { cells_begin_ = begin, cells_end_ = end; }
 
   void add_couplings(std::vector<std::vector<int>>& groups) const override;
   void add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const override;
@@ -49,6 +51,7 @@ class NavierStokes3 final : public fem::ResidualModel {
   TimeLevels levels_;
   BodyForce3 force_;
   bool convection_ = true;
+  int cells_begin_ = 0, cells_end_ = -1;
   mutable fem::CellMatrixPositions positions_;
 };
 

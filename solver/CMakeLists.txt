@@ -9,6 +9,7 @@ add_library(valvefsi_solver
   time_stepper.cpp
   periodic_state.cpp
   flow_problem.cpp
+  flow_problem_3d.cpp
   rigid_bodies_problem.cpp
   rigid_bodies_output.cpp
   partitioned_step.cpp

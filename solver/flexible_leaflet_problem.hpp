@@ -47,7 +47,7 @@ class FlexibleLeafletProblem final : public TransientProblem {
 
   Eigen::VectorXd initial_state() override;
   fem::CscMatrix& matrix() override { return disc_->matrix(); }
-  const physics::TaylorHoodSpace& space() const override { return disc_->space(); }
+  FlowSpace flow_space() const override { return &disc_->space(); }
   bool start_step(const TimeState& ts, const SolutionLevels& levels) override;
   void constrain(Eigen::VectorXd& x) const override { bc_.set_values(x); }
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) override;

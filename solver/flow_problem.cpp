@@ -1,6 +1,7 @@
 #include "solver/flow_problem.hpp"
 
 #include "physics/flow_functionals.hpp"
+#include "solver/mesh_section.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -75,14 +76,8 @@ std::vector<double> FlowProblem::observe(const Eigen::VectorXd& x) {
   return v;
 }
 
-void FlowProblem::save(CheckpointWriter& w) const { w.section("flow_mesh", 1).put(fingerprint(*mesh_)); }
+void FlowProblem::save(CheckpointWriter& w) const { save_mesh_fingerprint(w, fingerprint(*mesh_)); }
 
-void FlowProblem::load(const CheckpointReader& r) {
-  auto s = r.section("flow_mesh", 1);
-  const double saved = s.real(), now = fingerprint(*mesh_);
-  s.finish();
-  if (std::abs(saved - now) > 1e-9 * std::abs(now))
-    throw CheckpointError(r.file().string() + ": checkpoint was written for another mesh or case");
-}
+void FlowProblem::load(const CheckpointReader& r) { check_mesh_fingerprint(r, fingerprint(*mesh_)); }
 
 }  // namespace valvefsi::solver

@@ -39,7 +39,7 @@ class FlowProblem final : public TransientProblem {
 
   Eigen::VectorXd initial_state() override { return Eigen::VectorXd::Zero(layout_.total()); }
   fem::CscMatrix& matrix() override { return J_; }
-  const physics::TaylorHoodSpace& space() const override { return *space_; }
+  FlowSpace flow_space() const override { return space_.get(); }
   bool start_step(const TimeState& ts, const SolutionLevels& levels) override;
   void constrain(Eigen::VectorXd& x) const override { bc_.set_values(x); }
   void assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) override;

@@ -2,6 +2,7 @@
 
 #include "mesh/mesh_snapshot.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace valvefsi::solver {
@@ -20,6 +21,16 @@ mesh::Mesh load_mesh_section(const CheckpointReader& r) {
   }
   m.finish();
   return mesh;
+}
+
+void save_mesh_fingerprint(CheckpointWriter& w, double fingerprint) { w.section("flow_mesh", 1).put(fingerprint); }
+
+void check_mesh_fingerprint(const CheckpointReader& r, double now) {
+  auto s = r.section("flow_mesh", 1);
+  const double saved = s.real();
+  s.finish();
+  if (std::abs(saved - now) > 1e-9 * std::abs(now))
+    throw CheckpointError(r.file().string() + ": checkpoint was written for another mesh or case");
 }
 
 }  // namespace valvefsi::solver

@@ -13,4 +13,9 @@ void save_mesh_section(CheckpointWriter& w, const mesh::Mesh& reference);
 // Throws CheckpointError naming the file if the section is missing, truncated or corrupt.
 mesh::Mesh load_mesh_section(const CheckpointReader& r);
 
+// A fixed mesh's fingerprint (a weighted sum of its node coordinates) as section "flow_mesh": a
+// restart on another mesh (other sizes, another Gmsh) is refused, naming the checkpoint.
+void save_mesh_fingerprint(CheckpointWriter& w, double fingerprint);
+void check_mesh_fingerprint(const CheckpointReader& r, double fingerprint);
+
 }  // namespace valvefsi::solver

@@ -16,15 +16,27 @@
 #include "fem/csc_matrix.hpp"
 #include "fem/newton.hpp"
 #include "physics/taylor_hood_space.hpp"
+#include "physics/taylor_hood_space_3d.hpp"
 #include "solver/checkpoint.hpp"
 #include "solver/time_state.hpp"
 
 #include <Eigen/Core>
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace valvefsi::solver {
+
+// The flow's space a problem solves on: triangles or tetrahedra. Output (fields, counters) and
+// the default error norm read the mesh and the velocity unknowns through it.
+using FlowSpace = std::variant<const physics::TaylorHoodSpace*, const physics::TaylorHoodSpace3*>;
+int cells(const FlowSpace& space);
+// The velocity unknowns: node-major, `count` from `first` (both spaces number them so).
+struct VelocityBlock {
+  int first = 0, count = 0;
+};
+VelocityBlock velocity_block(const FlowSpace& space);
 
 // The two solution levels BDF2 needs, owned by the stepper, and with adaptive steps the one
 // before them, for the local error estimate's predictor (solver/bdf_error_estimate.hpp).
@@ -89,7 +101,7 @@ class TransientProblem {
   // The system matrix; its pattern lasts until the next remesh.
   virtual fem::CscMatrix& matrix() = 0;
   // The flow's space on the current mesh, its nodes at the last accepted configuration.
-  virtual const physics::TaylorHoodSpace& space() const = 0;
+  virtual FlowSpace flow_space() const = 0;
 
   // ---- one step
   // Prepares the step ts from the levels: boundary values at t^{n+1}, the bodies' time

@@ -47,3 +47,15 @@ add_dependencies(test_stop_event_locator valvefsi)
 valvefsi_test(test_checkpoint_sections SOURCES test_checkpoint_sections.cpp LIBS valvefsi_app LABELS restart)
 target_include_directories(test_checkpoint_sections PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_checkpoint_sections valvefsi)
+# 3D cases through the program: 3D-1Z on a coarse mesh, a restart on tetrahedra, bad 3D input.
+valvefsi_test(test_flow_3d_cli SOURCES test_flow_3d_cli.cpp LABELS input)
+target_include_directories(test_flow_3d_cli PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_flow_3d_cli valvefsi)
+# mpirun -n 2 valvefsi-mpi against one process, on a 3D and a 2D case (tests/mpi/check_two_ranks.py).
+find_program(MPIRUN mpirun)
+if(TARGET valvefsi-mpi AND MPIRUN)
+  add_test(NAME MpiRun.TwoRanksGiveTheOneProcessResult
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/mpi/check_two_ranks.py $<TARGET_FILE:valvefsi-mpi>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_two_ranks)
+  set_tests_properties(MpiRun.TwoRanksGiveTheOneProcessResult PROPERTIES LABELS mpi PROCESSORS 2)
+endif()

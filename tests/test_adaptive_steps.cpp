@@ -126,7 +126,7 @@ class TransientOde final : public solver::TransientProblem {
   explicit TransientOde(Transient ode) : ode_(ode), J_(fem::CscMatrix::from_couplings(1, {{0}})) {}
   Eigen::VectorXd initial_state() override { return Eigen::VectorXd::Constant(1, ode_.y0); }
   fem::CscMatrix& matrix() override { return J_; }
-  const physics::TaylorHoodSpace& space() const override { throw std::logic_error("an ODE has no flow"); }
+  solver::FlowSpace flow_space() const override { throw std::logic_error("an ODE has no flow"); }
   bool start_step(const solver::TimeState& ts, const solver::SolutionLevels& levels) override {
     ts_ = ts, levels_ = &levels;
     return false;

@@ -26,6 +26,7 @@ mesh::CellEstimate estimate_of(const cases::CaseConfig& c) {
     case S::ValveChannel: return mesh::estimate_cells(cases::scaled_valve_channel(c.mesh));
     case S::BlockChannel: return mesh::estimate_cells(cases::scaled_block_channel(c.mesh));
     case S::BileafletChannel: return mesh::estimate_cells(cases::scaled_bileaflet_channel(c.mesh));
+    case S::ChannelCylinder3d: return cases::estimate_cells(cases::scaled_channel_cylinder_3d(c.mesh));
     case S::File:
     case S::Geometry: break;  // counted once meshed
   }
@@ -54,3 +55,18 @@ TEST_P(CellEstimate, OverEstimatesTheCellsGmshMakes) {
 INSTANTIATE_TEST_SUITE_P(ShippedCases, CellEstimate,
                          testing::Values("cylinder_2d1", "tue_validation", "flexible_leaflet_ch11", "gap_block",
                                          "bileaflet_2d_straight", "bileaflet_2d_expanding"));
+
+// The 3D channel's estimate (a tetrahedron per h³/(6√2) of the size field) against Gmsh's
+// tetrahedra, at 1.6 and 2.4 times the shipped 3D-1Z sizes (4 000 to 13 000 cells; the shipped
+// mesh itself takes a minute to make).
+TEST(CellEstimate3d, OverEstimatesTheTetrahedraGmshMakes) {
+  for (double k : {2.4, 1.6}) {
+    const auto c = cases::read_case(kCases / "cylinder_3d1z.toml", {"mesh.size_scale=" + std::to_string(k)});
+    const mesh::CellEstimate e = estimate_of(c);
+    const double cells = app::build_case_tet_mesh(c).num_cells();
+    std::printf("[ measured ] cylinder_3d1z, size_scale %.2f: %.0f cells, estimate %.0f (%.2f times)\n", k, cells,
+                e.cells, e.cells / cells);
+    EXPECT_GE(e.cells, cells);
+    EXPECT_LE(e.cells, 6 * cells);
+  }
+}

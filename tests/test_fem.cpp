@@ -236,7 +236,9 @@ TEST(DifferencedColumns, MatchTheExactJacobianToTheDifferenceError) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) {
       const double d = std::abs(J.values()[J.position(r, c)] - exact.values()[exact.position(r, c)]);
-      if (c == 0) EXPECT_EQ(d, 0.0);
+      if (c == 0) {
+        EXPECT_EQ(d, 0.0);
+      }
       worst = std::max(worst, d);
     }
   std::printf("[ measured ] differenced columns: largest difference from the exact Jacobian %.2e\n", worst);

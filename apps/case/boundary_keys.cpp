@@ -34,9 +34,17 @@ std::string only_with(const B& b, std::initializer_list<TF> allowed, std::string
 }
 
 std::string on_velocity(const B& b, const CaseConfig&) { return velocity_only(b); }
+// The in-plane vectors of a 2D inlet; a 3D inlet is a plane face (solver/flow_problem_3d.hpp).
+std::string on_velocity_2d(const B& b, const CaseConfig& c) {
+  if (three_dimensional(c))
+    return "not in a 3D case (the flow enters along the inlet's inward normal; a parabolic profile spans the inlet's "
+           "bounding rectangle)";
+  return velocity_only(b);
+}
 std::string on_driven(const B& b, const CaseConfig&) { return driven(b); }
-std::string on_open(const B& b, const CaseConfig&) {
+std::string on_open(const B& b, const CaseConfig& c) {
   const bool open = b.type == BoundaryType::DoNothing || b.type == BoundaryType::Pressure;
+  if (open && three_dimensional(c)) return "not yet in a 3D case (its open boundaries are do-nothing)";
   return open ? "" : "only allowed on a do_nothing or pressure boundary";
 }
 std::string on_pressure(const B& b, const CaseConfig&) {
@@ -130,7 +138,9 @@ constexpr Key<B> kVelocityKeys[] = {
     {.name = "profile",
      .field = choice<&B::profile, kProfiles>(),
      .applies = on_velocity,
-     .doc = {.meaning = "shape(x) = 1, or 4 s (1 - s) with s the position of x projected on the segment below."}},
+     .doc = {.meaning = "shape(x) = 1, or 4 s (1 - s) with s the position of x projected on the segment below; in 3D "
+                        "16 s (1 - s) r (1 - r), s and r the position of x across the inlet's bounding rectangle "
+                        "(an axis-aligned plane face: Schäfer–Turek 3D's 16 U y z (H - y)(H - z) / H^4)."}},
     {.name = "peak_velocity",
      .field = number<&B::peak_velocity>(),
      .unit = "m/s",
@@ -142,7 +152,7 @@ constexpr Key<B> kVelocityKeys[] = {
                         "is incompressible (Mach 0.3 in air; a valve's jets reach 6 m/s)"}},
     {.name = "direction",
      .field = point<&B::direction>(),
-     .applies = on_velocity,
+     .applies = on_velocity_2d,
      .check = [](const B& b, const CaseConfig&) -> std::string {
        if (std::hypot(b.direction[0], b.direction[1]) > 0) return "";
        return std::string("must be a nonzero vector, got ").append(fmt_point(b.direction));
@@ -151,14 +161,14 @@ constexpr Key<B> kVelocityKeys[] = {
     {.name = "profile_from",
      .field = point<&B::profile_from>(),
      .unit = "m",
-     .applies = on_velocity,
+     .applies = on_velocity_2d,
      .doc = {.meaning = "Segment end where the parabola vanishes.",
              .allowed = "differs from `profile_to` (parabolic); both ends in the mesh's extent, and the boundary's "
                         "nodes on the segment (the parabola is clamped to zero beyond it)"}},
     {.name = "profile_to",
      .field = point<&B::profile_to>(),
      .unit = "m",
-     .applies = on_velocity,
+     .applies = on_velocity_2d,
      .doc = {.meaning = "Other end of that segment.", .allowed = "as `profile_from`"}},
     duration<&B::time_scale>("time_scale", kPositive, with_time_scale,
                              {.meaning = "T above.", .allowed = "not with the three pulses"}),

@@ -41,7 +41,7 @@ class CaseError : public std::runtime_error {
   std::string file_, key_;
 };
 
-enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel, BileafletChannel, Geometry };
+enum class MeshSource { ChannelCylinder, File, ValveChannel, BlockChannel, BileafletChannel, Geometry, ChannelCylinder3d };
 
 // Physical groups (boundary names) of the generated channel_cylinder mesh: a case on that mesh
 // must give a [boundary.NAME] for each, and no other.
@@ -51,6 +51,17 @@ inline constexpr std::array<std::string_view, 4> kChannelCylinderBoundaries = {
 // [mesh.channel_cylinder]: the Schäfer–Turek channel with a circular cylinder; the keys
 // are the fields of the mesh generator's own parameter struct.
 using ChannelCylinderParams = mesh::ChannelCylinderGeometry;
+
+// [mesh.channel_cylinder_3d]: the Schäfer–Turek 3D channel [0, length] x [0, height]² minus
+// a cylinder along z through `center` (mesh/tet_mesh_gmsh.hpp); groups as in 2D.
+struct ChannelCylinder3dParams {
+  double length = 2.5, height = 0.41;         // m
+  std::array<double, 2> center = {0.5, 0.2};  // the cylinder's axis through (x, y) [m]
+  double radius = 0.05;                       // m
+  double h_far = 0.04, h_cylinder = 0.01;     // element sizes [m]
+  double refine_distance = 0.2;               // h grows from h_cylinder to h_far over this [m]
+  bool operator==(const ChannelCylinder3dParams&) const = default;
+};
 
 // [mesh.valve_channel]: the 2D aortic-valve channel with a hinged leaflet (REFERENCE.md §3).
 // The channel keys are read from the table; the leaflet's length, thickness, hinge point and
@@ -86,6 +97,8 @@ struct MeshConfig {
   BlockChannelParams block_channel;
   BileafletChannelParams bileaflet_channel;
   GeometryParams geometry;
+  ChannelCylinder3dParams channel_cylinder_3d;
+  int dimension = 2;           // of a mesh file: 2 (triangles) or 3 (tetrahedra)
   int order = 2;               // geometric order of the elements (2 = curved)
   double size_scale = 1.0;     // multiplies every element size of a generated mesh
   int max_cells = 300000;      // refused above this (a generated mesh's estimate, a file's count)
@@ -216,6 +229,8 @@ struct ForcesConfig {
   double reference_velocity = 1.0;          // m/s
   double reference_length = 1.0;            // m
   std::vector<std::array<double, 2>> pressure_points;  // probes; with two, dp = p0 - p1
+  double reference_area = 1.0;              // m²: a 3D case's coefficients 2F/(ρU²A)
+  std::vector<std::array<double, 3>> pressure_points_3d;  // a 3D case's probes
   bool operator==(const ForcesConfig&) const = default;
 };
 
@@ -336,6 +351,11 @@ struct CaseConfig {
 // bileaflet generator's two leaflets, or a geometry mesh's [body] joints = [...].
 inline bool contact_bodies(const CaseConfig& c) {
   return c.mesh.source == MeshSource::BileafletChannel || (c.mesh.source == MeshSource::Geometry && !c.body.joints.empty());
+}
+
+// A flow on tetrahedra (solver/flow_problem_3d.hpp): the 3D channel, or a mesh file of them.
+inline bool three_dimensional(const CaseConfig& c) {
+  return c.mesh.source == MeshSource::ChannelCylinder3d || (c.mesh.source == MeshSource::File && c.mesh.dimension == 3);
 }
 
 // Reads and validates a case file. `overrides` are "dotted.key=value" strings from --set;

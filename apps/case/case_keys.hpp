@@ -14,6 +14,7 @@ extern const Table<ValveChannelParams> kValveChannelTable;
 extern const Table<BlockChannelParams> kBlockChannelTable;
 extern const Table<BileafletChannelParams> kBileafletChannelTable;
 extern const Table<GeometryParams> kGeometryTable;
+extern const Table<ChannelCylinder3dParams> kChannelCylinder3dTable;
 extern const Table<BodyConfig> kBodyTable;
 extern const Table<BeamConfig> kBeamTable;
 extern const Table<ContactConfig> kContactTable;

@@ -91,6 +91,7 @@ void read_mesh(const Scope& top, CaseConfig& c) {
     if (m.source == MeshSource::BileafletChannel) read_table(*g, kBileafletChannelTable, m.bileaflet_channel, c);
     if (m.source == MeshSource::ChannelCylinder) read_table(*g, kChannelCylinderTable, m.channel_cylinder, c);
     if (m.source == MeshSource::Geometry) read_table(*g, kGeometryTable, m.geometry, c);
+    if (m.source == MeshSource::ChannelCylinder3d) read_table(*g, kChannelCylinder3dTable, m.channel_cylinder_3d, c);
   }
   check_generated_geometry(s, g ? &*g : nullptr, c);
 }
@@ -151,6 +152,20 @@ void read_forces(const Scope& top, CaseConfig& c) {
       s.fail("pressure_points", "point " + std::to_string(i) + " " + fmt_point(p) +
                                     " is outside the fluid (in the cylinder or out of the channel)");
   }
+}
+
+// A 3D case is a flow on a fixed mesh so far (solver/flow_problem_3d.hpp): no bodies, and the
+// 3D kernel has neither SUPG nor the pressure and backflow boundary terms yet.
+void check_tables_3d(const Scope& top) {
+  for (const char* t : {"body", "beam", "contact", "indices", "mesh_motion", "coupling"})
+    if (top.has(t)) top.fail(t, "not yet in a 3D case: a 3D case is a flow on a fixed mesh, without bodies");
+}
+void check_flow_3d(const Scope& top, const CaseConfig& c) {
+  for (const auto& b : c.boundaries)
+    if (b.type == BoundaryType::Pressure)
+      top.fail("boundary." + b.name + ".type",
+               "\"pressure\" is not yet in a 3D case (it takes \"no_slip\", \"velocity\" and \"do_nothing\")");
+  if (c.fluid.supg) top.fail("fluid.stabilisation", "\"supg\" is not yet in a 3D case");
 }
 
 void read_indices(const Scope& top, CaseConfig& c) {
@@ -220,6 +235,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
 
   if (auto cs = top.sub("case")) read_table(*cs, kCaseTable, c, c);
   read_mesh(top, c);
+  if (three_dimensional(c)) check_tables_3d(top);
   read_body(top, c);
   read_mesh_motion(top, c);
   read_coupling(top, c);
@@ -232,6 +248,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
                                            "table with min_gap)");
   read_fluid(top, c);
   read_boundaries(top, c);
+  if (three_dimensional(c)) check_flow_3d(top, c);
   if (c.body.present && !c.beam.present && !contact_bodies(c))
     for (const auto& b : c.boundaries)
       if (b.type == BoundaryType::Pressure)

@@ -32,6 +32,7 @@ void write_generated_mesh(CaseSink& o, const CaseConfig& c) {
   const MeshConfig& m = c.mesh;
   const std::string header = "mesh." + std::string(name_of(m.source, kMeshSources));
   if (m.source == MeshSource::ChannelCylinder) o.table(header, kChannelCylinderTable, m.channel_cylinder, c);
+  if (m.source == MeshSource::ChannelCylinder3d) o.table(header, kChannelCylinder3dTable, m.channel_cylinder_3d, c);
   if (m.source == MeshSource::ValveChannel) {
     const ValveChannelParams& g = m.valve_channel;
     o.table(header, kValveChannelTable, g, c);

@@ -10,8 +10,38 @@
 #include <cmath>
 #include <cstdio>
 
+namespace valvefsi::cases {
+
+// A tetrahedron of edge h has volume h³/(6√2), so a size field h(x) makes about
+// 6√2 ∫ dV / h(x)³ cells: the far field over the channel, plus the cylinder's band, where h
+// grows linearly from h_cylinder to h_far over refine_distance (integrated by the midpoint rule
+// over shells of area 2π(r + s) H), bounded by the whole channel at h_cylinder.
+mesh::CellEstimate estimate_cells(const ChannelCylinder3dParams& g) {
+  const double per_volume = 6 * std::sqrt(2.0), H = g.height;
+  const double volume = g.length * H * H - M_PI * g.radius * g.radius * H;
+  mesh::CellEstimate e;
+  e.parts.push_back({{"h_far"}, per_volume * volume / std::pow(g.h_far, 3)});
+  double band = 0;
+  const int n = 200;
+  for (int k = 0; k < n; ++k) {
+    const double s = (k + 0.5) * g.refine_distance / n;
+    const double h = std::min(g.h_far, g.h_cylinder + (g.h_far - g.h_cylinder) * s / g.refine_distance);
+    band += 2 * M_PI * (g.radius + s) * H * (g.refine_distance / n) / std::pow(h, 3);
+  }
+  const double whole = volume / std::pow(g.h_cylinder, 3);
+  e.parts.push_back({band < whole ? std::vector<std::string>{"h_cylinder", "refine_distance"}
+                                  : std::vector<std::string>{"refine_distance", "h_cylinder"},
+                     per_volume * std::min(band, whole)});
+  e.cells = e.parts[0].cells + e.parts[1].cells;
+  return e;
+}
+
+}  // namespace valvefsi::cases
+
 namespace valvefsi::cases::detail {
 namespace {
+using cases::estimate_cells;
+using mesh::estimate_cells;
 
 // "about 2.9e+06", or "more than 1e+300" for sizes whose 1/h² overflows.
 std::string cells_text(double n) {
@@ -38,13 +68,13 @@ template <class G>
 void check_estimate(const Scope& top, const CaseConfig& c, const Table<G>& table, const std::string& table_name,
                     const G& given, const G& scaled) {
   const double limit = c.mesh.max_cells;
-  const mesh::CellEstimate e = mesh::estimate_cells(scaled);
+  const mesh::CellEstimate e = estimate_cells(scaled);
   if (e.cells <= limit) return;
   const auto& part = e.largest();
   const std::string& first = part.parameters.front();
   std::string others;
   for (std::size_t i = 1; i < part.parameters.size(); ++i) others += (others.empty() ? " with " : " and ") + part.parameters[i];
-  const bool scale = c.mesh.size_scale != 1 && mesh::estimate_cells(given).cells <= limit;
+  const bool scale = c.mesh.size_scale != 1 && estimate_cells(given).cells <= limit;
   const std::string why = cells_text(e.cells) + " cells (estimated from the element sizes; " +
                           cells_text(part.cells) + " from mesh." + table_name + "." + first + others +
                           (c.mesh.size_scale != 1 ? ", times size_scale" : "") + "), more than mesh.max_cells = " +
@@ -68,6 +98,9 @@ void check_cell_limit(const Scope& top, const CaseConfig& c) {
     case MeshSource::BileafletChannel:
       return check_estimate(top, c, kBileafletChannelTable, "bileaflet_channel", m.bileaflet_channel,
                             scaled_bileaflet_channel(m));
+    case MeshSource::ChannelCylinder3d:
+      return check_estimate(top, c, kChannelCylinder3dTable, "channel_cylinder_3d", m.channel_cylinder_3d,
+                            scaled_channel_cylinder_3d(m));
     case MeshSource::File:
     case MeshSource::Geometry:
       return;  // counted when read or meshed (apps/case_mesh.cpp)

@@ -273,6 +273,14 @@ constexpr Group<NewtonConfig> kNewtonGroups[] = {{"", kNewtonKeys}};
 
 // ---------------------------------------------------------------- [forces]
 
+std::string only_2d(const ForcesConfig&, const CaseConfig& c) {
+  return three_dimensional(c) ? "not in a 3D case (it takes reference_area and pressure_points_3d)" : "";
+}
+std::string only_3d(const ForcesConfig&, const CaseConfig& c) {
+  return three_dimensional(c) ? "" : "only in a 3D case (mesh.source = \"channel_cylinder_3d\", or a file with "
+                                     "mesh.dimension = 3)";
+}
+
 constexpr Key<ForcesConfig> kForcesKeys[] = {
     {.name = "boundary",
      .field = string<&ForcesConfig::boundary>(),
@@ -288,13 +296,29 @@ constexpr Key<ForcesConfig> kForcesKeys[] = {
      .field = number<&ForcesConfig::reference_length>(),
      .unit = "m",
      .range = kLength,
+     .applies = only_2d,
      .doc = {.meaning = "L in the coefficients (the cylinder diameter).", .allowed = kLengthReason}},
     {.name = "pressure_points",
      .field = points<&ForcesConfig::pressure_points>(),
      .unit = "m",
+     .applies = only_2d,
      .doc = {.meaning = "Pressure probes; with two, dp = p(first) - p(second).",
              .allowed = "in the fluid: in a cell of the mesh at t = 0, its boundary included (channel_cylinder "
                         "mesh: in the channel, not inside the cylinder, checked on reading)"}},
+    {.name = "reference_area",
+     .field = number<&ForcesConfig::reference_area>(),
+     .unit = "m^2",
+     .range = kPositive,
+     .applies = only_3d,
+     .doc = {.meaning = "A in a 3D case's coefficients c = 2 F / (rho U^2 A) (Schäfer–Turek 3D: D H, the "
+                        "cylinder's projected area).",
+             .allowed = "3D cases only"}},
+    {.name = "pressure_points_3d",
+     .field = points3<&ForcesConfig::pressure_points_3d>(),
+     .unit = "m",
+     .applies = only_3d,
+     .doc = {.meaning = "A 3D case's pressure probes; with two, dp = p(first) - p(second).",
+             .allowed = "3D cases only; in a cell of the mesh"}},
 };
 constexpr Group<ForcesConfig> kForcesGroups[] = {{"", kForcesKeys}};
 

@@ -28,6 +28,16 @@ void check_as_given_and_scaled(const Scope& mesh_scope, const Scope* table, cons
   }
 }
 
+// The 3D channel's cross-section at any z is the 2D channel's geometry: the same rules hold
+// (the cylinder strictly inside, h_cylinder <= radius, sizes within the height).
+void check_channel_cylinder_3d(const ChannelCylinder3dParams& g) {
+  mesh::ChannelCylinderGeometry section;
+  section.length = g.length, section.height = g.height, section.center = g.center, section.radius = g.radius;
+  section.h_far = g.h_far, section.h_cylinder = g.h_cylinder, section.h_wake = g.h_far;
+  section.wake_length = 0, section.refine_distance = g.refine_distance;
+  mesh::check_channel_cylinder(section);
+}
+
 }  // namespace
 
 void check_generated_geometry(const Scope& mesh_scope, const Scope* table, const CaseConfig& c) {
@@ -49,6 +59,9 @@ void check_generated_geometry(const Scope& mesh_scope, const Scope* table, const
     case MeshSource::Geometry:
       return check_as_given_and_scaled(mesh_scope, table, "geometry", m.geometry, scaled_geometry(m), k,
                                        &mesh::check_conduit_sizes);
+    case MeshSource::ChannelCylinder3d:
+      return check_as_given_and_scaled(mesh_scope, table, "channel_cylinder_3d", m.channel_cylinder_3d,
+                                       scaled_channel_cylinder_3d(m), k, &check_channel_cylinder_3d);
     case MeshSource::File:
       return;
   }

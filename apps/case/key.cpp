@@ -63,6 +63,7 @@ std::string_view kind_name(Kind k) {
     case Kind::Choice: return "string";
     case Kind::Point: return "[x, y]";
     case Kind::Points: return "[[x, y], ...]";
+    case Kind::Points3: return "[[x, y, z], ...]";
     case Kind::Numbers: return "[a, b, ...]";
     case Kind::Strings: return "[string, ...]";
   }

@@ -60,7 +60,7 @@ std::string range_text(const Range& r);
 std::string shortest_number(double v);
 
 // What the TOML value is, for KEYS.md's "type" column.
-enum class Kind { Number, Integer, Boolean, String, Path, Choice, Point, Points, Numbers, Strings };
+enum class Kind { Number, Integer, Boolean, String, Path, Choice, Point, Points, Points3, Numbers, Strings };
 std::string_view kind_name(Kind k);
 
 template <class S>

@@ -39,6 +39,11 @@ inline std::string point_toml(const std::array<double, 2>& p) {
   s.append(toml_float(p[0])).append(", ").append(toml_float(p[1])).append("]");
   return s;
 }
+inline std::string point3_toml(const std::array<double, 3>& p) {
+  std::string s = "[";
+  s.append(toml_float(p[0])).append(", ").append(toml_float(p[1])).append(", ").append(toml_float(p[2])).append("]");
+  return s;
+}
 inline std::string float_toml(const double& v) { return toml_float(v); }
 inline std::string string_toml(const std::string& v) { return quote(v); }
 
@@ -186,6 +191,13 @@ constexpr Field<ObjectOf<M>> points() {
   return {Kind::Points,
           [](const Scope& s, const Key<ObjectOf<M>>& k, ObjectOf<M>& out) { return s.points(k.name, out.*M, k.unit); },
           [](const ObjectOf<M>& in) { return join(in.*M, &point_toml); }};
+}
+
+template <auto M>
+constexpr Field<ObjectOf<M>> points3() {
+  return {Kind::Points3,
+          [](const Scope& s, const Key<ObjectOf<M>>& k, ObjectOf<M>& out) { return s.points3(k.name, out.*M, k.unit); },
+          [](const ObjectOf<M>& in) { return join(in.*M, &point3_toml); }};
 }
 
 template <auto M>

@@ -74,7 +74,9 @@ constexpr std::string_view kShippedCases = R"md(
 
 `cylinder_2d1.toml`, `cylinder_2d2.toml`, `cylinder_2d3.toml`: the Schäfer–Turek (1996) 2D-1
 (steady, Re 20), 2D-2 (periodic shedding, Re 100) and 2D-3 (sine inflow, 0 <= t <= 8)
-benchmarks; each file's comments give the reference values.
+benchmarks; each file's comments give the reference values. `cylinder_3d1z.toml`,
+`cylinder_3d3z.toml`: the 3D-1Z (steady, Re 20) and 3D-3Z (sine inflow) benchmarks on
+tetrahedra ([mesh.channel_cylinder_3d]).
 
 `tue_validation.toml`: the TU/e rigid-leaflet experiment (REFERENCE.md §3), three cycles;
 `tue_validation_long_leaflet.toml`: its alternative geometric reading;
@@ -200,6 +202,7 @@ std::string keys_markdown() {
   write_section(o, kBlockChannelTable);
   write_section(o, kBileafletChannelTable);
   write_section(o, kGeometryTable);
+  write_section(o, kChannelCylinder3dTable);
   write_section(o, kBodyTable);
   write_section(o, kBeamTable);
   write_section(o, kContactTable);
@@ -215,7 +218,7 @@ std::string keys_markdown() {
   write_section(o, kForcesTable);
   write_section(o, kOutputTable);
   write_restarts(o, kCaseTable, kMeshTable, kChannelCylinderTable, kValveChannelTable, kBlockChannelTable,
-                 kBileafletChannelTable, kGeometryTable, kBodyTable, kBeamTable, kContactTable, kMeshMotionTable, kCouplingTable,
+                 kBileafletChannelTable, kGeometryTable, kChannelCylinder3dTable, kBodyTable, kBeamTable, kContactTable, kMeshMotionTable, kCouplingTable,
                  kFluidTable, kIndicesTable, kBoundaryTable, kClosedPhaseTable, kTimeTable, kNewtonTable, kLinearSolverTable, kForcesTable,
                  kOutputTable);
   paragraph(o, kValveOutput);

@@ -68,6 +68,7 @@ void add_range(Object& o, const Range& r) {
 template <class S>
 void add_type(Object& o, const Key<S>& k) {
   constexpr std::string_view kPoint = R"({"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2})";
+  constexpr std::string_view kPoint3 = R"({"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3})";
   switch (k.field.kind) {
     case Kind::Number: o.add("type", "\"number\""), add_range(o, k.range); return;
     case Kind::Integer: o.add("type", "\"integer\""), add_range(o, k.range); return;
@@ -82,6 +83,7 @@ void add_type(Object& o, const Key<S>& k) {
     }
     case Kind::Point: o.add("type", "\"array\"").add("items", "{\"type\": \"number\"}").add("minItems", "2").add("maxItems", "2"); return;
     case Kind::Points: o.add("type", "\"array\"").add("items", std::string(kPoint)); return;
+    case Kind::Points3: o.add("type", "\"array\"").add("items", std::string(kPoint3)); return;
     case Kind::Numbers: o.add("type", "\"array\"").add("items", "{\"type\": \"number\"}"); return;
     case Kind::Strings: o.add("type", "\"array\"").add("items", "{\"type\": \"string\"}"); return;
   }
@@ -207,7 +209,8 @@ class SchemaTree {
 std::string keys_schema_json() {
   SchemaTree tree({table_schema(kCaseTable), table_schema(kMeshTable), table_schema(kChannelCylinderTable),
                    table_schema(kValveChannelTable), table_schema(kBlockChannelTable),
-                   table_schema(kBileafletChannelTable), table_schema(kGeometryTable), table_schema(kBodyTable),
+                   table_schema(kBileafletChannelTable), table_schema(kGeometryTable),
+                   table_schema(kChannelCylinder3dTable), table_schema(kBodyTable),
                    table_schema(kBeamTable), table_schema(kContactTable), table_schema(kMeshMotionTable),
                    table_schema(kCouplingTable), table_schema(kFluidTable), table_schema(kIndicesTable),
                    table_schema(kBoundaryTable), table_schema(kClosedPhaseTable), table_schema(kTimeTable),

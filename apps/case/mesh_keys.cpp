@@ -29,6 +29,14 @@ constexpr Key<MeshConfig> kMeshKeys[] = {
      .applies = only_mesh_file,
      .doc = {.meaning = "Mesh file, relative to the case file's folder (or absolute). Stored resolved and absolute.",
              .allowed = "only with `source = \"file\"`, required then; the file must exist"}},
+    {.name = "dimension",
+     .field = integer<&MeshConfig::dimension>(),
+     .range = {.lo = 2, .hi = 3, .phrase = "2 or 3"},
+     .applies = only_mesh_file,
+     .omit_default = true,
+     .doc = {.meaning = "What the mesh file holds: 2 (6-node triangles, every other kind of case) or 3 (10-node "
+                        "tetrahedra: a 3D flow, solver/flow_problem_3d.hpp).",
+             .allowed = "only with `source = \"file\"`"}},
     {.name = "order",
      .field = integer<&MeshConfig::order>(),
      .range = {.lo = 1, .hi = 2, .phrase = "1 or 2"},
@@ -55,7 +63,7 @@ constexpr Key<MeshConfig> kMeshKeys[] = {
 };
 constexpr Group<MeshConfig> kMeshGroups[] = {{"", kMeshKeys}};
 constexpr std::string_view kMeshTables[] = {"channel_cylinder", "valve_channel", "block_channel",
-                                            "bileaflet_channel", "geometry"};
+                                            "bileaflet_channel", "geometry", "channel_cylinder_3d"};
 
 // Every length of a generated mesh: OpenCASCADE, Gmsh's geometry kernel, resolves 1e-7 m, and
 // no channel here is near 100 m; coordinates near 1e300 make Gmsh abort the process ([mesh]'s
@@ -98,6 +106,31 @@ constexpr Key<CC> kChannelCylinderKeys[] = {
     length<&CC::refine_distance>("refine_distance", "Distance over which h grows from `h_cylinder` to `h_far`."),
 };
 constexpr Group<CC> kChannelCylinderGroups[] = {{"", kChannelCylinderKeys}};
+
+// ---------------------------------------------------------------- [mesh.channel_cylinder_3d]
+
+using CC3 = ChannelCylinder3dParams;
+constexpr Key<CC3> kChannelCylinder3dKeys[] = {
+    length<&CC3::length>("length", "Channel length (along x)."),
+    length<&CC3::height>("height", "Channel height and width (y and z)."),
+    {.name = "center",
+     .field = point<&CC3::center>(),
+     .unit = "m",
+     .doc = {.meaning = "The cylinder's axis (along z) passes through (x, y).", .allowed = "the cylinder strictly inside the channel"}},
+    {.name = "radius",
+     .field = number<&CC3::radius>(),
+     .unit = "m",
+     .range = kGeometryLength,
+     .doc = {.meaning = "Cylinder radius.", .allowed = "the cylinder strictly inside the channel"}},
+    length<&CC3::h_far>("h_far", "Element size far from the cylinder."),
+    {.name = "h_cylinder",
+     .field = number<&CC3::h_cylinder>(),
+     .unit = "m",
+     .range = kGeometryLength,
+     .doc = {.meaning = "Element size on the cylinder.", .allowed = "<= `radius`"}},
+    length<&CC3::refine_distance>("refine_distance", "Distance over which h grows from `h_cylinder` to `h_far`."),
+};
+constexpr Group<CC3> kChannelCylinder3dGroups[] = {{"", kChannelCylinder3dKeys}};
 
 // ---------------------------------------------------------------- [mesh.valve_channel]
 
@@ -243,6 +276,17 @@ Only allowed when `mesh.source = "channel_cylinder"`. Schäfer–Turek geometry:
 `inlet` (x = 0), `outlet` (x = length), `walls` (y = 0 and y = height), `cylinder`.
 )md",
                                                                 .groups = kChannelCylinderGroups};
+
+constexpr Table<ChannelCylinder3dParams> kChannelCylinder3dTable = {.heading = "### [mesh.channel_cylinder_3d]",
+                                                                    .prose = R"md(
+Only allowed when `mesh.source = "channel_cylinder_3d"`: the Schäfer–Turek 3D channel
+`[0, length] x [0, height] x [0, height]` minus a cylinder along z, meshed by Gmsh in 10-node
+tetrahedra, curved on the cylinder (`mesh/tet_mesh_gmsh.hpp`). Its boundaries are `inlet`
+(x = 0), `outlet` (x = length), `walls` (the four side faces) and `cylinder`. A 3D case is a
+flow on a fixed mesh (no [body]): no-slip, velocity and do-nothing boundaries, steady or BDF
+steps, the forces by `reference_area` and probes by `pressure_points_3d`.
+)md",
+                                                                    .groups = kChannelCylinder3dGroups};
 
 constexpr Table<ValveChannelParams> kValveChannelTable = {.heading = "### [mesh.valve_channel]",
                                                           .prose = R"md(

@@ -8,6 +8,12 @@ mesh::ChannelCylinderGeometry scaled_channel_cylinder(const MeshConfig& m) {
   return g;
 }
 
+ChannelCylinder3dParams scaled_channel_cylinder_3d(const MeshConfig& m) {
+  auto g = m.channel_cylinder_3d;
+  g.h_far *= m.size_scale, g.h_cylinder *= m.size_scale;
+  return g;
+}
+
 mesh::ValveChannelGeometry scaled_valve_channel(const MeshConfig& m) {
   auto g = m.valve_channel;
   g.h_far *= m.size_scale, g.h_leaflet *= m.size_scale, g.h_gap *= m.size_scale, g.h_sinus *= m.size_scale;

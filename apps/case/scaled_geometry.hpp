@@ -4,10 +4,14 @@
 // them.
 
 #include "apps/case/case_config.hpp"
+#include "mesh/cell_estimate.hpp"
 
 namespace valvefsi::cases {
 
 mesh::ChannelCylinderGeometry scaled_channel_cylinder(const MeshConfig& m);
+ChannelCylinder3dParams scaled_channel_cylinder_3d(const MeshConfig& m);
+// The 3D channel's cells, estimated as mesh/cell_estimate.hpp does in 2D (cell_limit.cpp).
+mesh::CellEstimate estimate_cells(const ChannelCylinder3dParams& g);
 mesh::ValveChannelGeometry scaled_valve_channel(const MeshConfig& m);
 mesh::BlockChannelGeometry scaled_block_channel(const MeshConfig& m);
 mesh::BileafletChannelGeometry scaled_bileaflet_channel(const MeshConfig& m);

@@ -141,7 +141,8 @@ inline constexpr auto kMeshSources = std::to_array<std::pair<std::string_view, M
                                             {"valve_channel", MeshSource::ValveChannel},
                                             {"block_channel", MeshSource::BlockChannel},
                                             {"bileaflet_channel", MeshSource::BileafletChannel},
-                                            {"geometry", MeshSource::Geometry}});
+                                            {"geometry", MeshSource::Geometry},
+                                            {"channel_cylinder_3d", MeshSource::ChannelCylinder3d}});
 inline constexpr auto kBoundaryTypes = std::to_array<std::pair<std::string_view, BoundaryType>>({{"no_slip", BoundaryType::NoSlip},
                                                 {"velocity", BoundaryType::Velocity},
                                                 {"do_nothing", BoundaryType::DoNothing},
@@ -334,6 +335,18 @@ class Scope {
     return true;
   }
 
+  // [[x, y, z], ...]
+  bool points3(std::string_view key, std::vector<std::array<double, 3>>& out, std::string_view unit) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return false;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of points [[x, y, z], ...], got " + type_name(n->type()));
+    out.clear();
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(to_point3(*a->get(i), key, unit, "point " + std::to_string(i) + ": "));
+    return true;
+  }
+
  private:
   double to_number(const toml::node& n, std::string_view key, std::string_view unit,
                    const std::string& where) const {
@@ -370,6 +383,16 @@ class Scope {
                     std::to_string(a->size()));
     return {to_number(*a->get(0), key, unit, where + "x: "),
             to_number(*a->get(1), key, unit, where + "y: ")};
+  }
+
+  std::array<double, 3> to_point3(const toml::node& n, std::string_view key, std::string_view unit,
+                                  const std::string& where) const {
+    const toml::array* a = n.as_array();
+    if (!a) fail(key, where + "expected a point [x, y, z], got " + type_name(n.type()));
+    if (a->size() != 3)
+      fail(key, where + "expected a point [x, y, z] of 3 numbers, got an array of " + std::to_string(a->size()));
+    return {to_number(*a->get(0), key, unit, where + "x: "), to_number(*a->get(1), key, unit, where + "y: "),
+            to_number(*a->get(2), key, unit, where + "z: ")};
   }
 
   const std::string& file_;

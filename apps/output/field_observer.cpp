@@ -3,7 +3,7 @@
 namespace valvefsi::app {
 
 void FieldObserver::observed(const solver::StepRecord& r) {
-  if (r.step == 0 || r.last || (every_ > 0 && r.step % every_ == 0)) series_.write(r.step, r.time, r.problem.space(), r.x);
+  if (r.step == 0 || r.last || (every_ > 0 && r.step % every_ == 0)) series_.write(r.step, r.time, r.problem.flow_space(), r.x);
 }
 
 void FieldObserver::save(solver::CheckpointWriter& w) const {
