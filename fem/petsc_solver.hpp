@@ -6,8 +6,12 @@
 //    -pc_fieldsplit_type schur -pc_fieldsplit_schur_precondition selfp
 //    -fieldsplit_0_pc_type hypre -fieldsplit_1_pc_type jacobi"             (Taylor–Hood's blocks)
 // The matrix is copied from the CscMatrix into PETSc's CSR once per pattern and its values at
-// every factorization. Serial (PETSC_COMM_SELF) for now: the distributed runs are the next step.
-// Only in a build that found PETSc (VALVEFSI_HAVE_PETSC).
+// every factorization. Under mpirun (fem/mpi_ranks.hpp) each rank holds the whole (summed)
+// matrix and gives PETSc its own block of rows of a distributed matrix; the solution is gathered
+// back to every rank. Only in a build that found PETSc (VALVEFSI_HAVE_PETSC).
+//
+// In `valvefsi` (linked to Ipopt) PETSc's MUMPS calls resolve to the sequential MUMPS Debian's
+// Ipopt brings, which serves one process; `valvefsi-mpi` has the parallel one.
 
 #include "fem/sparse_solver.hpp"
 

@@ -178,6 +178,10 @@ TetMesh channel_cylinder_3d(const ChannelCylinder3dGeometry& g) {
         extend("Mesh.MeshSizeExtendFromBoundary", 0);
     gmsh::model::mesh::generate(3);
     gmsh::model::mesh::setOrder(2);
+    if (!g.msh_file.empty()) {
+      ScopedOption version("Mesh.MshFileVersion", 4.1), binary("Mesh.Binary", 0);
+      gmsh::write(g.msh_file.string());
+    }
   });
 }
 

@@ -31,11 +31,14 @@ TetMesh tet_mesh_with_gmsh(const std::string& what, const std::function<void()>&
 // Schäfer & Turek (1996) 3D-1Z/3D-3Z: the channel [0, length] x [0, height] x [0, height] minus
 // the cylinder of `radius` along z through (center, ·), groups "inlet" (x = 0), "outlet",
 // "walls" (y and z = 0 or height), "cylinder"; sizes h_cylinder on the cylinder growing to
-// h_far at refine_distance from it, curved second-order cells on the cylinder.
+// h_far at refine_distance from it, curved second-order cells on the cylinder. msh_file, if
+// not empty: the mesh also written there (MSH 4.1 ASCII, the four face groups tagged 1..4 in
+// that order and the volume group 10), so another code can solve on exactly these cells.
 struct ChannelCylinder3dGeometry {
   double length = 2.5, height = 0.41, radius = 0.05;
   Eigen::Vector2d center{0.5, 0.2};
   double h_far = 0.04, h_cylinder = 0.01, refine_distance = 0.2;
+  std::filesystem::path msh_file;
 };
 TetMesh channel_cylinder_3d(const ChannelCylinder3dGeometry& g);
 

@@ -17,7 +17,8 @@ packages=(
   python3-jsonschema       # tests/schema/check_cases.py: the case files against their JSON Schema
   python3-vtk9             # tests/vtk: the VTU/PVD output read by VTK's own readers
   snakemake                # valvefsi study --snakefile: studies on a workstation or a cluster
-  libpetsc-real-dev        # PETSc with MUMPS, hypre, OpenMPI: fem/petsc_solver (3D; optional to the build)
+  libpetsc-real-dev        # PETSc with MUMPS, hypre, OpenMPI: fem/petsc_solver, valvefsi-mpi (optional to the build)
+  openmpi-bin              # mpirun: valvefsi-mpi and its test (tests/mpi)
   clang-14 libclang-rt-14-dev llvm-14  # fuzzing (scripts/fuzz.sh): libFuzzer, ASan/UBSan, llvm-symbolizer, llvm-cov
 )
 
