@@ -1,5 +1,7 @@
 #include "apps/case_mesh.hpp"
 
+#include "apps/case_groups.hpp"
+
 #include "mesh/channel_cylinder.hpp"
 #include "mesh/conduit_with_bodies.hpp"
 #include "mesh/msh_reader.hpp"
@@ -133,24 +135,16 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
                                                   : from_file               ? ""
                                                                             : kTooCoarse));
   }
+  require_case_groups(config, m);
   std::set<std::string> named;
-  for (const auto& b : config.boundaries) {
-    named.insert(b.name);
-    if (!m.group_tags.count(b.name)) {
-      std::string known;
-      for (const auto& [n, t] : m.group_tags) known += (known.empty() ? "" : ", ") + n;
-      throw cases::CaseError(file, "boundary." + b.name, "the mesh has no boundary of that name (it has: " + known + ")");
-    }
-  }
+  for (const auto& b : config.boundaries) named.insert(b.name);
   check_probes(config, m);
   check_profiles(config, m);
   if (config.body.present) named.insert(config.body.surface);
   if (config.mesh.source == cases::MeshSource::BileafletChannel) named.insert("leaflet_lower");
   if (geometry)
     for (const auto& b : config.mesh.geometry.bodies) named.insert(b.group);
-  for (const auto& [name, tag] : m.group_tags)
-    if (!named.count(name) && !m.nodes_on(tag).empty())
-      throw cases::CaseError(file, "boundary", "mesh boundary '" + name + "' has no [boundary." + name + "] condition");
+  require_conditions(config, m, named);
   return m;
 }
 

@@ -1,6 +1,7 @@
 // A 3D case's mesh: the Schäfer–Turek 3D channel or a .msh file of 10-node tetrahedra, with
 // the checks build_case_mesh makes in 2D.
 #include "apps/boundary_data.hpp"
+#include "apps/case_groups.hpp"
 #include "apps/case_mesh.hpp"
 #include "mesh/tet_mesh_gmsh.hpp"
 #include "physics/flow_functionals_3d.hpp"
@@ -29,24 +30,17 @@ mesh::TetMesh make_tet_mesh(const cases::CaseConfig& config) {
 // Every boundary the case names is a group of the mesh, every group has its condition, and
 // every velocity inlet is a plane face (boundary_data.hpp).
 void check_groups_3d(const cases::CaseConfig& config, const mesh::TetMesh& m) {
-  const std::string file = config.file.string();
+  require_case_groups(config, m);
   std::set<std::string> named;
   for (const auto& b : config.boundaries) {
     named.insert(b.name);
-    if (!m.group_tags.count(b.name)) {
-      std::string known;
-      for (const auto& [n, t] : m.group_tags) known += (known.empty() ? "" : ", ") + n;
-      throw cases::CaseError(file, "boundary." + b.name, "the mesh has no boundary of that name (it has: " + known + ")");
-    }
     if (b.type == cases::BoundaryType::Velocity) try {
         plane_inlet(m, b.name);
       } catch (const std::invalid_argument& e) {
-        throw cases::CaseError(file, "boundary." + b.name, e.what());
+        throw cases::CaseError(config.file.string(), "boundary." + b.name, e.what());
       }
   }
-  for (const auto& [name, tag] : m.group_tags)
-    if (!named.count(name) && !m.nodes_on(tag).empty())
-      throw cases::CaseError(file, "boundary", "mesh boundary '" + name + "' has no [boundary." + name + "] condition");
+  require_conditions(config, m, named);
 }
 
 void check_probes_3d(const cases::CaseConfig& config, const mesh::TetMesh& m) {

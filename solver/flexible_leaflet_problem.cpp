@@ -90,9 +90,7 @@ bool FlexibleLeafletProblem::start_step(const TimeState& ts, const SolutionLevel
     positions_ready_ = true;
   }
   disc_->beam().start_step(ts.dt, ts.bdf());
-  physics::TimeLevels tl;
-  tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
-  tl.previous = &levels.now, tl.before_previous = &levels.before;
+  const physics::TimeLevels tl = time_levels(ts, levels);
   bc_ = disc_->walls();
   const double U = s_.inflow ? s_.inflow(ts.next_time()) : 0.0;
   for (int node : parts_->inlet) bc_.add(disc_->space().velocity(node, 0), U), bc_.add(disc_->space().velocity(node, 1), 0.0);

@@ -34,12 +34,7 @@ FlowProblem::FlowProblem(mesh::Mesh mesh, FlowSetup setup)
 }
 
 bool FlowProblem::start_step(const TimeState& ts, const SolutionLevels& levels) {
-  physics::TimeLevels tl;
-  if (!ts.steady) {
-    tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
-    tl.previous = &levels.now, tl.before_previous = &levels.before;
-  }
-  ns_->set_time_levels(tl);
+  ns_->set_time_levels(time_levels(ts, levels));
   setup_.dirichlet(*space_, ts.steady ? 0.0 : ts.next_time(), bc_);
   return false;
 }

@@ -131,9 +131,7 @@ bool RigidBodiesProblem::start_step(const TimeState& ts, const SolutionLevels& l
     positions_ready_ = true;
   }
   bodies_.start_step(ts.dt, ts.bdf());
-  physics::TimeLevels tl;
-  tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
-  tl.previous = &levels.now, tl.before_previous = &levels.before;
+  const physics::TimeLevels tl = time_levels(ts, levels);
   const auto dof_of = [this](int k) { return dof(k); };
   if (parts_->contact) {
     parts_->contact->set.select_candidates(levels.now, ts.dt);

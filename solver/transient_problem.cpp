@@ -4,6 +4,14 @@
 
 namespace valvefsi::solver {
 
+physics::TimeLevels time_levels(const TimeState& ts, const SolutionLevels& levels) {
+  physics::TimeLevels tl;
+  if (ts.steady) return tl;
+  tl.steady = false, tl.dt = ts.dt, tl.time = ts.next_time(), tl.bdf = ts.bdf();
+  tl.previous = &levels.now, tl.before_previous = &levels.before;
+  return tl;
+}
+
 int cells(const FlowSpace& space) {
   return std::visit([](const auto* V) { return V->mesh().num_cells(); }, space);
 }

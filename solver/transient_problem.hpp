@@ -17,6 +17,7 @@
 #include "fem/newton.hpp"
 #include "physics/taylor_hood_space.hpp"
 #include "physics/taylor_hood_space_3d.hpp"
+#include "physics/navier_stokes.hpp"
 #include "solver/checkpoint.hpp"
 #include "solver/time_state.hpp"
 
@@ -44,6 +45,9 @@ struct SolutionLevels {
   Eigen::VectorXd now, before;  // x^n, x^{n-1}
   Eigen::VectorXd older;        // x^{n-2}; empty unless the steps are adaptive
 };
+
+// The flow's time levels of the step ts (none when steady): BDF coefficients, t^{n+1}, x^n, x^{n-1}.
+physics::TimeLevels time_levels(const TimeState& ts, const SolutionLevels& levels);
 
 // What check() decides about a converged (or failed) attempt.
 enum class Verdict {
