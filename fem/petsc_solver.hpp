@@ -2,9 +2,15 @@
 // The Jacobian solved through PETSc (Debian's libpetsc-real-dev, with MUMPS and hypre): any of
 // its KSP and PC choices, set by the options string as PETSc users write them, e.g.
 //   "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"       (a direct solve)
-//   "-ksp_type gmres -ksp_rtol 1e-12 -pc_type fieldsplit -pc_fieldsplit_detect_saddle_point
-//    -pc_fieldsplit_type schur -pc_fieldsplit_schur_precondition selfp
-//    -fieldsplit_0_pc_type hypre -fieldsplit_1_pc_type jacobi"             (Taylor–Hood's blocks)
+//   "-ksp_type fgmres -ksp_rtol 1e-10 -ksp_gmres_restart 300 -pc_type fieldsplit
+//    -pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur -pc_fieldsplit_schur_fact_type upper
+//    -pc_fieldsplit_schur_precondition self -fieldsplit_0_ksp_type gmres -fieldsplit_0_ksp_max_it 30
+//    -fieldsplit_0_ksp_rtol 1e-3 -fieldsplit_0_pc_type ilu -fieldsplit_1_ksp_type preonly
+//    -fieldsplit_1_pc_type lsc -fieldsplit_1_lsc_pc_type hypre"            (Taylor–Hood's blocks)
+// The last: Elman's least-squares commutator for the Schur complement (AMG on B Bᵀ), ILU-GMRES
+// on the velocity block. AMG (hypre, gamg) on the velocity block fails from the second Newton
+// Jacobian of 3D-1Z on: its convection at cell Péclet numbers of 2-13, without SUPG
+// (validation/README.md, 3D).
 // The matrix is copied from the CscMatrix into PETSc's CSR once per pattern and its values at
 // every factorization. Under mpirun (fem/mpi_ranks.hpp) each rank holds the whole (summed)
 // matrix and gives PETSc its own block of rows of a distributed matrix; the solution is gathered

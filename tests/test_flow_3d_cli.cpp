@@ -47,6 +47,31 @@ TEST(Flow3dCli, SchaeferTurek3d1zMeetsTheDragOnACoarseMesh) {
             std::string::npos);
 }
 
+// The GMRES + Schur field split of fem/petsc_solver.hpp (LSC, ILU-GMRES on the velocity) gives
+// the direct solver's 3D-1Z on a very coarse mesh (5 Newton iterations each).
+TEST(Flow3dCli, FieldSplitGmresGivesTheDirectSolversDrag) {
+  const fs::path dir = scratch(), direct = dir / "mumps", krylov = dir / "gmres";
+  const std::vector<std::string> coarse = {"mesh.channel_cylinder_3d.h_far=0.16", "mesh.channel_cylinder_3d.h_cylinder=0.04"};
+  const Result has = run_valvefsi({"check", (kCasesDir / "cylinder_3d1z.toml").string()}, dir / "check");
+  if (has.err.find("this build has no PETSc") != std::string::npos) GTEST_SKIP() << "a build without PETSc";
+  ASSERT_EQ(run_case(kCasesDir / "cylinder_3d1z.toml", direct, coarse).exit_code, 0);
+  auto sets = coarse;
+  sets.push_back(
+      "linear_solver.petsc_options=\"-ksp_type fgmres -ksp_rtol 1e-10 -ksp_atol 1e-14 -ksp_max_it 300 -ksp_gmres_restart 300 "
+      "-pc_type fieldsplit -pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur -pc_fieldsplit_schur_fact_type upper "
+      "-pc_fieldsplit_schur_precondition self -fieldsplit_0_ksp_type gmres -fieldsplit_0_ksp_max_it 30 "
+      "-fieldsplit_0_ksp_rtol 1e-3 -fieldsplit_0_pc_type ilu -fieldsplit_1_ksp_type preonly -fieldsplit_1_pc_type lsc "
+      "-fieldsplit_1_lsc_pc_type hypre\"");
+  const Result r = run_case(kCasesDir / "cylinder_3d1z.toml", krylov, sets);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Summary a(direct), b(krylov);
+  std::printf("[ measured ] 3D-1Z, %g unknowns: c_D %.9f (MUMPS), %.9f (GMRES, field split)\n", a.number("dofs"),
+              a.number("drag_coefficient"), b.number("drag_coefficient"));
+  EXPECT_LT(rel_diff(a.number("drag_coefficient"), b.number("drag_coefficient")), 1e-8);
+  EXPECT_LT(rel_diff(a.number("lift_coefficient"), b.number("lift_coefficient")), 1e-6);
+  EXPECT_EQ(a.number("newton_iterations"), b.number("newton_iterations"));
+}
+
 // Stopped at t = 0.2 and continued to 0.4, the run writes the uninterrupted run's history.
 TEST(Flow3dCli, ARestartRepeatsTheUninterruptedRun) {
   const fs::path dir = scratch(), straight = dir / "straight", split = dir / "split";
