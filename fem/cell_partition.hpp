@@ -26,9 +26,10 @@ namespace valvefsi::fem {
 class CellPartition {
  public:
   // `parts` ≥ 1 slabs of the cells by their centroids (the node coordinates at this moment:
-  // later mesh motion changes only the balance, never the sums).
-  template <std::size_t K>
-  CellPartition(const std::vector<std::array<int, K>>& cells, const std::vector<Eigen::Vector2d>& nodes, int parts);
+  // later mesh motion changes only the balance, never the sums), along x or y, in 2D or 3D.
+  template <std::size_t K, int D>
+  CellPartition(const std::vector<std::array<int, K>>& cells, const std::vector<Eigen::Matrix<double, D, 1>>& nodes,
+                int parts);
 
   int parts() const { return static_cast<int>(cells_.size()); }
   // Part t's cells, ascending, and for each the bit mask of its nodes (bit a: the cell's node a)
@@ -53,10 +54,10 @@ inline constexpr int kMinCellsPerThread = 200;
 // The partition of one mesh's cells for the loops of its assembly: for thread_count()
 // threads (fewer on a small mesh), made when first asked for with that many and kept. Not
 // for concurrent callers: one assembly at a time.
-template <std::size_t K>
+template <std::size_t K, int D = 2>
 class CellPartitionCache {
  public:
-  CellPartitionCache(const std::vector<std::array<int, K>>& cells, const std::vector<Eigen::Vector2d>& nodes)
+  CellPartitionCache(const std::vector<std::array<int, K>>& cells, const std::vector<Eigen::Matrix<double, D, 1>>& nodes)
       : cells_(&cells), nodes_(&nodes) {}
   const CellPartition& get() const {
     const int n = static_cast<int>(cells_->size());
@@ -68,7 +69,7 @@ class CellPartitionCache {
 
  private:
   const std::vector<std::array<int, K>>* cells_;
-  const std::vector<Eigen::Vector2d>* nodes_;
+  const std::vector<Eigen::Matrix<double, D, 1>>* nodes_;
   mutable std::shared_ptr<const CellPartition> partition_;
 };
 
@@ -100,17 +101,17 @@ void for_each_owned_cell(const CellPartition& partition, MakeState&& make_state,
   if (error[first]) std::rethrow_exception(error[first]);
 }
 
-template <std::size_t K>
-CellPartition::CellPartition(const std::vector<std::array<int, K>>& cells, const std::vector<Eigen::Vector2d>& nodes,
-                             int parts) {
+template <std::size_t K, int D>
+CellPartition::CellPartition(const std::vector<std::array<int, K>>& cells,
+                             const std::vector<Eigen::Matrix<double, D, 1>>& nodes, int parts) {
   std::vector<int> cell_nodes;
-  std::vector<Eigen::Vector2d> centroids;
+  std::vector<Eigen::Vector2d> centroids;  // their x and y: the slabs' axes
   cell_nodes.reserve(cells.size() * K);
   centroids.reserve(cells.size());
   for (const auto& cell : cells) {
-    Eigen::Vector2d x = Eigen::Vector2d::Zero();
+    Eigen::Matrix<double, D, 1> x = Eigen::Matrix<double, D, 1>::Zero();
     for (int node : cell) cell_nodes.push_back(node), x += nodes[node];
-    centroids.push_back(x / double(K));
+    centroids.push_back(x.template head<2>() / double(K));
   }
   build(cell_nodes, static_cast<int>(K), centroids, static_cast<int>(nodes.size()), parts);
 }

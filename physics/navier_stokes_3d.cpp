@@ -25,7 +25,7 @@ struct NavierStokes3::CellWork {
 };
 
 NavierStokes3::NavierStokes3(const TaylorHoodSpace3& space, FluidProperties fluid, int quadrature_degree)
-    : space_(space), fluid_(fluid), degree_(quadrature_degree) {}
+    : space_(space), fluid_(fluid), degree_(quadrature_degree), partition_(space.mesh().cells, space.mesh().nodes) {}
 
 void NavierStokes3::add_couplings(std::vector<std::vector<int>>& groups) const {
   auto g = space_.couplings();
@@ -33,21 +33,30 @@ void NavierStokes3::add_couplings(std::vector<std::vector<int>>& groups) const {
 }
 
 void NavierStokes3::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
+  // The node of each local unknown: velocity 3a+i at node a, pressure 3nu+b at vertex b.
+  static constexpr auto node_of = [] {
+    std::array<int, nd> n{};
+    for (int k = 0; k < nd; ++k) n[k] = k < 3 * nu ? k / 3 : k - 3 * nu;
+    return n;
+  }();
   const auto needed = [](int i, int j) { return i < 3 * nu || j < 3 * nu; };  // no p-p block
   if (J) positions_.update(*J, space_.mesh().num_cells(), nd, [this](int c) { return space_.cell(c); }, needed);
-  CellWork w(degree_);
   double* values = J ? J->values().data() : nullptr;
   const int end = cells_end_ < 0 ? space_.mesh().num_cells() : cells_end_;
-  for (int c = cells_begin_; c < end; ++c) {
-    gather(c, x, w);
-    integrate(w, J != nullptr);
-    for (int k = 0; k < nd; ++k) F[w.dofs[k]] += w.Fe[k];
-    if (!J) continue;
-    const auto p = positions_.of(c);
-    for (int j = 0; j < nd; ++j)
-      for (int i = 0; i < nd; ++i)
-        if (needed(i, j)) values[p[j * nd + i]] += w.Ke(i, j);
-  }
+  fem::for_each_owned_cell(
+      partition_.get(), [this] { return CellWork(degree_); },
+      [&](CellWork& w, int c, std::uint32_t owned) {
+        if (c < cells_begin_ || c >= end) return;  // another rank's
+        gather(c, x, w);
+        integrate(w, J != nullptr);
+        for (int k = 0; k < nd; ++k)
+          if (owned >> node_of[k] & 1u) F[w.dofs[k]] += w.Fe[k];
+        if (!J) return;
+        const auto p = positions_.of(c);
+        for (int j = 0; j < nd; ++j)
+          for (int i = 0; i < nd; ++i)
+            if (needed(i, j) && owned >> node_of[i] & 1u) values[p[j * nd + i]] += w.Ke(i, j);
+      });
 }
 
 void NavierStokes3::gather(int c, const Eigen::VectorXd& x, CellWork& w) const {

@@ -8,10 +8,11 @@
 // so the unreduced momentum residual at a boundary node is the consistent reaction: the force
 // of the fluid on a boundary Γ is F = −Σ_{i∈Γ} R_u,i. Exact Jacobian.
 //
-// This is the first step of 3D (issue 22): no mesh motion, no SUPG, one thread. The 2D kernel's
-// ALE terms and threaded assembly carry over when the two are made one template on the cell.
+// This is the first step of 3D (issue 22): no mesh motion, no SUPG. The 2D kernel's ALE terms
+// carry over when the two are made one template on the cell. Threads as in 2D (fem/cell_partition).
 
 #include "fem/cell_matrix_positions.hpp"
+#include "fem/cell_partition.hpp"
 #include "fem/residual_model.hpp"
 #include "physics/navier_stokes.hpp"
 #include "physics/taylor_hood_space_3d.hpp"
@@ -53,6 +54,7 @@ class NavierStokes3 final : public fem::ResidualModel {
   bool convection_ = true;
   int cells_begin_ = 0, cells_end_ = -1;
   mutable fem::CellMatrixPositions positions_;
+  fem::CellPartitionCache<mesh::TetMesh::nodes_per_cell, 3> partition_;
 };
 
 }  // namespace valvefsi::physics

@@ -1,10 +1,12 @@
 // The element assembly on several threads (fem/cell_partition): every node owned by one
 // thread, every cell visited, and the Navier–Stokes residual and Jacobian the same to the last
-// bit on 1, 2 and 3 threads, on a mesh whose cells are numbered at random.
+// bit on 1, 2 and 3 threads, on meshes (triangles, tetrahedra) whose cells are numbered at random.
 
 #include "fem/cell_partition.hpp"
 #include "fem/solve_failure.hpp"
 #include "fem/threads.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "physics/navier_stokes_3d.hpp"
 #include "support/flow_problem.hpp"
 #include "support/square_mesh.hpp"
 
@@ -128,4 +130,46 @@ TEST(ThreadedAssembly, AnInvertedCellIsReportedAsOnOneThread) {
     }
   }
   fem::set_thread_count(0);
+}
+
+// The same on tetrahedra: a transient Navier–Stokes residual and Jacobian on a box of 1 296
+// cells, numbered at random, at a random state.
+namespace {
+Sums assemble_3d_on(int threads) {
+  mesh::TetMesh m = mesh::box_tet_mesh({0, 0, 0}, {2, 1, 1}, {6, 6, 6});
+  std::mt19937 gen(5);
+  std::shuffle(m.cells.begin(), m.cells.end(), gen);
+  fem::BlockLayout layout;
+  const physics::TaylorHoodSpace3 space(m, layout);
+  physics::NavierStokes3 ns(space, {1.2, 0.003});
+  std::vector<std::vector<int>> groups;
+  ns.add_couplings(groups);
+  fem::CscMatrix J = fem::CscMatrix::from_couplings(layout.total(), groups);
+  const int n = layout.total();
+  std::uniform_real_distribution<double> uni(-1, 1);
+  Eigen::VectorXd x(n), xn(n), xnn(n);
+  for (int i = 0; i < n; ++i) x[i] = uni(gen), xn[i] = uni(gen), xnn[i] = uni(gen);
+  physics::TimeLevels tl;
+  tl.steady = false, tl.dt = 0.01, tl.bdf = fem::bdf_coefficients(fem::BdfOrder::Two, 0.01, 0.008);
+  tl.previous = &xn, tl.before_previous = &xnn;
+  ns.set_time_levels(tl);
+  fem::set_thread_count(threads);
+  Sums s{Eigen::VectorXd::Zero(n), {}};
+  J.set_zero();
+  ns.add(x, s.F, &J);
+  s.J = J.values();
+  fem::set_thread_count(0);
+  return s;
+}
+}  // namespace
+
+TEST(ThreadedAssembly, NavierStokes3dSumsAreBitIdenticalOnOneTwoAndThreeThreads) {
+  const Sums one = assemble_3d_on(1);
+  ASSERT_GT(one.F.norm(), 0);
+  for (int threads : {2, 3}) {
+    const Sums many = assemble_3d_on(threads);
+    EXPECT_EQ(std::memcmp(one.F.data(), many.F.data(), sizeof(double) * one.F.size()), 0)
+        << "residual on " << threads << " threads, max |difference| " << (one.F - many.F).cwiseAbs().maxCoeff();
+    EXPECT_TRUE(one.J == many.J) << "Jacobian on " << threads << " threads";
+  }
 }
