@@ -85,12 +85,9 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
 
 namespace {
 // Under mpirun every rank steps the same problem and only rank 0 writes (fem/mpi_ranks.hpp):
-// the others keep no checkpoint and observe nothing but the series their summary needs.
-void run_problem_quietly(solver::TransientProblem& problem, solver::StepperSettings settings, const RunOptions& options,
+// the others keep no checkpoint, observe nothing and write no summary.
+void run_problem_quietly(solver::TransientProblem& problem, solver::StepperSettings settings,
                          solver::StopCriterion* until) {
-  if (options.restart)
-    throw RunError("--restart under mpirun is not supported yet: continue the run in one process "
-                   "(valvefsi run ... --restart), from the checkpoint rank 0 wrote");
   settings.checkpoint_every = 0;
   solver::TimeStepper stepper(problem, settings);
   if (until) stepper.set_stop_criterion(*until);
@@ -101,10 +98,10 @@ void run_problem_quietly(solver::TransientProblem& problem, solver::StepperSetti
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
                  const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise,
                  solver::StopCriterion* until) {
-  if (fem::ranks().rank > 0) return run_problem_quietly(problem, settings, options, until);
   if (options.restart && fem::ranks().size > 1)
     throw RunError("--restart under mpirun is not supported yet: continue the run in one process "
                    "(valvefsi run ... --restart), from the checkpoint rank 0 wrote");
+  if (fem::ranks().rank > 0) return run_problem_quietly(problem, settings, until);
   const io::FolderLock lock(options.out);  // one run per folder
   CaseIdentity identity(config);
   // A checkpoint of another case is refused before anything of the folder is touched.
