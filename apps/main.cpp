@@ -118,6 +118,12 @@ struct RanksSession {
 };
 
 int main(int argc, char** argv) {
+  // valvefsi's Ipopt brings the sequential MUMPS and its stand-in MPI (fem/lcp_none.cpp): under
+  // mpirun every rank would take itself for rank 0 and write the same folder.
+  if (fem::launched_processes() > 1 && fem::lcp_available()) {
+    std::fprintf(stderr, "valvefsi: error: valvefsi runs in one process; under mpirun run valvefsi-mpi (the flows)\n");
+    return 2;
+  }
   const RanksSession ranks(&argc, &argv);
   CLI::App cli{"ValveFSI: monolithic finite-element fluid-structure interaction for heart valves"};
   cli.require_subcommand(1);

@@ -15,14 +15,13 @@ namespace {
 Ranks g_ranks;
 bool g_started = false;
 
-// The process count the launcher gives each process (Open MPI, MPICH/Hydra, Slurm's PMI).
+}  // namespace
+
 int launched_processes() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
     if (const char* s = std::getenv(v)) return std::atoi(s);
   return 1;
 }
-
-}  // namespace
 
 Ranks start_ranks(int* argc, char*** argv) {
 #ifdef VALVEFSI_HAVE_PETSC

@@ -16,6 +16,9 @@ struct Ranks {
   int rank = 0, size = 1;
 };
 
+// The processes mpirun launched (the launcher's environment: Open MPI, MPICH/Hydra, PMIx); 1
+// without it.
+int launched_processes();
 // Starts MPI (PetscInitialize) if mpirun launched several processes; call once, first thing in
 // main. Returns the ranks. Without mpirun or without PETSc: {0, 1}, and nothing started.
 Ranks start_ranks(int* argc, char*** argv);

@@ -56,6 +56,6 @@ find_program(MPIRUN mpirun)
 if(TARGET valvefsi-mpi AND MPIRUN)
   add_test(NAME MpiRun.TwoRanksGiveTheOneProcessResult
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/mpi/check_two_ranks.py $<TARGET_FILE:valvefsi-mpi>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_two_ranks)
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_two_ranks $<TARGET_FILE:valvefsi>)
   set_tests_properties(MpiRun.TwoRanksGiveTheOneProcessResult PROPERTIES LABELS mpi PROCESSORS 2)
 endif()

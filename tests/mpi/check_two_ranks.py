@@ -7,7 +7,10 @@ all of its cells) and MUMPS factorizes the distributed rows. Every number of his
 agree to 1e-8 (relative, or absolute below 1e-12), the Newton iterations exactly, and the
 output be written once (one history.csv, one summary.json, the same files as one process).
 
-usage: /usr/bin/python3 tests/mpi/check_two_ranks.py VALVEFSI_MPI SOURCE_DIR SCRATCH
+With VALVEFSI (the one-process program, linked to Ipopt) also: under mpirun it refuses to run,
+with one line naming valvefsi-mpi, rather than have every rank write the same folder.
+
+usage: /usr/bin/python3 tests/mpi/check_two_ranks.py VALVEFSI_MPI SOURCE_DIR SCRATCH [VALVEFSI]
 """
 import csv
 import os
@@ -83,6 +86,14 @@ def main():
         if worst > TOL:
             print(f"FAILED: {name}: {worst:.2e} > {TOL:g}")
             failed = True
+    if len(sys.argv) > 4:
+        case = src / "tests/bad_meshes/box_channel_3d.toml"
+        r = subprocess.run(["mpirun", "--oversubscribe", "-n", "2", sys.argv[4], "run", str(case), "--out",
+                            str(scratch / "one_process_program")], env=env, capture_output=True, text=True)
+        said = "valvefsi: error: valvefsi runs in one process; under mpirun run valvefsi-mpi" in r.stderr
+        print(f"[ measured ] mpirun -n 2 valvefsi: exit {r.returncode}, "
+              f"{'names valvefsi-mpi' if said else 'no such line: ' + r.stderr[-500:]}")
+        failed = failed or r.returncode == 0 or not said or (scratch / "one_process_program").exists()
     sys.exit(1 if failed else 0)
 
 
