@@ -27,6 +27,8 @@ FlowProblem3::FlowProblem3(mesh::TetMesh mesh, FlowSetup3 setup)
   std::vector<std::vector<int>> groups;
   ns_->add_couplings(groups);
   J_ = fem::CscMatrix::from_couplings(layout_.total(), groups);
+  for (const auto& b : setup_.pressure_boundaries)
+    pressures_.push_back(std::make_unique<physics::BoundaryPressure3>(*space_, std::vector<std::string>{b.group}));
   if (!setup_.force_boundary.empty()) force_tag_ = mesh_->tag(setup_.force_boundary);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(layout_.total());
   for (const auto& p : setup_.pressure_points)
@@ -35,16 +37,23 @@ FlowProblem3::FlowProblem3(mesh::TetMesh mesh, FlowSetup3 setup)
 
 bool FlowProblem3::start_step(const TimeState& ts, const SolutionLevels& levels) {
   ns_->set_time_levels(time_levels(ts, levels));
-  setup_.dirichlet(*space_, ts.steady ? 0.0 : ts.next_time(), bc_);
+  const double t = ts.steady ? 0.0 : ts.next_time();
+  setup_.dirichlet(*space_, t, bc_);
+  for (std::size_t k = 0; k < pressures_.size(); ++k) pressures_[k]->set_pressure(setup_.pressure_boundaries[k].pressure(t));
   return false;
 }
 
 void FlowProblem3::assemble(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) {
   F.setZero(x.size());
   if (J) J->set_zero();
+  add_residual(x, F, J);
+  bc_.apply(x, F, J);
+}
+
+void FlowProblem3::add_residual(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
   ns_->add(x, F, J);
   fem::sum_over_ranks(F, J);
-  bc_.apply(x, F, J);
+  for (const auto& p : pressures_) p->add(x, F, J);
 }
 
 std::vector<Column> FlowProblem3::columns() const {
@@ -59,8 +68,7 @@ std::vector<double> FlowProblem3::observe(const Eigen::VectorXd& x) {
   double cd = NAN, cl = NAN;
   if (force_tag_ >= 0) {
     Eigen::VectorXd R = Eigen::VectorXd::Zero(x.size());
-    ns_->add(x, R, nullptr);  // unreduced residual: the reactions
-    fem::sum_over_ranks(R, nullptr);
+    add_residual(x, R, nullptr);  // unreduced: the reactions
     force = physics::boundary_reaction(*space_, R, force_tag_);
     const double U = setup_.reference_velocity, scale = 2 / (setup_.fluid.density * U * U * setup_.reference_area);
     cd = scale * force[0], cl = scale * force[1];

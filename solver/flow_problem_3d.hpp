@@ -1,7 +1,7 @@
 #pragma once
 // A Navier–Stokes flow on a fixed mesh of 10-node tetrahedra (the Schäfer–Turek 3D channels),
 // steady or time-dependent (physics/navier_stokes_3d.hpp), with velocity conditions at each
-// t^{n+1} and do-nothing open boundaries. FlowProblem's 3D counterpart, driven by the same
+// t^{n+1}, and open boundaries at a prescribed pressure or do-nothing. FlowProblem's 3D counterpart, driven by the same
 // time stepper.
 //
 // Observed per step: the force on one boundary (the consistent, volume-form reaction), its
@@ -9,6 +9,7 @@
 
 #include "fem/dirichlet.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "physics/boundary_pressure_3d.hpp"
 #include "physics/navier_stokes_3d.hpp"
 #include "solver/transient_problem.hpp"
 
@@ -19,10 +20,17 @@
 
 namespace valvefsi::solver {
 
+// An open boundary at a prescribed pressure p(t) [Pa] (physics/boundary_pressure_3d.hpp).
+struct PressureBoundary3 {
+  std::string group;
+  std::function<double(double t)> pressure;
+};
+
 struct FlowSetup3 {
   physics::FluidProperties fluid;
   // The velocity conditions of every boundary at time t [s].
   std::function<void(const physics::TaylorHoodSpace3&, double t, fem::DirichletConditions&)> dirichlet;
+  std::vector<PressureBoundary3> pressure_boundaries;
   std::string force_boundary;                           // "" for none
   double reference_velocity = 1, reference_area = 1;    // of the coefficients [m/s], [m²]
   std::vector<Eigen::Vector3d> pressure_points;         // [m], inside the mesh
@@ -53,9 +61,13 @@ class FlowProblem3 final : public TransientProblem {
   fem::BlockLayout layout_;
   std::unique_ptr<physics::TaylorHoodSpace3> space_;
   std::unique_ptr<physics::NavierStokes3> ns_;
+  std::vector<std::unique_ptr<physics::BoundaryPressure3>> pressures_;
   fem::CscMatrix J_;
   fem::DirichletConditions bc_;
   int force_tag_ = -1;
+
+  // The unreduced residual: every rank's cells summed, then the boundary terms (whole on each rank).
+  void add_residual(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const;
 };
 
 }  // namespace valvefsi::solver

@@ -4,3 +4,4 @@ valvefsi_test(test_partitioned_coupling SOURCES test_partitioned_coupling.cpp LI
 # 3D: P2/P1 Taylor–Hood on tetrahedra (issue 22): quadrature, shape functions, the box mesh,
 # the Jacobian, spatial orders on four meshes.
 valvefsi_test(test_navier_stokes_3d SOURCES test_navier_stokes_3d.cpp LIBS valvefsi_physics LABELS verification)
+valvefsi_test(test_boundary_pressure_3d SOURCES test_boundary_pressure_3d.cpp LIBS valvefsi_physics LABELS verification)

@@ -95,6 +95,21 @@ TEST(Flow3dCli, ARestartRepeatsTheUninterruptedRun) {
   EXPECT_EQ(read_text(straight / "fields.pvd"), read_text(split / "fields.pvd"));
 }
 
+// Driven by a pressure at the inlet instead of a velocity (do-nothing outlet): the probes see the
+// pressure fall along the channel, below the inlet's.
+TEST(Flow3dCli, APressureDrivenBoxChannelFlowsToItsOutlet) {
+  const fs::path out = scratch() / "out";
+  const Result r = run_case(kBoxDir / "box_pressure_3d.toml", out, {});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const History h = read_history(out);
+  ASSERT_EQ(h.rows.size(), 1u);
+  const double p0 = h.rows[0][h.column("pressure_0 [Pa]")], p1 = h.rows[0][h.column("pressure_1 [Pa]")];
+  std::printf("[ measured ] inlet at 0.05 Pa: p(0.25) %.6f Pa, p(0.75) %.6f Pa\n", p0, p1);
+  EXPECT_LT(p0, 0.05);
+  EXPECT_GT(p0, p1);
+  EXPECT_GT(p1, 0.0);
+}
+
 // Each: `check` and `run` exit 2 with one line naming the file and the key.
 TEST(Flow3dCli, BadThreeDInputIsRefusedNamingTheFileAndKey) {
   const std::string box = kBox.string() + ": ";
@@ -109,8 +124,6 @@ TEST(Flow3dCli, BadThreeDInputIsRefusedNamingTheFileAndKey) {
       {{"boundary.walls.type=velocity", "boundary.walls.peak_velocity=1.0"},
        "key 'boundary.walls': boundary 'walls' is not a plane face normal to x, y or z"},
       {{"forces.pressure_points=[[0.1,0.1]]"}, "key 'forces.pressure_points': not in a 3D case"},
-      {{"boundary.outlet.type=pressure", "boundary.outlet.pressure=1.0"},
-       "key 'boundary.outlet.type': \"pressure\" is not yet in a 3D case"},
       {{"boundary.inlet.direction=[1.0,0.0]"}, "key 'boundary.inlet.direction': not in a 3D case"},
       {{"fluid.stabilisation=supg"}, "key 'fluid.stabilisation': \"supg\" is not yet in a 3D case"},
       {{"forces.pressure_points_3d=[[0.1,0.1]]"},

@@ -155,16 +155,12 @@ void read_forces(const Scope& top, CaseConfig& c) {
 }
 
 // A 3D case is a flow on a fixed mesh so far (solver/flow_problem_3d.hpp): no bodies, and the
-// 3D kernel has neither SUPG nor the pressure and backflow boundary terms yet.
+// 3D kernel has neither SUPG nor the backflow boundary term yet.
 void check_tables_3d(const Scope& top) {
   for (const char* t : {"body", "beam", "contact", "indices", "mesh_motion", "coupling"})
     if (top.has(t)) top.fail(t, "not yet in a 3D case: a 3D case is a flow on a fixed mesh, without bodies");
 }
 void check_flow_3d(const Scope& top, const CaseConfig& c) {
-  for (const auto& b : c.boundaries)
-    if (b.type == BoundaryType::Pressure)
-      top.fail("boundary." + b.name + ".type",
-               "\"pressure\" is not yet in a 3D case (it takes \"no_slip\", \"velocity\" and \"do_nothing\")");
   if (c.fluid.supg) top.fail("fluid.stabilisation", "\"supg\" is not yet in a 3D case");
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""`mpirun -n 2 valvefsi-mpi run` against one process, on a 3D and a 2D case.
+"""`mpirun -n 2 valvefsi-mpi run` against one process, on 3D cases and a 2D case.
 
 Each case runs twice with PETSc's MUMPS (linear_solver.type = "petsc"): in one process, and
 under `mpirun -n 2`, where each rank assembles its block of the tetrahedra (the 2D problem:
@@ -68,6 +68,7 @@ def main():
         "box channel 3D, 6 BDF2 steps": (src / "tests/bad_meshes/box_channel_3d.toml",
                                           ["time.scheme=bdf2", "time.dt=0.05", "time.end=0.3",
                                            "boundary.inlet.time_function=sine", "boundary.inlet.time_scale=0.4"]),
+        "box channel 3D, pressure-driven": (src / "tests/bad_meshes/box_pressure_3d.toml", []),
         "cylinder 2D-1, coarse": (src / "cases/cylinder_2d1.toml",
                                   ["mesh.channel_cylinder.h_far=0.06", "mesh.channel_cylinder.h_cylinder=0.01",
                                    "mesh.channel_cylinder.h_wake=0.04"]),
