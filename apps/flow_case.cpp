@@ -32,9 +32,12 @@ solver::FlowSetup3 flow_setup_3d(const cases::CaseConfig& cfg) {
   s.dirichlet = [&cfg](const physics::TaylorHoodSpace3& space, double t, fem::DirichletConditions& bc) {
     flow_dirichlet(cfg, space, t, bc);
   };
-  for (const auto& b : cfg.boundaries)
+  for (const auto& b : cfg.boundaries) {
     if (b.type == cases::BoundaryType::Pressure)
       s.pressure_boundaries.push_back({b.name, [&b](double t) { return boundary_pressure(b, t); }});
+    const bool open = b.type == cases::BoundaryType::DoNothing || b.type == cases::BoundaryType::Pressure;
+    if (open && b.backflow_stabilisation > 0) s.backflow_groups.emplace_back(b.name, b.backflow_stabilisation);
+  }
   s.force_boundary = cfg.forces.boundary;
   s.reference_velocity = cfg.forces.reference_velocity, s.reference_area = cfg.forces.reference_area;
   for (const auto& p : cfg.forces.pressure_points_3d) s.pressure_points.emplace_back(p[0], p[1], p[2]);

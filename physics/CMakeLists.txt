@@ -2,7 +2,7 @@
 # later), joints from URDF, flow functionals.
 add_library(valvefsi_physics
   taylor_hood_space.cpp taylor_hood_space_3d.cpp
-  navier_stokes.cpp navier_stokes_3d.cpp flow_functionals_3d.cpp boundary_facets_3d.cpp boundary_pressure_3d.cpp
+  navier_stokes.cpp navier_stokes_3d.cpp flow_functionals_3d.cpp boundary_facets_3d.cpp boundary_pressure_3d.cpp backflow_stabilisation_3d.cpp
   field_errors.cpp
   flow_functionals.cpp
   solution_transfer.cpp

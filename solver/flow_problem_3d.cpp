@@ -29,6 +29,9 @@ FlowProblem3::FlowProblem3(mesh::TetMesh mesh, FlowSetup3 setup)
   J_ = fem::CscMatrix::from_couplings(layout_.total(), groups);
   for (const auto& b : setup_.pressure_boundaries)
     pressures_.push_back(std::make_unique<physics::BoundaryPressure3>(*space_, std::vector<std::string>{b.group}));
+  for (const auto& [group, beta] : setup_.backflow_groups)
+    backflow_.push_back(std::make_unique<physics::BackflowStabilisation3>(*space_, std::vector<std::string>{group},
+                                                                         setup_.fluid.density, beta));
   if (!setup_.force_boundary.empty()) force_tag_ = mesh_->tag(setup_.force_boundary);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(layout_.total());
   for (const auto& p : setup_.pressure_points)
@@ -54,6 +57,7 @@ void FlowProblem3::add_residual(const Eigen::VectorXd& x, Eigen::VectorXd& F, fe
   ns_->add(x, F, J);
   fem::sum_over_ranks(F, J);
   for (const auto& p : pressures_) p->add(x, F, J);
+  for (const auto& b : backflow_) b->add(x, F, J);
 }
 
 std::vector<Column> FlowProblem3::columns() const {

@@ -1,7 +1,7 @@
 #pragma once
 // A Navier–Stokes flow on a fixed mesh of 10-node tetrahedra (the Schäfer–Turek 3D channels),
 // steady or time-dependent (physics/navier_stokes_3d.hpp), with velocity conditions at each
-// t^{n+1}, and open boundaries at a prescribed pressure or do-nothing. FlowProblem's 3D counterpart, driven by the same
+// t^{n+1}, and open boundaries at a prescribed pressure or do-nothing, either backflow-stabilised. FlowProblem's 3D counterpart, driven by the same
 // time stepper.
 //
 // Observed per step: the force on one boundary (the consistent, volume-form reaction), its
@@ -9,6 +9,7 @@
 
 #include "fem/dirichlet.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "physics/backflow_stabilisation_3d.hpp"
 #include "physics/boundary_pressure_3d.hpp"
 #include "physics/navier_stokes_3d.hpp"
 #include "solver/transient_problem.hpp"
@@ -31,6 +32,7 @@ struct FlowSetup3 {
   // The velocity conditions of every boundary at time t [s].
   std::function<void(const physics::TaylorHoodSpace3&, double t, fem::DirichletConditions&)> dirichlet;
   std::vector<PressureBoundary3> pressure_boundaries;
+  std::vector<std::pair<std::string, double>> backflow_groups;  // open boundaries and their β
   std::string force_boundary;                           // "" for none
   double reference_velocity = 1, reference_area = 1;    // of the coefficients [m/s], [m²]
   std::vector<Eigen::Vector3d> pressure_points;         // [m], inside the mesh
@@ -62,6 +64,7 @@ class FlowProblem3 final : public TransientProblem {
   std::unique_ptr<physics::TaylorHoodSpace3> space_;
   std::unique_ptr<physics::NavierStokes3> ns_;
   std::vector<std::unique_ptr<physics::BoundaryPressure3>> pressures_;
+  std::vector<std::unique_ptr<physics::BackflowStabilisation3>> backflow_;
   fem::CscMatrix J_;
   fem::DirichletConditions bc_;
   int force_tag_ = -1;

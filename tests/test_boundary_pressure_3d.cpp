@@ -6,12 +6,14 @@
 #include "mesh/tet_mesh.hpp"
 #include "mesh/tet_mesh_gmsh.hpp"
 #include "physics/boundary_facets_3d.hpp"
+#include "physics/backflow_stabilisation_3d.hpp"
 #include "physics/boundary_pressure_3d.hpp"
 #include "physics/navier_stokes_3d.hpp"
 #include "fem/quadrature.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -92,4 +94,51 @@ TEST(BoundaryPressure3, APressureDrivenChannelIsHeldByItsWalls) {
   EXPECT_NEAR(reaction[0], pb * 1.0, 1e-10);
   EXPECT_LT(reaction.tail<2>().norm(), 1e-10);
   EXPECT_GT(outflow_u, 0.0);
+}
+
+// Backflow stabilisation on tetrahedra: inflow through the outlet x = 2 of a box at a random
+// state; the exact Jacobian against central differences, and for a uniform backflow u = −e_x the
+// term tested with u itself is β (ρ/2) |u·n| |u|² A, the kinetic energy flux it removes.
+TEST(BackflowStabilisation3, JacobianMatchesDifferencesAndRemovesTheBackflowsEnergy) {
+  const mesh::TetMesh m = mesh::box_tet_mesh({0, 0, 0}, {2, 1, 1}, {2, 2, 2});
+  fem::BlockLayout layout;
+  const physics::TaylorHoodSpace3 space(m, layout);
+  const double rho = 1.2, beta = 0.8;
+  const physics::BackflowStabilisation3 term(space, {"x1"}, rho, beta);
+  physics::NavierStokes3 ns(space, {rho, 0.01});
+  std::vector<std::vector<int>> groups;
+  ns.add_couplings(groups);
+  fem::CscMatrix J = fem::CscMatrix::from_couplings(layout.total(), groups);
+  const int n = layout.total();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (int node = 0; node < m.num_nodes(); ++node) {
+    const Vector3d& p = m.nodes[node];
+    x[space.velocity(node, 0)] = -0.5 - 0.3 * std::sin(3 * p[1]) * std::cos(2 * p[2]);  // back in at x = 2
+    x[space.velocity(node, 1)] = 0.2 * p[2], x[space.velocity(node, 2)] = -0.1 * p[1];
+  }
+  Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
+  J.set_zero();
+  term.add(x, F, &J);
+  double worst = 0, scale = 0;
+  const double h = 1e-6;
+  for (int node : m.nodes_on(m.tag("x1")))
+    for (int j = 0; j < 3; ++j) {
+      const int d = space.velocity(node, j);
+      Eigen::VectorXd xp = x, xm = x, Fp = Eigen::VectorXd::Zero(n), Fm = Eigen::VectorXd::Zero(n);
+      xp[d] += h, xm[d] -= h;
+      term.add(xp, Fp, nullptr), term.add(xm, Fm, nullptr);
+      Eigen::VectorXd column = (Fp - Fm) / (2 * h);
+      for (int k = J.colptr()[d]; k < J.colptr()[d + 1]; ++k) {
+        const int r = J.rowind()[k];
+        worst = std::max(worst, std::abs(J.values()[k] - column[r])), scale = std::max(scale, std::abs(J.values()[k]));
+        column[r] = 0;
+      }
+      worst = std::max(worst, column.cwiseAbs().maxCoeff());  // nothing outside the pattern
+    }
+  std::printf("[ measured ] backflow Jacobian against central differences: %.2e (largest entry %.2e)\n", worst, scale);
+  EXPECT_LT(worst, 1e-7 * scale);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), G = Eigen::VectorXd::Zero(n);
+  for (int node = 0; node < m.num_nodes(); ++node) u[space.velocity(node, 0)] = -1;
+  term.add(u, G, nullptr);
+  EXPECT_NEAR(G.dot(u), beta * rho / 2 * 1.0, 1e-12);
 }

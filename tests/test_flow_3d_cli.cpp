@@ -96,7 +96,7 @@ TEST(Flow3dCli, ARestartRepeatsTheUninterruptedRun) {
 }
 
 // Driven by a pressure at the inlet instead of a velocity (do-nothing outlet): the probes see the
-// pressure fall along the channel, below the inlet's.
+// pressure fall along the channel, below the inlet's; a backflow-stabilised outlet the same.
 TEST(Flow3dCli, APressureDrivenBoxChannelFlowsToItsOutlet) {
   const fs::path out = scratch() / "out";
   const Result r = run_case(kBoxDir / "box_pressure_3d.toml", out, {});
@@ -108,6 +108,10 @@ TEST(Flow3dCli, APressureDrivenBoxChannelFlowsToItsOutlet) {
   EXPECT_LT(p0, 0.05);
   EXPECT_GT(p0, p1);
   EXPECT_GT(p1, 0.0);
+  // Backflow stabilisation on the outlet changes nothing where all the flow leaves.
+  const fs::path stabilised = scratch() / "beta";
+  ASSERT_EQ(run_case(kBoxDir / "box_pressure_3d.toml", stabilised, {"boundary.outlet.backflow_stabilisation=1.0"}).exit_code, 0);
+  EXPECT_EQ(read_history(stabilised).raw_rows, h.raw_rows);
 }
 
 // Each: `check` and `run` exit 2 with one line naming the file and the key.
@@ -128,8 +132,6 @@ TEST(Flow3dCli, BadThreeDInputIsRefusedNamingTheFileAndKey) {
       {{"fluid.stabilisation=supg"}, "key 'fluid.stabilisation': \"supg\" is not yet in a 3D case"},
       {{"forces.pressure_points_3d=[[0.1,0.1]]"},
        "key 'forces.pressure_points_3d': point 0: expected a point [x, y, z] of 3 numbers, got an array of 2"},
-      {{"boundary.outlet.backflow_stabilisation=1.0"},
-       "key 'boundary.outlet.backflow_stabilisation': not yet in a 3D case"},
   };
   int k = 0;
   for (const auto& [sets, fragment] : bad) {

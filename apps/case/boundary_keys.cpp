@@ -42,9 +42,8 @@ std::string on_velocity_2d(const B& b, const CaseConfig& c) {
   return velocity_only(b);
 }
 std::string on_driven(const B& b, const CaseConfig&) { return driven(b); }
-std::string on_open(const B& b, const CaseConfig& c) {
+std::string on_open(const B& b, const CaseConfig&) {
   const bool open = b.type == BoundaryType::DoNothing || b.type == BoundaryType::Pressure;
-  if (open && three_dimensional(c)) return "not yet in a 3D case (its open boundaries are do-nothing)";
   return open ? "" : "only allowed on a do_nothing or pressure boundary";
 }
 std::string on_pressure(const B& b, const CaseConfig&) {

@@ -155,7 +155,7 @@ void read_forces(const Scope& top, CaseConfig& c) {
 }
 
 // A 3D case is a flow on a fixed mesh so far (solver/flow_problem_3d.hpp): no bodies, and the
-// 3D kernel has neither SUPG nor the backflow boundary term yet.
+// 3D kernel has no SUPG yet.
 void check_tables_3d(const Scope& top) {
   for (const char* t : {"body", "beam", "contact", "indices", "mesh_motion", "coupling"})
     if (top.has(t)) top.fail(t, "not yet in a 3D case: a 3D case is a flow on a fixed mesh, without bodies");

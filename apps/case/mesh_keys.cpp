@@ -283,8 +283,8 @@ Only allowed when `mesh.source = "channel_cylinder_3d"`: the Schäfer–Turek 3D
 `[0, length] x [0, height] x [0, height]` minus a cylinder along z, meshed by Gmsh in 10-node
 tetrahedra, curved on the cylinder (`mesh/tet_mesh_gmsh.hpp`). Its boundaries are `inlet`
 (x = 0), `outlet` (x = length), `walls` (the four side faces) and `cylinder`. A 3D case is a
-flow on a fixed mesh (no [body]): no-slip, velocity, pressure and do-nothing boundaries (no
-backflow stabilisation yet), steady or BDF steps, the forces by `reference_area` and probes by
+flow on a fixed mesh (no [body]): no-slip, velocity, pressure and do-nothing boundaries (the
+open ones backflow-stabilised if asked), steady or BDF steps, the forces by `reference_area` and probes by
 `pressure_points_3d`.
 )md",
                                                                     .groups = kChannelCylinder3dGroups};
