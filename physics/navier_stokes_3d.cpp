@@ -18,7 +18,7 @@ struct NavierStokes3::CellWork {
   explicit CellWork(int degree) : cv(degree) {}
   fem::CellValues<P2Tetrahedron> cv;
   std::array<int, nd> dofs;
-  Eigen::Matrix<double, nu, 3> X, U, Uhist;
+  Eigen::Matrix<double, nu, 3> X, U, Uhist, W;
   Eigen::Matrix<double, np, 1> P;
   Eigen::Matrix<double, nd, 1> Fe;
   Eigen::Matrix<double, nd, nd> Ke;
@@ -65,6 +65,8 @@ void NavierStokes3::gather(int c, const Eigen::VectorXd& x, CellWork& w) const {
   w.dofs = space_.cell(c);
   for (int a = 0; a < nu; ++a) {
     w.X.row(a) = mesh.nodes[nodes[a]].transpose();
+    if (mesh_velocity_) w.W.row(a) = mesh_velocity_->segment<3>(3 * nodes[a]).transpose();
+    else w.W.row(a).setZero();
     for (int i = 0; i < 3; ++i) {
       const int d = w.dofs[3 * a + i];
       w.U(a, i) = x[d];
@@ -91,18 +93,18 @@ void NavierStokes3::integrate(CellWork& w, bool jacobian) const {
     const auto& G = cv.grad(q);
     const auto& psi = cv.psi(q);
     const double jxw = cv.jxw(q);
-    const Eigen::Vector3d u = w.U.transpose() * N;
+    const Eigen::Vector3d u = w.U.transpose() * N, beta = u - w.W.transpose() * N;  // beta: convective velocity
     const Eigen::Matrix3d gu = w.U.transpose() * G;  // (∇u)_ij = ∂u_i/∂x_j
     const double p = psi.dot(w.P);
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();
     if (!levels_.steady) acc += rho * (a0dt * u + w.Uhist.transpose() * N / levels_.dt);
-    if (convection_) acc += rho * gu * u;
+    if (convection_) acc += rho * gu * beta;
     if (force_) acc -= force_(cv.x(q), levels_.time);
     for (int a = 0; a < nu; ++a)
       for (int i = 0; i < 3; ++i) w.Fe[3 * a + i] += jxw * (acc[i] * N[a] + mu * gu.row(i).dot(G.row(a)) - p * G(a, i));
     for (int b = 0; b < np; ++b) w.Fe[3 * nu + b] -= jxw * psi[b] * gu.trace();
     if (!jacobian) continue;
-    const Eigen::Matrix<double, nu, 1> conv = G * u;  // u · ∇N_c
+    const Eigen::Matrix<double, nu, 1> conv = G * beta;  // (u − w) · ∇N_c
     for (int a = 0; a < nu; ++a) {
       for (int cn = 0; cn < nu; ++cn) {
         const double diag = rho * a0dt * N[cn] * N[a] + mu * G.row(cn).dot(G.row(a)) +

@@ -139,6 +139,9 @@ TEST(NavierStokes3, JacobianMatchesCentralDifferences) {
   tl.previous = &xn, tl.before_previous = &xnn;
   bf.ns.set_time_levels(tl);
   bf.ns.set_body_force([](const Vector3d& p, double) { return Vector3d(p[1], -p[0], p[2] * p[0]); });
+  Eigen::VectorXd mesh_w(3 * bf.mesh.num_nodes());  // the ALE terms: a mesh velocity
+  for (int i = 0; i < mesh_w.size(); ++i) mesh_w[i] = uni(gen);
+  bf.ns.set_mesh_velocity(&mesh_w);
   Eigen::VectorXd F = Eigen::VectorXd::Zero(n), Fp(n), Fm(n);
   bf.J.set_zero();
   bf.ns.add(x, F, &bf.J);
@@ -165,6 +168,28 @@ TEST(NavierStokes3, JacobianMatchesCentralDifferences) {
   std::printf("3D Jacobian vs central differences: max |J - J_fd| / max |J| = %.2e (%d unknowns)\n",
               max_err / max_entry, n);
   EXPECT_LT(max_err / max_entry, 1e-6);
+}
+
+// The ALE terms: a mesh moving with the fluid's own nodal velocity (w = u) leaves no convection,
+// exactly (u and w are the same interpolant at every quadrature point).
+TEST(NavierStokes3, AMeshMovingWithTheFluidCancelsTheConvection) {
+  const physics::FluidProperties fluid{1.3, 0.07};
+  BoxFlow bf(2, fluid);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  const int n = bf.layout.total();
+  Eigen::VectorXd x(n), w(3 * bf.mesh.num_nodes());
+  for (int i = 0; i < n; ++i) x[i] = uni(gen);
+  for (int node = 0; node < bf.mesh.num_nodes(); ++node)
+    for (int k = 0; k < 3; ++k) w[3 * node + k] = x[bf.space.velocity(node, k)];
+  Eigen::VectorXd moving = Eigen::VectorXd::Zero(n), still = Eigen::VectorXd::Zero(n);
+  bf.ns.set_mesh_velocity(&w);
+  bf.ns.add(x, moving, nullptr);
+  bf.ns.set_mesh_velocity(nullptr);
+  bf.ns.set_convection(false);
+  bf.ns.add(x, still, nullptr);
+  std::printf("[ measured ] w = u: |F_ALE - F_without convection| = %.2e (|F| %.2e)\n", (moving - still).norm(), still.norm());
+  EXPECT_LT((moving - still).norm(), 1e-13 * still.norm());
 }
 
 // u = (sin πx cos πy cos πz, cos πx sin πy cos πz, −2 cos πx cos πy sin πz): divergence free,
