@@ -115,11 +115,10 @@ void flow_dirichlet(const cases::CaseConfig& config, const physics::TaylorHoodSp
                     fem::DirichletConditions& bc) {
   const auto& mesh = space.mesh();
   std::map<int, Eigen::Vector3d> value;  // node -> velocity; no-slip written last, as in 2D
-  for (int pass = 0; pass < 2; ++pass)
+  for (const auto type : {cases::BoundaryType::Velocity, cases::BoundaryType::NoSlip})
     for (const auto& b : config.boundaries) {
-      const bool velocity = b.type == cases::BoundaryType::Velocity;
-      if ((pass == 0) != velocity || b.type != (velocity ? cases::BoundaryType::Velocity : cases::BoundaryType::NoSlip))
-        continue;
+      if (b.type != type) continue;
+      const bool velocity = type == cases::BoundaryType::Velocity;
       const PlaneInlet in = velocity ? plane_inlet(mesh, b.name) : PlaneInlet{};
       for (int node : mesh.nodes_on(mesh.tag(b.name)))
         value[node] = velocity ? inflow_velocity(b, in, mesh.nodes[node], t) : Eigen::Vector3d::Zero();

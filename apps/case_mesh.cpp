@@ -14,14 +14,6 @@
 namespace valvefsi::app {
 namespace {
 
-// Order 1: keep the quadratic elements (P2 velocity needs the mid nodes) but put the mid
-// nodes on the straight edges, i.e. straight-sided cells.
-void straighten(mesh::Mesh& m) {
-  static const int edge[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-  for (const auto& c : m.cells)
-    for (int e = 0; e < 3; ++e) m.nodes[c[3 + e]] = 0.5 * (m.nodes[c[edge[e][0]]] + m.nodes[c[edge[e][1]]]);
-}
-
 // The key that made a generated mesh's cells invert: its element sizes, scaled.
 std::string sizes_key(const cases::MeshConfig& m) {
   using S = cases::MeshSource;
@@ -126,7 +118,7 @@ mesh::Mesh build_case_mesh(const cases::CaseConfig& config) {
                                std::to_string(m.num_cells()) +
                                                    " cells, more than mesh.max_cells = " +
                                                    std::to_string(config.mesh.max_cells));
-  if (config.mesh.order == 1) straighten(m);
+  if (config.mesh.order == 1) mesh::straighten(m);
   try {
     mesh::check_cells(m, "mesh");
   } catch (const std::exception& e) {

@@ -4,7 +4,6 @@
 #include "apps/case_groups.hpp"
 #include "apps/case_mesh.hpp"
 #include "mesh/tet_mesh_gmsh.hpp"
-#include "physics/flow_functionals_3d.hpp"
 
 #include <cstdio>
 #include <set>
@@ -44,12 +43,9 @@ void check_groups_3d(const cases::CaseConfig& config, const mesh::TetMesh& m) {
 }
 
 void check_probes_3d(const cases::CaseConfig& config, const mesh::TetMesh& m) {
-  fem::BlockLayout layout;
-  const physics::TaylorHoodSpace3 space(m, layout);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(layout.total());
   const auto& points = config.forces.pressure_points_3d;
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (!physics::pressure_at(space, zero, Eigen::Vector3d(points[i][0], points[i][1], points[i][2]))) {
+    if (!mesh::locate(m, Eigen::Vector3d(points[i][0], points[i][1], points[i][2]))) {
       char b[128];
       std::snprintf(b, sizeof b, "point %zu (%g, %g, %g) is outside the fluid (not in the mesh)", i, points[i][0],
                     points[i][1], points[i][2]);

@@ -101,6 +101,32 @@ void for_each_owned_cell(const CellPartition& partition, MakeState&& make_state,
   if (error[first]) std::rethrow_exception(error[first]);
 }
 
+// The cell node of each local unknown of a Taylor–Hood cell: velocity D·a + i at node a, then
+// pressure D·NU + b at vertex b.
+template <int D, int NU, int NP>
+constexpr std::array<int, D * NU + NP> taylor_hood_node_of() {
+  std::array<int, D * NU + NP> n{};
+  for (int k = 0; k < D * NU + NP; ++k) n[k] = k < D * NU ? k / D : k - D * NU;
+  return n;
+}
+
+// A cell's residual Fe and, with values != nullptr, its matrix Ke (the entries `needed`, at
+// `positions`, column-major) added to the rows of the unknowns whose node the part owns: what
+// each body of for_each_owned_cell does with its cell, so that every entry receives the same
+// sums in the same order on any number of threads.
+template <std::size_t N, class Fe, class Ke, class Needed>
+void add_owned_rows(const std::array<int, N>& node_of, std::uint32_t owned, const std::array<int, N>& dofs,
+                    const Fe& fe, const Ke& ke, std::span<const int> positions, Eigen::VectorXd& F, double* values,
+                    Needed&& needed) {
+  constexpr int n = static_cast<int>(N);
+  for (int k = 0; k < n; ++k)
+    if (owned >> node_of[k] & 1u) F[dofs[k]] += fe[k];
+  if (!values) return;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (needed(i, j) && owned >> node_of[i] & 1u) values[positions[j * n + i]] += ke(i, j);
+}
+
 template <std::size_t K, int D>
 CellPartition::CellPartition(const std::vector<std::array<int, K>>& cells,
                              const std::vector<Eigen::Matrix<double, D, 1>>& nodes, int parts) {

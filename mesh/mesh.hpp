@@ -38,4 +38,8 @@ struct Mesh {
   std::vector<int> nodes_on(int tag) const;
 };
 
+// Straight-sided cells (a case's mesh.order = 1): the quadratic elements kept (P2 velocity needs
+// the mid nodes), every mid-edge node at its edge's middle.
+void straighten(Mesh& m);
+
 }  // namespace valvefsi::mesh

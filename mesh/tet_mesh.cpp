@@ -4,6 +4,7 @@
 #include "mesh/boundary_groups.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cstdio>
@@ -96,6 +97,39 @@ TetMesh box_tet_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const
         }
   }
   return m;
+}
+
+namespace {
+// The reference point of `point` in cell c, by Newton on x(ξ) = point from the centroid;
+// nullopt if it does not converge or lies outside the cell.
+std::optional<Eigen::Vector3d> locate_in(const TetMesh& m, int c, const Eigen::Vector3d& point) {
+  Eigen::Matrix<double, 10, 3> X;
+  for (int a = 0; a < 10; ++a) X.row(a) = m.nodes[m.cells[c][a]].transpose();
+  fem::P2Tetrahedron::Point xi(0.25, 0.25, 0.25);
+  for (int it = 0; it < 30; ++it) {
+    const Eigen::Vector3d r = X.transpose() * fem::P2Tetrahedron::values(xi) - point;
+    const Eigen::Matrix3d J = X.transpose() * fem::P2Tetrahedron::gradients(xi);
+    const Eigen::Vector3d d = J.lu().solve(r);
+    xi -= d;
+    if (d.norm() < 1e-13) break;
+  }
+  const double tol = 1e-10;
+  if (!(xi.minCoeff() >= -tol && xi.sum() <= 1 + tol)) return std::nullopt;
+  if ((X.transpose() * fem::P2Tetrahedron::values(xi) - point).norm() > 1e-10 * (1 + point.norm())) return std::nullopt;
+  return xi;
+}
+
+}  // namespace
+
+std::optional<TetPoint> locate(const TetMesh& m, const Eigen::Vector3d& point) {
+  for (int c = 0; c < m.num_cells(); ++c) {
+    Eigen::Vector3d lo = m.nodes[m.cells[c][0]], hi = lo;
+    for (int a = 1; a < 10; ++a) lo = lo.cwiseMin(m.nodes[m.cells[c][a]]), hi = hi.cwiseMax(m.nodes[m.cells[c][a]]);
+    const double pad = 1e-9 * (hi - lo).norm();
+    if ((point.array() < lo.array() - pad).any() || (point.array() > hi.array() + pad).any()) continue;
+    if (const auto xi = locate_in(m, c, point)) return TetPoint{c, *xi};
+  }
+  return std::nullopt;
 }
 
 void check_tet_cells(const TetMesh& m, const std::string& what) {

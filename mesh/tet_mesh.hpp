@@ -9,6 +9,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,16 @@ struct TetMesh {
   // Nodes on the facets of one physical group, sorted, unique.
   std::vector<int> nodes_on(int tag) const;
 };
+
+// A point of the mesh: its cell and its reference coordinates there (mesh::CellPoint in 3D).
+struct TetPoint {
+  int cell = -1;
+  Eigen::Vector3d xi;
+};
+// The first cell (in cell order) holding x, with x's reference point found by Newton on the
+// isoparametric map; nullopt if none does. A linear search: for the few probes of a run,
+// located once.
+std::optional<TetPoint> locate(const TetMesh& m, const Eigen::Vector3d& x);
 
 // Throws std::runtime_error "WHAT: cell C is inverted ..." (naming the cell and its first
 // vertex) if a cell's isoparametric map has det J <= 0 at one of its ten nodes or its centroid:

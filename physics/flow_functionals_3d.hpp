@@ -15,8 +15,9 @@ namespace valvefsi::physics {
 // this consistent reaction is more accurate than a surface integral of σ·n on the same mesh.
 Eigen::Vector3d boundary_reaction(const TaylorHoodSpace3& space, const Eigen::VectorXd& residual, int tag);
 
-// p_h at x (the P1 pressure of the cell holding x, its reference coordinates found by Newton on
-// the isoparametric map); nullopt if no cell holds x.
+// p_h at a located point (mesh::locate), the P1 pressure of its cell.
+double pressure_at(const TaylorHoodSpace3& space, const Eigen::VectorXd& x, const mesh::TetPoint& at);
+// p_h at x, located first; nullopt if no cell holds x.
 std::optional<double> pressure_at(const TaylorHoodSpace3& space, const Eigen::VectorXd& x, const Eigen::Vector3d& point);
 
 }  // namespace valvefsi::physics

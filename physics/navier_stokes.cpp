@@ -50,12 +50,7 @@ void NavierStokes::add_couplings(std::vector<std::vector<int>>& groups) const {
 bool NavierStokes::supg() const { return fluid_.streamline_stabilisation && !levels_.steady && levels_.previous; }
 
 void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
-  // The node of each local unknown: velocity 2a+i at node a, pressure 2nu+b at vertex b.
-  static constexpr auto node_of = [] {
-    std::array<int, nd> n{};
-    for (int k = 0; k < nd; ++k) n[k] = k < 2 * nu ? k / 2 : k - 2 * nu;
-    return n;
-  }();
+  static constexpr auto node_of = fem::taylor_hood_node_of<2, nu, np>();
   // Every entry but the pressure-pressure block, which is zero and not in the pattern.
   const auto needed = [](int i, int j) { return i < 2 * nu || j < 2 * nu; };
   if (J) positions_.update(*J, space_.mesh().num_cells(), nd, [this](int c) { return space_.cell(c); }, needed);
@@ -65,13 +60,8 @@ void NavierStokes::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMat
       [&](CellWork& w, int c, std::uint32_t owned) {
         gather(c, x, w);
         integrate(w, J != nullptr);
-        for (int k = 0; k < nd; ++k)
-          if (owned >> node_of[k] & 1u) F[w.dofs[k]] += w.Fe[k];
-        if (!J) return;
-        const auto p = positions_.of(c);
-        for (int j = 0; j < nd; ++j)
-          for (int i = 0; i < nd; ++i)
-            if (needed(i, j) && owned >> node_of[i] & 1u) values[p[j * nd + i]] += w.Ke(i, j);
+        fem::add_owned_rows(node_of, owned, w.dofs, w.Fe, w.Ke, J ? positions_.of(c) : std::span<const int>{}, F,
+                            values, needed);
       });
 }
 

@@ -33,12 +33,7 @@ void NavierStokes3::add_couplings(std::vector<std::vector<int>>& groups) const {
 }
 
 void NavierStokes3::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const {
-  // The node of each local unknown: velocity 3a+i at node a, pressure 3nu+b at vertex b.
-  static constexpr auto node_of = [] {
-    std::array<int, nd> n{};
-    for (int k = 0; k < nd; ++k) n[k] = k < 3 * nu ? k / 3 : k - 3 * nu;
-    return n;
-  }();
+  static constexpr auto node_of = fem::taylor_hood_node_of<3, nu, np>();
   const auto needed = [](int i, int j) { return i < 3 * nu || j < 3 * nu; };  // no p-p block
   if (J) positions_.update(*J, space_.mesh().num_cells(), nd, [this](int c) { return space_.cell(c); }, needed);
   double* values = J ? J->values().data() : nullptr;
@@ -49,13 +44,8 @@ void NavierStokes3::add(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMa
         if (c < cells_begin_ || c >= end) return;  // another rank's
         gather(c, x, w);
         integrate(w, J != nullptr);
-        for (int k = 0; k < nd; ++k)
-          if (owned >> node_of[k] & 1u) F[w.dofs[k]] += w.Fe[k];
-        if (!J) return;
-        const auto p = positions_.of(c);
-        for (int j = 0; j < nd; ++j)
-          for (int i = 0; i < nd; ++i)
-            if (needed(i, j) && owned >> node_of[i] & 1u) values[p[j * nd + i]] += w.Ke(i, j);
+        fem::add_owned_rows(node_of, owned, w.dofs, w.Fe, w.Ke, J ? positions_.of(c) : std::span<const int>{}, F,
+                            values, needed);
       });
 }
 

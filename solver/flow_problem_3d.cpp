@@ -33,9 +33,11 @@ FlowProblem3::FlowProblem3(mesh::TetMesh mesh, FlowSetup3 setup)
     backflow_.push_back(std::make_unique<physics::BackflowStabilisation3>(*space_, std::vector<std::string>{group},
                                                                          setup_.fluid.density, beta));
   if (!setup_.force_boundary.empty()) force_tag_ = mesh_->tag(setup_.force_boundary);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(layout_.total());
-  for (const auto& p : setup_.pressure_points)
-    if (!physics::pressure_at(*space_, zero, p)) throw std::invalid_argument("FlowProblem3: a pressure point lies outside the mesh");
+  for (const auto& p : setup_.pressure_points) {
+    const auto at = mesh::locate(*mesh_, p);
+    if (!at) throw std::invalid_argument("FlowProblem3: a pressure point lies outside the mesh");
+    probes_.push_back(*at);
+  }
 }
 
 bool FlowProblem3::start_step(const TimeState& ts, const SolutionLevels& levels) {
@@ -78,7 +80,7 @@ std::vector<double> FlowProblem3::observe(const Eigen::VectorXd& x) {
     cd = scale * force[0], cl = scale * force[1];
   }
   std::vector<double> v = {force[0], force[1], force[2], cd, cl};
-  for (const auto& p : setup_.pressure_points) v.push_back(physics::pressure_at(*space_, x, p).value_or(NAN));
+  for (const auto& p : probes_) v.push_back(physics::pressure_at(*space_, x, p));
   v.push_back(setup_.pressure_points.size() >= 2 ? v[5] - v[6] : NAN);
   return v;
 }

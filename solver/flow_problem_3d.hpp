@@ -68,6 +68,7 @@ class FlowProblem3 final : public TransientProblem {
   fem::CscMatrix J_;
   fem::DirichletConditions bc_;
   int force_tag_ = -1;
+  std::vector<mesh::TetPoint> probes_;  // the pressure points, located once
 
   // The unreduced residual: every rank's cells summed, then the boundary terms (whole on each rank).
   void add_residual(const Eigen::VectorXd& x, Eigen::VectorXd& F, fem::CscMatrix* J) const;
