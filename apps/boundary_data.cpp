@@ -41,6 +41,21 @@ double time_factor(const cases::BoundaryConfig& b, double t) {
   return 1.0;
 }
 
+double next_kink(const cases::BoundaryConfig& b, double t) {
+  switch (b.time_function) {
+    case cases::TimeFunction::AorticPulse: return physics::aortic_pulse_next_kink(pulse_of(b), t);
+    case cases::TimeFunction::SystolicPulse: return physics::systolic_pulse_next_kink(pulse_of(b), t);
+    case cases::TimeFunction::MitralPulse: return physics::mitral_pulse_next_kink(pulse_of(b), t);
+    default: return INFINITY;
+  }
+}
+
+double next_kink(const cases::CaseConfig& c, double t) {
+  double first = INFINITY;
+  for (const auto& b : c.boundaries) first = std::min(first, next_kink(b, t));
+  return first;
+}
+
 double boundary_pressure(const cases::BoundaryConfig& b, double t) { return b.pressure * time_factor(b, t); }
 
 namespace {

@@ -23,6 +23,10 @@ Eigen::Vector2d inflow_velocity(const cases::BoundaryConfig& b, const Eigen::Vec
 
 // f(t) of the boundary's time_function (1 for "constant").
 double time_factor(const cases::BoundaryConfig& b, double t);
+// The first time after t at which a boundary's time function has a kink (INFINITY: none; the
+// ramp and the sine are smooth enough for BDF2), and the first over the case's boundaries.
+double next_kink(const cases::BoundaryConfig& b, double t);
+double next_kink(const cases::CaseConfig& c, double t);
 // p(t) = pressure · f(t) [Pa] of a "pressure" boundary.
 double boundary_pressure(const cases::BoundaryConfig& b, double t);
 

@@ -1,5 +1,6 @@
 #include "apps/run_case.hpp"
 
+#include "apps/boundary_data.hpp"
 #include "apps/case_identity.hpp"
 #include "apps/io/folder_lock.hpp"
 #include "apps/output/csv_observers.hpp"
@@ -39,6 +40,9 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
   // is the impulsive stop of the flow, the same at every Δt; long enough that Newton reaches
   // its tolerance (at 5e-9 s, ρ/τ swamped the residual's last digits).
   if (c.time.locate_impacts && c.body.present) s.impact_impulse_step = 1e-5;
+  if (c.time.land_on_kinks) s.next_kink = [c](double t) { return app::next_kink(c, t); }, s.kink_ramp_step = 1e-5;
+  s.event_grading = c.time.event_grading;
+  s.remesh_grading = c.mesh_motion.remesh_grading;
   s.adaptive = {c.time.adaptive, c.time.tolerance, c.time.dt_min > 0 ? c.time.dt_min : c.time.dt / 1000,
                 c.time.dt_max > 0 ? c.time.dt_max : 10 * c.time.dt};
   return s;

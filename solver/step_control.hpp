@@ -87,14 +87,21 @@ class StepControl {
   // The next step ends at time t (the end of a step an event shortened), unless a later
   // landing is pending.
   void land_on(double t) { target_ = std::max(target_, t); }
-  // After an impact: the next step is `dt`, the ones after double from it.
-  void ramp_from(double dt) {
+  // After an impact: the next step is `dt`, the ones after double from it. With a grading
+  // time T > 0 (after a kink at time `from`), the steps double but stay below
+  // Δt √((t − from) / T) until that reaches Δt.
+  void ramp_from(double dt, double from = 0, double grading = 0) {
     if (adaptive_.on) proposal_ = dt, target_ = -1;  // the impulse step first; the steps then grow from it
-    else ramp_ = dt;
+    else ramp_ = dt, ramp_start_ = from, grading_ = grading;
   }
   // The run has reached time t: a target at or before it is done.
   void reached(double t) {
     if (target_ >= 0 && t >= target_ - 1e-9 * proposal_) target_ = -1;
+    if (ramp_ > 0 && grading_ > 0) {  // `accepted` doubled the step just taken
+      const double graded = proposal_ * std::sqrt(std::max(0.0, t - ramp_start_) / grading_);
+      ramp_ = graded >= proposal_ ? 0 : std::max(ramp_ / 2, std::min(ramp_, graded));
+    }
+    if (!(ramp_ > 0)) grading_ = 0;
   }
   // After the attempt with step dt failed: the smaller step to try, or false when the step
   // has been cut max_cuts times already.
@@ -134,11 +141,12 @@ class StepControl {
     double target = -1;
     double ramp = 0;
     double cap = 0;
+    double ramp_start = 0, grading = 0;
   };
-  State state() const { return {proposal_, since_cut_, wait_, regrown_, target_, ramp_, cap_}; }
+  State state() const { return {proposal_, since_cut_, wait_, regrown_, target_, ramp_, cap_, ramp_start_, grading_}; }
   void set_state(const State& s) {
     proposal_ = s.proposal, since_cut_ = s.since_cut, wait_ = s.wait, regrown_ = s.regrown, target_ = s.target;
-    ramp_ = s.ramp, cap_ = s.cap;
+    ramp_ = s.ramp, cap_ = s.cap, ramp_start_ = s.ramp_start, grading_ = s.grading;
   }
 
  private:
@@ -165,6 +173,7 @@ class StepControl {
   bool regrown_ = false;  // the step just taken was the first at a doubled size
   double target_ = -1;    // a time the next step lands on (-1: none)
   double ramp_ = 0;       // the next step's largest size after an impact (0: no ramp)
+  double ramp_start_ = 0, grading_ = 0;  // a graded ramp's start [s] and grading time T [s] (0: doubling only)
   AdaptiveSteps adaptive_;
   double cap_ = 0;        // adaptive: the size a cut step converged at, until `wait` successes (0: none)
 };

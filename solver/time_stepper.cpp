@@ -17,10 +17,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 // The versions of the stepper's sections (time 3: with the pending second history restart,
 // 4: with the adaptive steps' history; step_control 4: with the ramp after an impact, 5: with
-// the adaptive cap; levels 2: with x^{n-2}; counters 2: with the error rejections, 3: with the
-// profile's times).
-constexpr int kTimeVersion = 4, kStepControlVersion = 5, kLevelsVersion = 2, kCountersVersion = 3;
+// the adaptive cap, 6: with the graded ramp's start and time; levels 2: with x^{n-2};
+// counters 2: with the error rejections, 3: with the profile's times).
+constexpr int kTimeVersion = 4, kStepControlVersion = 6, kLevelsVersion = 2, kCountersVersion = 3;
 constexpr int kFactorizationVersion = 1;
+// The first step after a remesh with remesh_grading: the impact's impulse step (apps/run_case.cpp).
+constexpr double kRemeshRampStep = 1e-5;
 // Adaptive steps keep a factorization made at a step size within this ratio of the step's:
 // its mass term a0/Δt is then off by at most a third, which the modified Newton iteration
 // absorbs, or its contraction test refactorizes.
@@ -173,9 +175,33 @@ void TimeStepper::flush_tables() {
   stats_.output_seconds += seconds_since(t0);
 }
 
-void TimeStepper::take_step() {
+void TimeStepper::size_step() {
   ts_.dt = control_.take(ts_.time, s_.end);
+  if (!s_.next_kink) return;
+  const double kink = s_.next_kink(ts_.time);
+  if (!(kink < ts_.time + (1 - 1e-9) * ts_.dt)) return;  // beyond this step, or its end
+  // A kink within 1e-3 of the step from its start is taken as at the start (a step of that
+  // size is where Newton meets its round-off floor): BDF starts again with this step.
+  if (kink - ts_.time <= 1e-3 * ts_.dt) {
+    ts_.dt_previous = 0, smooth_levels_ = 1;
+    if (s_.kink_ramp_step > 0)
+      control_.ramp_from(s_.kink_ramp_step, ts_.time, s_.event_grading), ts_.dt = control_.take(ts_.time, s_.end);
+    return;
+  }
+  control_.land_on(ts_.time + ts_.dt);
+  ts_.dt = kink - ts_.time;
+}
+
+void TimeStepper::take_step() {
+  size_step();
   const bool remeshed = remesh_if_needed();
+  if (remeshed && s_.remesh_grading > 0 && !control_.adaptive()) {
+    // The levels carried over are not a solution of the new mesh's equations: the flow next
+    // to the body relaxes onto it in a few viscous times of the cells there (ρh²/μ ~ ms), in
+    // the same graded steps at every Δt.
+    control_.ramp_from(kRemeshRampStep, ts_.time, s_.remesh_grading);
+    size_step();
+  }
   Eigen::VectorXd x;
   fem::NewtonReport rep;
   for (int cuts = 0;;) {
@@ -221,7 +247,8 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   // threw the TU/e leaflet off its stop at 0.8-1.8 rad/s depending on Δt. So the history is
   // restarted once more after the step that holds the jump.
   const bool impact = problem_.accept(x);
-  const bool restart_history = impact || jump_in_next_step_;
+  const bool on_kink = s_.next_kink && std::abs(s_.next_kink(ts_.time) - (ts_.time + ts_.dt)) <= 1e-9 * ts_.dt;
+  const bool restart_history = impact || jump_in_next_step_ || on_kink;
   jump_in_next_step_ = impact;
   // Observed before the levels roll: a force from the unreduced residual needs the step's
   // own time levels x^n, x^{n-1}.
@@ -242,7 +269,8 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   control_.accepted(dt, was_cut, error, error_order_, transferred_levels_ == 0);
   transferred_levels_ = std::max(0, transferred_levels_ - 1);
   control_.reached(ts_.time);
-  if (impact && s_.impact_impulse_step > 0) control_.ramp_from(s_.impact_impulse_step);
+  if (impact && s_.impact_impulse_step > 0) control_.ramp_from(s_.impact_impulse_step, ts_.time, s_.event_grading);
+  if (on_kink && s_.kink_ramp_step > 0) control_.ramp_from(s_.kink_ramp_step, ts_.time, s_.event_grading);
   event_ = false;
   if (until_ && until_->met(ts_.time, values)) stats_.stopped_early = until_->reason();
   const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();
@@ -298,7 +326,8 @@ void TimeStepper::write_checkpoint() const {
       .put(error_).put(error_order_);
   const StepControl::State c = control_.state();
   w.section("step_control", kStepControlVersion)
-      .put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target).put(c.ramp).put(c.cap);
+      .put(c.proposal).put(c.since_cut).put(c.wait).put(c.regrown).put(c.target).put(c.ramp).put(c.cap)
+      .put(c.ramp_start).put(c.grading);
   w.section("levels", kLevelsVersion).put(levels_.now).put(levels_.before).put(levels_.older);
   const RunStatistics st = statistics();
   w.section("counters", kCountersVersion)
@@ -345,6 +374,7 @@ void TimeStepper::restore(const CheckpointReader& r) {
   StepControl::State cs;
   cs.proposal = c.real(), cs.since_cut = int(c.integer()), cs.wait = int(c.integer()), cs.regrown = c.flag();
   cs.target = c.real(), cs.ramp = c.real(), cs.cap = c.real();
+  cs.ramp_start = c.real(), cs.grading = c.real();
   c.finish();
   control_.set_state(cs);
   auto l = r.section("levels", kLevelsVersion);

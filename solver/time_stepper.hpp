@@ -19,6 +19,11 @@
 //  - a restarted history (an impact) makes the next two steps backward Euler: the first takes
 //    the jump of the fluid next to the body brought to rest, and the second must not reach
 //    back across that jump, as BDF2 would;
+//  - kinks of the prescribed boundary data (settings.next_kink): a step that would cross one
+//    ends on it, BDF starts again there (one backward Euler step) with the kink ramp, and the
+//    run returns to its grid (step_control's land_on), so every Δt of a study meets the kink
+//    the same way;
+//  - after a remesh (settings.remesh_grading): graded steps from 1e-5 s, as after an event;
 //  - adaptive steps (settings.adaptive): after a converged attempt, the local error estimate
 //    (solver/bdf_error_estimate.hpp, sized by TransientProblem::relative_error) over the
 //    tolerance decides: above 1 the step is taken again smaller (not a step located on an
@@ -36,6 +41,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 namespace valvefsi::solver {
@@ -52,6 +58,25 @@ struct StepperSettings {
   int checkpoint_every = 0;            // steps; 0: none
   // > 0: after an impact, a step this short, then steps doubling to Δt (solver/step_control.hpp) [s]
   double impact_impulse_step = 0;
+  // When set: the first time after t at which prescribed boundary data have a kink (a jump of
+  // their time derivative). A step that would cross one ends on it, the next step returns to
+  // the grid, and BDF starts again from the kink: a BDF2 step whose three levels straddle the
+  // kink differences the velocity across it, an error whose size depends on where the kink
+  // falls in the step, so that the levels of a time-step study differ erratically (the TU/e
+  // pulse's joint at t' = 0.40 s: validation/README.md, issue 19).
+  std::function<double(double)> next_kink;
+  // > 0: after a kink, a step this short, then steps doubling to Δt [s]. The wall layers answer
+  // a jump of the inflow's acceleration like √(νt) (Stokes' first problem), a response no
+  // step of Δt follows: the ramp resolves it in the same steps at every Δt.
+  double kink_ramp_step = 0;
+  // > 0: the steps after an impact or a kink also stay below Δt √(s / event_grading), s the
+  // time since the event [s]. For a response ~ √s (Stokes' first problem), steps that only
+  // double from the event leave level differences ~ Δt^{3/2} where they reach Δt; steps graded
+  // so refine one graded grid with Δt and keep second order.
+  double event_grading = 0;
+  // > 0: after a remesh, a step of 1e-5 s, then steps that double but stay below
+  // Δt √(s / remesh_grading), s the time since the remesh [s] (fixed steps only).
+  double remesh_grading = 0;
   AdaptiveSteps adaptive;              // error-controlled step sizes (solver/step_control.hpp)
   std::filesystem::path checkpoint;    // the file (needed for checkpoints and restarts)
 };
@@ -94,6 +119,8 @@ class TimeStepper {
   // The stepper's and the problem's sections (the observers read theirs once started).
   void restore(const CheckpointReader& r);
   void take_step();
+  // The step's size: the step control's, ended on a kink inside it.
+  void size_step();
   bool remesh_if_needed();
   // One attempt at the step ts_ from the levels: start, guess, solve, check.
   StepCheck attempt(Eigen::VectorXd& x, fem::NewtonReport& rep);

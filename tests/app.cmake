@@ -11,6 +11,7 @@ valvefsi_test(test_cell_estimate SOURCES test_cell_estimate.cpp LIBS valvefsi_ap
 target_include_directories(test_cell_estimate PRIVATE ${PROJECT_SOURCE_DIR})
 # Adaptive BDF2 steps: the error estimate, the controller, and the stepper on an ODE.
 valvefsi_test(test_adaptive_steps SOURCES test_adaptive_steps.cpp LIBS valvefsi_solver LABELS verification)
+valvefsi_test(test_kink_landing SOURCES test_kink_landing.cpp LIBS valvefsi_solver LABELS verification)
 valvefsi_test(test_valve_indices SOURCES test_valve_indices.cpp LIBS valvefsi_app LABELS unit)
 target_include_directories(test_valve_indices PRIVATE ${PROJECT_SOURCE_DIR})
 # The VTU/PVD files of a valve run (through five remeshes) and a cylinder run, read back by VTK's

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace valvefsi;
 
@@ -68,4 +70,42 @@ TEST(InflowWaveforms, ClosedPhaseRampsTheBackPressureUpAndDownWithinEachPeriod) 
   EXPECT_NEAR(app::closed_phase_pressure(b, 2.7), -10666.0, 1e-9);   // periodic
   b.closed_phase.present = false;
   EXPECT_FALSE(app::in_closed_phase(b, 0.7));
+}
+
+// The kinks the steps land on (time.land_on_kinks): over two periods (less the kinks at their
+// ends), a second difference of each waveform on a δ = 1e-4 s grid is of the size δ·[f'] where a
+// reported kink is within δ, and at most δ²f'' (f'' ≤ 400 s⁻², 4e-6) elsewhere: above and below
+// 2e-5, so that no joint is missed or invented.
+TEST(InflowWaveforms, TheKinksAreWhereTheDerivativeJumpsAndNowhereElse) {
+  cases::BoundaryConfig aortic, systolic, mitral;
+  aortic.time_function = cases::TimeFunction::AorticPulse;
+  aortic.period = 2.45, aortic.start_time = 2.05, aortic.pulse_mean = 0.04, aortic.pulse_amplitude = 0.11;
+  aortic.peak_velocity = 1;
+  systolic.time_function = cases::TimeFunction::SystolicPulse;
+  systolic.period = 1.0, systolic.systole_duration = 0.35, systolic.backflow_duration = 0.05, systolic.backflow_fraction = 0.1;
+  mitral.time_function = cases::TimeFunction::MitralPulse;
+  mitral.period = 1.0, mitral.e_duration = 0.2, mitral.a_start = 0.45, mitral.a_duration = 0.15, mitral.a_fraction = 0.6;
+  mitral.backflow_duration = 0.05, mitral.backflow_fraction = 0.1;
+  const std::pair<const cases::BoundaryConfig*, int> cases_and_kinks[] = {{&aortic, 4}, {&systolic, 5}, {&mitral, 9}};
+  for (const auto& [b, expected] : cases_and_kinks) {
+    const double T = b->period, d = 1e-4;
+    std::vector<double> kinks;
+    for (double t = d; (t = app::next_kink(*b, t)) < 2 * T - d;) kinks.push_back(t);
+    EXPECT_EQ(int(kinks.size()), expected);
+    int missed = 0;
+    double smooth_max = 0;
+    std::vector<double> at_kink(kinks.size(), 0.0);  // the largest second difference within d of each kink
+    for (double t = d; t < 2 * T - d; t += d) {
+      const double second = std::abs(app::time_factor(*b, t + d) - 2 * app::time_factor(*b, t) + app::time_factor(*b, t - d));
+      bool near = false;
+      for (std::size_t k = 0; k < kinks.size(); ++k)
+        if (std::abs(kinks[k] - t) < d) near = true, at_kink[k] = std::max(at_kink[k], second);
+      if (!near) smooth_max = std::max(smooth_max, second), missed += second > 2e-5;
+    }
+    const double weakest = kinks.empty() ? 0 : *std::min_element(at_kink.begin(), at_kink.end());
+    std::printf("[ measured ] %d kinks in two periods; second differences: smooth at most %.2e, the weakest kink %.2e\n",
+                int(kinks.size()), smooth_max, weakest);
+    EXPECT_EQ(missed, 0);
+    EXPECT_GT(weakest, 2e-5);
+  }
 }

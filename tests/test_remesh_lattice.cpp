@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 namespace fs = std::filesystem;
 using namespace valvefsi::testsupport;
@@ -122,6 +123,52 @@ TEST(RemeshLattice, WithARemeshTimeStepTwoTimeStepsRemeshAtTheSameTimes) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("mesh_motion.remesh_time_step"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("multiple of time.dt"), std::string::npos) << bad.err;
+}
+
+TEST(RemeshLattice, AfterEachRemeshGradedStepsFrom1e5ReturnToTheTimeGrid) {
+  // mesh_motion.remesh_grading = 0.01 s on the TU/e coarse case (Δt 5 ms, remeshes at multiples
+  // of 0.01 s): the step a remesh starts is 1e-5 s, the steps after it at most double and stay
+  // below Δt √(s / 0.01 s), and the run is back on its 5 ms grid once they reach Δt; the remeshes
+  // fall at the times of the run without it.
+  const fs::path dir = scratch();
+  const std::vector<std::string> base = {"mesh.size_scale=3", "time.end=0.3", "time.dt=0.005",
+                                         "mesh_motion.remesh_time_step=0.01", "output.fields_every=0"};
+  std::vector<std::string> graded = base;
+  graded.push_back("mesh_motion.remesh_grading=0.01");
+  ASSERT_EQ(run_case(kCasesDir / "tue_validation.toml", dir / "whole", base).exit_code, 0);
+  const Result r = run_case(kCasesDir / "tue_validation.toml", dir / "graded", graded);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const History whole = read_history(dir / "whole", "remeshes.csv"), h = read_history(dir / "graded");
+  const History remeshes = read_history(dir / "graded", "remeshes.csv");
+  ASSERT_GE(remeshes.rows.size(), 3u);
+  ASSERT_EQ(remeshes.rows.size(), whole.rows.size());
+  for (std::size_t k = 0; k < whole.rows.size(); ++k)
+    EXPECT_NEAR(remeshes.rows[k][remeshes.column("time [s]")], whole.rows[k][whole.column("time [s]")], 1e-12);
+  const int t = h.column("time [s]"), dt = h.column("dt [s]"), remeshed = h.column("remeshed");
+  int ramps = 0;
+  for (std::size_t i = 0; i < h.rows.size(); ++i) {
+    if (h.rows[i][remeshed] > 0) {
+      ++ramps;
+      EXPECT_NEAR(h.rows[i][dt], 1e-5, 1e-15) << "row " << i;
+    }
+    // At most twice the step before, four times where the step lands back on the grid.
+    if (i > 0) EXPECT_LE(h.rows[i][dt], 4 * h.rows[i - 1][dt] * (1 + 1e-9)) << "row " << i;
+  }
+  EXPECT_EQ(ramps, int(remeshes.rows.size()));
+  // From 1e-5 s to 5 ms: eight steps more a remesh than whole steps (measured), at least seven.
+  const std::size_t whole_steps = read_history(dir / "whole").rows.size();
+  EXPECT_GE(h.rows.size(), whole_steps + 7 * remeshes.rows.size());
+  // Back on the grid: the last row of the run and every 0.05 s of it are rows.
+  std::set<long> times;
+  for (const auto& row : h.rows) times.insert(std::lround(row[t] * 1e7));
+  for (int k = 1; k <= 6; ++k) EXPECT_TRUE(times.count(std::lround(k * 0.05 * 1e7))) << "t = " << k * 0.05;
+  std::printf("[ measured ] %d remeshes, %zu steps (whole steps: %zu), each remesh's step 1e-5 s\n", ramps,
+              h.rows.size(), whole_steps);
+  // Only with fixed steps: a one-line error naming the key.
+  const Result bad = run_case(kCasesDir / "tue_validation.toml", dir / "bad",
+                              {"mesh.size_scale=3", "time.end=0.01", "mesh_motion.remesh_grading=0.01", "time.adaptive=true"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("mesh_motion.remesh_grading"), std::string::npos) << bad.err;
 }
 
 TEST(RemeshLattice, AMeshTheLatticeWouldFoldIsMadeAtTheCurrentAngleAndTheNextOnTheLatticeAgain) {

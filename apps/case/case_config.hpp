@@ -189,6 +189,8 @@ struct TimeConfig {
   int max_steps = 1000000;   // refused when end / dt exceeds it
   double until_periodic = 0;  // deg > 0: end at the first period whose cycle difference is below it
   bool locate_impacts = false;  // end a step on a body's arrival on or departure from a stop (solver/stop_event_locator.hpp)
+  bool land_on_kinks = false;   // end a step on each kink of the boundary time functions, BDF restarted there
+  double event_grading = 0;     // s > 0: the steps after an impact or a kink below dt sqrt(s / event_grading)
   // Error-controlled steps (solver/step_control.hpp): dt is then the first step.
   bool adaptive = false;
   double tolerance = 1e-3;   // of the local error estimate, relative
@@ -272,6 +274,7 @@ struct MeshMotionConfig {
   mesh::TransferMethod transfer = mesh::TransferMethod::Interpolation;  // the velocity onto a new mesh
   double remesh_angle_step = 0;  // [rad] > 0: new meshes only at the initial angles + multiples of it
   double remesh_time_step = 0;   // [s] > 0: lattice remeshes only at multiples of it (a multiple of dt)
+  double remesh_grading = 0;     // [s] > 0: after a remesh, steps from 1e-5 s below dt sqrt(s / remesh_grading)
   bool operator==(const MeshMotionConfig&) const = default;
 };
 

@@ -274,6 +274,8 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     if (std::abs(k - std::round(k)) > 1e-6 * k)
       throw CaseError(name, key, "must be a multiple of time.dt (" + fmt(c.time.dt) + " s), got " + fmt(T) + " s");
   }
+  if (c.mesh_motion.remesh_grading > 0 && c.time.adaptive)
+    throw CaseError(name, "mesh_motion.remesh_grading", "only with fixed steps (time.adaptive = false)");
   read_newton(top, c);
   read_forces(top, c);
   read_indices(top, c);

@@ -93,6 +93,21 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "convergence study's finest dt 4 times as many; a million steps at a second each are 12 days.",
              .allowed = "`end / dt` <= max_steps (time stepping only)"},
      .restart = RestartRule::Free},
+    {.name = "land_on_kinks",
+     .field = boolean<&TimeConfig::land_on_kinks>(),
+     .omit_default = true,
+     .doc = {.meaning = "A step that would cross a kink of a boundary's time function (a jump of its time "
+                        "derivative: the joints of the aortic pulse's arcs at t' = 0.40 and 1.31 s of each period, "
+                        "the starts and ends of the systolic and mitral arcs) ends on it; BDF starts again from the "
+                        "kink with a backward Euler step of 1e-5 s, the steps double from it (or follow "
+                        "`event_grading`) and return to the time grid. Where a kink falls inside a step differs "
+                        "between the levels of a time-step study, and the wall layers' response to the jump of "
+                        "the inflow's acceleration is not smooth: on the TU/e case the order of θ(t) over "
+                        "[0.3, 0.6] s, across the kink at t' = 0.40 s, was 2.00 / 1.69 / 2.36, and is 2.10 / 2.31 "
+                        "/ 2.04 with this key (validation/README.md, issue 19). The ramp and the sine are smooth enough and have "
+                        "none.",
+             .allowed = "velocity or pressure boundaries with a time function; a kink within 1e-3 Δt of a "
+                        "step's start is taken at that start"}},
     {.name = "locate_impacts",
      .field = boolean<&TimeConfig::locate_impacts>(),
      .applies = [](const TimeConfig&, const CaseConfig& c) -> std::string {
@@ -150,6 +165,24 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      .omit_default = true,
      .doc = {.meaning = "Adaptive steps: the largest step.", .allowed = ">= `dt`", .fallback = "10 `dt`"},
      .restart = RestartRule::Forced},
+    {.name = "event_grading",
+     .field = number<&TimeConfig::event_grading>(),
+     .unit = "s",
+     .range = {.lo = 0, .note = "[s] (0: the steps only double)"},
+     .applies = [](const TimeConfig& t, const CaseConfig&) -> std::string {
+       if (t.adaptive) return "only with fixed steps (with time.adaptive the error controller sizes them)";
+       return t.locate_impacts || t.land_on_kinks ? "" : "only with time.locate_impacts or time.land_on_kinks";
+     },
+     .omit_default = true,
+     .doc = {.meaning = "Greater than 0: after a located impact or a kink, the steps double from the 1e-5 s step "
+                        "but stay below Δt √(s / T), s the time since the event and T this key, until that reaches "
+                        "Δt. The wall layers answer an impulsive stop or a jump of the inflow's acceleration like "
+                        "1/√s or √s (Stokes' first problem); steps that only double reach Δt a time Δt after the "
+                        "event, where each level of a time-step study leaves an error of lower order, while steps "
+                        "graded so refine one graded grid with Δt. About T/Δt steps more per event. On the TU/e "
+                        "case T = 0.05 s raises the order of θ(t) over the first closing of the open stop "
+                        "(validation/README.md, issue 19).",
+             .allowed = "with `locate_impacts` or `land_on_kinks`, fixed steps"}},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
      .unit = "deg",

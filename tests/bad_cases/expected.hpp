@@ -18,6 +18,7 @@ inline constexpr BadCase kBadCases[] = {
     {"unknown_key.toml", "key 'time.cfl'", "unknown key"},
     {"adaptive_steady.toml", "key 'time.adaptive'", "only for time stepping"},
     {"adaptive_dt_min_above_dt.toml", "key 'time.dt_min'", "must be <= time.dt (0.00245 s), got 0.01 s"},
+    {"event_grading_without_events.toml", "key 'time.event_grading'", "only with time.locate_impacts or time.land_on_kinks"},
     {"unknown_table.toml", "key 'solver'", "unknown table [solver]"},
     {"misspelt_key.toml", "key 'fluid.viscosty'", "unknown key (did you mean 'viscosity'?)"},
     {"negative_viscosity.toml", "key 'fluid.viscosity'", "must be in [1e-07, 10], got -0.001"},

@@ -36,8 +36,10 @@ inline const std::vector<CheckpointSection>& checkpoint_sections() {
          s.integer(), s.real(), s.real(), s.flag();
          s.real(), s.real(), s.integer(), s.integer(), s.real(), s.integer(), s.finish();
        }},
-      {"step_control", 5,
-       [](SectionReader& s) { s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.real(), s.real(), s.finish(); }},
+      {"step_control", 6,
+       [](SectionReader& s) {
+         s.real(), s.integer(), s.integer(), s.flag(), s.real(), s.real(), s.real(), s.real(), s.real(), s.finish();
+       }},
       {"levels", 2, [](SectionReader& s) { s.vector(), s.vector(), s.vector(), s.finish(); }},
       {"counters", 3,
        [](SectionReader& s) {
