@@ -157,7 +157,7 @@ TEST(KinkLanding, BdfLevelsAgreeAtSecondOrderWhenTheStepsLandOnTheKinks) {
     return p;
   };
   const auto p_graded = orders(graded, "graded"), p_doubling = orders(doubling, "doubling"), p_cross = orders(crossing, "crossing");
-  // Measured: graded 1.93, 1.96, 1.81; doubling 1.90, 1.86, 1.74; crossing 2.25, 1.46, 1.68.
+  // Measured: graded 1.93, 1.96, 1.82; doubling 1.90, 1.86, 1.74; crossing 2.25, 1.46, 1.68.
   for (double p : p_graded) EXPECT_GT(p, 1.78);
   // Crossing the kinks the order is erratic (where a kink falls in a step differs between the
   // levels) and below 1.6 on one pair; doubling steps alone fall below the graded ones.

@@ -9,7 +9,8 @@ Runs, each resumed where it stopped and skipped when complete (two processes at 
 the machine's two cores; the longest, the bileaflet's cycles on two meshes, about 2 h):
   TU/e      validation/tue/run.sh (both readings, three cycles) and report.py against
             validation/tue/study_events.toml (3 meshes x 3 BDF2 steps, three cycles each);
-            validation/tue/study_first_cycle.toml (the first cycle, 3 + 4 BDF2 steps);
+            validation/tue/study_first_cycle.toml (the first cycle, 3 + 3 x 4 BDF2 steps);
+            validation/tue/study_graded.toml (the first cycle on a coarse mesh, 3 x 4 BDF2 steps);
             the shipped case to periodicity (time.until_periodic = 0.05 deg, at most 10 cycles)
   flexible  validation/flexible/study.toml (3 meshes x 3 steps, to 0.45 s)
   bileaflet validation/bileaflet/periodicity.py (3 cycles at mesh.size_scale 1.5, 5 at 2.25)
@@ -32,6 +33,7 @@ TUE_OUT = here / "tue/out"
 STUDIES = {  # name: (study file, output folder)
     "tue_events": (here / "tue/study_events.toml", TUE_OUT / "study_events"),
     "tue_first_cycle": (here / "tue/study_first_cycle.toml", TUE_OUT / "study_first_cycle"),
+    "tue_graded": (here / "tue/study_graded.toml", TUE_OUT / "study_graded"),
     "flexible": (here / "flexible/study.toml", here / "flexible/out/study"),
 }
 PERIODIC = TUE_OUT / "periodic"
@@ -112,7 +114,7 @@ def periodic_lines():
 
 
 def section():
-    ev, fc, fl = (STUDIES[k][1] for k in ("tue_events", "tue_first_cycle", "flexible"))
+    ev, fc, gr, fl = (STUDIES[k][1] for k in ("tue_events", "tue_first_cycle", "tue_graded", "flexible"))
     lines = [BEGIN, "", "### Convergence through remeshes and impacts (issue 19; generated)", "",
              "Written by `/usr/bin/python3 validation/converged.py` from the run folders it makes; every figure "
              "below is what the shipped cases give with the code as it is when the command is run.", "",
@@ -122,6 +124,8 @@ def section():
     lines += curve_table(ev)
     lines += ["", "**TU/e, the first cycle** (`validation/tue/study_first_cycle.toml`, the shipped mesh; the "
               "orders of the three finest levels of each family):", ""] + curve_table(fc)
+    lines += ["", "**TU/e, the first cycle on a coarse mesh, window by window** (`validation/tue/study_graded.toml`, "
+              "mesh.size_scale 3, remeshes at shared times; the options added one at a time):", ""] + curve_table(gr)
     lines += ["", "**TU/e to periodicity:** " + " ".join(periodic_lines())]
     lines += ["", "**Flexible leaflet of chapter XI to 0.45 s** (`validation/flexible/study.toml`; opening "
               "0–0.12 s, open 0.12–0.25 s, closing 0.25–0.45 s; tip positions in m):", ""]

@@ -60,15 +60,14 @@ constexpr Key<MM> kMeshMotionKeys[] = {
        return m.remesh_quality > 0 ? "" : "only where the case remeshes (mesh_motion.remesh_quality > 0)";
      },
      .omit_default = true,
-     .doc = {.meaning = "Greater than 0: the step after a remesh is 1e-5 s, and the steps after it double but stay "
-                        "below Δt √(s / T), s the time since the remesh and T this key, until that reaches Δt, "
-                        "landing back on the time grid. The levels carried over to the new mesh are not a "
-                        "solution of its equations; the flow next to the body relaxes onto one in a few viscous "
-                        "times of the cells there (ρh²/μ, milliseconds), which whole steps of each Δt resolve "
-                        "differently: every remesh then left a first-order difference in θ̇ between the levels "
-                        "of a time-step study. On the TU/e case T = 0.01 s takes the order of θ(t) over the "
-                        "closing from about 0.5 to 2.3 (validation/README.md, issue 19), for about T/Δt more "
-                        "steps a remesh.",
+     .doc = {.meaning = "Greater than 0: the step after a remesh is 1e-5 s, and the steps after it double up to "
+                        "Δt/25 and then stay below Δt √(s / T), s the time since the remesh and T this key, until "
+                        "that reaches Δt, landing back on the time grid. The levels carried over to the new mesh "
+                        "are not a solution of its equations; the flow next to the body relaxes onto one in a few "
+                        "viscous times of the cells there (ρh²/μ, milliseconds), which whole steps of each Δt "
+                        "resolve differently: every remesh then left a first-order difference in θ̇ between the "
+                        "levels of a time-step study. On the TU/e case T = 0.01 s gives back second order over "
+                        "the closing (validation/README.md, issue 19), for about T/Δt more steps a remesh.",
              .allowed = "fixed steps"}},
     {.name = "transfer",
      .field = choice<&MM::transfer, kTransferMethods>(),

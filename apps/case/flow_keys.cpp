@@ -175,13 +175,12 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
      },
      .omit_default = true,
      .doc = {.meaning = "Greater than 0: after a located impact or a kink, the steps double from the 1e-5 s step "
-                        "but stay below Δt √(s / T), s the time since the event and T this key, until that reaches "
-                        "Δt. The wall layers answer an impulsive stop or a jump of the inflow's acceleration like "
+                        "up to Δt/25 and then stay below Δt √(s / T), s the time since the event and T this key, "
+                        "until that reaches Δt. The wall layers answer an impulsive stop or a jump of the inflow's acceleration like "
                         "1/√s or √s (Stokes' first problem); steps that only double reach Δt a time Δt after the "
                         "event, where each level of a time-step study leaves an error of lower order, while steps "
-                        "graded so refine one graded grid with Δt. About T/Δt steps more per event. On the TU/e "
-                        "case T = 0.05 s raises the order of θ(t) over the first closing of the open stop "
-                        "(validation/README.md, issue 19).",
+                        "graded so refine one graded grid with Δt. About T/Δt steps more per event "
+                        "(validation/README.md, issue 19: the TU/e case with T = 0.05 s).",
              .allowed = "with `locate_impacts` or `land_on_kinks`, fixed steps"}},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
