@@ -36,6 +36,7 @@ namespace {
 // The first time after t that is `offset` plus one of the `phases` [s] plus a whole number of
 // periods. (Above t by more than 1e-12 periods: a step ending on a kink does not find it again.)
 double next_of(const std::vector<double>& phases, double period, double offset, double t) {
+  if (!(period > 0) || !std::isfinite(t)) return INFINITY;  // the readers require a period; a guard against a loop
   const double tol = 1e-12 * period;
   double best = INFINITY;
   for (double phase : phases) {

@@ -26,8 +26,8 @@ double mitral_pulse(const PulseWaveform& w, double t);    // f(t)
 
 // The waveforms' kinks: the first time after t at which the derivative jumps (the joints of
 // the arcs: τ = 0 and 0.37 of the aortic pulse; the starts and ends of the systolic and
-// mitral arcs). A BDF2 step across one differences the velocity over the kink and makes a
-// first-order error (solver/time_stepper.hpp lands on them).
+// mitral arcs). A BDF2 step across one differences the velocity over the kink, an error that
+// depends on where the kink falls in the step (solver/time_stepper.hpp can land on them).
 double aortic_pulse_next_kink(const PulseWaveform& w, double t);
 double systolic_pulse_next_kink(const PulseWaveform& w, double t);
 double mitral_pulse_next_kink(const PulseWaveform& w, double t);
