@@ -103,8 +103,8 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "`event_grading`) and return to the time grid. Where a kink falls inside a step differs "
                         "between the levels of a time-step study, and the wall layers' response to the jump of "
                         "the inflow's acceleration is not smooth: on the TU/e case the order of θ(t) over "
-                        "[0.3, 0.6] s, across the kink at t' = 0.40 s, was 2.00 / 1.69 / 2.36, and is 2.10 / 2.31 "
-                        "/ 2.04 with this key (validation/README.md, issue 19). The ramp and the sine are smooth enough and have "
+                        "[0.3, 0.6] s, across the kink at t' = 0.40 s, is 1.67 without this key and 2.29 with it "
+                        "(validation/tue/study_graded.toml; validation/README.md, issue 19). The ramp and the sine are smooth enough and have "
                         "none.",
              .allowed = "velocity or pressure boundaries with a time function; a kink within 1e-3 Δt of a "
                         "step's start is taken at that start"}},
