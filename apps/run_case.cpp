@@ -35,12 +35,9 @@ solver::StepperSettings stepper_settings(const cases::CaseConfig& c, const RunOp
   s.predictor = predictor;
   s.checkpoint_every = c.output.checkpoint_every;
   s.checkpoint = opt.out / "checkpoint.bin";
-  // A located impact's impulse step: short against a heart cycle's time scales and a leaflet's
-  // viscous time ρh²/μ (about 3 ms next to the TU/e leaflet), so that its backward Euler step
-  // is the impulsive stop of the flow, the same at every Δt; long enough that Newton reaches
-  // its tolerance (at 5e-9 s, ρ/τ swamped the residual's last digits).
-  if (c.time.locate_impacts && c.body.present) s.impact_impulse_step = 1e-5;
-  if (c.time.land_on_kinks) s.next_kink = [c](double t) { return app::next_kink(c, t); }, s.kink_ramp_step = 1e-5;
+  // A located impact's impulse step and the steps after it: solver/time_stepper.hpp (event_step).
+  s.ramp_after_impacts = c.time.locate_impacts && c.body.present;
+  if (c.time.land_on_kinks) s.next_kink = [c](double t) { return app::next_kink(c, t); };
   s.event_grading = c.time.event_grading;
   s.remesh_grading = c.mesh_motion.remesh_grading;
   s.adaptive = {c.time.adaptive, c.time.tolerance, c.time.dt_min > 0 ? c.time.dt_min : c.time.dt / 1000,

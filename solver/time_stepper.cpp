@@ -21,8 +21,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // counters 2: with the error rejections, 3: with the profile's times).
 constexpr int kTimeVersion = 4, kStepControlVersion = 6, kLevelsVersion = 2, kCountersVersion = 3;
 constexpr int kFactorizationVersion = 1;
-// The first step after a remesh with remesh_grading: the impact's impulse step (apps/run_case.cpp).
-constexpr double kRemeshRampStep = 1e-5;
 // Adaptive steps keep a factorization made at a step size within this ratio of the step's:
 // its mass term a0/Δt is then off by at most a third, which the modified Newton iteration
 // absorbs, or its contraction test refactorizes.
@@ -184,8 +182,7 @@ void TimeStepper::size_step() {
   // size is where Newton meets its round-off floor): BDF starts again with this step.
   if (kink - ts_.time <= 1e-3 * ts_.dt) {
     ts_.dt_previous = 0, smooth_levels_ = 1;
-    if (s_.kink_ramp_step > 0)
-      control_.ramp_from(s_.kink_ramp_step, ts_.time, s_.event_grading), ts_.dt = control_.take(ts_.time, s_.end);
+    control_.ramp_from(s_.event_step, ts_.time, s_.event_grading), ts_.dt = control_.take(ts_.time, s_.end);
     return;
   }
   control_.land_on(ts_.time + ts_.dt);
@@ -199,7 +196,7 @@ void TimeStepper::take_step() {
     // The levels carried over are not a solution of the new mesh's equations: the flow next
     // to the body relaxes onto it in a few viscous times of the cells there (ρh²/μ ~ ms), in
     // the same graded steps at every Δt.
-    control_.ramp_from(kRemeshRampStep, ts_.time, s_.remesh_grading);
+    control_.ramp_from(s_.event_step, ts_.time, s_.remesh_grading);
     size_step();
   }
   Eigen::VectorXd x;
@@ -269,8 +266,7 @@ void TimeStepper::accept(Eigen::VectorXd& x, const fem::NewtonReport& rep, bool 
   control_.accepted(dt, was_cut, error, error_order_, transferred_levels_ == 0);
   transferred_levels_ = std::max(0, transferred_levels_ - 1);
   control_.reached(ts_.time);
-  if (impact && s_.impact_impulse_step > 0) control_.ramp_from(s_.impact_impulse_step, ts_.time, s_.event_grading);
-  if (on_kink && s_.kink_ramp_step > 0) control_.ramp_from(s_.kink_ramp_step, ts_.time, s_.event_grading);
+  if ((impact && s_.ramp_after_impacts) || on_kink) control_.ramp_from(s_.event_step, ts_.time, s_.event_grading);
   event_ = false;
   if (until_ && until_->met(ts_.time, values)) stats_.stopped_early = until_->reason();
   const bool last = ts_.time >= s_.end - 1e-12 * s_.end || !stats_.stopped_early.empty();

@@ -56,8 +56,15 @@ struct StepperSettings {
   fem::NewtonSettings newton;
   Predictor predictor = Predictor::Previous;
   int checkpoint_every = 0;            // steps; 0: none
-  // > 0: after an impact, a step this short, then steps doubling to Δt (solver/step_control.hpp) [s]
-  double impact_impulse_step = 0;
+  // The first step after an event that starts a ramp (solver/step_control.hpp) [s]: an impact
+  // (with ramp_after_impacts), a kink (with next_kink), a remesh (with remesh_grading). Short
+  // against a heart cycle's time scales and a leaflet's viscous time ρh²/μ (about 3 ms next to
+  // the TU/e leaflet), so that an impact's backward Euler step is the impulsive stop of the
+  // flow, the same at every Δt; long enough that Newton reaches its tolerance (at 5e-9 s, ρ/τ
+  // swamped the residual's last digits).
+  double event_step = 1e-5;
+  // After an impact: a step of event_step, then steps doubling to Δt (located impacts).
+  bool ramp_after_impacts = false;
   // When set: the first time after t at which prescribed boundary data have a kink (a jump of
   // their time derivative). A step that would cross one ends on it, the next step returns to
   // the grid, and BDF starts again from the kink: a BDF2 step whose three levels straddle the
@@ -65,16 +72,14 @@ struct StepperSettings {
   // falls in the step, so that the levels of a time-step study differ erratically (the TU/e
   // pulse's joint at t' = 0.40 s: validation/README.md, issue 19).
   std::function<double(double)> next_kink;
-  // > 0: after a kink, a step this short, then steps doubling to Δt [s]. The wall layers answer
-  // a jump of the inflow's acceleration like √(νt) (Stokes' first problem), a response no
-  // step of Δt follows: the ramp resolves it in the same steps at every Δt.
-  double kink_ramp_step = 0;
+  // After a kink the steps ramp from event_step: the wall layers answer a jump of the inflow's
+  // acceleration like √(νt) (Stokes' first problem), a response no step of Δt follows.
   // > 0: the steps after an impact or a kink also stay below Δt √(s / event_grading), s the
   // time since the event [s]. For a response ~ √s (Stokes' first problem), steps that only
   // double from the event leave level differences ~ Δt^{3/2} where they reach Δt; steps graded
   // so refine one graded grid with Δt and keep second order.
   double event_grading = 0;
-  // > 0: after a remesh, a step of 1e-5 s, then steps that double but stay below
+  // > 0: after a remesh, a step of event_step, then steps that double but stay below
   // Δt √(s / remesh_grading), s the time since the remesh [s] (fixed steps only).
   double remesh_grading = 0;
   AdaptiveSteps adaptive;              // error-controlled step sizes (solver/step_control.hpp)

@@ -8,6 +8,7 @@
 #include "solver/bdf_error_estimate.hpp"
 #include "solver/step_control.hpp"
 #include "solver/time_stepper.hpp"
+#include "tests/support/stop_after.hpp"
 
 #include <gtest/gtest.h>
 
@@ -193,18 +194,6 @@ TEST(AdaptiveSteps, TheGlobalErrorFallsAsTheToleranceToTheTwoThirds) {
   }
 }
 
-namespace {
-// Ends a run as a stop would (a kill's last checkpoint): after the first step past `time`.
-struct StopAfter final : solver::StopCriterion {
-  double time;
-  explicit StopAfter(double t) : time(t) {}
-  bool met(double t, const std::vector<double>&) override { return t > time; }
-  std::string reason() const override { return "stopped"; }
-  void save(solver::CheckpointWriter&) const override {}
-  void load(const solver::CheckpointReader&) override {}
-};
-}  // namespace
-
 TEST(AdaptiveSteps, ARestartFromACheckpointRepeatsTheUninterruptedRun) {
   const auto dir = std::filesystem::temp_directory_path() / "valvefsi_adaptive_restart";
   std::filesystem::create_directories(dir);
@@ -214,7 +203,7 @@ TEST(AdaptiveSteps, ARestartFromACheckpointRepeatsTheUninterruptedRun) {
   solver::TimeStepper(straight, settings).run(false);
   TransientOde part{Transient{}};
   solver::TimeStepper first(part, settings);
-  StopAfter stop(0.2);
+  testsupport::StopAfter stop(0.2);
   first.set_stop_criterion(stop);
   first.run(false);
   TransientOde rest{Transient{}};

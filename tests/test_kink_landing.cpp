@@ -10,6 +10,7 @@
 
 #include "physics/inflow_waveforms.hpp"
 #include "solver/time_stepper.hpp"
+#include "tests/support/stop_after.hpp"
 
 #include <gtest/gtest.h>
 
@@ -108,7 +109,7 @@ Level run(double dt, bool land, double grading = 0.05) {
   s.newton = {1e-11, 1e-11, 5};  // a linear model: one iteration
   if (land) {
     s.next_kink = [](double t) { return physics::aortic_pulse_next_kink(pulse(), t); };
-    s.kink_ramp_step = 1e-5, s.event_grading = grading;
+    s.event_grading = grading;  // the ramp from event_step, 1e-5 s
   }
   solver::TimeStepper stepper(model, s);
   stepper.run(false);
@@ -165,18 +166,6 @@ TEST(KinkLanding, BdfLevelsAgreeAtSecondOrderWhenTheStepsLandOnTheKinks) {
   EXPECT_LT(p_doubling.back(), p_graded.back() - 0.03);
 }
 
-namespace {
-// Ends a run as a stop would (a kill's last checkpoint): after the first step past `time`.
-struct StopAfter final : solver::StopCriterion {
-  double time;
-  explicit StopAfter(double t) : time(t) {}
-  bool met(double t, const std::vector<double>&) override { return t > time; }
-  std::string reason() const override { return "stopped"; }
-  void save(solver::CheckpointWriter&) const override {}
-  void load(const solver::CheckpointReader&) override {}
-};
-}  // namespace
-
 // Stopped inside the graded steps after the first kink and restarted from the checkpoint, the
 // run takes the uninterrupted run's steps and values to the bit.
 TEST(KinkLanding, ARestartInsideTheGradedStepsRepeatsTheUninterruptedRun) {
@@ -185,13 +174,13 @@ TEST(KinkLanding, ARestartInsideTheGradedStepsRepeatsTheUninterruptedRun) {
   solver::StepperSettings s;
   s.dt = 0.005, s.end = 0.5, s.newton = {1e-11, 1e-11, 5};
   s.next_kink = [](double t) { return physics::aortic_pulse_next_kink(pulse(), t); };
-  s.kink_ramp_step = 1e-5, s.event_grading = 0.05;
+  s.event_grading = 0.05;
   s.checkpoint_every = 1, s.checkpoint = dir / "checkpoint.bin";
   WallLayer straight;
   solver::TimeStepper(straight, s).run(false);
   WallLayer part;
   solver::TimeStepper first(part, s);
-  StopAfter stop(0.3056 + 0.004);  // 4 ms after the kink at 0.30555 s: inside the graded steps
+  testsupport::StopAfter stop(0.3056 + 0.004);  // 4 ms after the kink at 0.30555 s: inside the graded steps
   first.set_stop_criterion(stop);
   first.run(false);
   WallLayer rest;
