@@ -86,28 +86,28 @@ void set_counters(io::SummaryJson& s, solver::TransientProblem& p, const solver:
 
 namespace {
 // Under mpirun every rank steps the same problem and only rank 0 writes (fem/mpi_ranks.hpp):
-// the others keep no checkpoint, observe nothing and write no summary.
+// the others keep no checkpoint, observe nothing and write no summary. A restart reads rank 0's
+// checkpoint on every rank: each holds the whole state, and rank 0 cannot write the next one
+// before every rank has read it, since the first step's factorization waits for all of them.
 void run_problem_quietly(solver::TransientProblem& problem, solver::StepperSettings settings,
-                         solver::StopCriterion* until) {
+                         solver::StopCriterion* until, bool restart) {
   settings.checkpoint_every = 0;
   solver::TimeStepper stepper(problem, settings);
   if (until) stepper.set_stop_criterion(*until);
-  stepper.run(false);
+  stepper.run(restart);
 }
 }  // namespace
 
 void run_problem(solver::TransientProblem& problem, const solver::StepperSettings& settings,
                  const cases::CaseConfig& config, const RunOptions& options, const Summarise& summarise,
                  solver::StopCriterion* until) {
-  if (options.restart && fem::ranks().size > 1)
-    throw RunError("--restart under mpirun is not supported yet: continue the run in one process "
-                   "(valvefsi run ... --restart), from the checkpoint rank 0 wrote");
-  if (fem::ranks().rank > 0) return run_problem_quietly(problem, settings, until);
-  const io::FolderLock lock(options.out);  // one run per folder
   CaseIdentity identity(config);
-  // A checkpoint of another case is refused before anything of the folder is touched.
+  // A checkpoint of another case is refused before anything of the folder is touched, on every
+  // rank alike (none may be left waiting for the others' first step).
   if (options.restart && fs::exists(settings.checkpoint))
     identity.check(solver::CheckpointReader(settings.checkpoint), options.force);
+  if (fem::ranks().rank > 0) return run_problem_quietly(problem, settings, until, options.restart);
+  const io::FolderLock lock(options.out);  // one run per folder
   fs::remove(options.out / "summary.json");
   std::ofstream(options.out / "case.toml") << cases::to_toml(config);
   solver::TimeStepper stepper(problem, settings);

@@ -51,7 +51,8 @@ add_dependencies(test_checkpoint_sections valvefsi)
 valvefsi_test(test_flow_3d_cli SOURCES test_flow_3d_cli.cpp LABELS input)
 target_include_directories(test_flow_3d_cli PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_flow_3d_cli valvefsi)
-# mpirun -n 2 valvefsi-mpi against one process, on a 3D and a 2D case (tests/mpi/check_two_ranks.py).
+# mpirun -n 2 valvefsi-mpi against one process, on a 3D and a 2D case, and a 2-rank restart
+# against the uninterrupted 2-rank run (tests/mpi/check_two_ranks.py).
 find_program(MPIRUN mpirun)
 if(TARGET valvefsi-mpi AND MPIRUN)
   add_test(NAME MpiRun.TwoRanksGiveTheOneProcessResult

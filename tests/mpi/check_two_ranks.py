@@ -7,6 +7,9 @@ all of its cells) and MUMPS factorizes the distributed rows. Every number of his
 agree to 1e-8 (relative, or absolute below 1e-12), the Newton iterations exactly, and the
 output be written once (one history.csv, one summary.json, the same files as one process).
 
+A 2-rank run stopped half-way and continued with --restart (every rank reading rank 0's
+checkpoint) must write the uninterrupted 2-rank run's history.csv (RESTART_TOL).
+
 With VALVEFSI (the one-process program, linked to Ipopt) also: under mpirun it refuses to run,
 with one line naming valvefsi-mpi, rather than have every rank write the same folder.
 
@@ -21,6 +24,9 @@ import sys
 import time
 
 TOL = 1e-8
+# A restart repeats the run to the digits history.csv writes but Newton's last residual norm,
+# which two uninterrupted 2-rank runs also write differently (the ranks' sums arrive in any order).
+RESTART_TOL = 1e-11
 
 
 def run(cmd, env):
@@ -37,7 +43,7 @@ def history(folder):
     return rows[0], [[float(v) for v in row] for row in rows[1:]]
 
 
-def compare(name, serial, parallel):
+def compare(name, serial, parallel, same_files=True):
     head_a, a = history(serial)
     head_b, b = history(parallel)
     assert head_a == head_b, f"{name}: columns differ"
@@ -55,8 +61,28 @@ def compare(name, serial, parallel):
                 worst, where = d, f"{col} at step {k + 1}"
     files_a = sorted(p.name for p in serial.iterdir() if not p.name.startswith("."))
     files_b = sorted(p.name for p in parallel.iterdir() if not p.name.startswith("."))
-    assert files_a == files_b, f"{name}: files {files_a} in one process, {files_b} with 2 ranks"
+    assert files_a == files_b or not same_files, f"{name}: files {files_a} in one process, {files_b} with 2 ranks"
     return len(a), worst, where
+
+
+def restart_repeats_the_run(exe, src, scratch, env):
+    """True when the restarted 2-rank run differs from the uninterrupted one."""
+    case = src / "tests/bad_meshes/box_channel_3d.toml"
+    sets = ["linear_solver.type=petsc", "time.scheme=bdf2", "time.dt=0.05", "boundary.inlet.time_function=sine",
+            "boundary.inlet.time_scale=0.4"]
+    args = [str(case), "-q"] + [a for s in sets for a in ("--set", s)]
+    mpirun = ["mpirun", "--oversubscribe", "-n", "2", exe, "run"]
+    straight, split = scratch / "restart_straight", scratch / "restart_split"
+    run(mpirun + args + ["--set", "time.end=0.3", "--out", str(straight)], env)
+    run(mpirun + args + ["--set", "time.end=0.15", "--out", str(split)], env)
+    run(mpirun + args + ["--set", "time.end=0.3", "--out", str(split), "--restart"], env)
+    # (the stopped run's last fields, fields_000003.vtu, stay in the folder and in fields.pvd)
+    steps, worst, where = compare("restart", straight, split, same_files=False)
+    p = history(straight)[0].index("pressure_0 [Pa]")
+    print(f"[ measured ] mpirun -n 2, box channel stopped at t = 0.15 s and restarted to 0.3 s: {steps} steps, "
+          f"p0 at 0.3 s {history(split)[1][-1][p]:.12g} Pa, max relative difference to the uninterrupted 2-rank run "
+          f"{worst:.2e} ({where or 'none'})")
+    return steps != 6 or worst > RESTART_TOL
 
 
 def main():
@@ -87,6 +113,7 @@ def main():
         if worst > TOL:
             print(f"FAILED: {name}: {worst:.2e} > {TOL:g}")
             failed = True
+    failed = restart_repeats_the_run(exe, src, scratch, env) or failed
     if len(sys.argv) > 4:
         case = src / "tests/bad_meshes/box_channel_3d.toml"
         r = subprocess.run(["mpirun", "--oversubscribe", "-n", "2", sys.argv[4], "run", str(case), "--out",
