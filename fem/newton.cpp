@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 namespace valvefsi::fem {
@@ -37,6 +38,7 @@ class NewtonIteration {
   double evaluate(bool with_jacobian);
   // The largest violation of the constraints at x (0 when all hold).
   double violation() const;
+  double round_off_scale() const;
   // True when the solve is over (converged, diverged, out of iterations): rep_ says how.
   bool finished();
   // The factorization of a fresh J, with the gaps' curvature once the active set has settled;
@@ -129,6 +131,18 @@ double NewtonIteration::evaluate(bool with_jacobian) {
   return Fr_.norm();
 }
 
+// ε ||(|J| |x|)||_2 with the last Jacobian assembled: what rounding leaves in F at x.
+double NewtonIteration::round_off_scale() const {
+  if (J_.size() != x_.size()) return 0.0;
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(x_.size());
+  const auto& cp = J_.colptr();
+  const auto& ri = J_.rowind();
+  const auto& v = J_.values();
+  for (int c = 0; c < J_.size(); ++c)
+    for (int k = cp[c]; k < cp[c + 1]; ++k) m[ri[k]] += std::abs(v[k] * x_[c]);
+  return std::numeric_limits<double>::epsilon() * m.norm();
+}
+
 double NewtonIteration::violation() const {
   double v = 0;
   for (int i = 0; i < m_; ++i) v = std::max(v, -c_->value(i, x_));
@@ -145,9 +159,16 @@ bool NewtonIteration::finished() {
   if (f_ > s_.divergence_factor * std::max(f0_, s_.atol))
     return fail("residual grew from " + std::to_string(f0_) + " to " + std::to_string(f_)), true;
   if (rep_.iterations >= s_.max_iterations) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "no convergence in %d iterations (|F| = %.3e, target %.3e)", rep_.iterations, f_,
-                  target_);
+    // Only here, so that a step that meets the tolerance converges as it always has.
+    const double round_off = round_off_scale();
+    if (f_ <= round_off && (m_ == 0 || violation() <= c_->gap_tolerance)) {
+      rep_.converged = true, rep_.round_off = round_off;
+      if (c_) c_->lambda = lambda_;
+      return true;
+    }
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "no convergence in %d iterations (|F| = %.3e, target %.3e, round-off %.3e)",
+                  rep_.iterations, f_, target_, round_off);
     return fail(buf), true;
   }
   return false;

@@ -20,7 +20,8 @@
 namespace valvefsi::fem {
 
 struct NewtonSettings {
-  double rtol = 1e-10;      // converged when ||F||_2 <= max(atol, rtol ||F(x_0)||_2)
+  double rtol = 1e-10;      // converged when ||F||_2 <= max(atol, rtol ||F(x_0)||_2) (or at round-off:
+                            // NewtonReport::round_off)
   double atol = 1e-10;
   int max_iterations = 25;
   double divergence_factor = 1e8;  // ||F|| > factor * ||F_0|| (or NaN) means divergence
@@ -59,6 +60,10 @@ struct NewtonReport {
   int solves = 1;                     // Newton solves this report sums up (a partitioned step's fluid solves)
   double constraint_seconds = 0;      // in the constraints' complementarity problems (Ipopt)
   std::string reason;                 // why it stopped, when not converged
+  // > 0: converged at the residual's round-off instead of the tolerance: at max_iterations,
+  // ||F|| had come below this, ε ||(|J| |x|)||_2 (the rounding of the terms that make F, which
+  // grows as 1/Δt with the mass term: tiny steps after an impact), where iterating on cannot lower it.
+  double round_off = 0;
 };
 
 // Inequality constraints g(x) ≥ 0 (opening stops, contact) with reactions λ ≥ 0: the

@@ -311,6 +311,51 @@ TEST(Newton, ReportsDivergenceInsteadOfThrowing) {
   EXPECT_FALSE(rep.reason.empty());
 }
 
+// A mass-dominated step, F = (x − x_n)/Δt − b with Δt = 1e-9: rounding x to doubles leaves
+// |F| ~ ulp(x)/Δt ~ 1e-7, which no iteration can lower below a tolerance of 1e-14. Newton
+// stops there at its iteration limit with the solution as exact as doubles hold it, and says
+// so (round_off), where before it failed and the stepper cut the step (making it worse).
+// A step that meets its tolerance, and one that is still converging, are as before.
+TEST(Newton, StopsAtTheResidualsRoundOffAndSaysSo) {
+  const Eigen::Vector4d xn(1.0, -2.5, 3.75, 0.4), b(1e-3, 2e-3, -3e-3, 5e-4);
+  auto mass_step = [&](double dt) {
+    return [&, dt](const Eigen::VectorXd& x, Eigen::VectorXd& F, CscMatrix* J) {
+      F = (x - xn) * (1 / dt) - b;
+      if (J) {
+        J->set_zero();
+        for (int i = 0; i < 4; ++i) J->add(i, i, 1 / dt);
+      }
+    };
+  };
+  CscMatrix J = CscMatrix::from_couplings(4, {});
+  NewtonSolver newton({1e-14, 1e-14, 6});
+  Eigen::VectorXd x = xn;
+  const auto tiny = newton.solve(x, J, mass_step(1e-9));
+  ASSERT_TRUE(tiny.converged) << tiny.reason;
+  std::printf("[ measured ] dt 1e-9: |F| %.3e after %d iterations, round-off %.3e\n", tiny.residual_norms.back(),
+              tiny.iterations, tiny.round_off);
+  EXPECT_EQ(tiny.iterations, 6);
+  EXPECT_GT(tiny.round_off, 1e-7);
+  EXPECT_LE(tiny.residual_norms.back(), tiny.round_off);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(x[i], xn[i] + 1e-9 * b[i], 4e-16 * std::abs(xn[i]));
+
+  x = xn;
+  const auto plain = newton.solve(x, J, mass_step(1.0));
+  ASSERT_TRUE(plain.converged) << plain.reason;
+  EXPECT_EQ(plain.round_off, 0.0);
+  EXPECT_LE(plain.iterations, 2);
+
+  // Still converging at the limit (a Jacobian 10 times too large: |F| falls by 0.9 a step).
+  CscMatrix J1 = CscMatrix::from_couplings(1, {});
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(1);
+  const auto slow = newton.solve(y, J1, [](const Eigen::VectorXd& v, Eigen::VectorXd& F, CscMatrix* Jv) {
+    F = v.array() - 2.0;
+    if (Jv) Jv->set_zero(), Jv->add(0, 0, 10.0);
+  });
+  EXPECT_FALSE(slow.converged);
+  EXPECT_EQ(slow.round_off, 0.0);
+}
+
 TEST(Newton, BacktrackingConvergesWhereFullStepsDiverge) {
   // The same atan(x) from x0 = 3: halving the steps that do not reduce |F| brings the
   // iterate into the basin, after which full steps converge quadratically to 0.

@@ -16,6 +16,9 @@ void ProgressObserver::observed(const solver::StepRecord& r) {
     for (std::size_t k = 0; k < f.size(); ++k) std::printf("  newton %zu  |F| = %.3e\n", k, f[k]);
     return;
   }
+  if (r.newton.round_off > 0)
+    std::printf("step %d at t = %.6g s: Newton stopped at the residual's round-off (|F| = %.3e <= %.3e, above the "
+                "tolerance): accepted\n", r.step, r.time, r.newton.residual_norms.back(), r.newton.round_off);
   if (r.step == 0 || !(r.step % every_ == 0 || r.last || r.remeshed)) return;
   const std::string line = line_->format(r.step, r.time, r.newton.iterations, r.newton.residual_norms.back(),
                                          line_->elapsed_seconds());
