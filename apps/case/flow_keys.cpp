@@ -255,7 +255,10 @@ constexpr Key<NewtonConfig> kNewtonKeys[] = {
     {.name = "max_iterations",
      .field = integer<&NewtonConfig::max_iterations>(),
      .range = at_least(1),
-     .doc = {.meaning = "Iterations per solve."},
+     .doc = {.meaning = "Iterations per solve. A solve still above its tolerance after them is converged if "
+                        "`‖F‖` has come below its own round-off, ε ‖(\\|J\\| \\|x\\|)‖ (it grows as 1/Δt: the "
+                        "1e-5 s steps after an impact), where iterating on cannot lower it; the progress says "
+                        "so. Otherwise the step is cut (`time.max_step_cuts`)."},
      .restart = RestartRule::Forced},
     {.name = "reuse_factorization",
      .field = boolean<&NewtonConfig::reuse_factorization>(),
