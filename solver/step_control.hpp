@@ -62,7 +62,6 @@ class StepControl {
   static constexpr int kWait = 8, kMaxWait = 256;
   static constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 2, kHold = 1.5;
   static constexpr double kNoEstimate = -1, kHoldStep = -2;  // `error` of a step without an estimate
-  static constexpr double kGradedFloor = 0.04;                 // of Δt: graded ramps double below it
 
   StepControl(double dt, int max_cuts, AdaptiveSteps adaptive = {})
       : dt_max_(adaptive.on ? adaptive.dt_max : dt), proposal_(dt), max_cuts_(max_cuts), adaptive_(adaptive) {}
@@ -89,21 +88,22 @@ class StepControl {
   // landing is pending.
   void land_on(double t) { target_ = std::max(target_, t); }
   // After an impact: the next step is `dt`, the ones after double from it. With a grading
-  // time T > 0 (after an event at time `from`), the steps double up to kGradedFloor Δt and then
-  // stay below Δt max(kGradedFloor, √((t − from) / T)) until that reaches Δt: a grid graded in
-  // units of Δt, which each Δt of a study refines alike. The floor: steps of 1e-5 s held for a
-  // few steps after an impact met Newton's round-off floor (|F| 5e-12 against a target of
-  // 2.8e-12 on the TU/e case at Δt = 0.6125 ms).
+  // time T > 0 (after an event at time `from`): the steps of the graded grid
+  // t_k = from + k² Δt² / (4T), each Δt √((t − from) / T) + Δt² / (4T), until they reach Δt.
+  // Every Δt of a study refines this grid alike, its first step Δt² / (4T) included: a first
+  // step of a fixed size (1e-5 s), or a floor under the steps, left the first steps after the
+  // event the same at every level, and the TU/e arrival on the open stop at an order of 1.5.
   void ramp_from(double dt, double from = 0, double grading = 0) {
     if (adaptive_.on) proposal_ = dt, target_ = -1;  // the impulse step first; the steps then grow from it
-    else ramp_ = dt, ramp_start_ = from, grading_ = grading;
+    else if (grading > 0) ramp_start_ = from, grading_ = grading, ramp_ = graded_step(from);
+    else ramp_ = dt, ramp_start_ = from, grading_ = 0;
   }
   // The run has reached time t: a target at or before it is done.
   void reached(double t) {
     if (target_ >= 0 && t >= target_ - 1e-9 * proposal_) target_ = -1;
-    if (ramp_ > 0 && grading_ > 0) {  // `accepted` doubled the step just taken
-      const double graded = proposal_ * std::sqrt(std::max(0.0, t - ramp_start_) / grading_);
-      ramp_ = graded >= proposal_ ? 0 : std::max(ramp_ / 2, std::min(ramp_, std::max(graded, kGradedFloor * proposal_)));
+    if (ramp_ > 0 && grading_ > 0) {
+      const double graded = graded_step(t);
+      ramp_ = graded >= proposal_ ? 0 : graded;
     }
     if (!(ramp_ > 0)) grading_ = 0;
   }
@@ -176,6 +176,10 @@ class StepControl {
   int wait_ = kWait;      // successes needed before the step doubles
   bool regrown_ = false;  // the step just taken was the first at a doubled size
   double target_ = -1;    // a time the next step lands on (-1: none)
+  // The graded grid's step from t (StepControl::ramp_from).
+  double graded_step(double t) const {
+    return proposal_ * std::sqrt(std::max(0.0, t - ramp_start_) / grading_) + proposal_ * proposal_ / (4 * grading_);
+  }
   double ramp_ = 0;       // the next step's largest size after an impact (0: no ramp)
   double ramp_start_ = 0, grading_ = 0;  // a graded ramp's start [s] and grading time T [s] (0: doubling only)
   AdaptiveSteps adaptive_;

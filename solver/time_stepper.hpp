@@ -56,8 +56,9 @@ struct StepperSettings {
   fem::NewtonSettings newton;
   Predictor predictor = Predictor::Previous;
   int checkpoint_every = 0;            // steps; 0: none
-  // The first step after an event that starts a ramp (solver/step_control.hpp) [s]: an impact
-  // (with ramp_after_impacts), a kink (with next_kink), a remesh (with remesh_grading). Short
+  // The first step after an event that starts a ramp of doubling steps (solver/step_control.hpp)
+  // [s]: an impact (with ramp_after_impacts), a kink (with next_kink), without a grading time
+  // (a graded ramp starts with its grid's first step, Δt² / (4T)). Short
   // against a heart cycle's time scales and a leaflet's viscous time ρh²/μ (about 3 ms next to
   // the TU/e leaflet), so that an impact's backward Euler step is the impulsive stop of the
   // flow, the same at every Δt; long enough that Newton reaches its tolerance (at 5e-9 s, ρ/τ
@@ -74,13 +75,14 @@ struct StepperSettings {
   std::function<double(double)> next_kink;
   // After a kink the steps ramp from event_step: the wall layers answer a jump of the inflow's
   // acceleration like √(νt) (Stokes' first problem), a response no step of Δt follows.
-  // > 0: the steps after an impact or a kink also stay below Δt √(s / event_grading), s the
-  // time since the event [s]. For a response ~ √s (Stokes' first problem), steps that only
-  // double from the event leave level differences ~ Δt^{3/2} where they reach Δt; steps graded
-  // so refine one graded grid with Δt and keep second order.
+  // > 0: the steps after an impact or a kink are instead those of the graded grid
+  // s_k = k² Δt² / (4 event_grading), s the time since the event [s], until they reach Δt
+  // (solver/step_control.hpp). For a response ~ √s, steps that only double from the event leave
+  // level differences ~ Δt^{3/2} where they reach Δt; a grid that every Δt refines alike, its
+  // first step included, keeps second order.
   double event_grading = 0;
-  // > 0: after a remesh, a step of event_step, then steps that double but stay below
-  // Δt √(s / remesh_grading), s the time since the remesh [s] (fixed steps only).
+  // > 0: after a remesh, the steps of the graded grid s_k = k² Δt² / (4 remesh_grading)
+  // (fixed steps only).
   double remesh_grading = 0;
   AdaptiveSteps adaptive;              // error-controlled step sizes (solver/step_control.hpp)
   std::filesystem::path checkpoint;    // the file (needed for checkpoints and restarts)

@@ -109,7 +109,7 @@ Level run(double dt, bool land, double grading = 0.05) {
   s.newton = {1e-11, 1e-11, 5};  // a linear model: one iteration
   if (land) {
     s.next_kink = [](double t) { return physics::aortic_pulse_next_kink(pulse(), t); };
-    s.event_grading = grading;  // the ramp from event_step, 1e-5 s
+    s.event_grading = grading;  // the graded grid from Δt²/(4T) (0: doubling from event_step, 1e-5 s)
   }
   solver::TimeStepper stepper(model, s);
   stepper.run(false);
@@ -158,8 +158,10 @@ TEST(KinkLanding, BdfLevelsAgreeAtSecondOrderWhenTheStepsLandOnTheKinks) {
     return p;
   };
   const auto p_graded = orders(graded, "graded"), p_doubling = orders(doubling, "doubling"), p_cross = orders(crossing, "crossing");
-  // Measured: graded 1.93, 1.96, 1.82; doubling 1.90, 1.86, 1.74; crossing 2.25, 1.46, 1.68.
-  for (double p : p_graded) EXPECT_GT(p, 1.78);
+  // Measured: graded 2.01, 1.95, 2.00; doubling 1.90, 1.86, 1.74; crossing 2.25, 1.46, 1.68.
+  // (Graded steps from a fixed first step of 1e-5 s, with a floor of Δt/25 under them: 1.93,
+  // 1.96, 1.82, the finest pair's first steps not refined with Δt.)
+  for (double p : p_graded) EXPECT_GT(p, 1.9);
   // Crossing the kinks the order is erratic (where a kink falls in a step differs between the
   // levels) and below 1.6 on one pair; doubling steps alone fall below the graded ones.
   EXPECT_LT(*std::min_element(p_cross.begin(), p_cross.end()), 1.6);

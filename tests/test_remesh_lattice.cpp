@@ -125,11 +125,11 @@ TEST(RemeshLattice, WithARemeshTimeStepTwoTimeStepsRemeshAtTheSameTimes) {
   EXPECT_NE(bad.err.find("multiple of time.dt"), std::string::npos) << bad.err;
 }
 
-TEST(RemeshLattice, AfterEachRemeshGradedStepsFrom1e5ReturnToTheTimeGrid) {
-  // mesh_motion.remesh_grading = 0.01 s on the TU/e coarse case (Δt 5 ms, remeshes at multiples
-  // of 0.01 s): the step a remesh starts is 1e-5 s, the steps after it at most double and stay
-  // below Δt √(s / 0.01 s), and the run is back on its 5 ms grid once they reach Δt; the remeshes
-  // fall at the times of the run without it.
+TEST(RemeshLattice, AfterEachRemeshTheStepsOfAGradedGridReturnToTheTimeGrid) {
+  // mesh_motion.remesh_grading = T = 0.01 s on the TU/e coarse case (Δt 5 ms, remeshes at
+  // multiples of 0.01 s): the steps a remesh starts are those of the grid s_k = k² Δt² / (4T),
+  // s the time since the remesh: 0.625 ms, 1.875 ms, then the 2.5 ms left to the 5 ms grid,
+  // whole steps from there; the remeshes fall at the times of the run without it.
   const fs::path dir = scratch();
   const std::vector<std::string> base = {"mesh.size_scale=3", "time.end=0.3", "time.dt=0.005",
                                          "mesh_motion.remesh_time_step=0.01", "output.fields_every=0"};
@@ -146,24 +146,23 @@ TEST(RemeshLattice, AfterEachRemeshGradedStepsFrom1e5ReturnToTheTimeGrid) {
     EXPECT_NEAR(remeshes.rows[k][remeshes.column("time [s]")], whole.rows[k][whole.column("time [s]")], 1e-12);
   const int t = h.column("time [s]"), dt = h.column("dt [s]"), remeshed = h.column("remeshed");
   int ramps = 0;
-  for (std::size_t i = 0; i < h.rows.size(); ++i) {
-    if (h.rows[i][remeshed] > 0) {
-      ++ramps;
-      EXPECT_NEAR(h.rows[i][dt], 1e-5, 1e-15) << "row " << i;
-    }
-    // At most twice the step before, four times where the step lands back on the grid.
-    if (i > 0) EXPECT_LE(h.rows[i][dt], 4 * h.rows[i - 1][dt] * (1 + 1e-9)) << "row " << i;
+  for (std::size_t i = 0; i + 2 < h.rows.size(); ++i) {
+    if (!(h.rows[i][remeshed] > 0)) continue;
+    ++ramps;
+    EXPECT_NEAR(h.rows[i][dt], 6.25e-4, 1e-15) << "row " << i;
+    EXPECT_NEAR(h.rows[i + 1][dt], 1.875e-3, 1e-15) << "row " << i + 1;
+    EXPECT_NEAR(h.rows[i + 2][dt], 2.5e-3, 1e-15) << "row " << i + 2;
+    EXPECT_NEAR(h.rows[i + 2][t] / 0.005, std::round(h.rows[i + 2][t] / 0.005), 1e-9) << "row " << i + 2;
   }
   EXPECT_EQ(ramps, int(remeshes.rows.size()));
-  // From 1e-5 s to 5 ms: eight steps more a remesh than whole steps (measured), at least seven.
   const std::size_t whole_steps = read_history(dir / "whole").rows.size();
-  EXPECT_GE(h.rows.size(), whole_steps + 7 * remeshes.rows.size());
+  EXPECT_EQ(h.rows.size(), whole_steps + 2 * remeshes.rows.size());
   // Back on the grid: the last row of the run and every 0.05 s of it are rows.
   std::set<long> times;
   for (const auto& row : h.rows) times.insert(std::lround(row[t] * 1e7));
   for (int k = 1; k <= 6; ++k) EXPECT_TRUE(times.count(std::lround(k * 0.05 * 1e7))) << "t = " << k * 0.05;
-  std::printf("[ measured ] %d remeshes, %zu steps (whole steps: %zu), each remesh's step 1e-5 s\n", ramps,
-              h.rows.size(), whole_steps);
+  std::printf("[ measured ] %d remeshes, %zu steps (whole steps: %zu), each remesh's steps 0.625, 1.875, 2.5 ms\n",
+              ramps, h.rows.size(), whole_steps);
   // Only with fixed steps: a one-line error naming the key.
   const Result bad = run_case(kCasesDir / "tue_validation.toml", dir / "bad",
                               {"mesh.size_scale=3", "time.end=0.01", "mesh_motion.remesh_grading=0.01", "time.adaptive=true"});

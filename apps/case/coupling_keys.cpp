@@ -60,14 +60,16 @@ constexpr Key<MM> kMeshMotionKeys[] = {
        return m.remesh_quality > 0 ? "" : "only where the case remeshes (mesh_motion.remesh_quality > 0)";
      },
      .omit_default = true,
-     .doc = {.meaning = "Greater than 0: the step after a remesh is 1e-5 s, and the steps after it double up to "
-                        "Δt/25 and then stay below Δt √(s / T), s the time since the remesh and T this key, until "
-                        "that reaches Δt, landing back on the time grid. The levels carried over to the new mesh "
+     .doc = {.meaning = "Greater than 0: the steps after a remesh are those of the graded grid s_k = k² Δt² / (4T), "
+                        "s the time since the remesh and T this key (each Δt √(s / T) + Δt² / (4T)), until they "
+                        "reach Δt, landing back on the time grid; every Δt refines that grid alike, its first "
+                        "step Δt² / (4T) included. The levels carried over to the new mesh "
                         "are not a solution of its equations; the flow next to the body relaxes onto one in a few "
                         "viscous times of the cells there (ρh²/μ, milliseconds), which whole steps of each Δt "
                         "resolve differently: every remesh then left a first-order difference in θ̇ between the "
                         "levels of a time-step study. On the TU/e case T = 0.01 s gives back second order over "
-                        "the closing (validation/README.md, issue 19), for about T/Δt more steps a remesh.",
+                        "the closing (validation/README.md, issue 19), for about T/Δt more steps a remesh (fewer where the "
+                        "next remesh comes sooner).",
              .allowed = "fixed steps"}},
     {.name = "transfer",
      .field = choice<&MM::transfer, kTransferMethods>(),

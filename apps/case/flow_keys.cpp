@@ -100,7 +100,7 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "derivative: the joints of the aortic pulse's arcs at t' = 0.40 and 1.31 s of each period, "
                         "the starts and ends of the systolic and mitral arcs) ends on it; BDF starts again from the "
                         "kink with a backward Euler step of 1e-5 s, the steps double from it (or follow "
-                        "`event_grading`) and return to the time grid. Where a kink falls inside a step differs "
+                        "`event_grading`'s grid from its own first step) and return to the time grid. Where a kink falls inside a step differs "
                         "between the levels of a time-step study, and the wall layers' response to the jump of "
                         "the inflow's acceleration is not smooth: on the TU/e case the order of θ(t) over "
                         "[0.3, 0.6] s, across the kink at t' = 0.40 s, is 1.67 without this key and 2.29 with it "
@@ -121,7 +121,8 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
                         "start). The next step returns to the time grid: the events' times are then second order "
                         "in Δt instead of first (`solver/stop_event_locator.hpp`). After an impact, the flow next "
                         "to the body brought to rest is stopped in a step of 1e-5 s (the same at every Δt), and "
-                        "the steps after it double up to Δt (`solver/step_control.hpp`). Not with a partitioned "
+                        "the steps after it double up to Δt (`solver/step_control.hpp`; with `event_grading` "
+                        "the steps of its graded grid instead). Not with a partitioned "
                         "coupling."}},
     {.name = "adaptive",
      .field = boolean<&TimeConfig::adaptive>(),
@@ -174,13 +175,15 @@ constexpr Key<TimeConfig> kTimeKeys[] = {
        return t.locate_impacts || t.land_on_kinks ? "" : "only with time.locate_impacts or time.land_on_kinks";
      },
      .omit_default = true,
-     .doc = {.meaning = "Greater than 0: after a located impact or a kink, the steps double from the 1e-5 s step "
-                        "up to Δt/25 and then stay below Δt √(s / T), s the time since the event and T this key, "
-                        "until that reaches Δt. The wall layers answer an impulsive stop or a jump of the inflow's acceleration like "
-                        "1/√s or √s (Stokes' first problem); steps that only double reach Δt a time Δt after the "
-                        "event, where each level of a time-step study leaves an error of lower order, while steps "
-                        "graded so refine one graded grid with Δt. About T/Δt steps more per event "
-                        "(validation/README.md, issue 19: the TU/e case with T = 0.05 s).",
+     .doc = {.meaning = "Greater than 0: after a located impact or a kink, the steps are those of the graded grid "
+                        "s_k = k² Δt² / (4T), s the time since the event and T this key (each Δt √(s / T) + "
+                        "Δt² / (4T); the impact's impulse step is the first, Δt² / (4T)), until they reach Δt. The "
+                        "wall layers answer an impulsive stop or a jump of the inflow's acceleration like 1/√s or "
+                        "√s (Stokes' first problem); steps that only double reach Δt a time Δt after the event, "
+                        "where each level of a time-step study leaves an error of lower order, while every Δt "
+                        "refines the graded grid alike. A first step of a fixed size (1e-5 s) with a floor of "
+                        "Δt/25 under the steps kept the TU/e arrival on the open stop at an order of 1.5. About "
+                        "T/Δt steps more per event (validation/README.md, issue 19: the TU/e case with T = 0.05 s).",
              .allowed = "with `locate_impacts` or `land_on_kinks`, fixed steps"}},
     {.name = "until_periodic",
      .field = number<&TimeConfig::until_periodic>(),
