@@ -16,6 +16,7 @@ add_library(valvefsi_app
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_indices.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bileaflet_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_case.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/curve_difference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/grid_convergence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_config.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/study_plan.cpp

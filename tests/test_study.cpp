@@ -1,6 +1,7 @@
 // Convergence studies: the observed-order / Richardson / GCI arithmetic on exact data, and
 // `valvefsi study` end to end on a short valve case, where it must find BDF2's second and
 // backward Euler's first order in the leaflet angle θ(t), and resume without rerunning.
+#include "apps/study/curve_difference.hpp"
 #include "apps/study/grid_convergence.hpp"
 #include "tests/support/run_valvefsi.hpp"
 
@@ -168,4 +169,19 @@ TEST(StudyCli, BadStudyFileNamesTheKey) {
   const Result r = run_valvefsi({"study", study.string(), "--out", (dir / "out").string()}, dir / "run");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("key 'family[0].values': at least three levels"), std::string::npos) << r.err;
+}
+
+// Whole-curve differences at the times both levels have: a time of the coarse level alone (a
+// located event at 0.13 s) would compare against the finer level interpolated linearly between
+// 0.10 and 0.15 s, whose error (6e-4 on t²) is larger than the levels' difference (1e-3 t).
+TEST(CurveDifference, ComparesOnlyAtTimesBothLevelsHave) {
+  app::Curve coarse{{0.0, 0.1, 0.13, 0.2}, {}}, mid{{0.0, 0.05, 0.1, 0.15, 0.2}, {}};
+  for (double t : coarse.t) coarse.v.push_back(t * t);
+  for (double t : mid.t) mid.v.push_back(t * t + 1e-3 * t);
+  EXPECT_NEAR(app::curve_difference(coarse, coarse, mid, {0.0, 0.2}), 2e-4, 1e-15);
+  EXPECT_NEAR(app::curve_difference(coarse, coarse, mid, {0.0, 0.15}), 1e-4, 1e-15);  // the window's own times
+  EXPECT_GT(std::abs(app::value_at(mid, 0.13) - 0.13 * 0.13), 6e-4);  // what interpolation would have put in
+  EXPECT_TRUE(app::has_time(mid, 0.15 + 5e-11));
+  EXPECT_FALSE(app::has_time(mid, 0.15 + 1e-9));
+  EXPECT_EQ(app::curve_difference(coarse, coarse, mid, {0.12, 0.14}), 0.0);  // no shared time there
 }

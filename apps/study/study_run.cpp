@@ -2,6 +2,7 @@
 #include "apps/case/case_config.hpp"
 #include "apps/io/atomic_file.hpp"
 #include "apps/output/figures.hpp"
+#include "apps/study/curve_difference.hpp"
 #include "apps/study/grid_convergence.hpp"
 #include "apps/study/study.hpp"
 #include "apps/study/study_plan.hpp"
@@ -67,52 +68,6 @@ pid_t start(const fs::path& exe, const fs::path& case_file, Run& r, int threads)
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error("study: cannot start " + exe.string() + ": " + std::strerror(rc));
   return pid;
-}
-
-struct Curve {
-  std::vector<double> t, v;
-};
-
-Curve read_curve(const fs::path& dir, const std::string& column) {
-  std::ifstream in(dir / "history.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) names.push_back(c);
-  }
-  const auto it = std::find(names.begin(), names.end(), column);
-  if (it == names.end()) throw std::runtime_error((dir / "history.csv").string() + ": no column '" + column + "'");
-  const std::size_t col = it - names.begin();
-  Curve c;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<double> row;
-    while (std::getline(ss, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    if (row.size() <= col) continue;
-    c.t.push_back(row[1]), c.v.push_back(row[col]);
-  }
-  return c;
-}
-
-double value_at(const Curve& c, double t) {
-  auto it = std::lower_bound(c.t.begin(), c.t.end(), t - 1e-12);
-  if (it == c.t.end()) return c.v.back();
-  const std::size_t k = it - c.t.begin();
-  if (k == 0 || std::abs(c.t[k] - t) < 1e-12) return c.v[k];
-  const double s = (t - c.t[k - 1]) / (c.t[k] - c.t[k - 1]);
-  return (1 - s) * c.v[k - 1] + s * c.v[k];
-}
-
-// max over the coarse curve's times in the window of |a − b|.
-double curve_difference(const Curve& coarse, const Curve& fine, const std::array<double, 2>& w) {
-  double e = 0;
-  for (std::size_t k = 0; k < coarse.t.size(); ++k)
-    if (coarse.t[k] >= w[0] && coarse.t[k] <= w[1]) e = std::max(e, std::abs(coarse.v[k] - value_at(fine, coarse.t[k])));
-  return e;
 }
 
 std::string fmt(double v, const char* f = "%.6g") {
@@ -184,7 +139,8 @@ void write_levels(const StudyConfig& study, const Plan& plan, const fs::path& ou
 }
 
 // The order of the whole curve: for the three finest levels (coarse to fine), the largest
-// difference of successive levels on the coarse level's times in each window.
+// difference of successive levels at the coarse level's times in each window that the finer
+// two have too.
 void curve_orders(const StudyConfig& study, const StudyFamily& fam, const Plan& plan, std::ostringstream& cv) {
   std::vector<Level> sorted = plan.levels.at(fam.name);
   std::sort(sorted.begin(), sorted.end(), [](const Level& a, const Level& b) { return a.h > b.h; });
@@ -193,12 +149,13 @@ void curve_orders(const StudyConfig& study, const StudyFamily& fam, const Plan& 
     const Curve c = read_curve(plan.runs[sorted[n - 3].run].dir, column),
                 m = read_curve(plan.runs[sorted[n - 2].run].dir, column),
                 fcur = read_curve(plan.runs[sorted[n - 1].run].dir, column);
+    // Both differences at the coarse level's times that all three share, so they are sampled
+    // alike and nothing is interpolated (apps/study/curve_difference.hpp).
+    Curve shared;
+    for (double t : c.t)
+      if (has_time(m, t) && has_time(fcur, t)) shared.t.push_back(t);
     for (const auto& w : study.curve_windows) {
-      // Both differences on the coarse level's times, so they are sampled alike.
-      const double e_cm = curve_difference(c, m, w);
-      double e_mf = 0;
-      for (std::size_t k = 0; k < c.t.size(); ++k)
-        if (c.t[k] >= w[0] && c.t[k] <= w[1]) e_mf = std::max(e_mf, std::abs(value_at(m, c.t[k]) - value_at(fcur, c.t[k])));
+      const double e_cm = curve_difference(shared, c, m, w), e_mf = curve_difference(shared, m, fcur, w);
       const double r = sorted[n - 2].h / sorted[n - 1].h;
       const double p = std::log(e_cm / e_mf) / std::log(r);
       cv << fam.name << "," << column << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
