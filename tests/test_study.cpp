@@ -184,4 +184,7 @@ TEST(CurveDifference, ComparesOnlyAtTimesBothLevelsHave) {
   EXPECT_TRUE(app::has_time(mid, 0.15 + 5e-11));
   EXPECT_FALSE(app::has_time(mid, 0.15 + 1e-9));
   EXPECT_EQ(app::curve_difference(coarse, coarse, mid, {0.12, 0.14}), 0.0);  // no shared time there
+  // Levels without common times (adaptive steps): at the coarse times, interpolated.
+  EXPECT_NEAR(app::interpolated_difference(coarse, coarse, mid, {0.12, 0.14}),
+              std::abs(0.13 * 0.13 - app::value_at(mid, 0.13)), 1e-15);
 }

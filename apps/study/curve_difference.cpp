@@ -56,4 +56,11 @@ double curve_difference(const Curve& grid, const Curve& a, const Curve& b, const
   return e;
 }
 
+double interpolated_difference(const Curve& grid, const Curve& a, const Curve& b, const std::array<double, 2>& w) {
+  double e = 0;
+  for (double t : grid.t)
+    if (t >= w[0] && t <= w[1]) e = std::max(e, std::abs(value_at(a, t) - value_at(b, t)));
+  return e;
+}
+
 }  // namespace valvefsi::app

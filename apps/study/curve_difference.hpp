@@ -26,5 +26,8 @@ bool has_time(const Curve& c, double t);
 // max |a(t) − b(t)| over the times of `grid` in the window [w0, w1] that a and b have too (each
 // curve may be `grid` itself); 0 when there is none.
 double curve_difference(const Curve& grid, const Curve& a, const Curve& b, const std::array<double, 2>& w);
+// max |a(t) − b(t)| over all the times of `grid` in the window, a and b interpolated where they
+// lack them: for levels that share no times (adaptive steps).
+double interpolated_difference(const Curve& grid, const Curve& a, const Curve& b, const std::array<double, 2>& w);
 
 }  // namespace valvefsi::app

@@ -150,12 +150,15 @@ void curve_orders(const StudyConfig& study, const StudyFamily& fam, const Plan& 
                 m = read_curve(plan.runs[sorted[n - 2].run].dir, column),
                 fcur = read_curve(plan.runs[sorted[n - 1].run].dir, column);
     // Both differences at the coarse level's times that all three share, so they are sampled
-    // alike and nothing is interpolated (apps/study/curve_difference.hpp).
+    // alike and nothing is interpolated (apps/study/curve_difference.hpp). Levels that share
+    // none (adaptive steps) are compared at the coarse level's times, the finer interpolated.
     Curve shared;
     for (double t : c.t)
       if (has_time(m, t) && has_time(fcur, t)) shared.t.push_back(t);
+    const bool interpolate = shared.t.size() < 2;
     for (const auto& w : study.curve_windows) {
-      const double e_cm = curve_difference(shared, c, m, w), e_mf = curve_difference(shared, m, fcur, w);
+      const double e_cm = interpolate ? interpolated_difference(c, c, m, w) : curve_difference(shared, c, m, w),
+                   e_mf = interpolate ? interpolated_difference(c, m, fcur, w) : curve_difference(shared, m, fcur, w);
       const double r = sorted[n - 2].h / sorted[n - 1].h;
       const double p = std::log(e_cm / e_mf) / std::log(r);
       cv << fam.name << "," << column << "," << fmt(w[0]) << "," << fmt(w[1]) << "," << fmt(sorted[n - 3].h) << ","
