@@ -39,6 +39,8 @@ class NewtonIteration {
   // The largest violation of the constraints at x (0 when all hold).
   double violation() const;
   double round_off_scale() const;
+  // Converged when ||F|| <= limit and the constraints hold (the reactions are then kept).
+  bool converged_below(double limit);
   // True when the solve is over (converged, diverged, out of iterations): rep_ says how.
   bool finished();
   // The factorization of a fresh J, with the gaps' curvature once the active set has settled;
@@ -149,23 +151,22 @@ double NewtonIteration::violation() const {
   return v;
 }
 
+bool NewtonIteration::converged_below(double limit) {
+  if (!(f_ <= limit) || (m_ > 0 && violation() > c_->gap_tolerance)) return false;
+  rep_.converged = true;
+  if (c_) c_->lambda = lambda_;
+  return true;
+}
+
 bool NewtonIteration::finished() {
   if (!std::isfinite(f_)) return fail("residual is not finite"), true;
-  if (f_ <= target_ && (m_ == 0 || violation() <= c_->gap_tolerance)) {
-    rep_.converged = true;
-    if (c_) c_->lambda = lambda_;
-    return true;
-  }
+  if (converged_below(target_)) return true;
   if (f_ > s_.divergence_factor * std::max(f0_, s_.atol))
     return fail("residual grew from " + std::to_string(f0_) + " to " + std::to_string(f_)), true;
   if (rep_.iterations >= s_.max_iterations) {
     // Only here, so that a step that meets the tolerance converges as it always has.
     const double round_off = round_off_scale();
-    if (f_ <= round_off && (m_ == 0 || violation() <= c_->gap_tolerance)) {
-      rep_.converged = true, rep_.round_off = round_off;
-      if (c_) c_->lambda = lambda_;
-      return true;
-    }
+    if (converged_below(round_off)) return rep_.round_off = round_off, true;
     char buf[200];
     std::snprintf(buf, sizeof buf, "no convergence in %d iterations (|F| = %.3e, target %.3e, round-off %.3e)",
                   rep_.iterations, f_, target_, round_off);

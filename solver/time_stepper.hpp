@@ -64,7 +64,8 @@ struct StepperSettings {
   // flow, the same at every Δt; long enough that Newton reaches its tolerance (at 5e-9 s, ρ/τ
   // swamped the residual's last digits).
   double event_step = 1e-5;
-  // After an impact: a step of event_step, then steps doubling to Δt (located impacts).
+  // After an impact: a step of event_step, then steps doubling to Δt (located impacts), or the
+  // steps of event_grading's grid.
   bool ramp_after_impacts = false;
   // When set: the first time after t at which prescribed boundary data have a kink (a jump of
   // their time derivative). A step that would cross one ends on it, the next step returns to
